@@ -1,6 +1,7 @@
 add_executable(envlight
   bake_command.cpp
   bake_outputs.cpp
+  bench_command.cpp
   environment_input.cpp
   text_file.cpp
   lighting_input.cpp

@@ -11,6 +11,7 @@ namespace envlight::cli {
 using Action = std::function<int()>;
 
 void addBakeCommand(CLI::App& app, Action& action);
+void addBenchCommand(CLI::App& app, Action& action);
 void addInfoCommand(CLI::App& app, Action& action);
 void addOcclusionCommand(CLI::App& app, Action& action);
 void addRenderCommand(CLI::App& app, Action& action);

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Action action;
   addBakeCommand(app, action);
+  addBenchCommand(app, action);
   addInfoCommand(app, action);
   addOcclusionCommand(app, action);
   addRenderCommand(app, action);

@@ -1,5 +1,6 @@
 # envlight::occlusion — meshes, (later) disks, the disk tree and anisotropic occlusion.
 add_library(envlight_occlusion STATIC
+  src/auto_quality.cpp
   src/directions.cpp
   src/disk_tree.cpp
   src/gpu_occlusion.cpp

@@ -1,0 +1,2 @@
+// Auto quality: the cheapest configuration that meets a tolerance (placeholder).
+#pragma once

@@ -1,0 +1,2 @@
+// Auto quality (placeholder).
+#include "envlight/occlusion/auto_quality.h"

@@ -1,0 +1,1 @@
+# Stability where the methods fail (issue: speed against accuracy).
