@@ -10,8 +10,9 @@ add_executable(envlight
   main.cpp
   occlusion_command.cpp
   render_command.cpp
+  render_output.cpp
   sh_command.cpp)
 target_link_libraries(envlight PRIVATE
-  envlight::viewer envlight::occlusion envlight::sh envlight::gl envlight::core
+  envlight::viewer envlight::color envlight::occlusion envlight::sh envlight::gl envlight::core
   CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::OIIO PkgConfig::OCIO embree assimp::assimp TBB::tbb
   envlight::warnings)

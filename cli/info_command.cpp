@@ -9,15 +9,26 @@
 
 #include "commands.h"
 #include "gl_options.h"
+#include "envlight/color/color_config.h"
+#include "envlight/core/atomic_file.h"
 #include "envlight/core/version.h"
 #include "envlight/gl/context.h"
 
 namespace envlight::cli {
 
 void addInfoCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("info", "Print the OpenGL context, library versions and threads");
-  cmd->callback([&action] {
-    action = [] {
+  CLI::App* cmd = app.add_subcommand("info", "Print the OpenGL context, library versions, threads and OCIO config");
+  auto writeConfig = std::make_shared<std::string>();
+  cmd->add_option("--write-ocio-config", *writeConfig,
+                  "Write the OCIO config in use (envlight's own, or $OCIO's) to this file, for other tools");
+  cmd->callback([&action, writeConfig] {
+    action = [writeConfig] {
+      const color::ColorConfig colorConfig = color::ColorConfig::fromEnvironment();
+      if (!writeConfig->empty()) {
+        writeTextFileAtomically(*writeConfig, colorConfig.serialize());
+        std::cout << "wrote " << *writeConfig << " (OCIO config: " << colorConfig.source() << ")\n";
+        return 0;
+      }
       std::cout << "envlight " << versionString() << "\n";
       std::cout << "OpenImageIO " << OIIO_VERSION_STRING << "\n"
                 << "OpenColorIO " << OCIO_NAMESPACE::GetVersion() << "\n"
@@ -25,6 +36,12 @@ void addInfoCommand(CLI::App& app, Action& action) {
                 << "assimp " << aiGetVersionMajor() << "." << aiGetVersionMinor() << "."
                 << aiGetVersionPatch() << "\n"
                 << "threads " << tbb::info::default_concurrency() << "\n";
+      std::cout << "OCIO config " << colorConfig.source() << " ($OCIO replaces it)\n";
+      for (const std::string& display : colorConfig.displays()) {
+        std::cout << "  display '" << display << "': views";
+        for (const std::string& view : colorConfig.views(display)) std::cout << " '" << view << "'";
+        std::cout << "\n";
+      }
       std::cout.flush();
       // The context last: when it cannot be made, the versions above are still useful.
       auto context = gl::createHeadlessContext(glOptions());

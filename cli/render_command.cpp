@@ -1,124 +1,196 @@
-// `envlight render`: a headless render of a mesh under an environment to PNG (and EXR).
+// `envlight render`: a headless render of a mesh under an environment and lights, with
+// anisotropic occlusion, to PNG (display-referred through OCIO) or EXR (scene-linear);
+// one frame, or a sequence of an animated mesh with per-frame timings (--stats).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.h"
-#include "gl_options.h"
 #include "environment_input.h"
+#include "envlight/color/color_config.h"
 #include "envlight/core/data_paths.h"
 #include "envlight/core/error.h"
-#include "envlight/core/stopwatch.h"
-#include "envlight/core/image_io.h"
-#include "envlight/gl/context.h"
-#include "envlight/occlusion/mesh_io.h"
-#include "envlight/occlusion/scenes.h"
-#include "envlight/viewer/display.h"
-#include "envlight/viewer/scene_renderer.h"
-#include "envlight/viewer/camera.h"
 #include "envlight/core/latlong.h"
+#include "envlight/core/stopwatch.h"
+#include "envlight/gl/context.h"
 #include "envlight/occlusion/mesh_shading.h"
+#include "envlight/viewer/camera.h"
+#include "envlight/viewer/scene_renderer.h"
+#include "gl_options.h"
 #include "lighting_input.h"
 #include "mesh_input.h"
+#include "render_output.h"
 
 namespace envlight::cli {
 
 namespace {
 
 struct RenderOptions {
-  std::string mesh;
-  std::string scene;
+  std::string mesh, scene, shFile, lights, exr;
   std::string env = bundledPath("envmaps/studio.exr");
-  std::string shFile;
-  std::string lights;
   std::string out = "render.png";
-  std::string exr;
   std::string size = "960x540";
   std::string mode = "aniso";
-  float exposure = 0.0f;
-  float albedo = 0.8f;
-  float lod = 0.25f;
-  int dirs = 16;
-  int frame = 0;
+  std::string backend = "gpu";
+  std::string camera;
+  std::string display, view, look;
+  float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = 0.25f;
+  int dirs = 16, frame = 0, frames = 1, rays = 64;
+  bool stats = false;
 };
+
+// --sh takes a bake's output folder or its sh.json.
+std::string shJsonPath(const std::string& sh) {
+  std::error_code ec;
+  if (!sh.empty() && std::filesystem::is_directory(sh, ec)) return (std::filesystem::path(sh) / "sh.json").string();
+  return sh;
+}
+
+// "AZIMUTH,ELEVATION[,FOV]" in degrees about the mesh's bounding sphere.
+viewer::Camera parseCamera(const std::string& text, const Bounds& bounds) {
+  if (text.empty()) return viewer::Camera::framing(bounds);
+  std::vector<float> v;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    const std::string part = text.substr(start, comma - start);
+    char* end = nullptr;
+    const float x = std::strtof(part.c_str(), &end);
+    if (part.empty() || end != part.c_str() + part.size() || !std::isfinite(x) || v.size() == 3) {
+      throwUsageError("--camera", "'" + text + "' is not AZIMUTH,ELEVATION[,FOV] in degrees");
+    }
+    v.push_back(x);
+    if (comma == text.size()) break;
+    start = comma + 1;
+  }
+  if (v.size() < 2) throwUsageError("--camera", "'" + text + "' is not AZIMUTH,ELEVATION[,FOV] in degrees");
+  if (v.size() == 2) v.push_back(40.0f);
+  if (std::abs(v[1]) > 89.9f) throwUsageError("--camera", "elevation must be within +-89.9 degrees");
+  if (!(v[2] >= 1.0f && v[2] <= 170.0f)) throwUsageError("--camera", "field of view must be 1..170 degrees");
+  return viewer::Camera::framing(bounds, v[0], v[1], v[2]);
+}
 
 // The background: the environment map itself, or, with only sh.json, its radiance.
 ImageRGB backgroundImage(const RenderOptions& o, const sh::LightingModel& lighting) {
-  if (!o.env.empty()) {
-    EnvironmentInput env = loadEnvironment(o.env);
-    return std::move(env.image);
-  }
+  if (!o.env.empty()) return std::move(loadEnvironment(o.env).image);
   ImageRGB image(256, 128);
-  for (int j = 0; j < 128; ++j)
-    for (int i = 0; i < 256; ++i)
+  for (int j = 0; j < 128; ++j) {
+    for (int i = 0; i < 256; ++i) {
       image.at(i, j) = glm::vec3(glm::max(lighting.radiance(latlong::pixelCentreDirection(i, j, 256, 128)), glm::dvec3(0.0)));
+    }
+  }
   return image;
+}
+
+MeshShadingOptions shadingOptions(const RenderOptions& o) {
+  if (!(o.albedo >= 0.0f && o.albedo <= 1.0f)) throwUsageError("--albedo", "must be in [0, 1]");
+  if (!(o.lod >= 0.0f && o.lod <= 4.0f)) throwUsageError("--lod", "must be in [0, 4]");
+  if (o.rays < 1 || o.rays > 65536) throwUsageError("--rays", "must be 1..65536");
+  MeshShadingOptions s;
+  const bool reference = o.mode == "reference";
+  s.mode = reference ? ShadingMode::Aniso : parseShadingMode(o.mode);
+  if (reference) s.backend = OcclusionBackend::Reference;
+  else if (o.backend == "gpu") s.backend = OcclusionBackend::Gpu;
+  else if (o.backend == "cpu") s.backend = OcclusionBackend::Cpu;
+  else throwUsageError("--backend", "unknown backend '" + o.backend + "' (cpu, gpu)");
+  s.directions = o.dirs;
+  s.albedo = o.albedo;
+  s.occlusion.lod = o.lod;
+  s.rays = o.rays;
+  makeHemisphereDirections(o.dirs);  // validates --dirs before any work
+  return s;
+}
+
+double meanOf(const std::vector<float>& v) {
+  double s = 0.0;
+  for (float x : v) s += x;
+  return v.empty() ? 1.0 : s / double(v.size());
 }
 
 int runRender(const RenderOptions& o) {
   const Stopwatch total;
   int width = 0, height = 0;
   parseSize(o.size, "--size", width, height);
-  if (!(o.albedo >= 0.0f && o.albedo <= 1.0f)) throwUsageError("--albedo", "must be in [0, 1]");
-  if (!std::isfinite(o.exposure) || std::abs(o.exposure) > 64.0f) {
-    throwUsageError("--exposure", "must be a finite EV in [-64, 64]");
+  const RenderFormat format = renderFormatFor(o.out);
+  if (o.frames < 1 || o.frames > 100000) throwUsageError("--frames", "must be 1..100000");
+  if (o.frames > 1 && !isFramePattern(o.out) && !o.stats) {
+    throwUsageError("--frames", "needs a sequence name with '#' in --out (e.g. frame.####.png) or --stats");
   }
-  if (!(o.lod >= 0.0f && o.lod <= 4.0f)) throwUsageError("--lod", "must be in [0, 4]");
-  if (std::filesystem::path(o.out).extension() != ".png") {
-    throwUsageError("--out", "'" + o.out + "' must end in .png (use --exr for scene-linear output)");
-  }
-  MeshShadingOptions shading;
-  shading.mode = parseShadingMode(o.mode);
-  shading.directions = o.dirs;
-  shading.albedo = o.albedo;
-  shading.occlusion.lod = o.lod;
-  makeHemisphereDirections(o.dirs);  // validates --dirs before any work
+  const color::ColorConfig colorConfig = color::ColorConfig::fromEnvironment();
+  const color::ViewSettings view =
+      colorConfig.resolve({.display = o.display, .view = o.view, .look = o.look, .exposureEv = o.exposure,
+                           .gamma = o.gamma});
+  const MeshShadingOptions shading = shadingOptions(o);
 
   const MeshInput input = loadMeshInput(o.mesh, o.scene, o.frame, bundledPath("meshes/bunny.obj"));
   const Mesh& mesh = input.mesh;
-  const std::string& meshName = input.name;
-  const std::vector<glm::vec3>& positions = input.positions();
+  const viewer::Camera camera = parseCamera(o.camera, computeBounds(input.positions()));
 
-  // Lighting: sh.json when given (the environment is then only the background), else
-  // the environment baked on the spot.
+  // Lighting: sh.json when given (the environment is then only the background), else the
+  // environment baked on the spot.
   sh::LightingModel lighting;
   std::vector<std::string> notes;
   const Stopwatch lightTime;
-  loadLighting({o.shFile.empty() ? o.env : "", o.shFile, o.lights, 4, 4}, lighting, notes);
+  const std::string shFile = shJsonPath(o.shFile);
+  loadLighting({shFile.empty() ? o.env : "", shFile, o.lights, 4, 4}, lighting, notes);
   const double lightMs = lightTime.milliseconds();
   for (const std::string& note : notes) std::cerr << "envlight: note: " << note << "\n";
   const ImageRGB background = backgroundImage(o, lighting);
 
-  const MeshShadingResult shaded = shadeMesh(mesh, positions, &lighting, shading);
-
   auto context = gl::createHeadlessContext(glOptions());
-  const Stopwatch drawTime;
   viewer::SceneRenderer renderer;
-  renderer.setMesh(positions, mesh.triangles);
-  renderer.setVertexRadiance(shaded.vertexRadiance);
+  renderer.setMesh(input.positions(), mesh.triangles);
   renderer.setEnvironment(background);
-  const ImageRGB linear = renderer.render(viewer::Camera::framing(computeBounds(positions)), width, height);
-  const double drawMs = drawTime.milliseconds();
 
-  writeDisplayImage(o.out, viewer::encodeSrgb(linear, o.exposure));
-  if (!o.exr.empty()) writeLinearImage(o.exr, linear);
-
-  const double totalMs = total.milliseconds();
-  std::printf("wrote %s (%dx%d) from %s (%zu vertices, %zu triangles)\n", o.out.c_str(), width, height,
-              meshName.c_str(), mesh.vertexCount(), mesh.triangleCount());
-  if (!o.exr.empty()) std::printf("wrote %s (scene-linear, half float)\n", o.exr.c_str());
-  std::printf("shading: %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n", o.mode.c_str(),
-              o.dirs, shaded.disks.size(), lighting.lights.size(), o.albedo,
-              [&] {
-                double s = 0.0;
-                for (float a : shaded.occlusion.ao) s += a;
-                return s / std::max<std::size_t>(shaded.occlusion.ao.size(), 1);
-              }());
-  std::printf("time: %.1f ms total (lighting %.1f ms, tree %.1f ms, occlusion %.1f ms on the CPU, shading %.1f ms, "
-              "draw %.1f ms on %s)\n",
-              totalMs, lightMs, shaded.treeMs, shaded.occlusionMs, shaded.shadeMs, drawMs,
-              context->info().renderer.c_str());
+  // Static meshes are shaded once; animated ones per keyframe (frame K, K+1, ... looping).
+  const std::size_t keyframes = std::max<std::size_t>(mesh.keyframes.size(), 1);
+  MeshShadingResult shaded;
+  double shadeMsSum = 0.0, drawMsSum = 0.0;
+  const Stopwatch frameLoop;
+  for (int f = 0; f < o.frames; ++f) {
+    const std::size_t key = (std::size_t(o.frame) + std::size_t(f)) % keyframes;
+    const std::vector<glm::vec3>& pose = mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[key];
+    if (f == 0 || mesh.animated()) {
+      const Stopwatch shadeTime;
+      shaded = shadeMesh(mesh, pose, &lighting, shading);
+      shadeMsSum += shadeTime.milliseconds();
+      if (mesh.animated()) renderer.setMesh(pose, mesh.triangles);
+      renderer.setVertexRadiance(shaded.vertexRadiance);
+    }
+    const Stopwatch drawTime;
+    const ImageRGB linear = renderer.render(camera, width, height);
+    drawMsSum += drawTime.milliseconds();
+    if (o.frames == 1 || isFramePattern(o.out) || f == o.frames - 1) {
+      const std::string path = o.frames > 1 ? framePath(o.out, int(key)) : o.out;
+      writeRender(path, linear, colorConfig, view);
+      if (!o.exr.empty()) writeRender(o.frames > 1 ? framePath(o.exr, int(key)) : o.exr, linear, colorConfig, view);
+      if (o.frames == 1) {
+        std::printf("wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", path.c_str(), width, height,
+                    format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
+                    input.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
+        if (!o.exr.empty()) std::printf("wrote %s (scene-linear, half float)\n", o.exr.c_str());
+      }
+    }
+  }
+  const double loopMs = frameLoop.milliseconds();
+  if (o.frames > 1) {
+    std::printf("wrote %d frames %s from %s (%zu vertices)\n", isFramePattern(o.out) ? o.frames : 1, o.out.c_str(),
+                input.name.c_str(), mesh.vertexCount());
+  }
+  std::printf("shading: %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n",
+              o.mode.c_str(), o.dirs, shaded.disks.size(), lighting.lights.size(), o.albedo,
+              meanOf(shaded.occlusion.ao));
+  if (o.stats) {
+    const double n = double(o.frames);
+    std::printf("stats: %d frame(s) in %.1f ms: %.1f frames/s; per frame: occlusion+shading %.2f ms "
+                "(tree %.2f, occlusion %.2f%s, shade %.2f), draw+read-back %.2f ms; visible vertices %zu of %zu "
+                "(no culling on this path); on %s\n",
+                o.frames, loopMs, 1000.0 * n / loopMs, shadeMsSum / (mesh.animated() ? n : 1.0), shaded.treeMs,
+                shaded.occlusionMs, shading.backend == OcclusionBackend::Gpu ? " on the GPU" : "", shaded.shadeMs,
+                drawMsSum / n, shaded.disks.size(), shaded.disks.size(), context->info().renderer.c_str());
+  }
+  std::printf("time: %.1f ms total (lighting %.1f ms)\n", total.milliseconds(), lightMs);
   return 0;
 }
 
@@ -126,23 +198,37 @@ int runRender(const RenderOptions& o) {
 
 void addRenderCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a mesh with anisotropic occlusion, headless, to PNG");
+  CLI::App* cmd = app.add_subcommand("render", "Render a mesh with anisotropic occlusion, headless, to PNG or EXR");
   auto* mesh = cmd->add_option("--mesh", options->mesh, "Mesh file (OBJ, PLY, glTF, FBX, MD2); default: bundled bunny");
   auto* scene = cmd->add_option("--scene", options->scene, "Built-in scene: torus, shapes, twisting-torus");
   mesh->excludes(scene);
   cmd->add_option("--env", options->env, "Environment map: the lighting (baked on the spot) and the background")
       ->capture_default_str();
-  cmd->add_option("--sh", options->shFile, "Baked sh.json: the lighting (--env is then only the background)");
+  cmd->add_option("--sh", options->shFile, "A bake's output folder or its sh.json: the lighting (--env is then only "
+                                           "the background)");
   cmd->add_option("--lights", options->lights, "Analytic lights (lights.json)");
-  cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso")->capture_default_str();
+  cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso, reference (Embree rays)")->capture_default_str();
+  cmd->add_option("--backend", options->backend, "Disk-tree occlusion on: gpu, cpu")->capture_default_str();
   cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")->capture_default_str();
   cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
-  cmd->add_option("-o,--out", options->out, "Output PNG (display-referred, sRGB)")->capture_default_str();
+  cmd->add_option("--rays", options->rays, "Rays per direction cell and light for --mode reference")
+      ->capture_default_str();
+  cmd->add_option("-o,--out", options->out, "Output: .png (display-referred through OCIO) or .exr (scene-linear); "
+                                            "'#'s number a sequence")->capture_default_str();
   cmd->add_option("--exr", options->exr, "Also write the scene-linear image as EXR");
   cmd->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--exposure", options->exposure, "Exposure in EV")->capture_default_str();
+  cmd->add_option("--camera", options->camera, "AZIMUTH,ELEVATION[,FOV] in degrees, framing the mesh (default 30,20,40)");
+  cmd->add_option("--display", options->display, "OCIO display (default: the config's)");
+  cmd->add_option("--view", options->view, "OCIO view, e.g. 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'");
+  cmd->add_option("--look", options->look, "OCIO look");
+  cmd->add_option("--exposure", options->exposure, "Exposure in EV (before the view)")->capture_default_str();
+  cmd->add_option("--gamma", options->gamma, "Display gamma (after the view)")->capture_default_str();
   cmd->add_option("--albedo", options->albedo, "Lambertian albedo in [0, 1]")->capture_default_str();
-  cmd->add_option("--frame", options->frame, "Keyframe of an animated mesh")->capture_default_str();
+  cmd->add_option("--frame", options->frame, "Keyframe of an animated mesh (the first, with --frames)")
+      ->capture_default_str();
+  cmd->add_option("--frames", options->frames, "Render this many frames (an animated mesh's keyframes in turn)")
+      ->capture_default_str();
+  cmd->add_flag("--stats", options->stats, "Print per-pass milliseconds, visible vertices and frames per second");
   cmd->callback([options, &action] { action = [options] { return runRender(*options); }; });
 }
 

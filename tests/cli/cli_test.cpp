@@ -12,27 +12,15 @@
 #include <nlohmann/json.hpp>
 #include <fstream>
 #include <sstream>
+#include "tests/cli/cli_run.h"
 #include "tests/test_paths.h"
 
 namespace envlight {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
+using test::CliRun;
 
-// `stdoutOnly` drops stderr (notes, progress) for commands whose stdout is parsed.
-CliRun run(const std::string& args, bool stdoutOnly = false) {
-  CliRun r;
-  const std::string command = std::string(ENVLIGHT_CLI) + " " + args + (stdoutOnly ? " 2>/dev/null" : " 2>&1");
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) r.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun run(const std::string& args, bool stdoutOnly = false) { return test::runCli(args, stdoutOnly); }
 
 TEST(Cli, VersionAndHelp) {
   const CliRun v = run("--version");
@@ -202,13 +190,15 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
 }
 
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
-  // A long bake (auto order and lights over 4096 reference normals) interrupted after
-  // 1.5 s (after start-up, which loads large libraries): exit code 128 + SIGINT, a
-  // message, and no folder or temporary left.
+  // A long bake (auto order and lights over 4096 reference normals) interrupted once it
+  // has started working (its first progress line, so a slow start-up under load cannot
+  // race the signal): exit code 128 + SIGINT, a message, and no folder or temporary left.
   const auto dir = test::scratchDir();
+  const std::string err = (dir / "err.txt").string();
   const std::string script = std::string(ENVLIGHT_CLI) + " bake " + test::sourcePath("envmaps/sky.exr") +
-                             " --order auto --extract-lights auto --normals 4096 -q -o " + (dir / "out").string() +
-                             " 2>" + (dir / "err.txt").string() + " & pid=$!; sleep 1.5; kill -INT $pid; wait $pid; echo $?";
+                             " --order auto --extract-lights auto --normals 4096 -o " + (dir / "out").string() +
+                             " 2>" + err + " & pid=$!; for i in $(seq 300); do [ -s " + err +
+                             " ] && break; sleep 0.05; done; sleep 0.2; kill -INT $pid; wait $pid; echo $?";
   FILE* pipe = popen(script.c_str(), "r");
   char buf[64] = {0};
   ASSERT_NE(std::fgets(buf, sizeof buf, pipe), nullptr);

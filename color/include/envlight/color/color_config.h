@@ -12,9 +12,9 @@ namespace envlight::color {
 // What a display-referred image is made with: an OCIO display and view, an optional look,
 // and the viewing adjustments (exposure in EV before the view, gamma after it).
 struct ViewSettings {
-  std::string display;  // empty: the config's default display
-  std::string view;     // empty: the display's default view
-  std::string look;     // empty: none
+  std::string display{};  // empty: the config's default display
+  std::string view{};     // empty: the display's default view
+  std::string look{};     // empty: none
   float exposureEv = 0.0f;
   float gamma = 1.0f;
 };

@@ -1,0 +1,167 @@
+// `envlight render` as a user meets it: PNG through OCIO views, EXR scene-linear, frame
+// sequences, the camera, every shading mode, --sh from a bake folder, clear errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <glm/common.hpp>
+
+#include "envlight/color/display_transform.h"
+#include "envlight/core/image_io.h"
+#include "tests/cli/cli_run.h"
+#include "tests/test_paths.h"
+
+namespace envlight {
+namespace {
+
+using test::runCli;
+
+float srgbEncode(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+// The PNG's 8-bit display values (loadImage linearises 8-bit sRGB; undo it exactly).
+ImageRGB displayValues(const std::string& png) {
+  ImageRGB image = loadImage(png).image;
+  for (glm::vec3& p : image.pixels) p = glm::vec3(srgbEncode(p.x), srgbEncode(p.y), srgbEncode(p.z));
+  return image;
+}
+
+double meanLuminance(const ImageRGB& image) {
+  double s = 0.0;
+  for (const glm::vec3& p : image.pixels) s += 0.2126 * p.x + 0.7152 * p.y + 0.0722 * p.z;
+  return s / double(image.pixels.size());
+}
+
+double maxDifference(const ImageRGB& a, const ImageRGB& b) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    worst = std::max({worst, double(d.x), double(d.y), double(d.z)});
+  }
+  return worst;
+}
+
+const std::string kSmall = " --scene torus --size 96x64 --backend cpu";
+
+TEST(RenderCommand, PngIsTheOcioViewOfTheSceneLinearExr) {
+  const auto dir = test::scratchDir();
+  const std::string png = (dir / "aces.png").string(), exr = (dir / "aces.exr").string();
+  const test::CliRun r = runCli("render" + kSmall + " --view 'ACES 1.0 SDR-video' -o " + png + " --exr " + exr);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("ACES 1.0 SDR-video"), std::string::npos) << r.output;
+  const ImageRGB linear = loadImage(exr).image;
+  const ImageRGB expected =
+      color::applyDisplayTransform(color::ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, linear);
+  // 8-bit rounding (half a step) plus the EXR's half-float rounding.
+  EXPECT_LE(maxDifference(displayValues(png), expected), 1.0 / 255.0);
+}
+
+TEST(RenderCommand, ViewsDifferAndRawIsUnencoded) {
+  const auto dir = test::scratchDir();
+  std::vector<ImageRGB> images;
+  for (const std::string view : {"Standard (sRGB)", "ACES 1.0 SDR-video", "Raw"}) {
+    const std::string png = (dir / "view.png").string();
+    const test::CliRun r = runCli("render" + kSmall + " --view '" + view + "' -o " + png);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    images.push_back(displayValues(png));
+  }
+  EXPECT_GT(maxDifference(images[0], images[1]), 0.05);
+  // Raw writes scene-linear values: darker than the sRGB-encoded view in the mid-tones.
+  EXPECT_LT(meanLuminance(images[2]), meanLuminance(images[0]));
+}
+
+TEST(RenderCommand, EveryModeIsFiniteAndNotFlatAndAnisoIsDarkerThanNone) {
+  const auto dir = test::scratchDir();
+  std::map<std::string, double> mean;
+  for (const std::string mode : {"none", "ao", "aniso", "reference"}) {
+    const std::string exr = (dir / (mode + ".exr")).string();
+    const test::CliRun r = runCli("render --scene shapes --size 96x64 --backend cpu --rays 4 --mode " + mode +
+                                  " --camera 30,35 -o " + exr);
+    ASSERT_EQ(r.exitCode, 0) << mode << "\n" << r.output;
+    const ImageRGB image = loadImage(exr).image;
+    float lo = 1e30f, hi = -1e30f;
+    for (const glm::vec3& p : image.pixels) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << mode;
+      lo = std::min(lo, p.y);
+      hi = std::max(hi, p.y);
+    }
+    EXPECT_GT(hi - lo, 0.05f) << mode << " is flat";
+    mean[mode] = meanLuminance(image);
+  }
+  EXPECT_LT(mean["aniso"], mean["none"] * 0.98);
+  EXPECT_LT(mean["ao"], mean["none"] * 0.98);
+  EXPECT_LT(mean["reference"], mean["none"] * 0.98);
+}
+
+TEST(RenderCommand, FramesWriteANumberedSequenceOfTheAnimation) {
+  const auto dir = test::scratchDir();
+  const test::CliRun r = runCli("render --scene twisting-torus --size 64x48 --backend cpu --frame 2 --frames 3 --stats -o " +
+                                (dir / "seq.###.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("frames/s"), std::string::npos) << r.output;
+  EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"seq.002.png", "seq.003.png", "seq.004.png"}));
+  EXPECT_GT(maxDifference(displayValues((dir / "seq.002.png").string()), displayValues((dir / "seq.004.png").string())),
+            0.02);
+}
+
+TEST(RenderCommand, CameraMovesTheViewAndShFolderLights) {
+  const auto dir = test::scratchDir();
+  ASSERT_EQ(runCli("bake " + test::sourcePath("envmaps/sky.exr") + " --order 3 --out " + (dir / "bake").string())
+                .exitCode,
+            0);
+  const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
+  const test::CliRun ra = runCli("render" + kSmall + " --sh " + (dir / "bake").string() + " -o " + a);
+  ASSERT_EQ(ra.exitCode, 0) << ra.output;
+  ASSERT_EQ(runCli("render" + kSmall + " --sh " + (dir / "bake").string() + " --camera 200,-30,60 -o " + b).exitCode,
+            0);
+  EXPECT_GT(maxDifference(displayValues(a), displayValues(b)), 0.1);
+}
+
+TEST(RenderCommand, BadViewCameraOrConfigFailClearlyAndWriteNothing) {
+  const auto dir = test::scratchDir();
+  const std::string out = " -o " + (dir / "out.png").string();
+  struct Case {
+    std::string args;
+    int exitCode;
+    std::string message;
+    std::string environment = {};
+  };
+  const std::string broken = (dir / "broken.ocio").string();
+  std::ofstream(broken) << "ocio_profile_version: 2.1\nroles: [\n";
+  for (const Case& c : std::vector<Case>{
+           {"render" + kSmall + " --view Filmic" + out, 1, "valid: 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'"},
+           {"render" + kSmall + " --display P3" + out, 1, "unknown OCIO display 'P3'"},
+           {"render" + kSmall + " --look Punchy" + out, 1, "unknown OCIO look"},
+           {"render" + kSmall + " --camera 10" + out, 1, "--camera"},
+           {"render" + kSmall + " --camera 10,95" + out, 1, "elevation"},
+           {"render" + kSmall + " --camera a,b" + out, 1, "--camera"},
+           {"render" + kSmall + " --gamma 0" + out, 1, "--gamma"},
+           {"render" + kSmall + " --frames 3" + out, 1, "'#'"},
+           {"render" + kSmall + " --backend cuda" + out, 1, "--backend"},
+           {"render" + kSmall + out, 2, "broken.ocio", "OCIO=" + broken},
+       }) {
+    const test::CliRun r = runCli(c.args, false, c.environment);
+    EXPECT_EQ(r.exitCode, c.exitCode) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(test::filesIn(dir), std::vector<std::string>{"broken.ocio"}) << c.args;
+  }
+}
+
+TEST(RenderCommand, InfoWritesTheOcioConfigForOtherTools) {
+  const auto dir = test::scratchDir();
+  const std::string path = (dir / "envlight.ocio").string();
+  const test::CliRun r = runCli("info --write-ocio-config " + path);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const color::ColorConfig written = color::ColorConfig::fromFile(path);
+  EXPECT_EQ(written.views("sRGB"), color::ColorConfig::builtin().views("sRGB"));
+  // And $OCIO pointing at it is what `info` then reports.
+  const test::CliRun info = runCli("info", false, "OCIO=" + path);
+  EXPECT_NE(info.output.find("OCIO config " + path), std::string::npos) << info.output;
+}
+
+}  // namespace
+}  // namespace envlight
