@@ -7,6 +7,7 @@ add_library(envlight_occlusion STATIC
   src/occlusion.cpp
   src/disks.cpp
   src/ray_reference.cpp
+  src/ray_shading.cpp
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_shading.cpp
