@@ -1,5 +1,8 @@
 # envlight::occlusion — meshes, (later) disks, the disk tree and anisotropic occlusion.
 add_library(envlight_occlusion STATIC
+  src/animation.cpp
+  src/frame_topology.cpp
+  src/gpu_frame_pipeline.cpp
   src/auto_quality.cpp
   src/directions.cpp
   src/disk_tree.cpp
@@ -20,4 +23,13 @@ target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
   PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
-  shaders/occlusion.comp.glsl)
+  shaders/occlusion.comp.glsl
+  shaders/deform.comp.glsl
+  shaders/disks.comp.glsl
+  shaders/refit.comp.glsl
+  shaders/depth.vert.glsl
+  shaders/depth.frag.glsl
+  shaders/cull.comp.glsl
+  shaders/shade.comp.glsl
+  shaders/scatter.comp.glsl
+  shaders/light_cap.glsl)

@@ -1,8 +1,11 @@
 #version 450 core
+#include "light_cap.glsl"
 // Anisotropic occlusion per receiver on the GPU: the same kernel as
 // occlusion/include/envlight/occlusion/kernel.h and the same stackless traversal as
 // occlusion/src/occlusion.cpp, line for line (tests hold the two equal). One invocation
-// per receiver disk.
+// per receiver disk: every disk, or (useReceiverList) the visible disks of the
+// image-space culling pass (paper, sec. 4) through an indirect dispatch. The disks and
+// nodes are read where the frame pipeline's disk and refit passes left them.
 layout(local_size_x = 64) in;
 
 struct Node {
@@ -11,15 +14,24 @@ struct Node {
   float radius;          // bounds the subtree
   uint skip;             // index of the node after this subtree
   int disk;              // leaf: its disk (receiver r is disk r); inner node: -1
-  uint pad;
+  uint secondChild;      // inner node: its second child (the refit pass reads it)
 };
 layout(std430, binding = 0) readonly buffer Nodes { Node nodes[]; };
-layout(std430, binding = 1) readonly buffer Receivers { vec4 receiverPosition[]; };
+layout(std430, binding = 1) readonly buffer Receivers { vec4 receiverPosition[]; };  // xyz; w: area
 layout(std430, binding = 2) readonly buffer ReceiverNormals { vec4 receiverNormal[]; };
 layout(std430, binding = 3) readonly buffer SubCells { vec4 subCell[]; };   // xyz: tangent-space dir, w: cap radius
 layout(std430, binding = 4) readonly buffer SubOmega { float subOmega[]; };
 layout(std430, binding = 5) readonly buffer CellBound { vec4 cellDirBound[]; };  // xyz: tangent dir, w: bound
 layout(std430, binding = 6) buffer Visibility { float visibility[]; };  // also the accumulators
+// The compacted visible disks: the indirect dispatch's group counts, then the list.
+layout(std430, binding = 7) readonly buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
+layout(std430, binding = 8) writeonly buffer Ao { float ao[]; };
+layout(std430, binding = 9) buffer Stats { uint nodesVisited; };
+// Per receiver and light: the visibility of the light's cone (mesh_shading.cpp's
+// per-light query, occlusion.cpp's coneVisibility), also the accumulators. The lights
+// (light_cap.glsl) are queried in the same traversal as the cells: the occluders a
+// receiver sees do not depend on the direction.
+layout(std430, binding = 14) buffer LightVisibility { float lightVisibility[]; };
 
 uniform uint receiverCount;
 uniform uint nodeCount;
@@ -27,6 +39,7 @@ uniform uint cellCount;
 uniform float lod;
 uniform float minCoherence;
 uniform uint combineMode;  // 0 multiply, 1 sum, 2 exp
+uniform bool useReceiverList;
 
 const float PI = 3.14159265358979323846;
 
@@ -98,6 +111,10 @@ float viewDisk(vec3 p, vec3 n, vec3 c, vec3 m, float area, out vec3 dir) {
 
 void main() {
   uint r = gl_GlobalInvocationID.x;
+  if (useReceiverList) {
+    if (r >= listCount) return;
+    r = receiverIndex[r];
+  }
   if (r >= receiverCount) return;
   vec3 p = receiverPosition[r].xyz;
   int self = int(r);
@@ -113,7 +130,10 @@ void main() {
   uint base = r * cellCount;
   for (uint k = 0u; k < cellCount; ++k) visibility[base + k] = combineMode == 0u ? 1.0 : 0.0;
 
-  uint i = 0u;
+  uint lightBase = r * lightCount;
+  for (uint l = 0u; l < lightCount; ++l) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
+
+  uint i = 0u, visited = 0u;
   while (i < nodeCount) {
     Node node = nodes[i];
     int disk = node.disk;
@@ -133,9 +153,24 @@ void main() {
       }
     }
     if (!use) continue;
+    ++visited;
     vec3 dir;
     float capRadius = viewDisk(p, n, node.positionArea.xyz, node.normalCoherence.xyz, node.positionArea.w, dir);
     if (capRadius <= 0.0) continue;
+    for (uint l = 0u; l < lightCount; ++l) {
+      vec3 axis, irradiance;
+      float coneRadius;
+      lightCap(l, p, axis, coneRadius, irradiance);
+      // occlusion.cpp's coneQueryRadius: at least 0.25 degrees; solid angle 4 pi sin^2(a / 2).
+      coneRadius = max(coneRadius, 0.25 * PI / 180.0);
+      float sc = sin(0.5 * coneRadius);
+      float g = 2.0 * asin(min(1.0, 0.5 * length(dir - axis)));
+      float o = min(1.0, capIntersection(capRadius, coneRadius, g) / (4.0 * PI * sc * sc));
+      if (o > 0.0) {
+        if (combineMode == 0u) lightVisibility[lightBase + l] *= 1.0 - o;
+        else lightVisibility[lightBase + l] += o;
+      }
+    }
     for (uint k = 0u; k < cellCount; ++k) {
       vec4 cb = cellDirBound[k];
       vec3 cellDir = cb.x * t + cb.y * b + cb.z * n;
@@ -159,8 +194,18 @@ void main() {
       }
     }
   }
+  // AO as occlusion.cpp sums it: the cells in order, in float.
+  float sum = 0.0;
   for (uint k = 0u; k < cellCount; ++k) {
     float a = visibility[base + k];
-    visibility[base + k] = combineMode == 0u ? a : combineMode == 1u ? max(0.0, 1.0 - a) : exp(-a);
+    float v = combineMode == 0u ? a : combineMode == 1u ? max(0.0, 1.0 - a) : exp(-a);
+    visibility[base + k] = v;
+    sum += v;
   }
+  ao[r] = sum / float(cellCount);
+  for (uint l = 0u; l < lightCount; ++l) {
+    float a = lightVisibility[lightBase + l];
+    lightVisibility[lightBase + l] = combineMode == 0u ? a : combineMode == 1u ? max(0.0, 1.0 - a) : exp(-a);
+  }
+  atomicAdd(nodesVisited, visited);  // an integer atomic: the sum is exact in any order
 }

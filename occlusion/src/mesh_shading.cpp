@@ -47,13 +47,13 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   if (!lighting) return;
   for (const sh::Light& l : lighting->lights) {
     std::vector<glm::vec3> axes(r.disks.size());
-    float radius = 0.0f;
+    std::vector<float> radii(r.disks.size());
     for (std::size_t i = 0; i < r.disks.size(); ++i) {
       const sh::CapView cap = sh::capAsSeenFrom(l, glm::dvec3(r.disks.position[i]));
       axes[i] = glm::vec3(cap.axis);
-      radius = float(cap.radius);  // distant lights: the same for every receiver
+      radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
     }
-    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radius, options.occlusion));
+    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, options.occlusion));
   }
 }
 

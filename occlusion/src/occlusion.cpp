@@ -150,13 +150,20 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
   return result;
 }
 
+float coneQueryRadius(float angularRadius) { return std::max(angularRadius, 0.25f * kernel::kPi / 180.0f); }
+
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
                                   float angularRadius, const OcclusionOptions& options) {
-  const float radius = std::max(angularRadius, 0.25f * kernel::kPi / 180.0f);
-  const float omega = 2.0f * kernel::kPi * (1.0f - std::cos(radius));
+  return coneVisibility(disks, tree, axes, std::vector<float>(disks.size(), angularRadius), options);
+}
+
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
+                                  const std::vector<float>& angularRadii, const OcclusionOptions& options) {
   std::vector<float> visibility(disks.size(), 1.0f);
   tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
     const glm::vec3 p = disks.position[r], normal = disks.normal[r];
+    // 4 pi sin^2(a / 2), not 2 pi (1 - cos a): the latter keeps one digit for a ray's cone.
+    const float radius = coneQueryRadius(angularRadii[r]), omega = kernel::capSolidAngle(radius);
     Accumulator acc{options.combine, {}};
     acc.reset(1);
     forEachOccluder(disks, tree, r, options, [&](const glm::vec3& c, const glm::vec3& m, float a) {

@@ -27,7 +27,7 @@ class GpuOcclusion {
 
  private:
   gl::Program program_;
-  gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, visibility_;
+  gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, visibility_, receiverList_, ao_, stats_;
   gl::Query timer_{GL_TIME_ELAPSED};
   double gpuMs_ = 0.0;
 };

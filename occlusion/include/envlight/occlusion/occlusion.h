@@ -53,5 +53,14 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
 // every receiver disk, through the same tree and kernel: the per-light shadow query.
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
                                   float angularRadius, const OcclusionOptions& options);
+// The same with a radius per receiver (a positioned sphere light subtends a different
+// cap from each receiver).
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
+                                  const std::vector<float>& angularRadii, const OcclusionOptions& options);
+
+// The cone a light query uses for a cap of `angularRadius`: at least 0.25 degrees (a
+// ray), and its solid angle in the half-angle form that stays accurate for tiny cones
+// (occlusion.comp.glsl uses the same).
+float coneQueryRadius(float angularRadius);
 
 }  // namespace envlight

@@ -1,0 +1,112 @@
+// The per-frame GPU path for a deforming mesh (paper, sec. 2-4), as OpenGL 4.5 compute
+// passes on GPU-resident buffers, each inside a GL timer query:
+//   deform     keyframe interpolation (animation.h; skinning is not supported)
+//   disks      disk per welded vertex from the deformed triangles (disks.h), gathered
+//              through a CSR vertex-to-triangle adjacency: fixed order, no float atomics
+//   refit      the disk tree bottom-up, one dispatch per level (disk_tree.h's refit)
+//   cull       image-space culling (sec. 4): depth pre-pass from the caller's camera, a
+//              test of every disk against it, a compacted list and an indirect dispatch
+//   occlusion  occlusion.comp.glsl on the disks (all, or the visible ones)
+//   shade      shading.cpp's shadeReceivers: SH environment plus analytic lights, each
+//              with its own cone query (run in the occlusion traversal), per mesh vertex
+// The topology (welding, adjacency, tree) is built once on the CPU at construction; a
+// static mesh skips deform, disks and refit after its first frame. The per-vertex
+// radiance stays on the GPU for the renderer; read-backs are for tests and tools.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "envlight/gl/objects.h"
+#include "envlight/occlusion/disk_tree.h"
+#include "envlight/occlusion/mesh.h"
+#include "envlight/occlusion/occlusion.h"
+#include "envlight/occlusion/shading.h"
+
+namespace envlight {
+
+struct GpuFrameOptions {
+  int directions = 16;            // at most 64, as GpuOcclusion
+  OcclusionOptions occlusion;     // bruteForce is taken as lod 0
+  std::string tree = "auto";      // "uv", "spatial", "auto" (uv when the mesh has usable UVs)
+  ShadingMode mode = ShadingMode::Aniso;
+  float albedo = 0.8f;
+  // Residual SH plus lights; copied at construction. Null: occlusion only, no shading.
+  // Hemisphere lights are Error(Usage), as in shadeMesh.
+  const sh::LightingModel* lighting = nullptr;
+  // Culling keeps a disk whose depth-buffer surface is no more than this fraction of the
+  // rest pose's bounding radius in front of it.
+  float depthBias = 0.01f;
+  // glFinish around each pass and record its CPU wall time (llvmpipe's timer queries
+  // read ~0: it runs the work at the next synchronisation).
+  bool profile = false;
+  // Stop after the refit (pose, disks and tree only: no culling, occlusion or shading).
+  bool geometryOnly = false;
+};
+
+// Milliseconds per pass; 0 for a pass that did not run this frame.
+struct GpuPassTimes {
+  double deform = 0.0, disks = 0.0, refit = 0.0, cull = 0.0, occlusion = 0.0, shade = 0.0;
+};
+
+struct GpuFrameTimings {
+  GpuPassTimes gpu;    // GL_TIME_ELAPSED queries
+  GpuPassTimes wall;   // CPU wall time with glFinish between passes (profile only)
+  double frameMs = 0.0;  // wall time of runFrame, to its last glFinish (profile) or return
+};
+
+class GpuFramePipeline {
+ public:
+  // Needs a current 4.5 context. Validates the options (Error(Usage)) and builds the
+  // welding, adjacency and tree from the rest pose (keyframe 0 when animated).
+  GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& options);
+  ~GpuFramePipeline();
+  GpuFramePipeline(const GpuFramePipeline&) = delete;
+  GpuFramePipeline& operator=(const GpuFramePipeline&) = delete;
+
+  // One frame at `timeSeconds`: `viewProjection` and the viewport size are the camera's
+  // (used only when `cull`). Without culling every disk is a receiver. Returns once the
+  // GPU has finished the frame: it reads the passes' timer queries (a renderer that
+  // wants CPU/GPU overlap would read them a frame late; not done yet). The caller's
+  // framebuffer, viewport and depth state are left as they were.
+  void runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height, bool cull);
+
+  const GpuFrameTimings& timings() const { return timings_; }
+  std::size_t diskCount() const;
+  std::size_t vertexCount() const;
+  std::size_t nodeCount() const;
+  int treeDepth() const;
+  TreeKind treeKind() const;
+  const std::vector<std::uint32_t>& diskOfVertex() const;
+  // Receivers of the last frame: all disks, or the visible ones (reads one integer back).
+  std::size_t receiverCount() const;
+  std::uint64_t nodesVisited() const;  // occluders evaluated in the last frame (one read-back)
+
+  // GPU buffers: per mesh vertex vec4 positions (the deformed pose, w = 1) and vec4
+  // radiance (rgb, w = 1), ready to bind as vertex buffers; per disk vec4 radiance.
+  GLuint positionBuffer() const;
+  GLuint radianceBuffer() const;
+
+  // Read-backs (synchronise): per disk.
+  std::vector<glm::vec3> readPositions() const;  // per mesh vertex
+  DiskSet readDisks() const;                     // position, normal, area, diskOfVertex
+  DiskTree readTree() const;                     // all node fields and topology
+  std::vector<float> readVisibility() const;     // disks x directions (stale where culled)
+  std::vector<float> readAo() const;             // per disk (stale where culled)
+  // Per light, per disk: the light's cone query (as MeshShadingResult::lightVisibility).
+  std::vector<std::vector<float>> readLightVisibility() const;
+  std::vector<std::uint32_t> readVisibleDisks() const;  // the last culled list, sorted
+  std::vector<glm::vec3> readDiskRadiance() const;
+  std::vector<glm::vec3> readVertexRadiance() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+  GpuFrameTimings timings_;
+};
+
+}  // namespace envlight

@@ -1,0 +1,517 @@
+#include "envlight/occlusion/gpu_frame_pipeline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/core/stopwatch.h"
+#include "envlight/gl/program.h"
+#include "envlight/occlusion/animation.h"
+#include "envlight/occlusion/frame_topology.h"
+#include "envlight/occlusion/sub_cells.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/coefficients.h"
+#include "envlight/sh/lights.h"
+#include "envlight_occlusion_embedded.h"
+#include "gpu_layout.h"
+
+namespace envlight {
+
+namespace {
+
+enum Pass { Deform, Disks, Refit, Cull, Occlude, Shade, PassCount };
+
+constexpr GLuint kGroup = 64;  // local_size_x of every compute pass
+GLuint groups(std::size_t n) { return GLuint((n + kGroup - 1) / kGroup); }
+
+// The receiver list's header: the indirect dispatch's group counts, then the count.
+constexpr std::array<std::uint32_t, 4> kEmptyList{0u, 1u, 1u, 0u};
+
+gl::Program compute(std::string_view code, const char* name) {
+  const std::string full = gpu::withIncludes(code);
+  return gl::linkProgram({{GL_COMPUTE_SHADER, full, name}});
+}
+
+gpu::GpuLight packLight(const sh::Light& l) {
+  gpu::GpuLight g{};
+  g.power = glm::vec4(glm::vec3(l.color * l.intensity), float(std::sin(l.angularRadius)));
+  g.direction = glm::vec4(glm::vec3(glm::normalize(l.direction)), float(l.angularRadius));
+  g.position = glm::vec4(glm::vec3(l.position), float(l.radius));
+  g.spot = glm::vec4(glm::vec3(glm::normalize(l.spotAxis)), float(std::cos(l.coneAngle)));
+  g.kind[0] = l.type == sh::LightType::Directional ? 0u : l.type == sh::LightType::Sphere ? 1u
+                                                    : l.type == sh::LightType::Point    ? 2u
+                                                                                         : 3u;
+  g.kind[1] = l.positioned ? 1u : 0u;
+  return g;
+}
+
+void setUint(GLuint program, const char* name, std::size_t v) {
+  glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
+}
+void setFloat(GLuint program, const char* name, float v) {
+  glProgramUniform1f(program, glGetUniformLocation(program, name), v);
+}
+void setInt(GLuint program, const char* name, int v) {
+  glProgramUniform1i(program, glGetUniformLocation(program, name), v);
+}
+
+std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
+  std::vector<glm::vec4> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = glm::vec4(v[i], w);
+  return out;
+}
+
+std::vector<glm::vec4> coefficientsOf(const sh::ShRgb& c) {
+  std::vector<glm::vec4> out(c.coeffs.size());
+  for (std::size_t i = 0; i < c.coeffs.size(); ++i) out[i] = glm::vec4(glm::vec3(c.coeffs[i]), 0.0f);
+  return out;
+}
+
+}  // namespace
+
+struct GpuFramePipeline::State {
+  GpuFrameOptions options;
+  std::size_t vertices = 0, disks = 0, keyframes = 0, triangleCount = 0;
+  double framesPerSecond = 0.0;
+  std::vector<std::uint32_t> weld;
+  std::vector<gpu::GpuLight> lights;
+  DiskTree tree;  // topology (and rest-pose fields) from the CPU
+  TreeLevels levels;
+  HemisphereDirections dirs;
+  float worldBias = 0.0f;
+  int shOrder = 0;
+  bool shading = false, posed = false, culled = false;
+
+  gl::Program deform, diskPass, refit, cull, depth, occlusion, shade, scatter;
+  gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
+  gl::Buffer diskPosition, diskNormal, nodes, levelNodes;
+  gl::Buffer subCells, subOmega, cellBound, visibility, receiverList, ao, stats;
+  gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer, lightVisibility;
+  gl::VertexArray vao;
+  gl::Framebuffer fbo;
+  gl::Texture depthTexture{GL_TEXTURE_2D};
+  int depthWidth = 0, depthHeight = 0;
+  std::array<gl::Query, PassCount> queries{gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED),
+                                           gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED),
+                                           gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED)};
+  std::array<bool, PassCount> ran{};
+};
+
+GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& options) : s_(std::make_unique<State>()) {
+  State& s = *s_;
+  s.options = options;
+  s.dirs = makeHemisphereDirections(options.directions);
+  if (s.dirs.count > 64) throwUsageError("--dirs", "the GPU pass supports at most 64 directions");
+  if (options.lighting) {
+    for (const sh::Light& l : options.lighting->lights) {
+      if (l.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+      s.lights.push_back(packLight(l));
+    }
+    s.shading = true;
+  }
+  const std::vector<glm::vec3>& rest = mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0];
+  s.vertices = rest.size();
+  s.triangleCount = mesh.triangles.size();
+  s.keyframes = mesh.keyframes.size();
+  s.framesPerSecond = mesh.framesPerSecond;
+  s.weld = weldByPosition(rest, &s.disks);
+  const DiskSet restDisks = buildDisks(rest, mesh.triangles, s.weld, s.disks);
+  const std::vector<glm::vec2> uvs = diskUvs(restDisks, mesh.uvs);
+  const TreeKind kind = options.tree == "auto" ? (usableUvs(uvs, s.disks) ? TreeKind::Uv : TreeKind::Spatial)
+                                               : parseTreeKind(options.tree);
+  s.tree = buildDiskTree(restDisks, kind, uvs);
+  s.levels = treeLevels(s.tree);
+  s.worldBias = options.depthBias * computeBounds(rest).radius();
+
+  s.deform = compute(shaders::deform_comp, "deform.comp.glsl");
+  s.diskPass = compute(shaders::disks_comp, "disks.comp.glsl");
+  s.refit = compute(shaders::refit_comp, "refit.comp.glsl");
+  s.cull = compute(shaders::cull_comp, "cull.comp.glsl");
+  s.occlusion = compute(shaders::occlusion_comp, "occlusion.comp.glsl");
+  s.shade = compute(shaders::shade_comp, "shade.comp.glsl");
+  s.scatter = compute(shaders::scatter_comp, "scatter.comp.glsl");
+  s.depth = gl::linkProgram({{GL_VERTEX_SHADER, shaders::depth_vert, "depth.vert.glsl"},
+                             {GL_FRAGMENT_SHADER, shaders::depth_frag, "depth.frag.glsl"}});
+
+  using gpu::upload;
+  if (mesh.animated()) {
+    std::vector<float> packed;
+    packed.reserve(s.keyframes * s.vertices * 3);
+    for (const auto& frame : mesh.keyframes) {
+      if (frame.size() != s.vertices) throwInputError(mesh.name, "keyframes differ in vertex count");
+      for (const glm::vec3& p : frame) packed.insert(packed.end(), {p.x, p.y, p.z});
+    }
+    upload(s.keyframeData, packed, GL_STATIC_DRAW);
+  }
+  upload(s.positions, toVec4(rest, 1.0f));
+  std::vector<std::uint32_t> corners;
+  corners.reserve(mesh.triangles.size() * 3);
+  for (const glm::uvec3& t : mesh.triangles) corners.insert(corners.end(), {t.x, t.y, t.z});
+  upload(s.triangles, corners, GL_STATIC_DRAW);
+  const DiskAdjacency adj = buildDiskAdjacency(mesh.triangles, s.weld, s.disks);
+  upload(s.adjOffset, adj.offset, GL_STATIC_DRAW);
+  upload(s.adjTriangle, adj.triangle, GL_STATIC_DRAW);
+  upload(s.representative, adj.representative, GL_STATIC_DRAW);
+  upload(s.diskOfVertex, s.weld, GL_STATIC_DRAW);
+  gpu::allocate<glm::vec4>(s.diskPosition, s.disks);
+  gpu::allocate<glm::vec4>(s.diskNormal, s.disks);
+  upload(s.nodes, gpu::packNodes(s.tree));
+  upload(s.levelNodes, s.levels.node, GL_STATIC_DRAW);
+
+  const SubCells cells = makeSubCells(s.dirs);
+  std::vector<glm::vec4> sub(cells.local.size()), bound(std::size_t(s.dirs.count)), local(std::size_t(s.dirs.count));
+  for (std::size_t q = 0; q < cells.local.size(); ++q) sub[q] = glm::vec4(cells.local[q], cells.radius[q]);
+  for (std::size_t k = 0; k < bound.size(); ++k) {
+    bound[k] = glm::vec4(s.dirs.local[k], cells.cellBound[k]);
+    local[k] = glm::vec4(s.dirs.local[k], 0.0f);
+  }
+  upload(s.subCells, sub, GL_STATIC_DRAW);
+  upload(s.subOmega, cells.omega, GL_STATIC_DRAW);
+  upload(s.cellBound, bound, GL_STATIC_DRAW);
+  upload(s.localDirections, local, GL_STATIC_DRAW);
+  // Culled receivers keep these: open, unoccluded, black.
+  const float one = 1.0f;
+  gpu::allocate<float>(s.visibility, s.disks * std::size_t(s.dirs.count));
+  glClearNamedBufferData(s.visibility, GL_R32F, GL_RED, GL_FLOAT, &one);
+  gpu::allocate<float>(s.ao, s.disks);
+  glClearNamedBufferData(s.ao, GL_R32F, GL_RED, GL_FLOAT, &one);
+  std::vector<std::uint32_t> list(4 + s.disks, 0u);
+  std::copy(kEmptyList.begin(), kEmptyList.end(), list.begin());
+  upload(s.receiverList, list);
+  upload(s.stats, std::vector<std::uint32_t>{0u});
+  upload(s.lightBuffer, s.lights.empty() ? std::vector<gpu::GpuLight>(1) : s.lights, GL_STATIC_DRAW);
+  gpu::allocate<float>(s.lightVisibility, s.disks * s.lights.size());
+  glClearNamedBufferData(s.lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
+  upload(s.diskRadiance, std::vector<glm::vec4>(s.disks, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
+  upload(s.vertexRadiance, std::vector<glm::vec4>(s.vertices, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
+  if (s.shading) {
+    // shading.cpp: exact SH irradiance, and the radiance pre-filtered for the cells.
+    const sh::ShRgb radiance = options.lighting->windowedResidual();
+    s.shOrder = radiance.order;
+    std::vector<glm::vec4> c = coefficientsOf(sh::irradianceFromRadiance(radiance));
+    const std::vector<glm::vec4> f = coefficientsOf(prefilterForCells(radiance, s.dirs.count));
+    c.insert(c.end(), f.begin(), f.end());
+    upload(s.coefficients, c, GL_STATIC_DRAW);
+  } else {
+    upload(s.coefficients, std::vector<glm::vec4>{glm::vec4(0.0f)});
+  }
+
+  // The depth pre-pass draws the position buffer with the mesh's indices.
+  glVertexArrayVertexBuffer(s.vao, 0, s.positions, 0, sizeof(glm::vec4));
+  glEnableVertexArrayAttrib(s.vao, 0);
+  glVertexArrayAttribFormat(s.vao, 0, 4, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(s.vao, 0, 0);
+  glVertexArrayElementBuffer(s.vao, s.triangles);
+
+  // Uniforms that never change.
+  setUint(s.deform, "vertexCount", s.vertices);
+  setUint(s.diskPass, "diskCount", s.disks);
+  setUint(s.cull, "diskCount", s.disks);
+  setFloat(s.cull, "worldBias", s.worldBias);
+  setInt(s.cull, "depthMap", 0);
+  setUint(s.occlusion, "receiverCount", s.disks);
+  setUint(s.occlusion, "nodeCount", s.tree.nodeCount());
+  setUint(s.occlusion, "cellCount", std::size_t(s.dirs.count));
+  setFloat(s.occlusion, "lod", options.occlusion.bruteForce ? 0.0f : options.occlusion.lod);
+  setFloat(s.occlusion, "minCoherence", options.occlusion.minCoherence);
+  setUint(s.occlusion, "combineMode", options.occlusion.combine == CombineMode::Multiplicative ? 0u
+                                      : options.occlusion.combine == CombineMode::SumClamp   ? 1u
+                                                                                              : 2u);
+  setUint(s.shade, "receiverCount", s.disks);
+  setUint(s.shade, "cellCount", std::size_t(s.dirs.count));
+  setInt(s.shade, "order", s.shOrder);
+  setFloat(s.shade, "cellWeight", s.dirs.weight);
+  setFloat(s.shade, "scale", float(double(options.albedo) / std::numbers::pi));
+  setUint(s.shade, "mode", options.mode == ShadingMode::None ? 0u : options.mode == ShadingMode::Ao ? 1u : 2u);
+  setUint(s.scatter, "vertexCount", s.vertices);
+  setUint(s.occlusion, "lightCount", s.lights.size());
+  setUint(s.shade, "lightCount", s.lights.size());
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    throwRuntimeError("OpenGL", "setting up the frame pipeline failed with GL error " + std::to_string(e) +
+                                    (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
+  }
+}
+
+GpuFramePipeline::~GpuFramePipeline() = default;
+
+void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height, bool cull) {
+  State& s = *s_;
+  if (cull && (width <= 0 || height <= 0)) throwUsageError("viewport", "culling needs a viewport of at least 1 x 1");
+  const Stopwatch frameTime;
+  timings_ = {};
+  s.ran.fill(false);
+  double* wall[PassCount] = {&timings_.wall.deform, &timings_.wall.disks, &timings_.wall.refit,
+                             &timings_.wall.cull, &timings_.wall.occlusion, &timings_.wall.shade};
+  auto pass = [&](Pass p, auto&& body) {
+    const Stopwatch time;
+    glBeginQuery(GL_TIME_ELAPSED, s.queries[p]);
+    body();
+    glEndQuery(GL_TIME_ELAPSED);
+    s.ran[p] = true;
+    if (s.options.profile) {
+      glFinish();
+      *wall[p] = time.milliseconds();
+    }
+  };
+  auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
+
+  // (a)-(c): the pose, its disks and the tree; once for a static mesh.
+  const bool animated = s.keyframes > 0;
+  if (animated || !s.posed) {
+    if (animated) {
+      pass(Deform, [&] {
+        const PosePhase phase = posePhase(s.keyframes, s.framesPerSecond, timeSeconds);
+        setUint(s.deform, "firstFrame", phase.first);
+        setUint(s.deform, "secondFrame", phase.second);
+        setFloat(s.deform, "weight", phase.t);
+        glUseProgram(s.deform);
+        bind(0, s.keyframeData);
+        bind(1, s.positions);
+        glDispatchCompute(groups(s.vertices), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+      });
+    }
+    pass(Disks, [&] {
+      glUseProgram(s.diskPass);
+      bind(0, s.positions);
+      bind(1, s.diskPosition);
+      bind(2, s.diskNormal);
+      bind(3, s.triangles);
+      bind(4, s.adjOffset);
+      bind(5, s.adjTriangle);
+      bind(6, s.representative);
+      glDispatchCompute(groups(s.disks), 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    });
+    pass(Refit, [&] {
+      glUseProgram(s.refit);
+      bind(0, s.nodes);
+      bind(1, s.diskPosition);
+      bind(2, s.diskNormal);
+      bind(3, s.levelNodes);
+      const GLint first = glGetUniformLocation(s.refit, "levelFirst"), count = glGetUniformLocation(s.refit, "levelCount");
+      for (std::size_t l = s.levels.levels(); l-- > 0;) {  // deepest first: children before parents
+        const std::uint32_t begin = s.levels.offset[l], n = s.levels.offset[l + 1] - begin;
+        glUniform1ui(first, begin);
+        glUniform1ui(count, n);
+        glDispatchCompute(groups(n), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      }
+    });
+    s.posed = true;
+  }
+
+  if (s.options.geometryOnly) cull = false;
+  // (d): image-space culling into the receiver list.
+  s.culled = cull;
+  if (cull) {
+    pass(Cull, [&] {
+      if (width != s.depthWidth || height != s.depthHeight) {
+        s.depthTexture = gl::Texture(GL_TEXTURE_2D);
+        glTextureStorage2D(s.depthTexture, 1, GL_DEPTH_COMPONENT32F, width, height);
+        glTextureParameteri(s.depthTexture, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(s.depthTexture, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glNamedFramebufferTexture(s.fbo, GL_DEPTH_ATTACHMENT, s.depthTexture, 0);
+        glNamedFramebufferDrawBuffer(s.fbo, GL_NONE);
+        glNamedFramebufferReadBuffer(s.fbo, GL_NONE);
+        if (glCheckNamedFramebufferStatus(s.fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+          throwRuntimeError("OpenGL", "the culling depth buffer is incomplete");
+        }
+        s.depthWidth = width, s.depthHeight = height;
+      }
+      // The caller's framebuffer, viewport and depth state are restored afterwards.
+      GLint previousFbo = 0, previousViewport[4] = {};
+      glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previousFbo);
+      glGetIntegerv(GL_VIEWPORT, previousViewport);
+      const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST), cullFace = glIsEnabled(GL_CULL_FACE);
+      GLboolean depthMask = GL_TRUE;
+      glGetBooleanv(GL_DEPTH_WRITEMASK, &depthMask);
+      GLint depthFunc = GL_LESS;
+      glGetIntegerv(GL_DEPTH_FUNC, &depthFunc);
+
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.fbo);
+      glViewport(0, 0, width, height);
+      glEnable(GL_DEPTH_TEST);
+      glDisable(GL_CULL_FACE);  // any side hides what is behind it
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+      const float far = 1.0f;
+      glClearNamedFramebufferfv(s.fbo, GL_DEPTH, 0, &far);
+      glUseProgram(s.depth);
+      glUniformMatrix4fv(glGetUniformLocation(s.depth, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+      glBindVertexArray(s.vao);
+      glDrawElements(GL_TRIANGLES, GLsizei(3 * s.triangleCount), GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(0);
+
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousFbo));
+      glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
+      if (!depthTest) glDisable(GL_DEPTH_TEST);
+      if (cullFace) glEnable(GL_CULL_FACE);
+      glDepthMask(depthMask);
+      glDepthFunc(GLenum(depthFunc));
+
+      glNamedBufferSubData(s.receiverList, 0, sizeof kEmptyList, kEmptyList.data());
+      glUseProgram(s.cull);
+      glUniformMatrix4fv(glGetUniformLocation(s.cull, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+      const glm::mat4 inverse = glm::inverse(viewProjection);
+      glUniformMatrix4fv(glGetUniformLocation(s.cull, "inverseViewProjection"), 1, GL_FALSE, glm::value_ptr(inverse));
+      glUniform2i(glGetUniformLocation(s.cull, "viewport"), width, height);
+      glBindTextureUnit(0, s.depthTexture);
+      bind(1, s.diskPosition);
+      bind(7, s.receiverList);
+      glDispatchCompute(groups(s.disks), 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+      glBindTextureUnit(0, 0);
+    });
+  }
+  // Every receiver: the list's dispatch (indirect) or all disks.
+  auto dispatchReceivers = [&](GLuint program) {
+    setInt(program, "useReceiverList", cull ? 1 : 0);
+    glUseProgram(program);
+    if (cull) {
+      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, s.receiverList);
+      glDispatchComputeIndirect(0);
+      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    } else {
+      glDispatchCompute(groups(s.disks), 1, 1);
+    }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  };
+
+  // (e): occlusion on the resident disks and tree, then shading.
+  if (!s.options.geometryOnly) pass(Occlude, [&] {
+    const std::uint32_t zero = 0;
+    glNamedBufferSubData(s.stats, 0, sizeof zero, &zero);
+    const GLuint buffers[] = {s.nodes,     s.diskPosition, s.diskNormal,   s.subCells, s.subOmega,
+                              s.cellBound, s.visibility,   s.receiverList, s.ao,       s.stats};
+    for (GLuint b = 0; b < 10; ++b) bind(b, buffers[b]);
+    bind(13, s.lightBuffer);
+    bind(14, s.lightVisibility);
+    dispatchReceivers(s.occlusion);
+  });
+  if (s.shading && !s.options.geometryOnly) {
+    pass(Shade, [&] {
+      bind(1, s.diskPosition);
+      bind(2, s.diskNormal);
+      bind(6, s.visibility);
+      bind(7, s.receiverList);
+      bind(8, s.ao);
+      bind(10, s.coefficients);
+      bind(11, s.localDirections);
+      bind(12, s.diskRadiance);
+      bind(13, s.lightBuffer);
+      bind(14, s.lightVisibility);
+      dispatchReceivers(s.shade);
+      glUseProgram(s.scatter);
+      bind(0, s.diskOfVertex);
+      bind(1, s.diskRadiance);
+      bind(2, s.vertexRadiance);
+      glDispatchCompute(groups(s.vertices), 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+    });
+  }
+  glUseProgram(0);
+
+  double* gpu[PassCount] = {&timings_.gpu.deform, &timings_.gpu.disks, &timings_.gpu.refit,
+                            &timings_.gpu.cull, &timings_.gpu.occlusion, &timings_.gpu.shade};
+  for (int p = 0; p < PassCount; ++p) {
+    if (!s.ran[std::size_t(p)]) continue;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(s.queries[std::size_t(p)], GL_QUERY_RESULT, &ns);  // waits for the pass
+    *gpu[p] = double(ns) * 1e-6;
+  }
+  if (s.options.profile) glFinish();
+  timings_.frameMs = frameTime.milliseconds();
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    throwRuntimeError("OpenGL", "the frame pipeline failed with GL error " + std::to_string(e) +
+                                    (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
+  }
+}
+
+std::size_t GpuFramePipeline::diskCount() const { return s_->disks; }
+std::size_t GpuFramePipeline::vertexCount() const { return s_->vertices; }
+std::size_t GpuFramePipeline::nodeCount() const { return s_->tree.nodeCount(); }
+int GpuFramePipeline::treeDepth() const { return s_->tree.depth; }
+TreeKind GpuFramePipeline::treeKind() const { return s_->tree.kind; }
+const std::vector<std::uint32_t>& GpuFramePipeline::diskOfVertex() const { return s_->weld; }
+GLuint GpuFramePipeline::positionBuffer() const { return s_->positions; }
+GLuint GpuFramePipeline::radianceBuffer() const { return s_->vertexRadiance; }
+
+std::size_t GpuFramePipeline::receiverCount() const {
+  if (!s_->culled) return s_->disks;
+  return gl::readBuffer<std::uint32_t>(s_->receiverList, 1, 3)[0];
+}
+
+std::uint64_t GpuFramePipeline::nodesVisited() const { return gl::readBuffer<std::uint32_t>(s_->stats, 1)[0]; }
+
+std::vector<glm::vec3> GpuFramePipeline::readPositions() const {
+  const std::vector<glm::vec4> p = gl::readBuffer<glm::vec4>(s_->positions, s_->vertices);
+  return std::vector<glm::vec3>(p.begin(), p.end());
+}
+
+DiskSet GpuFramePipeline::readDisks() const {
+  DiskSet d;
+  const std::vector<glm::vec4> p = gl::readBuffer<glm::vec4>(s_->diskPosition, s_->disks);
+  const std::vector<glm::vec4> n = gl::readBuffer<glm::vec4>(s_->diskNormal, s_->disks);
+  for (std::size_t i = 0; i < s_->disks; ++i) {
+    d.position.push_back(glm::vec3(p[i]));
+    d.normal.push_back(glm::vec3(n[i]));
+    d.area.push_back(p[i].w);
+  }
+  d.diskOfVertex = s_->weld;
+  return d;
+}
+
+DiskTree GpuFramePipeline::readTree() const {
+  DiskTree t = s_->tree;
+  const std::vector<gpu::GpuNode> nodes = gl::readBuffer<gpu::GpuNode>(s_->nodes, t.nodeCount());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    t.position[i] = glm::vec3(nodes[i].positionArea);
+    t.area[i] = nodes[i].positionArea.w;
+    t.normal[i] = glm::vec3(nodes[i].normalCoherence);
+    t.coherence[i] = nodes[i].normalCoherence.w;
+    t.radius[i] = nodes[i].radius;
+    t.skip[i] = nodes[i].skip;
+    t.disk[i] = nodes[i].disk;
+    t.secondChild[i] = nodes[i].secondChild;
+  }
+  return t;
+}
+
+std::vector<float> GpuFramePipeline::readVisibility() const {
+  return gl::readBuffer<float>(s_->visibility, s_->disks * std::size_t(s_->dirs.count));
+}
+std::vector<float> GpuFramePipeline::readAo() const { return gl::readBuffer<float>(s_->ao, s_->disks); }
+
+std::vector<std::vector<float>> GpuFramePipeline::readLightVisibility() const {
+  const std::size_t n = s_->lights.size();
+  const std::vector<float> all = gl::readBuffer<float>(s_->lightVisibility, s_->disks * n);
+  std::vector<std::vector<float>> out(n, std::vector<float>(s_->disks));
+  for (std::size_t r = 0; r < s_->disks; ++r)
+    for (std::size_t l = 0; l < n; ++l) out[l][r] = all[r * n + l];
+  return out;
+}
+
+std::vector<std::uint32_t> GpuFramePipeline::readVisibleDisks() const {
+  if (!s_->culled) return {};
+  std::vector<std::uint32_t> list = gl::readBuffer<std::uint32_t>(s_->receiverList, receiverCount(), 4);
+  std::sort(list.begin(), list.end());
+  return list;
+}
+
+std::vector<glm::vec3> GpuFramePipeline::readDiskRadiance() const {
+  const std::vector<glm::vec4> r = gl::readBuffer<glm::vec4>(s_->diskRadiance, s_->disks);
+  return std::vector<glm::vec3>(r.begin(), r.end());
+}
+std::vector<glm::vec3> GpuFramePipeline::readVertexRadiance() const {
+  const std::vector<glm::vec4> r = gl::readBuffer<glm::vec4>(s_->vertexRadiance, s_->vertices);
+  return std::vector<glm::vec3>(r.begin(), r.end());
+}
+
+}  // namespace envlight

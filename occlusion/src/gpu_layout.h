@@ -1,0 +1,72 @@
+// The std430 layouts the occlusion shaders share (occlusion.comp.glsl's Node; disks as
+// two vec4 arrays), and buffer helpers for the GPU passes. Private to the library.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <glm/vec4.hpp>
+
+#include "envlight/occlusion/disk_tree.h"
+#include "envlight_occlusion_embedded.h"
+
+namespace envlight::gpu {
+
+// occlusion.comp.glsl's Node (48 bytes). Integers travel as integers: float bit patterns
+// of small ints are denormals and -1 is a NaN, which a GPU may flush or canonicalise.
+struct GpuNode {
+  glm::vec4 positionArea;
+  glm::vec4 normalCoherence;
+  float radius;
+  std::uint32_t skip;
+  std::int32_t disk;
+  std::uint32_t secondChild;  // inner nodes: what the refit pass needs besides node + 1
+};
+static_assert(sizeof(GpuNode) == 48);
+
+inline std::vector<GpuNode> packNodes(const DiskTree& tree) {
+  std::vector<GpuNode> nodes(tree.nodeCount());
+  for (std::size_t i = 0; i < tree.nodeCount(); ++i) {
+    nodes[i] = {glm::vec4(tree.position[i], tree.area[i]), glm::vec4(tree.normal[i], tree.coherence[i]), tree.radius[i],
+                tree.skip[i], tree.disk[i], tree.secondChild[i]};
+  }
+  return nodes;
+}
+
+// (Re)specifies a buffer with `data` (at least one element: GL wants a size > 0).
+template <typename T>
+void upload(GLuint buffer, const std::vector<T>& data, GLenum usage = GL_DYNAMIC_DRAW) {
+  glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(data.size(), 1) * sizeof(T)),
+                    data.empty() ? nullptr : data.data(), usage);
+}
+
+// Allocates `count` elements of T, contents undefined.
+template <typename T>
+void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) {
+  glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr, usage);
+}
+
+// GLSL has no #include: the shaders that share light_cap.glsl name it on a line of their
+// own, replaced here by its text; #line keeps the driver's line numbers those of the file.
+inline std::string withIncludes(std::string_view code) {
+  std::string s(code);
+  const std::string directive = "#include \"light_cap.glsl\"";
+  const std::size_t at = s.find(directive);
+  if (at == std::string::npos) return s;
+  const auto line = std::count(s.begin(), s.begin() + std::ptrdiff_t(at), '\n') + 1;
+  s.replace(at, directive.size(), std::string(shaders::light_cap) + "\n#line " + std::to_string(line + 1));
+  return s;
+}
+
+// The std430 layout of light_cap.glsl's Light (80 bytes).
+struct GpuLight {
+  glm::vec4 power, direction, position, spot;
+  std::uint32_t kind[4];
+};
+static_assert(sizeof(GpuLight) == 80);
+
+}  // namespace envlight::gpu

@@ -1,0 +1,208 @@
+// The frame pipeline's GPU shading against shading.cpp (shadeReceivers, shadeMesh) in
+// all three modes, on llvmpipe (never skipped).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "envlight/core/error.h"
+#include "envlight/gl/context.h"
+#include "envlight/occlusion/gpu_frame_pipeline.h"
+#include "envlight/occlusion/mesh_io.h"
+#include "envlight/occlusion/mesh_shading.h"
+#include "envlight/occlusion/scenes.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/basis.h"
+#include "envlight/sh/lights.h"
+#include "tests/occlusion/frame_reference.h"
+#include "tests/test_paths.h"
+
+namespace envlight {
+namespace {
+
+// A sky-like order-4 environment: bright above, coloured, with every band and both
+// signs of m present, and a window so windowedResidual matters.
+sh::LightingModel sky() {
+  sh::LightingModel model;
+  model.residual = sh::ShRgb(4);
+  model.residual.coeffs[0] = {2.0, 1.8, 1.6};
+  model.residual.coeffs[sh::index(1, 0)] = {1.0, 1.0, 1.3};   // +Y: the sky
+  model.residual.coeffs[sh::index(1, 1)] = {-0.3, -0.1, 0.0};  // towards +Z
+  model.residual.coeffs[sh::index(1, -1)] = {0.2, 0.25, 0.1};  // towards +X
+  model.residual.coeffs[sh::index(2, -2)] = {0.15, 0.1, 0.05};
+  model.residual.coeffs[sh::index(2, 0)] = {0.3, 0.2, 0.1};
+  model.residual.coeffs[sh::index(2, 1)] = {-0.1, 0.05, 0.1};
+  model.residual.coeffs[sh::index(3, -3)] = {0.05, 0.04, 0.03};
+  model.residual.coeffs[sh::index(3, 2)] = {-0.06, 0.02, 0.05};
+  model.residual.coeffs[sh::index(4, 0)] = {0.05, 0.05, 0.02};
+  model.residual.coeffs[sh::index(4, -3)] = {0.03, -0.02, 0.01};
+  model.window = {1.0, 0.95, 0.85, 0.7, 0.5};
+  return model;
+}
+
+float worstRelative(const std::vector<glm::vec3>& gpu, const std::vector<glm::vec3>& cpu, float floor) {
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < cpu.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      worst = std::max(worst, std::abs(gpu[i][c] - cpu[i][c]) / std::max(std::abs(cpu[i][c]), floor));
+    }
+  }
+  return worst;
+}
+
+float meanOf(const std::vector<glm::vec3>& v) {
+  double sum = 0.0;
+  for (const glm::vec3& x : v) sum += double(x.r + x.g + x.b) / 3.0;
+  return float(sum / double(std::max<std::size_t>(v.size(), 1)));
+}
+
+TEST(GpuShading, EqualsShadeReceiversOnTheGpusOwnOcclusion) {
+  auto context = gl::createHeadlessContext();
+  const sh::LightingModel model = sky();
+  const Mesh scene = test::sphereOnPlane(), twisting = test::smallTwistingTorus();
+  for (ShadingMode mode : {ShadingMode::None, ShadingMode::Ao, ShadingMode::Aniso}) {
+    for (const Mesh* mesh : {&scene, &twisting}) {
+      GpuFrameOptions options;
+      options.directions = 9;
+      options.lighting = &model;
+      options.mode = mode;
+      options.albedo = 0.7f;
+      GpuFramePipeline pipeline(*mesh, options);
+      pipeline.runFrame(0.4, test::frontCamera(), 1, 1, false);
+      const DiskSet disks = pipeline.readDisks();
+      const HemisphereDirections dirs = makeHemisphereDirections(options.directions);
+      const ShadingInput input{&model, options.albedo, mode};
+      const std::vector<glm::vec3> cpu =
+          shadeReceivers(input, disks.position, disks.normal, dirs, pipeline.readVisibility(), pipeline.readAo(), {});
+      const std::vector<glm::vec3> gpu = pipeline.readDiskRadiance();
+      // Float on the GPU, double on the CPU: rounding, far below the 1e-3 bound.
+      EXPECT_LE(worstRelative(gpu, cpu, 1e-3f * meanOf(cpu)), 1e-4f) << mesh->name << " mode " << int(mode);
+      const std::vector<glm::vec3> perVertex = pipeline.readVertexRadiance();
+      for (std::size_t v = 0; v < perVertex.size(); ++v) ASSERT_EQ(perVertex[v], gpu[disks.diskOfVertex[v]]);
+    }
+  }
+}
+
+TEST(GpuShading, EqualsShadeMeshEndToEnd) {
+  auto context = gl::createHeadlessContext();
+  const sh::LightingModel model = sky();
+  const Mesh torus = makeTorus(24, 12), scene = test::sphereOnPlane(), twisting = test::smallTwistingTorus();
+  for (ShadingMode mode : {ShadingMode::None, ShadingMode::Ao, ShadingMode::Aniso}) {
+    for (const Mesh* mesh : {&torus, &scene, &twisting}) {
+      GpuFrameOptions options;
+      options.directions = 9;
+      options.lighting = &model;
+      options.mode = mode;
+      GpuFramePipeline pipeline(*mesh, options);
+      // Keyframe 2 exactly (30 fps): shadeMesh poses by keyframe and builds its own tree,
+      // which for these UV / static meshes has the pipeline's topology.
+      pipeline.runFrame(2.0 / 30.0, test::frontCamera(), 1, 1, false);
+      MeshShadingOptions cpuOptions;
+      cpuOptions.mode = mode;
+      cpuOptions.directions = 9;
+      const std::vector<glm::vec3>& pose = mesh->animated() ? mesh->keyframes[2] : mesh->positions;
+      const MeshShadingResult cpu = shadeMesh(*mesh, pose, &model, cpuOptions);
+      const std::vector<glm::vec3> gpu = pipeline.readVertexRadiance();
+      ASSERT_EQ(gpu.size(), cpu.vertexRadiance.size());
+      EXPECT_LE(worstRelative(gpu, cpu.vertexRadiance, 0.05f * meanOf(cpu.vertexRadiance)), 1e-3f)
+          << mesh->name << " mode " << int(mode);
+    }
+  }
+}
+
+// sky() plus one light of each kind the cone query supports (README's lights.json).
+sh::LightingModel skyWithLights() {
+  sh::LightingModel model = sky();
+  sh::Light directional;
+  directional.direction = glm::normalize(glm::dvec3(0.3, 1.0, 0.2));
+  directional.color = {1.0, 0.95, 0.9};
+  directional.intensity = 3.0;
+  sh::Light sun;
+  sun.type = sh::LightType::Sphere;
+  sun.direction = glm::normalize(glm::dvec3(0.0, 1.0, 1.0));
+  sun.angularRadius = 0.27 * 3.14159265358979 / 180.0;
+  sun.intensity = 20.0;
+  sh::Light bulb;
+  bulb.type = sh::LightType::Sphere;
+  bulb.positioned = true;
+  bulb.position = {2.0, 3.0, 0.0};
+  bulb.radius = 0.5;
+  bulb.intensity = 40.0;
+  sh::Light point;
+  point.type = sh::LightType::Point;
+  point.positioned = true;
+  point.position = {0.0, 2.0, 1.0};
+  point.intensity = 10.0;
+  sh::Light spot;
+  spot.type = sh::LightType::Spot;
+  spot.positioned = true;
+  spot.position = {0.0, 4.0, 0.0};
+  spot.spotAxis = {0.0, -1.0, 0.0};
+  spot.coneAngle = 30.0 * 3.14159265358979 / 180.0;
+  spot.intensity = 50.0;
+  model.lights = {directional, sun, bulb, point, spot};
+  return model;
+}
+
+TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
+  auto context = gl::createHeadlessContext();
+  const sh::LightingModel model = skyWithLights();
+  const Mesh scene = test::sphereOnPlane(), twisting = test::smallTwistingTorus();
+  for (const Mesh* mesh : {&scene, &twisting}) {
+    GpuFrameOptions options;
+    options.directions = 9;
+    options.lighting = &model;
+    GpuFramePipeline pipeline(*mesh, options);
+    const double t = 2.0 / 30.0;  // keyframe 2 of the torus
+    pipeline.runFrame(t, test::frontCamera(), 1, 1, false);
+    // The cone queries against occlusion.cpp's coneVisibility on the CPU frame.
+    const test::CpuFrame cpu = test::cpuFrame(*mesh, t);
+    const std::vector<std::vector<float>> lightVis = pipeline.readLightVisibility();
+    ASSERT_EQ(lightVis.size(), model.lights.size());
+    float lowest = 1.0f;
+    for (std::size_t l = 0; l < model.lights.size(); ++l) {
+      std::vector<glm::vec3> axes(cpu.disks.size());
+      std::vector<float> radii(cpu.disks.size());
+      for (std::size_t i = 0; i < axes.size(); ++i) {
+        const sh::CapView cap = sh::capAsSeenFrom(model.lights[l], glm::dvec3(cpu.disks.position[i]));
+        axes[i] = glm::vec3(cap.axis);
+        radii[i] = float(cap.radius);
+      }
+      const std::vector<float> ref = coneVisibility(cpu.disks, cpu.tree, axes, radii, options.occlusion);
+      for (std::size_t r = 0; r < ref.size(); ++r) {
+        ASSERT_NEAR(lightVis[l][r], ref[r], 1e-3f) << mesh->name << " light " << l << " disk " << r;
+        lowest = std::min(lowest, ref[r]);
+      }
+    }
+    EXPECT_LT(lowest, 0.5f) << mesh->name;  // some receiver is shadowed from some light
+    // Shading with the lights on the GPU's own inputs, then end to end against shadeMesh.
+    const DiskSet disks = pipeline.readDisks();
+    const ShadingInput input{&model, options.albedo, ShadingMode::Aniso};
+    const std::vector<glm::vec3> own = shadeReceivers(input, disks.position, disks.normal, makeHemisphereDirections(9),
+                                                      pipeline.readVisibility(), pipeline.readAo(), lightVis);
+    const std::vector<glm::vec3> gpu = pipeline.readDiskRadiance();
+    EXPECT_LE(worstRelative(gpu, own, 1e-3f * meanOf(own)), 1e-4f) << mesh->name;
+    MeshShadingOptions cpuOptions;
+    cpuOptions.directions = 9;
+    const MeshShadingResult whole = shadeMesh(*mesh, mesh->animated() ? mesh->keyframes[2] : mesh->positions, &model, cpuOptions);
+    EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), whole.vertexRadiance, 0.05f * meanOf(whole.vertexRadiance)), 1e-3f)
+        << mesh->name;
+  }
+}
+
+TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
+  auto context = gl::createHeadlessContext();
+  sh::LightingModel model = sky();
+  model.lights.emplace_back();
+  model.lights.back().type = sh::LightType::Hemisphere;
+  GpuFrameOptions options;
+  options.lighting = &model;
+  try {
+    GpuFramePipeline pipeline(makeTorus(8, 6), options);
+    FAIL() << "expected Error(Usage)";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Usage);
+  }
+}
+
+}  // namespace
+}  // namespace envlight
