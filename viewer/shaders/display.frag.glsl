@@ -1,10 +1,12 @@
 #version 450 core
-// Presents the scene-linear target on a window: exposure, then the sRGB transfer
-// function (the GPU twin of viewer/src/display.cpp; OCIO's view transform will replace
-// both).
+// Presents a scene-linear texture on a window: exposure, then the sRGB transfer
+// function (the GPU twin of viewer/src/display.cpp; the fallback when OCIO's view
+// transform is not in use). With `encode` 0 the texture is already display-referred (the
+// error map) and is shown as it is.
 in vec2 ndc;
 uniform sampler2D sceneLinear;
 uniform float exposureScale;
+uniform int encode = 1;
 layout(location = 0) out vec4 outColor;
 
 vec3 linearToSrgb(vec3 c) {
@@ -13,6 +15,6 @@ vec3 linearToSrgb(vec3 c) {
 }
 
 void main() {
-  vec3 linear = texture(sceneLinear, 0.5 * ndc + 0.5).rgb * exposureScale;
-  outColor = vec4(linearToSrgb(linear), 1.0);
+  vec3 value = texture(sceneLinear, 0.5 * ndc + 0.5).rgb;
+  outColor = vec4(encode != 0 ? linearToSrgb(value * exposureScale) : clamp(value, 0.0, 1.0), 1.0);
 }

@@ -1,6 +1,7 @@
 #include "envlight/viewer/scene_renderer.h"
 
 #include <cmath>
+#include <cstddef>
 
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
@@ -20,6 +21,8 @@ SceneRenderer::SceneRenderer() {
   displayProgram_ =
       gl::linkProgram({{GL_VERTEX_SHADER, shaders::background_vert, "background.vert.glsl"},
                        {GL_FRAGMENT_SHADER, shaders::display_frag, "display.frag.glsl"}});
+  markerProgram_ = gl::linkProgram({{GL_VERTEX_SHADER, shaders::marker_vert, "marker.vert.glsl"},
+                                    {GL_FRAGMENT_SHADER, shaders::marker_frag, "marker.frag.glsl"}});
   glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(meshVao_, 1, radiance_, 0, sizeof(glm::vec3));
   for (GLuint a = 0; a < 2; ++a) {
@@ -28,6 +31,30 @@ SceneRenderer::SceneRenderer() {
     glVertexArrayAttribBinding(meshVao_, a, a);
   }
   glVertexArrayElementBuffer(meshVao_, indices_);
+  // Markers: position (vec3), colour (vec3), size (float), interleaved.
+  glVertexArrayVertexBuffer(markerVao_, 0, markers_, 0, sizeof(Marker));
+  const GLuint offsets[3] = {offsetof(Marker, position), offsetof(Marker, colour), offsetof(Marker, sizePixels)};
+  const GLint sizes[3] = {3, 3, 1};
+  for (GLuint a = 0; a < 3; ++a) {
+    glEnableVertexArrayAttrib(markerVao_, a);
+    glVertexArrayAttribFormat(markerVao_, a, sizes[a], GL_FLOAT, GL_FALSE, offsets[a]);
+    glVertexArrayAttribBinding(markerVao_, a, 0);
+  }
+}
+
+void SceneRenderer::setPositions(std::span<const glm::vec3> positions) {
+  if (positions.size() != vertexCount_) {
+    throwRuntimeError("SceneRenderer", "pose has " + std::to_string(positions.size()) + " positions, the mesh " +
+                                           std::to_string(vertexCount_));
+  }
+  glNamedBufferSubData(positions_, 0, GLsizeiptr(positions.size_bytes()), positions.data());
+}
+
+void SceneRenderer::setMarkers(std::span<const Marker> markers) {
+  markerCount_ = GLsizei(markers.size());
+  if (!markers.empty()) {
+    glNamedBufferData(markers_, GLsizeiptr(markers.size_bytes()), markers.data(), GL_DYNAMIC_DRAW);
+  }
 }
 
 void SceneRenderer::setMesh(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles) {
@@ -99,12 +126,22 @@ void SceneRenderer::draw(const Camera& camera, int width, int height) {
     glBindVertexArray(meshVao_);
     glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
   }
-  if (hasEnvironment_) {
+  if (markerCount_ > 0) {
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(markerProgram_);
+    glUniformMatrix4fv(glGetUniformLocation(markerProgram_, "viewProjection"), 1, GL_FALSE,
+                       glm::value_ptr(viewProjection));
+    glBindVertexArray(markerVao_);
+    glDrawArrays(GL_POINTS, 0, markerCount_);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+  }
+  if (hasEnvironment_ && backgroundVisible_) {
     glUseProgram(backgroundProgram_);
     const glm::mat4 inverse = glm::inverse(viewProjection);
     glUniformMatrix4fv(glGetUniformLocation(backgroundProgram_, "inverseViewProjection"), 1, GL_FALSE,
                        glm::value_ptr(inverse));
     glUniform1f(glGetUniformLocation(backgroundProgram_, "intensity"), envIntensity_);
+    glUniform1f(glGetUniformLocation(backgroundProgram_, "rotation"), envRotation_);
     glBindTextureUnit(0, environment_);
     glUniform1i(glGetUniformLocation(backgroundProgram_, "environment"), 0);
     glBindVertexArray(emptyVao_);

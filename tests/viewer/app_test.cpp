@@ -1,0 +1,150 @@
+// The viewer's window-free parts: script commands, settings round trip and corruption,
+// the orbit camera, the environment model's rotation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/core/image_io.h"
+#include "environment_model.h"
+#include "orbit_camera.h"
+#include "script.h"
+#include "settings.h"
+#include "tests/test_paths.h"
+
+namespace envlight::view {
+namespace {
+
+ScriptLine line(std::vector<std::string> words) { return {"t.txt", 1, std::move(words)}; }
+
+TEST(Script, CommandsEditTheState) {
+  ViewState s;
+  applyCommand(line({"mode", "ao"}), s);
+  EXPECT_EQ(s.mode, ViewMode::Ao);
+  applyCommand(line({"env-rotate", "370"}), s);
+  EXPECT_FLOAT_EQ(s.envRotationDegrees, 10.0f);
+  applyCommand(line({"light", "spot", "pos=0,3,0", "dir=0,-2,0", "angle=20", "color=1,0.5,0", "intensity=7"}), s);
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, sh::LightType::Spot);
+  EXPECT_EQ(s.lights[0].spotAxis, glm::dvec3(0, -1, 0));  // normalised
+  EXPECT_NEAR(s.lights[0].coneAngle, 20.0 * std::numbers::pi / 180.0, 1e-12);
+  EXPECT_EQ(s.lights[0].intensity, 7.0);
+  applyCommand(line({"light-edit", "0", "intensity=2"}), s);
+  EXPECT_EQ(s.lights[0].intensity, 2.0);
+  applyCommand(line({"view", "Standard", "(sRGB)"}), s);
+  EXPECT_EQ(s.display.view, "Standard (sRGB)");
+  applyCommand(line({"camera", "orbit", "45", "-30"}), s);
+  EXPECT_EQ(s.camera.azimuth, 45.0f);
+  applyCommand(line({"split", "reference", "0.3"}), s);
+  EXPECT_EQ(s.compare, CompareKind::Split);
+  EXPECT_EQ(s.compareMode, ViewMode::Reference);
+  EXPECT_EQ(applyCommand(line({"frames", "7"}), s).count, 7);
+  EXPECT_EQ(applyCommand(line({"screenshot", "a.png"}), s).kind, ScriptAction::Screenshot);
+}
+
+TEST(Script, BadArgumentsAreUsageErrors) {
+  ViewState s;
+  for (const auto& words : std::vector<std::vector<std::string>>{
+           {"mode"}, {"mode", "x"}, {"dirs", "0"}, {"dirs", "2.5"}, {"lod", "abc"}, {"light", "laser"},
+           {"light", "directional", "dir=0,0,0"}, {"light", "directional", "colour=-1,0,0"},
+           {"light-remove", "0"}, {"camera", "spin"}, {"camera", "orbit", "0", "95"}, {"combine", "max"},
+           {"window", "box"}, {"frames", "0"}, {"nonsense"}}) {
+    EXPECT_THROW(applyCommand(line(words), s), Error) << words[0];
+  }
+}
+
+TEST(Script, LoadNamesTheLineOfTheFirstBadCommand) {
+  const auto dir = test::scratchDir();
+  std::ofstream(dir / "s.txt") << "# c\n\nmode aniso  # ok\nexposure 1e9\n";
+  try {
+    loadScript((dir / "s.txt").string(), ViewState{});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_EQ(e.subject(), (dir / "s.txt").string() + ":4");
+  }
+}
+
+TEST(Settings, RoundTripAndCorruption) {
+  const auto dir = test::scratchDir();
+  const std::string path = (dir / "envlight" / "view.json").string();
+  ViewState s;
+  s.mode = ViewMode::Ao;
+  s.envRotationDegrees = 33.0f;
+  s.display.view = "Raw";
+  s.occlusion.directions = 24;
+  s.camera.azimuth = -12.0f;
+  applyCommand(line({"light", "point", "pos=1,2,3", "intensity=5"}), s);
+  saveSettings(path, s);
+  ViewState back;
+  std::vector<std::string> warnings;
+  loadSettings(path, back, warnings);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(back.mode, ViewMode::Ao);
+  EXPECT_EQ(back.envRotationDegrees, 33.0f);
+  EXPECT_EQ(back.display.view, "Raw");
+  EXPECT_EQ(back.occlusion.directions, 24);
+  EXPECT_EQ(back.camera.azimuth, -12.0f);
+  ASSERT_EQ(back.lights.size(), 1u);
+  EXPECT_EQ(back.lights[0].position, glm::dvec3(1, 2, 3));
+
+  std::ofstream(path) << "{\"mode\": \"shiny\", \"dirs\": 3, \"order\": \"x\", \"lod\": 0.5}";
+  ViewState partial;
+  warnings.clear();
+  loadSettings(path, partial, warnings);
+  EXPECT_EQ(warnings.size(), 2u);  // mode and order; unknown keys are ignored
+  EXPECT_EQ(partial.mode, ViewMode::Aniso);
+  EXPECT_EQ(partial.occlusion.lod, 0.5f);
+
+  std::ofstream(path) << "not json";
+  warnings.clear();
+  loadSettings(path, partial, warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("using the defaults"), std::string::npos);
+}
+
+TEST(OrbitCamera, FramesTheMeshAndZoomAndPanMoveIt) {
+  Bounds b;
+  b.min = glm::vec3(-1.0f);
+  b.max = glm::vec3(1.0f);
+  OrbitPose pose;
+  const viewer::Camera framed = cameraFor(pose, b);
+  EXPECT_NEAR(glm::length(framed.target - b.centre()), 0.0f, 1e-6f);
+  zoomBy(pose, 3.0f);
+  const viewer::Camera zoomed = cameraFor(pose, b);
+  EXPECT_LT(glm::length(zoomed.eye - zoomed.target), glm::length(framed.eye - framed.target));
+  panBy(pose, 100.0f, 0.0f, 500);
+  EXPECT_GT(glm::length(cameraFor(pose, b).target - b.centre()), 0.1f);
+  frameMesh(pose);
+  EXPECT_NEAR(glm::length(cameraFor(pose, b).eye - framed.eye), 0.0f, 1e-4f);
+}
+
+TEST(EnvironmentModel, RotationTurnsTheLightingAndTheExtractedLights) {
+  ImageRGB map = loadImage(test::sourcePath("envmaps/sky.exr")).image;
+  for (glm::vec3& p : map.pixels) p = glm::max(p, glm::vec3(0.0f));
+  EnvironmentSettings settings;
+  settings.order = 3;
+  settings.extractLights = 1;
+  const EnvironmentModel model = buildEnvironment(map, settings, computeAccuracyReference(map, "sky", 32));
+  ASSERT_EQ(model.extracted.size(), 1u);
+  EXPECT_GT(model.accuracyNormals, 0);
+  const sh::LightingModel a = lightingFor(model, 0.0f, 1.0f, {});
+  const sh::LightingModel b = lightingFor(model, 90.0f, 2.0f, {});
+  // Turning by +90 degrees about +Y (right-handed) takes direction d to R d: the light
+  // and the SH follow, and the intensity scales both.
+  const glm::dvec3 d = a.lights[0].direction;
+  const glm::dvec3 rd(d.z, d.y, -d.x);
+  EXPECT_NEAR(glm::length(b.lights[0].direction - rd), 0.0, 1e-9);
+  EXPECT_NEAR(b.lights[0].intensity, 2.0 * a.lights[0].intensity, 1e-9);
+  const glm::dvec3 n(0.3, 0.5, 0.8);
+  const glm::dvec3 rn(n.z, n.y, -n.x);
+  const glm::dvec3 ea = a.irradiance(glm::normalize(n)), eb = b.irradiance(glm::normalize(rn));
+  EXPECT_NEAR(eb.g, 2.0 * ea.g, 1e-6 * ea.g);
+}
+
+}  // namespace
+}  // namespace envlight::view

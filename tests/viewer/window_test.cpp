@@ -1,0 +1,305 @@
+// envlight-view in a real window under Xvfb (llvmpipe): scripts drive the UI's state and
+// the screenshots must change as the script says. One viewer run covers most checks
+// (start-up dominates the cost on llvmpipe); each TEST reads its screenshots.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/common.hpp>
+
+#include "envlight/core/image_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using envlight::ImageRGB;
+
+struct ViewerRun {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs envlight-view under xvfb-run with `args`; `env` is prefixed (VAR=value ...).
+ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::string& env = "", bool xvfb = true) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = env + " " + (xvfb ? std::string(ENVLIGHT_XVFB_RUN) + " -a -s '-screen 0 640x480x24' " : "") +
+                              ENVLIGHT_VIEW + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(command.c_str());
+  ViewerRun r;
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+double meanLuminance(const ImageRGB& image) {
+  double sum = 0.0;
+  for (const glm::vec3& p : image.pixels) sum += 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
+  return sum / double(image.pixels.size());
+}
+
+double meanAbsDifference(const ImageRGB& a, const ImageRGB& b) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    sum += d.r + d.g + d.b;
+  }
+  return sum / double(a.pixels.size());
+}
+
+class ViewerWindow : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("envlight-view-window-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "config" / "envlight");
+    // A corrupt settings file: a warning, never a failure (and a script never rewrites it).
+    std::ofstream(dir_ / "config" / "envlight" / "view.json") << "{ this is not json";
+    const std::string d = dir_.string() + "/";
+    std::ofstream(dir_ / "script.txt") << "# the window test's script\n"
+                                          "mode none\n"
+                                          "screenshot " << d << "none.png\n"
+                                          "\n"
+                                          "mode aniso   # the paper's method\n"
+                                          "screenshot " << d << "aniso.png\n"
+                                          "env-rotate 90\n"
+                                          "screenshot " << d << "rot90.png\n"
+                                          "env-rotate 0\n"
+                                          "frames 2\n"
+                                          "screenshot " << d << "aniso_again.png\n"
+                                          "light directional dir=0,1,0 color=1,1,1 intensity=3\n"
+                                          "screenshot " << d << "light.png\n"
+                                          "light-clear\n"
+                                          "split none 0.5\n"
+                                          "screenshot " << d << "split.png\n"
+                                          "compare off\n"
+                                          "exposure 1\n"
+                                          "screenshot " << d << "exposure.png\n"
+                                          "exposure 0\n"
+                                          "background black\n"
+                                          "screenshot " << d << "black.png\n"
+                                          "background map\n"
+                                          "camera orbit 120 10\n"
+                                          "screenshot " << d << "orbit.png\n"
+                                          "camera reset\n"
+                                          "rays 4\n"
+                                          "error-map 0.5\n"
+                                          "screenshot " << d << "error.png\n"
+                                          "compare off\n"
+                                          "background sh\n"
+                                          "screenshot " << d << "shbg.png\n"
+                                          "background map\n"
+                                          "order 1\n"
+                                          "extract 0\n"
+                                          "screenshot " << d << "order1.png\n"
+                                          "order 4\n"
+                                          "extract 3\n"
+                                          "env sky\n"
+                                          "screenshot " << d << "sky.png\n"
+                                          "env studio\n"
+                                          "resize 200 160\n"
+                                          "frames 2\n"
+                                          "screenshot " << d << "small.png\n"
+                                          "print-stats\n"
+                                          "resize 160 120\n"
+                                          "dirs 4\n"
+                                          "screenshot " << d << "cpu4.png\n"
+                                          "pipeline on\n"
+                                          "culling off\n"
+                                          "screenshot " << d << "gpu4.png\n"
+                                          "pipeline off\n"
+                                          "dirs 16\n"
+                                          "screenshot " << d << "standard.png\n"
+                                          "view Raw\n"
+                                          "screenshot " << d << "raw.png\n"
+                                          "view Standard (sRGB)\n"
+                                          "mesh twisting-torus\n"
+                                          "frame 0\n"
+                                          "screenshot " << d << "tt0.png\n"
+                                          "frame 15\n"
+                                          "screenshot " << d << "tt15.png\n"
+                                          "play\n"
+                                          "frames 3\n"
+                                          "pause\n"
+                                          "screenshot " << d << "ttplay.png\n"
+                                          "quit\n";
+    run_ = runViewer(dir_, "--size 320x240 --script " + d + "script.txt", "XDG_CONFIG_HOME=" + d + "config");
+  }
+  static void TearDownTestSuite() {
+    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
+  }
+  static ImageRGB shot(const std::string& name) { return envlight::loadImage((dir_ / name).string()).image; }
+
+  static fs::path dir_;
+  static ViewerRun run_;
+};
+fs::path ViewerWindow::dir_;
+ViewerRun ViewerWindow::run_;
+
+TEST_F(ViewerWindow, RunsTheScriptAndExitsZero) {
+  ASSERT_EQ(run_.exitCode, 0) << run_.err;
+  EXPECT_NE(run_.out.find("wrote " + (dir_ / "none.png").string() + " and " + (dir_ / "none.exr").string()),
+            std::string::npos)
+      << run_.out;
+  EXPECT_TRUE(fs::exists(dir_ / "aniso.exr"));
+  EXPECT_NE(run_.out.find("stats: mesh bunny vertices 1839"), std::string::npos) << run_.out;
+}
+
+TEST_F(ViewerWindow, CorruptSettingsAreAWarningAndScriptsLeaveThemAlone) {
+  EXPECT_NE(run_.err.find("warning"), std::string::npos) << run_.err;
+  EXPECT_NE(run_.err.find("view.json"), std::string::npos) << run_.err;
+  EXPECT_EQ(slurp(dir_ / "config" / "envlight" / "view.json"), "{ this is not json");
+}
+
+TEST_F(ViewerWindow, ScreenshotsHaveTheWindowSize) {
+  const ImageRGB none = shot("none.png");
+  EXPECT_EQ(none.width, 320);
+  EXPECT_EQ(none.height, 240);
+  const ImageRGB small = shot("small.png");  // after `resize 200 160`
+  EXPECT_EQ(small.width, 200);
+  EXPECT_EQ(small.height, 160);
+}
+
+TEST_F(ViewerWindow, AnisoIsDarkerThanNone) {
+  const double none = meanLuminance(shot("none.png")), aniso = meanLuminance(shot("aniso.png"));
+  EXPECT_LT(aniso, none * 0.995) << "none " << none << " aniso " << aniso;
+}
+
+TEST_F(ViewerWindow, RotatingTheEnvironmentChangesTheImage) {
+  EXPECT_GT(meanAbsDifference(shot("aniso.png"), shot("rot90.png")), 0.01);
+}
+
+TEST_F(ViewerWindow, TheSameStateGivesTheIdenticalImage) {
+  const ImageRGB a = shot("aniso.png"), b = shot("aniso_again.png");
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
+TEST_F(ViewerWindow, AddingALightChangesTheImage) {
+  const ImageRGB base = shot("aniso.png"), lit = shot("light.png");
+  EXPECT_GT(meanAbsDifference(base, lit), 1e-3);
+  EXPECT_GT(meanLuminance(lit), meanLuminance(base));  // a light only adds
+}
+
+TEST_F(ViewerWindow, SplitShowsTheCurrentModeLeftAndTheOtherRight) {
+  const ImageRGB split = shot("split.png"), aniso = shot("aniso.png"), none = shot("none.png");
+  for (int y = 0; y < split.height; ++y) {
+    for (int x = 0; x < split.width; ++x) {
+      if (std::abs(x - split.width / 2) <= 1) continue;  // the divider
+      const ImageRGB& expected = x < split.width / 2 ? aniso : none;
+      ASSERT_EQ(split.at(x, y), expected.at(x, y)) << x << "," << y;
+    }
+  }
+}
+
+TEST_F(ViewerWindow, ExposureBrightens) {
+  EXPECT_GT(meanLuminance(shot("exposure.png")), meanLuminance(shot("aniso.png")) * 1.2);
+}
+
+TEST_F(ViewerWindow, BlackBackgroundLeavesOnlyTheMesh) {
+  const ImageRGB black = shot("black.png");
+  EXPECT_EQ(black.at(0, 0), glm::vec3(0.0f));
+  EXPECT_EQ(black.at(black.width - 1, black.height - 1), glm::vec3(0.0f));
+  EXPECT_GT(meanLuminance(black), 0.0);
+}
+
+TEST_F(ViewerWindow, OrbitingMovesTheCamera) {
+  EXPECT_GT(meanAbsDifference(shot("aniso.png"), shot("orbit.png")), 0.01);
+}
+
+TEST_F(ViewerWindow, ErrorMapAgainstTheReferenceIsFalseColourWithoutAnExr) {
+  const ImageRGB error = shot("error.png");
+  EXPECT_EQ(error.at(0, 0), glm::vec3(0.0f));  // background: no error
+  EXPECT_GT(meanLuminance(error), 0.0);        // the mesh: some
+  EXPECT_FALSE(fs::exists(dir_ / "error.exr"));
+}
+
+TEST_F(ViewerWindow, EnvironmentControlsChangeTheImage) {
+  const ImageRGB aniso = shot("aniso.png");
+  EXPECT_GT(meanAbsDifference(aniso, shot("shbg.png")), 0.01);    // SH reconstruction behind the mesh
+  EXPECT_GT(meanAbsDifference(aniso, shot("order1.png")), 1e-3);  // order 1, no extracted lights
+  EXPECT_GT(meanAbsDifference(aniso, shot("sky.png")), 0.01);     // another bundled map
+}
+
+TEST_F(ViewerWindow, TheGpuFramePipelineMatchesTheCpuShading) {
+  const ImageRGB cpu = envlight::loadImage((dir_ / "cpu4.exr").string()).image;
+  const ImageRGB gpu = envlight::loadImage((dir_ / "gpu4.exr").string()).image;
+  ASSERT_EQ(cpu.pixels.size(), gpu.pixels.size());
+  EXPECT_LT(meanAbsDifference(cpu, gpu), 1e-3);
+}
+
+TEST_F(ViewerWindow, TheOcioViewChangesTheImage) {
+  // Raw: no view transform, clipped; the default view tone-maps.
+  EXPECT_GT(meanAbsDifference(shot("standard.png"), shot("raw.png")), 0.005);
+}
+
+TEST_F(ViewerWindow, KeyframesAndPlaybackMoveTheAnimatedMesh) {
+  const ImageRGB f0 = shot("tt0.png"), f15 = shot("tt15.png"), played = shot("ttplay.png");
+  EXPECT_GT(meanAbsDifference(f0, f15), 1e-3);
+  EXPECT_GT(meanAbsDifference(f15, played), 1e-4);  // 3 frames at 1/60 s: 1.5 keyframes on
+}
+
+TEST(ViewerScript, AnUnknownOcioViewFailsWithItsLine) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-view-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "v.txt") << "mode none\nview No Such View\nquit\n";
+  const ViewerRun r = runViewer(dir, "--no-settings --size 64x48 --script " + (dir / "v.txt").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("v.txt:2: unknown OCIO view 'No Such View'"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+// Script errors are found before the window opens: no Xvfb needed.
+TEST(ViewerScript, AnUnknownCommandFailsWithItsFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-bad-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.txt") << "# comment\nmode ao\n\nfrobnicate 3\nquit\n";
+  const ViewerRun r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "bad.txt").string() + ":4: unknown command 'frobnicate'"),
+            std::string::npos)
+      << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(ViewerScript, ABadArgumentFailsWithItsFileAndLine) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-badarg-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.txt") << "mode shiny\n";
+  ViewerRun r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bad.txt:1: unknown value 'shiny' (expected none, ao, aniso, reference)"), std::string::npos)
+      << r.err;
+  std::ofstream(dir / "bad.txt") << "light directional dir=0,0\n";
+  r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bad.txt:1: expected x,y,z, not '0,0'"), std::string::npos) << r.err;
+  r = runViewer(dir, "--no-settings --script " + (dir / "missing.txt").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("missing.txt: cannot read the script"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+TEST(ViewerScript, AMissingMeshIsAnInputError) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-nomesh-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "q.txt") << "quit\n";
+  const ViewerRun r = runViewer(dir, "--no-settings " + (dir / "nothere.obj").string() + " --script " + (dir / "q.txt").string());
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "nothere.obj").string()), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+}  // namespace

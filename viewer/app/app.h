@@ -1,0 +1,124 @@
+// The envlight-view application: one window, the state the UI and scripts edit, and the
+// rebuild of whatever a state change invalidates (mesh, environment model, lighting,
+// shading, display transform), then the frame: scene, comparison, display, UI.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "display_output.h"
+#include "environment_model.h"
+#include "envlight/viewer/compositor.h"
+#include "envlight/viewer/scene_renderer.h"
+#include "glfw_context.h"
+#include "imgui_layer.h"
+#include "relight_engine.h"
+#include "script.h"
+#include "ui_panels.h"
+#include "view_state.h"
+
+namespace envlight::view {
+
+struct AppOptions {
+  int width = 1280, height = 720;
+  std::vector<ScriptLine> script;  // run from the first frame; empty: interactive
+  std::string settingsPath;        // written on exit; empty: not written
+};
+
+class App {
+ public:
+  App(const AppOptions& options, ViewState initial);
+  ~App();
+  // Runs until the window closes, Esc, or a script's `quit`. Errors of a script line are
+  // rethrown with its FILE:LINE as subject.
+  int run();
+
+ private:
+  // One rendered mode (the main view, or the other side of a comparison) and what its
+  // radiance was computed from.
+  struct Layer {
+    ViewMode mode = ViewMode::None;
+    std::uint64_t inputs = ~std::uint64_t(0);  // inputsGen_ of the radiance it shows
+    OrbitPose camera;                          // GPU pipeline with culling: the view it culled for
+    int width = 0, height = 0;
+    bool pipeline = false;
+    bool shown = false;                        // has any radiance
+    ShadeStats stats;
+  };
+
+  void installCallbacks();
+  void sync();  // rebuilds what the state invalidates; throws (the caller reports)
+  void syncMesh();
+  void syncEnvironment();
+  void syncPose();
+  void syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView);
+  bool referenceAllowed() const;
+  std::vector<glm::vec3> poseAt(double frame) const;
+
+  void frame();  // one window frame
+  void drawScene(int width, int height);  // the offscreen renders and comparison
+  GLuint sceneTexture() const;
+  void takeScreenshot(const std::string& path);
+  void stepScript();
+  void printStats() const;
+  void note(const std::string& message);  // shown in the UI and on stderr
+
+  // Input.
+  void onKey(int key, int mods);
+  void onMouseButton(int button, int action, int mods);
+  void onCursor(double x, double y);
+  void onScroll(double dy);
+  void onDrop(const std::vector<std::string>& paths);
+
+  AppOptions options_;
+  GlfwContext context_;
+  std::unique_ptr<ImGuiLayer> imgui_;
+  viewer::SceneRenderer primary_, secondary_;
+  viewer::Compositor compositor_;
+  DisplayOutput display_;
+  RelightEngine engine_;
+
+  ViewState state_;  // what is asked for
+  ViewState built_;  // what the GPU/CPU resources were built from
+  ViewState good_;   // the last state that synced without an error (interactive undo)
+  bool firstSync_ = true;
+
+  std::shared_ptr<const Mesh> mesh_;
+  Bounds bounds_;
+  ImageRGB envMap_;
+  AccuracyReference accuracyRef_;
+  std::optional<EnvironmentModel> envModel_;
+  sh::LightingModel lighting_;
+  std::vector<glm::vec3> pose_;
+  double poseFrame_ = -1.0;
+  Background uploadedBackground_ = Background::Black;
+  std::uint64_t envModelGen_ = 0, lightingEnvGen_ = ~std::uint64_t(0);
+  std::uint64_t inputsGen_ = 0;  // bumped by every change that alters shading
+  std::uint64_t staticGen_ = 0;  // the same but for poses: what the GPU pipeline is built from
+  Layer main_, other_;
+
+  FrameStats stats_;
+  std::vector<std::string> messages_;
+  std::vector<std::string> envmaps_;
+  std::string lastScreenshot_;
+  int lastWidth_ = 0, lastHeight_ = 0;  // last non-zero framebuffer size (minimised windows)
+  double lastFrameTime_ = 0.0;
+  double smoothedFrameInterval_ = 0.0;
+
+  // Mouse gestures.
+  enum class Drag { None, Orbit, Pan, Zoom } drag_ = Drag::None;
+  double lastX_ = 0.0, lastY_ = 0.0;
+  bool screenshotRequested_ = false;
+  std::string windowShotPath_;  // script: read the window back after a frame or two
+  int windowShotCountdown_ = 0;
+
+  // Script.
+  std::size_t scriptCursor_ = 0;
+  int pendingFrames_ = 0;
+  bool quit_ = false;
+};
+
+}  // namespace envlight::view

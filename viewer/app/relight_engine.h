@@ -1,0 +1,85 @@
+// The per-vertex relighting of the viewer, in one place: shadeMesh on every change of
+// lighting, options or pose (CPU disk tree, or its GPU occlusion pass), synchronously;
+// or the per-frame GPU pipeline (occlusion/gpu_frame_pipeline.h: deform, disks, refit,
+// culling, occlusion, shading as compute passes), run per frame; and the Embree
+// reference, which takes seconds, in a background thread.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "envlight/occlusion/gpu_frame_pipeline.h"
+#include "envlight/occlusion/mesh_shading.h"
+#include "view_state.h"
+
+namespace envlight::view {
+
+struct ShadeStats {
+  double treeMs = 0.0, occlusionMs = 0.0, shadeMs = 0.0, gpuMs = 0.0, totalMs = 0.0;
+  double cullMs = 0.0, deformMs = 0.0;  // GPU pipeline only
+  std::uint64_t nodesVisited = 0;
+  std::size_t receivers = 0;  // disks shaded
+  std::size_t treeNodes = 0;
+};
+
+struct ShadeOutput {
+  std::vector<glm::vec3> vertexRadiance;
+  ShadeStats stats;
+};
+
+// The shadeMesh options of a view mode and the occlusion settings.
+MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& settings);
+
+class RelightEngine {
+ public:
+  ~RelightEngine();
+
+  // Shades `pose` of `mesh` now (None, Ao, Aniso; CPU or the GPU occlusion pass, which
+  // needs the window's context current). Reference is refused (startReference).
+  ShadeOutput shade(const Mesh& mesh, const std::vector<glm::vec3>& pose, const sh::LightingModel& lighting,
+                    ViewMode mode, const OcclusionSettings& settings) const;
+
+  // One frame of the GPU pipeline at `timeSeconds` of the animation, seen by
+  // `viewProjection` in a width x height viewport (used when settings.culling). The
+  // pipeline is rebuilt (topology and tree on the CPU) when `buildKey` changes: a new
+  // mesh, lighting or options, not a new pose. The radiance is read back for the
+  // renderer (one copy per frame; the pipeline's own buffers are vec4).
+  ShadeOutput runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
+                          const OcclusionSettings& settings, std::uint64_t buildKey, double timeSeconds,
+                          const glm::mat4& viewProjection, int width, int height);
+  void dropPipeline() { pipeline_.reset(); }
+
+  // Starts the Embree reference for these inputs in the background, unless the one
+  // running or finished was started with the same `key`. A new key abandons the
+  // previous job's result (it still runs to its end: Embree has no cancellation).
+  void startReference(std::shared_ptr<const Mesh> mesh, std::vector<glm::vec3> pose, sh::LightingModel lighting,
+                      const OcclusionSettings& settings, std::uint64_t key);
+  bool referenceBusy() const;
+  double referenceSeconds() const;  // since the running job started
+  // The result for `key`, when it is done (errors are rethrown from here once).
+  const ShadeOutput* reference(std::uint64_t key);
+  void waitReference();
+
+ private:
+  struct Job {
+    std::uint64_t key = 0;
+    std::future<ShadeOutput> future;
+    std::optional<ShadeOutput> result;
+    std::chrono::steady_clock::time_point started;
+  };
+  void collect();
+  std::unique_ptr<Job> job_;
+  std::unique_ptr<GpuFramePipeline> pipeline_;
+  std::uint64_t pipelineKey_ = ~std::uint64_t(0);
+  std::vector<std::unique_ptr<Job>> abandoned_;  // still running; joined before exit
+};
+
+}  // namespace envlight::view

@@ -1,0 +1,28 @@
+// Where the viewer's meshes and environments come from: files, builtin scenes, and the
+// bundled envmaps/ folder (core/data_paths.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "envlight/core/image.h"
+#include "envlight/occlusion/mesh.h"
+
+namespace envlight::view {
+
+// A file path as it is, or a builtin scene name (torus, shapes, twisting-torus) when no
+// such file exists. Throws Error(Input) for an unreadable file.
+Mesh loadSceneMesh(const std::string& pathOrScene);
+
+// An existing file as it is; otherwise a bundled map by name ("studio" or "studio.exr");
+// otherwise the argument unchanged (loading then names it in the error).
+std::string resolveEnvironmentArgument(const std::string& argument);
+
+// The bundled lat-long maps (envmaps/*.exr, *.hdr), sorted.
+std::vector<std::string> bundledEnvironments();
+
+// A lat-long map as scene-linear RGB with negatives clamped; NaN/Inf is Error(Input).
+// Notes (clamped pixels, sRGB linearisation) are appended to `notes`.
+ImageRGB loadEnvironment(const std::string& path, std::vector<std::string>& notes);
+
+}  // namespace envlight::view

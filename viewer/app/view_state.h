@@ -1,0 +1,91 @@
+// Everything a user (or a script) can change in envlight-view, as plain data: the UI
+// panels, the keyboard, the script runner and the settings file all edit this one struct,
+// and the App rebuilds what a change invalidates by comparing it with the last state it
+// built from.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "envlight/sh/lights.h"
+
+namespace envlight::view {
+
+// Shading modes of the viewer: the three of ShadingMode plus the Embree reference.
+enum class ViewMode { None, Ao, Aniso, Reference };
+ViewMode parseViewMode(const std::string& name);  // Error(Usage) listing the names
+std::string viewModeName(ViewMode mode);
+
+enum class Background { Map, Sh, Black };
+Background parseBackground(const std::string& name);
+std::string backgroundName(Background background);
+
+enum class CompareKind { Off, Split, ErrorMap };
+CompareKind parseCompareKind(const std::string& name);
+std::string compareKindName(CompareKind kind);
+
+struct OrbitPose {
+  float azimuth = 30.0f;    // degrees, 0 = from +Z
+  float elevation = 20.0f;  // degrees
+  float distanceScale = 1.0f;  // of the framing distance (zoom)
+  float panX = 0.0f, panY = 0.0f;  // in units of the mesh radius, camera right/up
+  bool operator==(const OrbitPose&) const = default;
+};
+
+// What the lighting is built from (a change re-projects or re-extracts).
+struct EnvironmentSettings {
+  std::string path;  // lat-long map
+  int order = 4;
+  std::string window = "none";  // none|hann|lanczos|gauss|auto
+  int extractLights = 3;        // bright sources fitted as sphere lights, 0 = none
+  bool operator==(const EnvironmentSettings&) const = default;
+};
+
+struct OcclusionSettings {
+  int directions = 16;
+  float lod = 0.25f;
+  std::string combine = "multiply";  // multiply|sum|exp
+  std::string tree = "auto";         // auto|uv|spatial
+  bool gpu = false;       // shadeMesh's occlusion as the OpenGL compute pass instead of the CPU
+  bool pipeline = false;  // the per-frame GPU pipeline (gpu_frame_pipeline.h) instead of shadeMesh
+  bool culling = true;    // the pipeline's image-space culling (receivers: visible disks only)
+  int rays = 32;        // reference: rays per direction cell
+  float albedo = 0.8f;
+  bool operator==(const OcclusionSettings&) const = default;
+};
+
+struct DisplaySettings {
+  std::string display, view, look;  // OCIO names; empty = the config's defaults
+  float exposureEv = 0.0f;
+  float gamma = 1.0f;
+  bool operator==(const DisplaySettings&) const = default;
+};
+
+struct ViewState {
+  std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus)
+  EnvironmentSettings env;
+  float envRotationDegrees = 0.0f;
+  float envIntensity = 1.0f;  // scales the whole environment: lighting and background
+  Background background = Background::Map;
+  std::vector<sh::Light> lights;  // user lights (world frame; not rotated with the map)
+
+  ViewMode mode = ViewMode::Aniso;
+  OcclusionSettings occlusion;
+
+  bool playing = false;
+  float animationSpeed = 1.0f;
+  double animationFrame = 0.0;  // keyframe position; fractions blend neighbouring keyframes
+
+  DisplaySettings display;
+
+  CompareKind compare = CompareKind::Off;
+  ViewMode compareMode = ViewMode::None;  // the right half of a split
+  float splitPosition = 0.5f;
+  float errorScale = 0.25f;  // relative error shown as full red
+
+  OrbitPose camera;
+
+  bool showUi = true, showStats = true, showHelp = false;
+};
+
+}  // namespace envlight::view
