@@ -10,6 +10,7 @@ add_executable(envlight
   main.cpp
   occlusion_command.cpp
   render_command.cpp
+  render_frames.cpp
   render_output.cpp
   sh_command.cpp)
 target_link_libraries(envlight PRIVATE

@@ -20,6 +20,7 @@
 #include "gl_options.h"
 #include "lighting_input.h"
 #include "mesh_input.h"
+#include "render_frames.h"
 #include "render_output.h"
 
 namespace envlight::cli {
@@ -32,12 +33,12 @@ struct RenderOptions {
   std::string out = "render.png";
   std::string size = "960x540";
   std::string mode = "aniso";
-  std::string backend = "gpu";
+  std::string backend = "auto";
   std::string camera;
   std::string display, view, look;
   float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = 0.25f;
   int dirs = 16, frame = 0, frames = 1, rays = 64;
-  bool stats = false;
+  bool stats = false, cull = false;
 };
 
 // --sh takes a bake's output folder or its sh.json.
@@ -92,8 +93,8 @@ MeshShadingOptions shadingOptions(const RenderOptions& o) {
   s.mode = reference ? ShadingMode::Aniso : parseShadingMode(o.mode);
   if (reference) s.backend = OcclusionBackend::Reference;
   else if (o.backend == "gpu") s.backend = OcclusionBackend::Gpu;
-  else if (o.backend == "cpu") s.backend = OcclusionBackend::Cpu;
-  else throwUsageError("--backend", "unknown backend '" + o.backend + "' (cpu, gpu)");
+  else if (o.backend == "cpu" || o.backend == "auto") s.backend = OcclusionBackend::Cpu;  // auto: decided with the context
+  else throwUsageError("--backend", "unknown backend '" + o.backend + "' (auto, gpu, cpu)");
   s.directions = o.dirs;
   s.albedo = o.albedo;
   s.occlusion.lod = o.lod;
@@ -102,11 +103,6 @@ MeshShadingOptions shadingOptions(const RenderOptions& o) {
   return s;
 }
 
-double meanOf(const std::vector<float>& v) {
-  double s = 0.0;
-  for (float x : v) s += x;
-  return v.empty() ? 1.0 : s / double(v.size());
-}
 
 int runRender(const RenderOptions& o) {
   const Stopwatch total;
@@ -121,7 +117,7 @@ int runRender(const RenderOptions& o) {
   const color::ViewSettings view =
       colorConfig.resolve({.display = o.display, .view = o.view, .look = o.look, .exposureEv = o.exposure,
                            .gamma = o.gamma});
-  const MeshShadingOptions shading = shadingOptions(o);
+  MeshShadingOptions shading = shadingOptions(o);
 
   const MeshInput input = loadMeshInput(o.mesh, o.scene, o.frame, bundledPath("meshes/bunny.obj"));
   const Mesh& mesh = input.mesh;
@@ -139,56 +135,39 @@ int runRender(const RenderOptions& o) {
   const ImageRGB background = backgroundImage(o, lighting);
 
   auto context = gl::createHeadlessContext(glOptions());
+  if (o.backend == "auto" && o.mode != "reference") {
+    // On software GL (llvmpipe) the CPU tree is much faster than the same traversal as a
+    // compute shader (README, "Measured"); on a hardware GPU the per-frame GPU pipeline runs.
+    const std::string& renderer = context->info().renderer;
+    const bool software = renderer.find("llvmpipe") != std::string::npos ||
+                          renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;
+    shading.backend = software ? OcclusionBackend::Cpu : OcclusionBackend::Gpu;
+  }
   viewer::SceneRenderer renderer;
   renderer.setMesh(input.positions(), mesh.triangles);
   renderer.setEnvironment(background);
 
-  // Static meshes are shaded once; animated ones per keyframe (frame K, K+1, ... looping).
   const std::size_t keyframes = std::max<std::size_t>(mesh.keyframes.size(), 1);
-  MeshShadingResult shaded;
-  double shadeMsSum = 0.0, drawMsSum = 0.0;
-  const Stopwatch frameLoop;
-  for (int f = 0; f < o.frames; ++f) {
-    const std::size_t key = (std::size_t(o.frame) + std::size_t(f)) % keyframes;
-    const std::vector<glm::vec3>& pose = mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[key];
-    if (f == 0 || mesh.animated()) {
-      const Stopwatch shadeTime;
-      shaded = shadeMesh(mesh, pose, &lighting, shading);
-      shadeMsSum += shadeTime.milliseconds();
-      if (mesh.animated()) renderer.setMesh(pose, mesh.triangles);
-      renderer.setVertexRadiance(shaded.vertexRadiance);
-    }
-    const Stopwatch drawTime;
-    const ImageRGB linear = renderer.render(camera, width, height);
-    drawMsSum += drawTime.milliseconds();
-    if (o.frames == 1 || isFramePattern(o.out) || f == o.frames - 1) {
-      const std::string path = o.frames > 1 ? framePath(o.out, int(key)) : o.out;
-      writeRender(path, linear, colorConfig, view);
-      if (!o.exr.empty()) writeRender(o.frames > 1 ? framePath(o.exr, int(key)) : o.exr, linear, colorConfig, view);
-      if (o.frames == 1) {
-        std::printf("wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", path.c_str(), width, height,
-                    format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
-                    input.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
-        if (!o.exr.empty()) std::printf("wrote %s (scene-linear, half float)\n", o.exr.c_str());
-      }
-    }
+  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats}, mesh, keyframes, width, height, camera,
+                       colorConfig, view, renderer};
+  const LoopReport report = shading.backend == OcclusionBackend::Gpu ? renderOnGpu(loop, lighting, shading)
+                                                                      : renderOnCpu(loop, lighting, shading);
+  if (o.frames == 1) {
+    std::printf("wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", o.out.c_str(), width, height,
+                format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
+                input.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
+    if (!o.exr.empty()) std::printf("wrote %s (scene-linear, half float)\n", o.exr.c_str());
+  } else {
+    std::printf("wrote %s%s from %s (%zu vertices)\n", isFramePattern(o.out) ? "the sequence " : "the last frame to ",
+                o.out.c_str(), input.name.c_str(), mesh.vertexCount());
   }
-  const double loopMs = frameLoop.milliseconds();
-  if (o.frames > 1) {
-    std::printf("wrote %d frames %s from %s (%zu vertices)\n", isFramePattern(o.out) ? o.frames : 1, o.out.c_str(),
-                input.name.c_str(), mesh.vertexCount());
-  }
-  std::printf("shading: %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n",
-              o.mode.c_str(), o.dirs, shaded.disks.size(), lighting.lights.size(), o.albedo,
-              meanOf(shaded.occlusion.ao));
+  std::printf("shading: %s on the %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n",
+              o.mode.c_str(), shading.backend == OcclusionBackend::Gpu ? "GPU" : "CPU", o.dirs, report.disks,
+              lighting.lights.size(), o.albedo, report.meanAo);
   if (o.stats) {
-    const double n = double(o.frames);
-    std::printf("stats: %d frame(s) in %.1f ms: %.1f frames/s; per frame: occlusion+shading %.2f ms "
-                "(tree %.2f, occlusion %.2f%s, shade %.2f), draw+read-back %.2f ms; visible vertices %zu of %zu "
-                "(no culling on this path); on %s\n",
-                o.frames, loopMs, 1000.0 * n / loopMs, shadeMsSum / (mesh.animated() ? n : 1.0), shaded.treeMs,
-                shaded.occlusionMs, shading.backend == OcclusionBackend::Gpu ? " on the GPU" : "", shaded.shadeMs,
-                drawMsSum / n, shaded.disks.size(), shaded.disks.size(), context->info().renderer.c_str());
+    std::printf("stats: %d frame(s) in %.1f ms: %.1f frames/s on %s\n", o.frames, report.loopMs,
+                1000.0 * o.frames / std::max(report.loopMs, 1e-9), context->info().renderer.c_str());
+    for (const std::string& line : report.statLines) std::printf("  %s\n", line.c_str());
   }
   std::printf("time: %.1f ms total (lighting %.1f ms)\n", total.milliseconds(), lightMs);
   return 0;
@@ -208,7 +187,8 @@ void addRenderCommand(CLI::App& app, Action& action) {
                                            "the background)");
   cmd->add_option("--lights", options->lights, "Analytic lights (lights.json)");
   cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso, reference (Embree rays)")->capture_default_str();
-  cmd->add_option("--backend", options->backend, "Disk-tree occlusion on: gpu, cpu")->capture_default_str();
+  cmd->add_option("--backend", options->backend,
+                  "Disk-tree occlusion on: gpu (the per-frame compute pipeline), cpu, or auto (cpu on software GL)")->capture_default_str();
   cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")->capture_default_str();
   cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
   cmd->add_option("--rays", options->rays, "Rays per direction cell and light for --mode reference")
@@ -228,6 +208,7 @@ void addRenderCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--frames", options->frames, "Render this many frames (an animated mesh's keyframes in turn)")
       ->capture_default_str();
+  cmd->add_flag("--cull", options->cull, "Image-space culling (GPU): occlusion only for the vertices the camera sees");
   cmd->add_flag("--stats", options->stats, "Print per-pass milliseconds, visible vertices and frames per second");
   cmd->callback([options, &action] { action = [options] { return runRender(*options); }; });
 }

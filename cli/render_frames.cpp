@@ -1,0 +1,129 @@
+// The frame loop of `envlight render`: per frame, the shading (CPU tree or the GPU
+// pipeline), the draw, and the output of a single image or a numbered sequence.
+#include "render_frames.h"
+
+#include <cstdio>
+#include <utility>
+
+#include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/gpu_frame_pipeline.h"
+#include "render_output.h"
+
+namespace envlight::cli {
+
+std::size_t FrameLoop::key(int f) const {
+  return (std::size_t(seq.first) + std::size_t(f)) % keyframes;
+}
+
+double FrameLoop::drawAndWrite(int f) const {
+  const Stopwatch drawTime;
+  const ImageRGB linear = renderer.render(camera, width, height);
+  const double ms = drawTime.milliseconds();
+  if (seq.count == 1 || isFramePattern(seq.out) || f == seq.count - 1) {
+    writeRender(seq.count > 1 ? framePath(seq.out, int(key(f))) : seq.out, linear, colorConfig, view);
+    if (!seq.exr.empty()) writeRender(seq.count > 1 ? framePath(seq.exr, int(key(f))) : seq.exr, linear, colorConfig, view);
+  }
+  return ms;
+}
+
+namespace {
+
+double meanOf(const std::vector<float>& v) {
+  double s = 0.0;
+  for (float x : v) s += x;
+  return v.empty() ? 1.0 : s / double(v.size());
+}
+
+
+std::string formatLine(const char* fmt, auto... args) {
+  char line[512];
+  std::snprintf(line, sizeof line, fmt, args...);
+  return line;
+}
+
+}  // namespace
+
+// The CPU path (and the Embree reference): shadeMesh per pose; a static mesh once.
+LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
+  LoopReport report;
+  MeshShadingResult shaded;
+  double shadeMs = 0.0, drawMs = 0.0;
+  const Stopwatch frames;
+  for (int f = 0; f < loop.seq.count; ++f) {
+    const std::vector<glm::vec3>& pose = loop.mesh.animated() ? loop.mesh.keyframes[loop.key(f)] : loop.mesh.positions;
+    if (f == 0 || loop.mesh.animated()) {
+      const Stopwatch shadeTime;
+      shaded = shadeMesh(loop.mesh, pose, &lighting, shading);
+      shadeMs += shadeTime.milliseconds();
+      loop.renderer.setMesh(pose, loop.mesh.triangles);
+      loop.renderer.setVertexRadiance(shaded.vertexRadiance);
+    }
+    drawMs += loop.drawAndWrite(f);
+  }
+  report.loopMs = frames.milliseconds();
+  report.disks = shaded.disks.size();
+  report.meanAo = meanOf(shaded.occlusion.ao);
+  const double n = double(loop.seq.count), shadedFrames = loop.mesh.animated() ? n : 1.0;
+  report.statLines.push_back(formatLine("per shaded frame: %.2f ms (tree %.2f, occlusion %.2f, shading %.2f) on the CPU",
+                                    shadeMs / shadedFrames, shaded.treeMs, shaded.occlusionMs, shaded.shadeMs));
+  report.statLines.push_back(formatLine("per frame: draw + read-back %.2f ms", drawMs / n));
+  report.statLines.push_back(formatLine("receivers: %zu of %zu (the CPU path does not cull)", shaded.disks.size(),
+                                    shaded.disks.size()));
+  return report;
+}
+
+// The GPU path: the per-frame pipeline (deform, disks, refit, cull, occlusion, shade as
+// compute passes); its pose and radiance are read back for the headless draw.
+LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
+  GpuFrameOptions g;
+  g.directions = shading.directions;
+  g.occlusion = shading.occlusion;
+  g.tree = shading.tree;
+  g.mode = shading.mode;
+  g.albedo = shading.albedo;
+  g.lighting = &lighting;
+  g.profile = loop.seq.profile;
+  GpuFramePipeline pipeline(loop.mesh, g);
+  const float aspect = float(loop.width) / float(loop.height);
+  const glm::mat4 viewProjection = loop.camera.projection(aspect) * loop.camera.view();
+  const double fps = loop.mesh.framesPerSecond > 0.0 ? loop.mesh.framesPerSecond : 30.0;
+  LoopReport report;
+  GpuPassTimes wall, gpu;
+  double pipelineMs = 0.0, drawMs = 0.0, meanAo = 1.0;
+  std::size_t receivers = 0;
+  const Stopwatch frames;
+  for (int f = 0; f < loop.seq.count; ++f) {
+    const Stopwatch frameTime;
+    pipeline.runFrame(double(loop.key(f)) / fps, viewProjection, loop.width, loop.height, loop.seq.cull);
+    pipelineMs += frameTime.milliseconds();
+    const GpuFrameTimings& t = pipeline.timings();
+    for (auto [sum, add] : {std::pair{&wall, &t.wall}, std::pair{&gpu, &t.gpu}}) {
+      sum->deform += add->deform, sum->disks += add->disks, sum->refit += add->refit;
+      sum->cull += add->cull, sum->occlusion += add->occlusion, sum->shade += add->shade;
+    }
+    receivers = pipeline.receiverCount();
+    if (f == 0 || loop.mesh.animated()) loop.renderer.setMesh(pipeline.readPositions(), loop.mesh.triangles);
+    loop.renderer.setVertexRadiance(pipeline.readVertexRadiance());
+    drawMs += loop.drawAndWrite(f);
+    if (f == loop.seq.count - 1) meanAo = meanOf(pipeline.readAo());
+  }
+  report.loopMs = frames.milliseconds();
+  report.disks = pipeline.diskCount();
+  report.meanAo = meanAo;
+  const double n = double(loop.seq.count);
+  report.statLines.push_back(formatLine("per frame: pipeline %.2f ms, draw + read-back %.2f ms", pipelineMs / n, drawMs / n));
+  report.statLines.push_back(formatLine("passes, wall ms with glFinish: deform %.2f, disks %.2f, refit %.2f, cull %.2f, "
+                                    "occlusion %.2f, shade %.2f",
+                                    wall.deform / n, wall.disks / n, wall.refit / n, wall.cull / n, wall.occlusion / n,
+                                    wall.shade / n));
+  report.statLines.push_back(formatLine("passes, GPU timer ms: deform %.3f, disks %.3f, refit %.3f, cull %.3f, "
+                                    "occlusion %.3f, shade %.3f%s",
+                                    gpu.deform / n, gpu.disks / n, gpu.refit / n, gpu.cull / n, gpu.occlusion / n,
+                                    gpu.shade / n, " (llvmpipe's timer queries read ~0)"));
+  report.statLines.push_back(formatLine("visible vertices (receivers): %zu of %zu disks%s; nodes visited %llu", receivers,
+                                    pipeline.diskCount(), loop.seq.cull ? " (image-space culling)" : " (no culling)",
+                                    (unsigned long long)pipeline.nodesVisited()));
+  return report;
+}
+
+}  // namespace envlight::cli
