@@ -1,7 +1,7 @@
 add_executable(envlight
   bake_command.cpp
   bake_outputs.cpp
-  bench_command.cpp
+  bench_command.cpp bench_occlusion.cpp bench_occlusion_scene.cpp bench_report.cpp bench_results.cpp bench_scaling.cpp bench_sh.cpp
   environment_input.cpp
   text_file.cpp
   lighting_input.cpp

@@ -14,6 +14,7 @@
 #include "envlight/core/latlong.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/gl/context.h"
+#include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
@@ -35,10 +36,10 @@ struct RenderOptions {
   std::string mode = "aniso";
   std::string backend = "auto";
   std::string camera;
-  std::string display, view, look;
+  std::string display, view, look, quality;
   float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = 0.25f;
   int dirs = 16, frame = 0, frames = 1, rays = 64;
-  bool stats = false, cull = false;
+  bool stats = false, cull = false, lodGiven = false, dirsGiven = false;
 };
 
 // --sh takes a bake's output folder or its sh.json.
@@ -109,6 +110,9 @@ int runRender(const RenderOptions& o) {
   int width = 0, height = 0;
   parseSize(o.size, "--size", width, height);
   const RenderFormat format = renderFormatFor(o.out);
+  if (!o.quality.empty() && (o.lodGiven || o.dirsGiven)) {
+    throwUsageError("--quality", "chooses --lod and --dirs itself; give one or the other");
+  }
   if (o.frames < 1 || o.frames > 100000) throwUsageError("--frames", "must be 1..100000");
   if (o.frames > 1 && !isFramePattern(o.out) && !o.stats) {
     throwUsageError("--frames", "needs a sequence name with '#' in --out (e.g. frame.####.png) or --stats");
@@ -129,10 +133,30 @@ int runRender(const RenderOptions& o) {
   std::vector<std::string> notes;
   const Stopwatch lightTime;
   const std::string shFile = shJsonPath(o.shFile);
-  loadLighting({shFile.empty() ? o.env : "", shFile, o.lights, 4, 4}, lighting, notes);
+  const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
+  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, o.lights, 4, 4}, lighting, notes);
+  const ImageRGB background = backgroundImage(o, lighting);
+  if (!o.quality.empty()) {
+    // "Model no more than the scene needs": the cheapest SH order and extracted lights,
+    // then LOD threshold and directions, that meet the tolerance on this map and mesh.
+    const double tolerance = parseQualityTolerance(o.quality);
+    if (autoLighting) {
+      ImageRGB clean = background;  // loadEnvironment's cleaned map
+      const ShQualityChoice sh = chooseShQuality(clean, tolerance);
+      std::vector<sh::Light> analytic = lighting.lights;  // from --lights
+      lighting = sh.model;
+      lighting.lights.insert(lighting.lights.end(), analytic.begin(), analytic.end());
+      std::cerr << "envlight: quality " << o.quality << ": lighting " << describe(sh) << "\n";
+    }
+    OcclusionQualityOptions qo;
+    qo.tree = shading.tree;
+    qo.combine = shading.occlusion.combine;
+    const OcclusionQualityChoice q = chooseOcclusionQuality(mesh, input.positions(), tolerance, qo);
+    applyQuality(q, shading);
+    std::cerr << "envlight: quality " << o.quality << ": occlusion " << describe(q) << "\n";
+  }
   const double lightMs = lightTime.milliseconds();
   for (const std::string& note : notes) std::cerr << "envlight: note: " << note << "\n";
-  const ImageRGB background = backgroundImage(o, lighting);
 
   auto context = gl::createHeadlessContext(glOptions());
   if (o.backend == "auto" && o.mode != "reference") {
@@ -189,8 +213,10 @@ void addRenderCommand(CLI::App& app, Action& action) {
   cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso, reference (Embree rays)")->capture_default_str();
   cmd->add_option("--backend", options->backend,
                   "Disk-tree occlusion on: gpu (the per-frame compute pipeline), cpu, or auto (cpu on software GL)")->capture_default_str();
-  cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")->capture_default_str();
-  cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
+  auto* dirs = cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")->capture_default_str();
+  auto* lod = cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
+  cmd->add_option("--quality", options->quality,
+                  "Tolerance (e.g. 2%): the cheapest SH order, lights, LOD and directions that meet it, reported");
   cmd->add_option("--rays", options->rays, "Rays per direction cell and light for --mode reference")
       ->capture_default_str();
   cmd->add_option("-o,--out", options->out, "Output: .png (display-referred through OCIO) or .exr (scene-linear); "
@@ -210,7 +236,11 @@ void addRenderCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--cull", options->cull, "Image-space culling (GPU): occlusion only for the vertices the camera sees");
   cmd->add_flag("--stats", options->stats, "Print per-pass milliseconds, visible vertices and frames per second");
-  cmd->callback([options, &action] { action = [options] { return runRender(*options); }; });
+  cmd->callback([options, &action, dirs, lod] {
+    options->dirsGiven = dirs->count() > 0;
+    options->lodGiven = lod->count() > 0;
+    action = [options] { return runRender(*options); };
+  });
 }
 
 }  // namespace envlight::cli

@@ -1,2 +1,216 @@
-// Auto quality (placeholder).
 #include "envlight/occlusion/auto_quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <random>
+
+#include "envlight/core/error.h"
+#include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/occlusion.h"
+#include "envlight/sh/basis.h"
+#include "envlight/sh/extract.h"
+#include "envlight/sh/project.h"
+
+namespace envlight {
+
+namespace {
+
+void checkTolerance(double tolerance) {
+  if (!(tolerance > 0.0 && tolerance < 1.0)) throwUsageError("--quality", "the tolerance must be between 0 and 100 %");
+}
+
+// `envlight bake`'s rule: mean relative error within P, worst within 5 P of the mean.
+bool meets(const sh::IrradianceError& e, double tolerance) {
+  return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
+}
+
+sh::ShRgb truncated(const sh::ShRgb& full, int order) {
+  sh::ShRgb s(order);
+  std::copy_n(full.coeffs.begin(), s.coeffs.size(), s.coeffs.begin());
+  return s;
+}
+
+// Disks in a fixed random order, so that a prefix is a uniform subsample of receivers and
+// receiver r of the prefix is disk r of the tree (computeOcclusion skips receiver r's own
+// disk by that index).
+DiskSet permuted(const DiskSet& d, const std::vector<std::uint32_t>& order) {
+  DiskSet p;
+  for (std::uint32_t i : order) {
+    p.position.push_back(d.position[i]);
+    p.normal.push_back(d.normal[i]);
+    p.area.push_back(d.area[i]);
+  }
+  return p;
+}
+
+DiskSet prefix(const DiskSet& d, std::size_t n) {
+  DiskSet p;
+  p.position.assign(d.position.begin(), d.position.begin() + std::ptrdiff_t(n));
+  p.normal.assign(d.normal.begin(), d.normal.begin() + std::ptrdiff_t(n));
+  p.area.assign(d.area.begin(), d.area.begin() + std::ptrdiff_t(n));
+  return p;
+}
+
+void aoErrors(const std::vector<float>& ao, const std::vector<float>& ref, double& mean, double& p95) {
+  std::vector<double> e(ao.size());
+  for (std::size_t i = 0; i < ao.size(); ++i) e[i] = std::abs(double(ao[i]) - double(ref[i]));
+  mean = e.empty() ? 0.0 : std::accumulate(e.begin(), e.end(), 0.0) / double(e.size());
+  std::sort(e.begin(), e.end());
+  p95 = e.empty() ? 0.0 : e[std::min(e.size() - 1, std::size_t(0.95 * double(e.size())))];
+}
+
+}  // namespace
+
+double parseQualityTolerance(const std::string& text, const std::string& option) {
+  std::string t = text;
+  double scale = 1.0;
+  if (!t.empty() && t.back() == '%') {
+    t.pop_back();
+    scale = 0.01;
+  }
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(t, &used) * scale;
+    if (used == t.size() && v > 0.0 && v < 1.0) return v;
+  } catch (const std::exception&) {
+  }
+  throwUsageError(option, "'" + text + "' is not a tolerance between 0 and 100% (e.g. 2% or 0.02)");
+}
+
+ShQualityChoice chooseShQuality(const ImageRGB& map, double tolerance, const ShQualityOptions& options) {
+  checkTolerance(tolerance);
+  if (map.empty()) throwUsageError("--env", "empty environment map");
+  if (options.window != sh::WindowKind::None && options.window != sh::WindowKind::Auto)
+    throwUsageError("--window", "auto quality searches with no window or the automatic one");
+  const int maxOrder = std::min(options.maxOrder, sh::maxSupportedOrder(map.width, map.height));
+  const std::vector<glm::dvec3> normals = sh::fibonacciSphere(options.normals);
+  const std::vector<glm::dvec3> reference = sh::bruteForceIrradiance(map, normals);
+
+  ShQualityChoice chosen;
+  bool found = false, any = false;
+  ImageRGB residual = map;
+  std::vector<sh::Light> lights;
+  for (int k = 0; k <= options.maxLights; ++k) {
+    if (k > 0) {
+      auto source = sh::extractBrightest(residual);
+      if (!source) break;  // no further compact source: more levels would repeat this one
+      lights.push_back(source->light);
+    }
+    const sh::ShRgb full = sh::projectLatLong(residual, maxOrder);
+    for (int order = 0; order <= maxOrder; ++order) {
+      if (found && order >= chosen.order) break;  // cannot beat the choice
+      ShQualityChoice c;
+      c.model.residual = truncated(full, order);
+      c.model.lights = lights;
+      if (options.window == sh::WindowKind::Auto) c.model.window = sh::autoWindow(c.model.residual).factors;
+      c.error = sh::irradianceError(c.model, normals, reference);
+      c.order = order;
+      c.extractedLights = k;
+      ++chosen.candidatesTried;
+      const int tried = chosen.candidatesTried;
+      if (meets(c.error, tolerance)) {
+        c.met = true;
+        c.candidatesTried = tried;
+        chosen = std::move(c);
+        found = true;
+        break;
+      }
+      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) {
+        c.candidatesTried = tried;
+        chosen = std::move(c);
+      }
+      any = true;
+    }
+  }
+  return chosen;
+}
+
+OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                                              double tolerance, const OcclusionQualityOptions& options) {
+  checkTolerance(tolerance);
+  if (options.lods.empty() || options.directions.empty()) throwUsageError("--quality", "no candidates to search");
+  std::size_t diskCount = 0;
+  const std::vector<std::uint32_t> weld =
+      weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &diskCount);
+  const DiskSet disks = buildDisks(positions, mesh.triangles, weld, diskCount);
+  std::vector<std::uint32_t> order(disks.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::shuffle(order.begin(), order.end(), std::mt19937(options.seed));
+  const DiskSet all = permuted(disks, order);
+  const std::vector<glm::vec2> uvs0 = diskUvs(disks, mesh.uvs);
+  std::vector<glm::vec2> uvs;
+  if (!uvs0.empty())
+    for (std::uint32_t i : order) uvs.push_back(uvs0[i]);
+  const TreeKind kind = options.tree == "auto" ? (usableUvs(uvs, all.size()) ? TreeKind::Uv : TreeKind::Spatial)
+                                               : parseTreeKind(options.tree);
+  const DiskTree tree = buildDiskTree(all, kind, uvs);
+  const DiskSet receivers = prefix(all, std::min(options.receivers, all.size()));
+
+  OcclusionOptions exact;
+  exact.lod = 0.0f;  // every node opened: every disk, as brute force
+  exact.combine = options.combine;
+  const std::vector<float> reference = computeOcclusion(receivers, tree, makeHemisphereDirections(64), exact).ao;
+
+  OcclusionQualityChoice choice;
+  choice.receivers = receivers.size();
+  const OcclusionCandidate* best = nullptr;
+  bool met = false;
+  for (float lod : options.lods) {
+    for (int n : options.directions) {
+      OcclusionOptions o;
+      o.lod = lod;
+      o.combine = options.combine;
+      const HemisphereDirections dirs = makeHemisphereDirections(n);
+      OcclusionCandidate c{lod, n, 0.0, 0.0, INFINITY};
+      std::vector<float> ao;
+      for (int rep = 0; rep < 3; ++rep) {
+        const Stopwatch sw;
+        ao = computeOcclusion(receivers, tree, dirs, o).ao;
+        c.ms = std::min(c.ms, sw.milliseconds());
+      }
+      aoErrors(ao, reference, c.meanError, c.p95Error);
+      choice.candidates.push_back(c);
+    }
+  }
+  for (const OcclusionCandidate& c : choice.candidates) {
+    const bool ok = c.meanError <= tolerance;
+    if (ok && (!met || c.ms < best->ms)) best = &c, met = true;
+    if (!met && (!best || c.meanError < best->meanError)) best = &c;
+  }
+  choice.lod = best->lod;
+  choice.directions = best->directions;
+  choice.meanError = best->meanError;
+  choice.p95Error = best->p95Error;
+  choice.ms = best->ms;
+  choice.estimatedFrameMs = best->ms * double(all.size()) / double(std::max<std::size_t>(receivers.size(), 1));
+  choice.met = met;
+  return choice;
+}
+
+void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& options) {
+  options.occlusion.lod = choice.lod;
+  options.directions = choice.directions;
+}
+
+std::string describe(const OcclusionQualityChoice& c) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "lod %.3g, %d directions: AO error %.4f mean, %.4f p95 against the lod-0 tree at 64 directions on %zu "
+                "receivers (%s); %.1f ms there, about %.0f ms per frame",
+                double(c.lod), c.directions, c.meanError, c.p95Error, c.receivers,
+                c.met ? "meets the tolerance" : "nothing met the tolerance: the most accurate candidate", c.ms,
+                c.estimatedFrameMs);
+  return buf;
+}
+
+std::string describe(const ShQualityChoice& c) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "SH order %d (%d coefficients), %d extracted lights: irradiance error %.3f%% mean, %.3f%% max (%s)",
+                c.order, sh::coefficientCount(c.order), c.extractedLights, 100.0 * c.error.meanRelative,
+                100.0 * c.error.maxOfMean, c.met ? "meets the tolerance" : "nothing met it: the most accurate");
+  return buf;
+}
+
+}  // namespace envlight

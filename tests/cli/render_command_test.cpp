@@ -151,6 +151,21 @@ TEST(RenderCommand, BadViewCameraOrConfigFailClearlyAndWriteNothing) {
   }
 }
 
+TEST(RenderCommand, QualityChoosesAndReportsTheCheapestConfiguration) {
+  const auto dir = test::scratchDir();
+  const test::CliRun r = runCli("render --scene torus --size 64x48 --backend cpu --env " +
+                                test::sourcePath("envmaps/sky.exr") + " --quality 5% -o " + (dir / "q.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("quality 5%: lighting"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("quality 5%: occlusion"), std::string::npos) << r.output;
+  const test::CliRun both = runCli("render" + kSmall + " --quality 2% --lod 1 -o " + (dir / "x.png").string());
+  EXPECT_EQ(both.exitCode, 1) << both.output;
+  EXPECT_NE(both.output.find("--quality"), std::string::npos) << both.output;
+  const test::CliRun bad = runCli("render" + kSmall + " --quality 200% -o " + (dir / "x.png").string());
+  EXPECT_EQ(bad.exitCode, 1) << bad.output;
+  EXPECT_EQ(test::filesIn(dir), std::vector<std::string>{"q.png"});
+}
+
 TEST(RenderCommand, InfoWritesTheOcioConfigForOtherTools) {
   const auto dir = test::scratchDir();
   const std::string path = (dir / "envlight.ocio").string();

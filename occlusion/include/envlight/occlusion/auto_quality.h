@@ -1,2 +1,92 @@
-// Auto quality: the cheapest configuration that meets a tolerance (placeholder).
+// Auto quality: "model no more than a scene needs". Given a tolerance, the cheapest
+// configuration that meets it, measured on the scene at hand:
+//  - lighting: the smallest SH order, then the fewest extracted lights, whose irradiance
+//    error against the brute-force integral of the map is within the tolerance on average
+//    and 5x it at worst (the rule of `envlight bake --order auto --extract-lights auto`);
+//  - occlusion: the LOD threshold and direction count whose AO, on a fixed subsample of
+//    receivers, is within the tolerance (mean absolute error) of a reference: the lod-0
+//    tree (every disk) at 64 directions, i.e. what the method converges to; the
+//    candidates' cost is their measured time on that subsample.
+// Both report what they chose, the errors measured, and whether the tolerance was met (if
+// nothing meets it, the most accurate candidate is kept and `met` is false).
 #pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "envlight/core/image.h"
+#include "envlight/occlusion/mesh.h"
+#include "envlight/occlusion/mesh_shading.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/window.h"
+
+namespace envlight {
+
+// ---- lighting --------------------------------------------------------------------------
+
+struct ShQualityOptions {
+  int maxOrder = 8;      // orders 0..maxOrder (capped by what the map supports)
+  int maxLights = 4;     // extraction levels 0..maxLights
+  int normals = 1024;    // Fibonacci normals of the error measurement
+  sh::WindowKind window = sh::WindowKind::None;  // None or Auto
+};
+
+struct ShQualityChoice {
+  sh::LightingModel model;      // the chosen residual SH (windowed per `model.window`) + extracted lights
+  int order = 0;
+  int extractedLights = 0;
+  sh::IrradianceError error;    // of the choice
+  bool met = false;
+  int candidatesTried = 0;
+};
+
+// `map` must be a finite, non-negative lat-long map (sh::sanitiseEnvironment first).
+// Throws Error(Usage, "--quality") for a tolerance outside (0, 1).
+ShQualityChoice chooseShQuality(const ImageRGB& map, double tolerance, const ShQualityOptions& options = {});
+
+// ---- occlusion -------------------------------------------------------------------------
+
+struct OcclusionQualityOptions {
+  std::vector<float> lods = {1.0f, 0.5f, 0.35f, 0.25f, 0.15f, 0.1f};
+  std::vector<int> directions = {4, 9, 16, 25, 36};
+  std::size_t receivers = 256;  // subsample size (every disk when the mesh has fewer)
+  std::uint32_t seed = 1;       // of the subsample
+  std::string tree = "auto";
+  CombineMode combine = CombineMode::Multiplicative;
+};
+
+struct OcclusionCandidate {
+  float lod = 0.0f;
+  int directions = 0;
+  double meanError = 0.0, p95Error = 0.0;  // AO vs the reference, on the subsample
+  double ms = 0.0;                          // the subsample's time (min of 3)
+};
+
+struct OcclusionQualityChoice {
+  float lod = 0.25f;
+  int directions = 16;
+  double meanError = 0.0, p95Error = 0.0;  // of the choice, as above
+  double ms = 0.0;                          // subsample time of the choice
+  double estimatedFrameMs = 0.0;            // ms scaled to every receiver
+  bool met = false;
+  std::size_t receivers = 0;                // subsample size used
+  std::vector<OcclusionCandidate> candidates;  // everything measured, in search order
+};
+
+// `positions` is the pose (the rest positions or a keyframe) of `mesh`. Throws
+// Error(Usage, "--quality") for a tolerance outside (0, 1), and what shadeMesh throws.
+OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                                              double tolerance, const OcclusionQualityOptions& options = {});
+
+// Writes the choice into shading options (lod, directions).
+void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& options);
+
+// One line for a report: "lod 0.35, 16 directions: AO error 0.004 mean (p95 0.012) ...".
+std::string describe(const OcclusionQualityChoice& choice);
+std::string describe(const ShQualityChoice& choice);
+
+// "2%" or "0.02" -> 0.02; Error(Usage, `option`) for anything outside (0, 1).
+double parseQualityTolerance(const std::string& text, const std::string& option = "--quality");
+
+}  // namespace envlight

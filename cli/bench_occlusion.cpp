@@ -1,0 +1,188 @@
+// `envlight bench`, occlusion group: per scene, the disk tree (LOD threshold x directions x
+// tree x combine mode, on the CPU, brute force, and the GPU pass) and Embree at 1..256
+// rays per vertex, each as AO error per vertex against Embree against ms per frame.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "bench_occlusion_scene.h"
+#include "bench_plan.h"
+#include "envlight/core/data_paths.h"
+#include "envlight/core/error.h"
+#include "envlight/occlusion/mesh_io.h"
+#include "envlight/occlusion/scenes.h"
+#include "gl_options.h"
+
+namespace envlight::cli {
+
+namespace {
+
+struct SceneSpec {
+  std::string name, base;  // base: the name --scenes matches too ("sydney" for every frame)
+  std::function<Mesh()> load;
+  int frame = 0;
+  bool large = false;  // the 100k-vertex mesh: a reduced sweep
+};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string treeName(TreeKind k) { return k == TreeKind::Uv ? "uv" : "spatial"; }
+
+struct DiskConfig {
+  std::string method;  // disk-cpu, disk-brute, disk-gpu
+  float lod;
+  int dirs;
+  TreeKind tree;
+  CombineMode combine;
+};
+
+std::vector<DiskConfig> diskConfigs(bool quick, bool large, TreeKind primary, bool hasUv) {
+  std::vector<DiskConfig> c;
+  const TreeKind other = primary == TreeKind::Uv ? TreeKind::Spatial : TreeKind::Uv;
+  auto cpu = [&](float lod, int dirs, TreeKind t, CombineMode m) { c.push_back({"disk-cpu", lod, dirs, t, m}); };
+  if (large) {
+    // --quick: lod 0.25 at 100k is timed by the scaling group (the same torus size).
+    for (float lod : quick ? std::vector<float>{0.5f, 1.0f} : std::vector<float>{0.25f, 0.5f, 1.0f})
+      cpu(lod, 16, primary, CombineMode::Multiplicative);
+    if (!quick) {
+      cpu(0.25f, 4, primary, CombineMode::Multiplicative);
+      cpu(0.5f, 4, primary, CombineMode::Multiplicative);
+    }
+    return c;
+  }
+  const std::vector<float> lods = quick ? std::vector<float>{0.1f, 0.25f, 0.5f, 1.0f}
+                                        : std::vector<float>{0.05f, 0.1f, 0.25f, 0.5f, 1.0f, 2.0f};
+  const std::vector<int> dirs = quick ? std::vector<int>{4, 16, 36} : std::vector<int>{4, 9, 16, 36, 64};
+  std::vector<TreeKind> trees{primary};
+  if (!quick && hasUv) trees.push_back(other);
+  for (TreeKind t : trees)
+    for (float lod : lods)
+      for (int n : dirs) cpu(lod, n, t, CombineMode::Multiplicative);
+  if (quick && hasUv) cpu(0.25f, 16, other, CombineMode::Multiplicative);
+  for (CombineMode m : {CombineMode::SumClamp, CombineMode::Exponential}) {
+    if (quick) {
+      cpu(0.25f, 16, primary, m);
+    } else {
+      for (TreeKind t : trees)
+        for (float lod : lods) cpu(lod, 16, t, m);
+    }
+  }
+  for (int n : quick ? std::vector<int>{16} : std::vector<int>{4, 16, 64})
+    c.push_back({"disk-brute", 0.0f, n, primary, CombineMode::Multiplicative});
+  // llvmpipe caps an invocation's loops at 65535 iterations: no GPU below lod 0.1.
+  for (float lod : quick ? std::vector<float>{0.25f, 1.0f} : std::vector<float>{0.1f, 0.25f, 0.5f, 1.0f, 2.0f})
+    for (int n : quick ? std::vector<int>{16} : std::vector<int>{4, 16, 36})
+      c.push_back({"disk-gpu", lod, n, primary, CombineMode::Multiplicative});
+  return c;
+}
+
+void gpuReady(GpuState& gpu, BenchNotes& notes) {
+  if (gpu.tried) return;
+  gpu.tried = true;
+  try {
+    gpu.context = gl::createHeadlessContext(glOptions());
+    notes.glRenderer = gpu.context->info().renderer + " (" + gpu.context->info().version + ")";
+    gpu.pass = std::make_unique<GpuOcclusion>();
+  } catch (const Error& e) {
+    gpu.failure = e.what();
+    notes.add("GPU rows skipped: no OpenGL 4.5 context (" + gpu.failure + ")");
+  }
+}
+
+void addSceneJobs(const SceneSpec& spec, const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes,
+                  const std::shared_ptr<GpuState>& gpu) {
+  auto scene = std::make_shared<OcclusionScene>();
+  scene->name = spec.name;
+  const int repeats = settings.repeats;
+  BenchNotes* notesPtr = &notes;
+  // Ground truth first: everything after it is measured against it.
+  jobs.push_back({"occlusion " + spec.name + ": mesh, disks, trees, Embree ground truth (256 and 1024 rays)",
+                  [scene, spec](ResultsTable&) {
+                    const Mesh mesh = spec.load();
+                    prepareScene(*scene, mesh, mesh.keyframes.empty() ? mesh.positions : mesh.keyframes.at(std::size_t(spec.frame)));
+                    scene->groundTruth = embreeFrame(*scene, 256, 1);
+                    scene->ref1024 = embreeFrame(*scene, 1024, 2);
+                  }});
+  for (int rays : {1, 4, 16, 64, 256}) {
+    jobs.push_back({"occlusion " + spec.name + " embree rays=" + std::to_string(rays), [scene, rays, repeats](ResultsTable& table) {
+                      BenchRow row{.group = "occlusion", .method = "embree", .scene = scene->name,
+                                   .params = "rays=" + std::to_string(rays)};
+                      std::vector<float> ao;
+                      row.ms = medianMs(repeats, [&] { ao = embreeFrame(*scene, rays, 1); }, row.repeats);
+                      const AoError e = aoError(ao, scene->ref1024);
+                      row.error = e.mean;
+                      row.errorP95 = e.p95;
+                      row.errorRef1024 = e.mean;
+                      row.vertices = (long long)scene->disks.size();
+                      row.rays = rays;
+                      table.add(row);
+                    }});
+  }
+  // The trees are known once the mesh is loaded; decide the configurations lazily then.
+  // Here the primary tree is uv when the scene is known to carry UVs (procedural scenes and
+  // the MD2 do; the bunny OBJ has none), which the job checks again.
+  const bool hasUv = spec.base != "bunny";
+  const TreeKind primary = hasUv ? TreeKind::Uv : TreeKind::Spatial;
+  if (!hasUv) notes.add("bunny has no UVs: its disk tree is spatial only (a uv tree falls back to spatial)");
+  for (const DiskConfig& c : diskConfigs(settings.quick, spec.large, primary, hasUv)) {
+    const std::string params = "lod=" + fmt(c.lod) + ";dirs=" + std::to_string(c.dirs) + ";tree=" + treeName(c.tree) +
+                               ";combine=" + combineModeName(c.combine);
+    jobs.push_back({"occlusion " + spec.name + " " + c.method + " " + params,
+                    [scene, c, params, repeats, gpu, notesPtr](ResultsTable& table) {
+                      if (!scene->trees.count(c.tree)) {
+                        notesPtr->add(scene->name + ": no usable UVs, uv tree rows skipped");
+                        return;
+                      }
+                      OcclusionOptions options;
+                      options.lod = c.lod;
+                      options.combine = c.combine;
+                      options.bruteForce = c.method == "disk-brute";
+                      BenchRow row{.group = "occlusion", .method = c.method, .scene = scene->name, .params = params};
+                      std::vector<float> ao;
+                      if (c.method == "disk-gpu") {
+                        gpuReady(*gpu, *notesPtr);
+                        if (!gpu->pass) return;
+                        row.ms = medianMs(repeats, [&] { ao = diskFrameGpu(*scene, *gpu->pass, c.tree, c.dirs, options); }, row.repeats);
+                      } else {
+                        row.ms = medianMs(repeats, [&] { ao = diskFrame(*scene, c.tree, c.dirs, options); }, row.repeats);
+                      }
+                      const AoError e = aoError(ao, scene->groundTruth);
+                      row.error = e.mean;
+                      row.errorP95 = e.p95;
+                      row.errorRef1024 = aoError(ao, scene->ref1024).mean;
+                      row.vertices = (long long)scene->disks.size();
+                      table.add(row);
+                    }});
+  }
+}
+
+}  // namespace
+
+// A torus of about `vertices` vertices (ring : tube = 5 : 3), as bench/occlusion_bench.cpp.
+Mesh benchTorus(int vertices) {
+  const int tube = std::max(3, int(std::sqrt(vertices * 3.0 / 5.0)));
+  Mesh m = makeTorus(std::max(3, vertices / tube), tube);
+  return m;
+}
+
+void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes) {
+  const std::string sydney = bundledPath("meshes/sydney.md2"), bunny = bundledPath("meshes/bunny.obj");
+  std::vector<SceneSpec> specs = {
+      {"torus", "torus", [] { return makeTorus(); }, 0, false},
+      {"shapes", "shapes", [] { return makeShapes(); }, 0, false},
+      {"bunny", "bunny", [bunny] { return loadMesh(bunny); }, 0, false},
+  };
+  for (int frame : {0, 40, 120})
+    specs.push_back({"sydney-f" + std::to_string(frame), "sydney", [sydney] { return loadMesh(sydney); }, frame, false});
+  specs.push_back({"torus-100k", "torus-100k", [] { return benchTorus(100000); }, 0, true});
+  auto gpu = std::make_shared<GpuState>();
+  for (const SceneSpec& s : specs) {
+    if (settings.wants(s.name) || settings.wants(s.base)) addSceneJobs(s, settings, jobs, notes, gpu);
+  }
+}
+
+}  // namespace envlight::cli

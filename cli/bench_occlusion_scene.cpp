@@ -1,0 +1,61 @@
+#include "bench_occlusion_scene.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace envlight::cli {
+
+void prepareScene(OcclusionScene& scene, const Mesh& mesh, const std::vector<glm::vec3>& pose) {
+  scene.mesh = mesh;
+  scene.pose = pose;
+  scene.weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &scene.diskCount);
+  scene.disks = buildDisks(pose, mesh.triangles, scene.weld, scene.diskCount);
+  scene.uvs = diskUvs(scene.disks, mesh.uvs);
+  scene.trees[TreeKind::Spatial] = buildDiskTree(scene.disks, TreeKind::Spatial);
+  if (usableUvs(scene.uvs, scene.disks.size())) scene.trees[TreeKind::Uv] = buildDiskTree(scene.disks, TreeKind::Uv, scene.uvs);
+}
+
+namespace {
+DiskTree refitted(const OcclusionScene& scene, TreeKind kind, DiskSet& disks) {
+  disks = buildDisks(scene.pose, scene.mesh.triangles, scene.weld, scene.diskCount);
+  DiskTree tree = scene.trees.at(kind);
+  refit(tree, disks);
+  return tree;
+}
+}  // namespace
+
+std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs, const OcclusionOptions& options) {
+  DiskSet disks;
+  const DiskTree tree = refitted(scene, kind, disks);
+  return computeOcclusion(disks, tree, makeHemisphereDirections(dirs), options).ao;
+}
+
+std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind, int dirs,
+                                const OcclusionOptions& options) {
+  DiskSet disks;
+  const DiskTree tree = refitted(scene, kind, disks);
+  return pass.compute(disks, tree, makeHemisphereDirections(dirs), options).ao;
+}
+
+std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, std::uint32_t seed) {
+  const RayScene rays(scene.pose, scene.mesh.triangles);
+  const int cells = raysPerVertex >= 16 ? 16 : raysPerVertex >= 4 ? 4 : 1;
+  RayReferenceOptions options;
+  options.raysPerCell = raysPerVertex / cells;
+  options.seed = seed;
+  return traceVisibility(rays, scene.disks.position, scene.disks.normal, makeHemisphereDirections(cells), options).ao;
+}
+
+AoError aoError(const std::vector<float>& ao, const std::vector<float>& reference) {
+  std::vector<double> d(ao.size());
+  for (std::size_t i = 0; i < ao.size(); ++i) d[i] = std::abs(double(ao[i]) - double(reference[i]));
+  AoError e;
+  if (d.empty()) return e;
+  for (double x : d) e.mean += x;
+  e.mean /= double(d.size());
+  std::sort(d.begin(), d.end());
+  e.p95 = d[std::min(d.size() - 1, std::size_t(0.95 * double(d.size())))];
+  return e;
+}
+
+}  // namespace envlight::cli

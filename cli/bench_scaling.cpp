@@ -1,0 +1,50 @@
+// `envlight bench`, scaling group: ms per frame against vertex count (tori of 1k..1M
+// vertices) for the disk tree (lod 0.25, 16 directions), brute force while affordable, and
+// Embree at 64 rays per vertex.
+#include <memory>
+
+#include "bench_occlusion_scene.h"
+#include "bench_plan.h"
+
+namespace envlight::cli {
+
+void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes) {
+  if (!settings.wants("scaling")) return;
+  const int bruteMax = settings.quick ? 3000 : 10000;
+  notes.add("scaling: brute force only up to " + std::to_string(bruteMax) +
+            " vertices (it is quadratic: 10k vertices take ~7 s per frame on 2 cores)");
+  const int repeats = settings.repeats;
+  // --quick stops at 100k: on 2 busy cores the tree takes minutes per frame at 300k and 1M.
+  const std::vector<int> sizes = settings.quick ? std::vector<int>{1000, 3000, 10000, 30000, 100000}
+                                                : std::vector<int>{1000, 3000, 10000, 30000, 100000, 300000, 1000000};
+  if (settings.quick) notes.add("scaling: --quick stops at 100k vertices; the full run (no --quick) goes to 300k and 1M");
+  for (int n : sizes) {
+    auto scene = std::make_shared<OcclusionScene>();
+    scene->name = "torus-" + std::to_string(n);
+    jobs.push_back({"scaling " + scene->name + ": mesh, disks, tree", [scene, n](ResultsTable&) {
+                      const Mesh mesh = benchTorus(n);
+                      prepareScene(*scene, mesh, mesh.positions);
+                    }});
+    auto add = [&](const std::string& method, const std::string& params) {
+      jobs.push_back({"scaling " + scene->name + " " + method + " " + params, [scene, method, params, repeats](ResultsTable& table) {
+                        BenchRow row{.group = "scaling", .method = method, .scene = "torus", .params = params};
+                        OcclusionOptions options;
+                        options.bruteForce = method == "disk-brute";
+                        if (method == "embree") {
+                          row.ms = medianMs(repeats, [&] { embreeFrame(*scene, 64, 1); }, row.repeats);
+                          row.rays = 64;
+                        } else {
+                          row.ms = medianMs(repeats, [&] { diskFrame(*scene, TreeKind::Uv, 16, options); }, row.repeats);
+                        }
+                        row.vertices = (long long)scene->disks.size();
+                        table.add(row);
+                      }});
+    };
+    add("disk-cpu", "lod=0.25;dirs=16;tree=uv;combine=multiply");
+    if (n <= bruteMax) add("disk-brute", "lod=0;dirs=16;tree=uv;combine=multiply");
+    add("embree", "rays=64");
+    jobs.push_back({"scaling " + scene->name + ": release", [scene](ResultsTable&) { *scene = OcclusionScene{}; }});
+  }
+}
+
+}  // namespace envlight::cli

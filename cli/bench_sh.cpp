@@ -1,0 +1,105 @@
+// `envlight bench`, SH group: order 1..8 x window x light extraction on every bundled map,
+// the irradiance error of each model against the brute-force integral of the map
+// (sh::irradianceError, as `envlight bake` measures it) against its bake time.
+#include <filesystem>
+#include <memory>
+
+#include "bench_plan.h"
+#include "environment_input.h"
+#include "envlight/core/data_paths.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/extract.h"
+#include "envlight/sh/project.h"
+#include "envlight/sh/window.h"
+
+namespace envlight::cli {
+
+namespace {
+
+constexpr int kMaxLights = 4;  // "auto" extraction: every qualifying source, up to 4
+constexpr int kNormals = 1024; // as `envlight bake --normals` by default
+constexpr int kQuickNormals = 256;
+
+struct MapState {
+  std::string name, path;
+  ImageRGB image;
+  std::vector<glm::dvec3> normals, reference;
+};
+
+// The window at the width `envlight bake --window` uses (strength 1: W = L + 1; Gaussian
+// 0.01), or the automatic one.
+std::vector<double> windowFor(sh::WindowKind kind, const sh::ShRgb& residual) {
+  if (kind == sh::WindowKind::Auto) return sh::autoWindow(residual).factors;
+  const double strength = kind == sh::WindowKind::None ? 0.0 : kind == sh::WindowKind::Gaussian ? 0.01 : 1.0;
+  return sh::windowFactors(kind, residual.order, strength);
+}
+
+void measure(const MapState& map, int order, bool extract, int repeats, ResultsTable& table) {
+  int runs = 0;
+  ImageRGB residual;
+  std::vector<sh::Light> lights;
+  const double extractMs = medianMs(repeats, [&] {
+    residual = map.image;
+    lights.clear();
+    if (extract) {
+      for (sh::ExtractedLight& l : sh::extractLights(residual, kMaxLights)) lights.push_back(l.light);
+    }
+  }, runs);
+  sh::ShRgb coeffs;
+  const double projectMs = medianMs(repeats, [&] { coeffs = sh::projectLatLong(residual, order); }, runs);
+  for (sh::WindowKind kind : {sh::WindowKind::None, sh::WindowKind::Hann, sh::WindowKind::Lanczos,
+                              sh::WindowKind::Gaussian, sh::WindowKind::Auto}) {
+    sh::LightingModel model;
+    model.residual = coeffs;
+    model.lights = lights;
+    const double windowMs = medianMs(repeats, [&] { model.window = windowFor(kind, coeffs); }, runs);
+    const sh::IrradianceError e = sh::irradianceError(model, map.normals, map.reference);
+    BenchRow row{.group = "sh", .method = "sh", .scene = map.name,
+                 .params = "order=" + std::to_string(order) + ";window=" + std::string(sh::windowKindName(kind)) +
+                           ";lights=" + (extract ? "auto" : "0")};
+    row.ms = extractMs + projectMs + windowMs;
+    row.error = e.meanRelative;
+    row.errorMax = e.maxOfMean;
+    row.coeffs = (order + 1) * (order + 1);
+    row.lights = int(lights.size());
+    row.repeats = runs;
+    table.add(row);
+  }
+}
+
+}  // namespace
+
+void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> maps;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(bundledPath("envmaps"), ec)) {
+    if (entry.path().extension() == ".exr" && settings.wants(entry.path().stem().string())) maps.push_back(entry.path());
+  }
+  std::sort(maps.begin(), maps.end());
+  const int repeats = settings.repeats;
+  const int normals = settings.quick ? kQuickNormals : kNormals;
+  for (const fs::path& path : maps) {
+    auto map = std::make_shared<MapState>();
+    map->name = path.stem().string();
+    map->path = path.string();
+    jobs.push_back({"sh " + map->name + " brute-force reference at " + std::to_string(normals) + " normals",
+                    [map, normals](ResultsTable&) {
+                      map->image = loadEnvironment(map->path).image;
+                      map->normals = sh::fibonacciSphere(normals);
+                      map->reference = sh::bruteForceIrradiance(map->image, map->normals);
+                    }});
+    for (bool extract : {false, true}) {
+      for (int order = 1; order <= 8; ++order) {
+        jobs.push_back({"sh " + map->name + " order=" + std::to_string(order) + ";lights=" + (extract ? "auto" : "0") +
+                            " (5 windows)",
+                        [map, order, extract, repeats](ResultsTable& table) {
+                          if (order > sh::maxSupportedOrder(map->image.width, map->image.height)) return;
+                          measure(*map, order, extract, repeats, table);
+                        }});
+      }
+    }
+  }
+}
+
+}  // namespace envlight::cli

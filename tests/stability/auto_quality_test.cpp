@@ -1,0 +1,88 @@
+// Auto quality (occlusion/auto_quality.h): the choice meets the tolerance when anything
+// does, is the cheapest measured candidate that does, and falls back to the most accurate.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "envlight/core/error.h"
+#include "envlight/occlusion/auto_quality.h"
+#include "envlight/occlusion/scenes.h"
+#include "envlight/sh/extract.h"
+
+namespace envlight {
+namespace {
+
+TEST(AutoQuality, ParsesPercentAndFraction) {
+  EXPECT_DOUBLE_EQ(parseQualityTolerance("2%"), 0.02);
+  EXPECT_DOUBLE_EQ(parseQualityTolerance("0.05"), 0.05);
+  for (const char* bad : {"0", "150%", "abc", "-1%", ""}) {
+    try {
+      parseQualityTolerance(bad);
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Usage) << bad;
+      EXPECT_EQ(e.subject(), "--quality");
+    }
+  }
+}
+
+// A plane occludes nothing at any setting: every candidate meets, the cheapest is chosen.
+TEST(AutoQuality, PlaneTakesTheCheapestCandidate) {
+  const Mesh plane = makePlane(24, 2.0f);
+  const OcclusionQualityChoice c = chooseOcclusionQuality(plane, plane.positions, 0.01);
+  ASSERT_TRUE(c.met);
+  EXPECT_LE(c.meanError, 1e-3);
+  double cheapest = INFINITY;
+  for (const OcclusionCandidate& k : c.candidates) cheapest = std::min(cheapest, k.ms);
+  EXPECT_EQ(c.ms, cheapest);
+  EXPECT_EQ(c.receivers, 256u);
+}
+
+// The torus: a loose tolerance is met by a cheap setting; an impossible one is not met
+// and keeps the most accurate candidate; finer settings measure smaller errors.
+TEST(AutoQuality, TorusMeetsOrKeepsTheMostAccurate) {
+  const Mesh torus = makeTorus();
+  const OcclusionQualityChoice loose = chooseOcclusionQuality(torus, torus.positions, 0.05);
+  ASSERT_TRUE(loose.met);
+  EXPECT_LE(loose.meanError, 0.05);
+  for (const OcclusionCandidate& k : loose.candidates) {
+    if (k.meanError <= 0.05) {
+      EXPECT_GE(k.ms, loose.ms);
+    }
+  }
+  const OcclusionQualityChoice tight = chooseOcclusionQuality(torus, torus.positions, 1e-6);
+  EXPECT_FALSE(tight.met);
+  double best = INFINITY;
+  const OcclusionCandidate* coarse = nullptr;
+  const OcclusionCandidate* fine = nullptr;
+  for (const OcclusionCandidate& k : tight.candidates) {
+    best = std::min(best, k.meanError);
+    if (k.lod == 1.0f && k.directions == 4) coarse = &k;
+    if (k.lod == 0.1f && k.directions == 36) fine = &k;
+  }
+  EXPECT_EQ(tight.meanError, best);
+  ASSERT_TRUE(coarse && fine);
+  EXPECT_LT(fine->meanError, coarse->meanError);
+}
+
+// A constant map needs order 0 and no light; a sun needs an extracted light at 1 %.
+TEST(AutoQuality, ShOrderAndLightsFollowTheMap) {
+  const ImageRGB constant(64, 32, glm::vec3(0.5f));
+  const ShQualityChoice flat = chooseShQuality(constant, 0.01);
+  EXPECT_TRUE(flat.met);
+  EXPECT_EQ(flat.order, 0);
+  EXPECT_EQ(flat.extractedLights, 0);
+  EXPECT_LT(flat.error.meanRelative, 1e-4);  // float pixels: 2.6e-6 measured
+
+  ImageRGB sun(128, 64, glm::vec3(1.0f));
+  sun.at(30, 12) = glm::vec3(2e5f);
+  const ShQualityChoice lit = chooseShQuality(sun, 0.01);
+  EXPECT_TRUE(lit.met);
+  EXPECT_GE(lit.extractedLights, 1);
+  EXPECT_LE(lit.error.meanRelative, 0.01);
+  EXPECT_LE(lit.error.maxOfMean, 0.05);
+}
+
+}  // namespace
+}  // namespace envlight
