@@ -17,6 +17,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Dependencies)
 include(EmbedFiles)
+include(Sanitizers)
 
 # Where the bundled data lives; the executables fall back to it when run from the build tree.
 set(ENVLIGHT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

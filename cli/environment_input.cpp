@@ -1,6 +1,7 @@
 #include "environment_input.h"
 
 #include <cmath>
+#include <cstdio>
 #include <regex>
 
 #include "envlight/core/cubemap.h"
@@ -85,6 +86,15 @@ void parseSize(const std::string& text, const std::string& option, int& width, i
   height = std::stoi(m[2]);
   if (width < 1 || height < 1 || width > 16384 || height > 16384) {
     throwUsageError(option, "'" + text + "': width and height must be 1 to 16384");
+  }
+  // The render holds about 16 bytes per pixel on the CPU (linear RGB float and the 8-bit
+  // output) plus the GL framebuffer: cap the count as loadImage caps inputs.
+  const std::size_t pixels = std::size_t(width) * std::size_t(height);
+  if (pixels > kMaxImagePixels) {
+    char need[32];
+    std::snprintf(need, sizeof need, "%.1f", double(pixels) * 16.0 / double(1 << 30));
+    throwUsageError(option, "'" + text + "' is " + std::to_string(pixels) + " pixels, needing about " + need +
+                                " GiB; the limit is " + std::to_string(kMaxImagePixels) + " (16384x8192)");
   }
 }
 

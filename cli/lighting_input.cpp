@@ -27,7 +27,15 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model, std:
     if (!extracted.empty()) {
       notes.push_back(request.env + ": " + std::to_string(extracted.size()) + " bright sources extracted as lights");
     }
-    model.residual = sh::projectLatLong(env.image, std::min(request.order, sh::maxSupportedOrder(env.image.width, env.image.height)));
+    // A map too small for the order is projected at the highest order it supports, and
+    // the user is told (bake, where the order is the product, makes this an error).
+    const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
+    if (request.order > supported) {
+      notes.push_back(request.env + ": a " + std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
+                      " map supports SH order " + std::to_string(supported) + " at most; projected at order " +
+                      std::to_string(supported) + ", not " + std::to_string(request.order));
+    }
+    model.residual = sh::projectLatLong(env.image, std::min(request.order, supported));
     lit = true;
   }
   if (!request.lights.empty()) {

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
@@ -36,12 +39,74 @@ void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDes
   file.commit();
 }
 
+[[noreturn]] void throwTooLarge(const std::string& path, std::int64_t width, std::int64_t height) {
+  // What loading it would take: the RGB float image (the file's other channels are never
+  // held in memory, see loadImage).
+  const double gib = double(width) * double(height) * sizeof(glm::vec3) / double(1 << 30);
+  char need[32];
+  std::snprintf(need, sizeof need, "%.1f", gib);
+  throwInputError(path, "image is " + std::to_string(width) + "x" + std::to_string(height) + ", needing " + need +
+                            " GiB; the limit is " + std::to_string(kMaxImagePixels) + " pixels (16384x8192)");
+}
+
+// OpenEXR 3.1 allocates (and clears) whatever size a header attribute declares before
+// reading it, so a 100-byte file declaring a 2 GB string takes seconds and gigabytes.
+// The attribute sizes are checked against the file first: name\0 type\0 int32 size
+// (little-endian, as OpenEXR writes) then the value; a header ends with an empty name.
+// Anything else odd is left to OpenEXR to report.
+void checkExrHeader(const std::string& path, std::uintmax_t fileSize) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), sizeof head)) return;
+  if (head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 || head[3] != 0x01) return;  // not OpenEXR
+  const bool multipart = (head[5] & 0x10) != 0;  // version flag bit 12
+  auto readName = [&](std::string& s) {
+    s.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (s.size() >= 255) return false;
+      s += c;
+    }
+    return false;
+  };
+  for (int header = 0; header < 1000; ++header) {
+    for (int attribute = 0; attribute < 10000; ++attribute) {
+      std::string name, type;
+      if (!readName(name)) return;
+      if (name.empty()) break;  // the end of this header
+      unsigned char bytes[4];
+      if (!readName(type) || !in.read(reinterpret_cast<char*>(bytes), 4)) return;
+      const std::int64_t size = std::int32_t(std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 |
+                                             std::uint32_t(bytes[2]) << 16 | std::uint32_t(bytes[3]) << 24);
+      const std::int64_t left = std::int64_t(fileSize) - std::int64_t(in.tellg());
+      if (size < 0 || size > left) {
+        throwInputError(path, "OpenEXR header attribute '" + name + "' declares " + std::to_string(size) +
+                                  " bytes, more than the file's " + std::to_string(fileSize) + " bytes hold");
+      }
+      if (name == "dataWindow" && type == "box2i" && size == 16) {
+        // OpenEXR sizes its chunk table from this before reading any pixel: refuse a
+        // huge declared image here, with the same message as below.
+        std::int32_t box[4];
+        if (!in.read(reinterpret_cast<char*>(box), sizeof box)) return;
+        const std::int64_t w = std::int64_t(box[2]) - box[0] + 1, h = std::int64_t(box[3]) - box[1] + 1;
+        if (w > 0 && h > 0 && double(w) * double(h) > double(kMaxImagePixels)) throwTooLarge(path, w, h);
+        continue;
+      }
+      in.seekg(size, std::ios::cur);
+    }
+    if (!multipart || in.peek() == 0 || in.peek() == EOF) return;
+  }
+}
+
 }  // namespace
 
 LoadedImage loadImage(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throwInputError(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throwInputError(path, "is a folder, not an image");
+  const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
+  if (!ec && fileSize == 0) throwInputError(path, "file is empty");
+  if (!ec) checkExrHeader(path, fileSize);
 
   auto in = OIIO::ImageInput::open(path);
   if (!in) throwInputError(path, "cannot read image: " + oiioError(nullptr));
@@ -50,21 +115,23 @@ LoadedImage loadImage(const std::string& path) {
     throwInputError(path, "image has no pixels (" + std::to_string(spec.width) + "x" +
                               std::to_string(spec.height) + ")");
   }
+  if (spec.depth > 1) throwInputError(path, "is a volume image (depth " + std::to_string(spec.depth) + "), not a map");
   const std::size_t pixelCount = std::size_t(spec.width) * std::size_t(spec.height);
-  if (pixelCount > kMaxImagePixels || spec.depth > 1) {
-    const double gib = double(pixelCount) * spec.nchannels * sizeof(float) / (1 << 30);
-    throwInputError(path, "image is " + std::to_string(spec.width) + "x" +
-                              std::to_string(spec.height) + ", needing " + std::to_string(gib) +
-                              " GiB; the limit is " + std::to_string(kMaxImagePixels) + " pixels");
-  }
+  if (pixelCount > kMaxImagePixels) throwTooLarge(path, spec.width, spec.height);
 
+  // Decode straight into the RGB image (3 or more channels: the first three; 1 or 2:
+  // the first, replicated), so the peak memory is the image plus at most one channel,
+  // not the image twice.
   const int channels = spec.nchannels;
-  std::vector<float> data(pixelCount * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data())) {
+  const int used = channels >= 3 ? 3 : 1;
+  LoadedImage result;
+  result.image = ImageRGB(spec.width, spec.height);
+  std::vector<float> grey(used == 1 ? pixelCount : 0);
+  float* target = used == 3 ? &result.image.pixels[0].x : grey.data();
+  if (!in->read_image(0, 0, 0, used, OIIO::TypeDesc::FLOAT, target)) {
     throwInputError(path, "cannot decode pixels: " + oiioError(in.get()));
   }
 
-  LoadedImage result;
   result.format = in->format_name();
   const std::string colorSpace = spec.get_string_attribute("oiio:ColorSpace");
   const bool integer = spec.format.basetype == OIIO::TypeDesc::UINT8 ||
@@ -79,12 +146,10 @@ LoadedImage loadImage(const std::string& path) {
   }
   in->close();
 
-  result.image = ImageRGB(spec.width, spec.height);
   for (std::size_t p = 0; p < pixelCount; ++p) {
-    const float* px = &data[p * channels];
-    glm::vec3 c = channels >= 3 ? glm::vec3(px[0], px[1], px[2]) : glm::vec3(px[0]);
+    glm::vec3& c = result.image.pixels[p];
+    if (used == 1) c = glm::vec3(grey[p]);
     if (result.wasDisplayEncoded) c = {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)};
-    result.image.pixels[p] = c;
   }
   return result;
 }

@@ -3,6 +3,7 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -125,6 +126,13 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay display, const std::string& bac
 }  // namespace
 
 std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) {
+  // ENVLIGHT_GL_DISABLE=1 makes every context fail as on a machine without a GL driver,
+  // so the no-GL paths (errors, the CPU fallback of `envlight occlusion --backend gpu`)
+  // are tested on machines that do have one.
+  if (const char* off = std::getenv("ENVLIGHT_GL_DISABLE"); off && std::strcmp(off, "1") == 0) {
+    throwRuntimeError("OpenGL", "cannot create a headless OpenGL " + std::to_string(options.major) + "." +
+                                    std::to_string(options.minor) + " context: disabled by ENVLIGHT_GL_DISABLE=1");
+  }
   std::string why;
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {

@@ -35,11 +35,13 @@ struct Soup {
   bool hasUvs = true;
 };
 
-void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Soup& soup) {
+void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Soup& soup,
+                const std::string& path) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   aiMatrix3x3 normalTransform(transform);
   normalTransform.Inverse().Transpose();
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
+    if (node->mMeshes[m] >= scene->mNumMeshes) throwInputError(path, "a node references a mesh that does not exist");
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     soup.hasNormals = soup.hasNormals && mesh->HasNormals();
@@ -49,7 +51,11 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
       for (unsigned c = 0; c < 3; ++c) {
         const unsigned v = face.mIndices[c];
-        if (v >= mesh->mNumVertices) continue;
+        // Skipping one corner would shift every later triangle; the file is wrong.
+        if (v >= mesh->mNumVertices) {
+          throwInputError(path, "face " + std::to_string(f) + " indexes vertex " + std::to_string(v) + " of " +
+                                    std::to_string(mesh->mNumVertices));
+        }
         Corner corner{};
         const aiVector3D p = transform * mesh->mVertices[v];
         corner.position = {p.x, p.y, p.z};
@@ -64,21 +70,38 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
       }
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], transform, soup);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], transform, soup, path);
 }
 
 Soup importSoup(const std::string& path, int md2Keyframe) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   if (md2Keyframe >= 0) importer.SetPropertyInteger(AI_CONFIG_IMPORT_MD2_KEYFRAME, md2Keyframe);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (scene && scene->mRootNode) {
+    // assimp 5.2 aborts the process (ai_assert in TriangulateProcess) when a loader flags
+    // polygons a mesh does not have, as its PLY reader does on some broken files (found
+    // by fuzz_mesh, with faces of no indices): set every mesh's primitive types from its
+    // faces, refusing empty faces, then triangulate.
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      aiMesh* mesh = scene->mMeshes[m];
+      unsigned types = 0;
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        const unsigned n = mesh->mFaces[f].mNumIndices;
+        if (n == 0) throwInputError(path, "face " + std::to_string(f) + " has no vertex indices");
+        types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                          : aiPrimitiveType_POLYGON;
+      }
+      mesh->mPrimitiveTypes = types;
+    }
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_SortByPType);
+  }
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     std::string why = importer.GetErrorString();
     throwInputError(path, "cannot read mesh: " + (why.empty() ? std::string("invalid file") : why));
   }
   Soup soup;
-  appendNode(scene, scene->mRootNode, aiMatrix4x4(), soup);
+  appendNode(scene, scene->mRootNode, aiMatrix4x4(), soup, path);
   if (soup.corners.empty()) throwInputError(path, "file has no triangles");
   return soup;
 }
@@ -108,14 +131,29 @@ std::string lowerExtension(const std::string& path) {
 
 bool isMd2(const std::string& path) { return lowerExtension(path) == ".md2"; }
 
+bool startsWith(const std::string& path, const std::string& magic) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(magic.size(), '\0');
+  return in.read(head.data(), std::streamsize(head.size())) && head == magic;
+}
+
 // assimp's PLY reader trusts the header's element counts (a declared 10^11 vertices
-// makes it loop for many minutes), so the header is checked first: every element takes
-// at least one byte, so no count may exceed the file's size.
+// makes it loop for many minutes) and loops forever on some headers without elements,
+// so the header is checked first: it must end with an exact `end_header` line and
+// declare vertex and face elements, and, as every element takes at least one byte, no
+// count may exceed the file's size.
 void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
+  bool vertices = false, faces = false;
   for (int lineNo = 1; lineNo <= 1000 && std::getline(in, line); ++lineNo) {
-    if (line.rfind("end_header", 0) == 0) return;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "end_header") {
+      if (!vertices || !faces) {
+        throwInputError(path, std::string("PLY header declares no ") + (vertices ? "face" : "vertex") + " element");
+      }
+      return;
+    }
     if (line.rfind("element ", 0) != 0) continue;
     std::istringstream fields(line.substr(8));
     std::string name, count;
@@ -126,18 +164,23 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
       throwInputError(path, "PLY header line " + std::to_string(lineNo) + " declares '" + count + "' " + name +
                                 " elements, more than the file's " + std::to_string(fileSize) + " bytes can hold");
     }
+    vertices = vertices || name == "vertex";
+    faces = faces || name == "face";
   }
-  throwInputError(path, "PLY header has no end_header within 1000 lines");
+  throwInputError(path, "PLY header has no end_header line within 1000 lines");
 }
 
 }  // namespace
 
 Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throwInputError(path, "is a folder, not a mesh file");
   if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (size == 0) throwInputError(path, "file is empty");
-  if (lowerExtension(path) == ".ply") checkPlyHeader(path, size);
+  // By content too: assimp falls back to sniffing, so PLY bytes under another extension
+  // still reach its PLY reader.
+  if (lowerExtension(path) == ".ply" || startsWith(path, "ply")) checkPlyHeader(path, size);
 
   std::vector<Soup> frames;
   if (isMd2(path)) {

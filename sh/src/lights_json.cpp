@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <cstring>
 #include <set>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -20,10 +22,10 @@ using Json = nlohmann::json;
 
 class Reader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  Reader(std::string source, const detail::JsonLines* lines) : source_(std::move(source)), lines_(lines) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throwInputError(source_, "field '" + field + "': " + what);
+    throwInputError(source_, detail::fieldMessage(lines_, field, what));
   }
 
   double number(const Json& j, const std::string& field, double lo, double hi) const {
@@ -55,6 +57,7 @@ class Reader {
     return buf;
   }
   std::string source_;
+  const detail::JsonLines* lines_;
 };
 
 constexpr double kHuge = 1e30;  // bound on positions and powers: finite and sane
@@ -125,18 +128,100 @@ Light parseLight(const Json& j, const std::string& at, const Reader& r) {
 namespace detail {
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& source) {
+  auto lineAt = [&](std::size_t byte) {
+    const std::size_t upto = std::min<std::size_t>(byte, text.size());
+    return std::to_string(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(upto), '\n'));
+  };
+  // nlohmann::json stops at a NUL byte as at the end of the text: what follows it would
+  // be silently ignored.
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throwInputError(source, "line " + lineAt(nul) + ": malformed JSON (a NUL byte at offset " + std::to_string(nul) + ")");
+  }
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
     // e.byte is the offset of the error: turn it into a line number for the message.
-    const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
-    const auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(upto), '\n');
-    throwInputError(source, "line " + std::to_string(line) + ": malformed JSON (" + e.what() + ")");
+    throwInputError(source, "line " + lineAt(e.byte) + ": malformed JSON (" + e.what() + ")");
+  } catch (const Json::exception& e) {
+    // A number too large for a double (1e999) is out_of_range, with no offset: the
+    // message quotes the token, so find it for the line.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    const std::size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
+    throwInputError(source, (at == std::string::npos ? "" : "line " + lineAt(at) + ": ") + "invalid JSON (" + what + ")");
   }
 }
 
-Light lightFromJson(const nlohmann::json& j, const std::string& at, const std::string& source) {
-  return parseLight(j, at, Reader(source));
+JsonLines::JsonLines(const std::string& text) {
+  // A scan of text that nlohmann::json has already accepted: track the container path,
+  // note the line where each value starts.
+  struct Frame {
+    bool object;
+    std::string key;
+    int index;
+  };
+  std::vector<Frame> stack;
+  bool expectKey = false;
+  int line = 1;
+  auto pointer = [&] {
+    std::string p;
+    for (const Frame& f : stack) p += "/" + (f.object ? f.key : std::to_string(f.index));
+    return p;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == ',') {
+      if (!stack.empty() && !stack.back().object) ++stack.back().index;
+      expectKey = !stack.empty() && stack.back().object;
+    } else if (c == '}' || c == ']') {
+      if (!stack.empty()) stack.pop_back();
+    } else if (c == '"') {
+      std::string s;
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\' && i + 1 < text.size()) ++i;
+        s += text[i];
+      }
+      if (expectKey && !stack.empty()) {  // (checks cost nothing and keep odd text safe)
+        stack.back().key = s;
+        expectKey = false;
+      } else {
+        lines_.emplace(pointer(), line);
+      }
+    } else if (c == '{' || c == '[' || c == '-' || c == 't' || c == 'f' || c == 'n' || (c >= '0' && c <= '9')) {
+      lines_.emplace(pointer(), line);
+      if (c == '{' || c == '[') {
+        stack.push_back({c == '{', "", 0});
+        expectKey = c == '{';
+      } else {
+        while (i + 1 < text.size() && std::strchr(",]} \t\r\n", text[i + 1]) == nullptr) ++i;
+      }
+    }
+  }
+}
+
+int JsonLines::lineOf(const std::string& field) const {
+  std::string p = "/";
+  for (char c : field) {
+    if (c == '[' || c == '.') p += '/';
+    else if (c != ']') p += c;
+  }
+  for (;;) {
+    if (const auto it = lines_.find(p == "/" ? "" : p); it != lines_.end()) return it->second;
+    if (p.empty() || p == "/") return 0;
+    p.resize(p.rfind('/'));
+  }
+}
+
+std::string fieldMessage(const JsonLines* lines, const std::string& field, const std::string& what) {
+  const int line = lines ? lines->lineOf(field) : 0;
+  return (line > 0 ? "line " + std::to_string(line) + ": " : std::string()) + "field '" + field + "': " + what;
+}
+
+Light lightFromJson(const nlohmann::json& j, const std::string& at, const std::string& source,
+                    const JsonLines* lines) {
+  return parseLight(j, at, Reader(source, lines));
 }
 
 nlohmann::json lightToJson(const Light& light) {
@@ -172,7 +257,8 @@ nlohmann::json lightToJson(const Light& light) {
 
 std::vector<Light> parseLightsJson(const std::string& text, const std::string& source, glm::dvec3& probe) {
   const Json j = detail::parseJsonText(text, source);
-  const Reader r(source);
+  const detail::JsonLines lines(text);
+  const Reader r(source, &lines);
   const Json* list = &j;
   probe = glm::dvec3(0.0);
   if (j.is_object()) {

@@ -3,6 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
 #include "envlight/sh/basis.h"
@@ -20,8 +23,19 @@ Json rgbArray(const ShRgb& sh) {
   return a;
 }
 
+// The line table of the file being read, for messages (one read per thread at a time).
+thread_local const detail::JsonLines* t_lines = nullptr;
+
 [[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& what) {
-  throwInputError(source, "field '" + field + "': " + what);
+  throwInputError(source, detail::fieldMessage(t_lines, field, what));
+}
+
+// Coefficients and positions within +-1e30 (the bound lights.json puts on positions and
+// powers): sums of a few dozen such terms stay finite, so evaluation never gives Inf.
+double finiteNumber(const Json& x, const std::string& source, const std::string& field) {
+  const double v = x.get<double>();
+  if (!(std::abs(v) <= 1e30)) fail(source, field, "must be a finite number within +-1e30");
+  return v;
 }
 
 const Json& field(const Json& parent, const char* name, const std::string& source) {
@@ -40,7 +54,9 @@ ShRgb coefficientsFrom(const Json& a, int order, const std::string& name, const 
     if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number()) {
       fail(source, name + "[" + std::to_string(k) + "]", "is not [r, g, b]");
     }
-    sh.coeffs[k] = {c[0].get<double>(), c[1].get<double>(), c[2].get<double>()};
+    const std::string at = name + "[" + std::to_string(k) + "]";
+    sh.coeffs[k] = {finiteNumber(c[0], source, at + "[0]"), finiteNumber(c[1], source, at + "[1]"),
+                    finiteNumber(c[2], source, at + "[2]")};
   }
   return sh;
 }
@@ -113,11 +129,17 @@ std::string toShJson(const ShFile& file) {
 
 ShFile readShJson(const std::string& text, const std::string& source) {
   const Json j = detail::parseJsonText(text, source);
+  const detail::JsonLines lines(text);
+  struct Scope {  // the line table for fail(), for this read only
+    explicit Scope(const detail::JsonLines* l) { t_lines = l; }
+    ~Scope() { t_lines = nullptr; }
+  } scope(&lines);
   if (!j.is_object() || field(j, "format", source) != "envlight-sh") {
     fail(source, "format", "is not \"envlight-sh\"");
   }
   const Json& order = field(j, "order", source);
-  if (!order.is_number_integer() || order.get<int>() < 0 || order.get<int>() > kMaxOrder) {
+  // As int64: get<int>() would wrap 4294967298 to 2.
+  if (!order.is_number_integer() || order.get<std::int64_t>() < 0 || order.get<std::int64_t>() > kMaxOrder) {
     fail(source, "order", "must be an integer 0.." + std::to_string(kMaxOrder));
   }
   ShFile file;
@@ -130,7 +152,8 @@ ShFile readShJson(const std::string& text, const std::string& source) {
     const Json& lights = j["lights"];
     if (!lights.is_array()) fail(source, "lights", "must be an array");
     for (std::size_t i = 0; i < lights.size(); ++i) {
-      file.model.lights.push_back(detail::lightFromJson(lights[i], "lights[" + std::to_string(i) + "]", source));
+      file.model.lights.push_back(
+          detail::lightFromJson(lights[i], "lights[" + std::to_string(i) + "]", source, &lines));
     }
   }
   if (j.contains("probe_position")) {
@@ -138,7 +161,17 @@ ShFile readShJson(const std::string& text, const std::string& source) {
     if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
       fail(source, "probe_position", "must be [x, y, z]");
     }
-    file.model.probe = {p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    file.model.probe = {finiteNumber(p[0], source, "probe_position[0]"), finiteNumber(p[1], source, "probe_position[1]"),
+                        finiteNumber(p[2], source, "probe_position[2]")};
+  }
+  // The checks lights.json makes: a light the probe sits inside (or on) has no finite
+  // radiance at the probe.
+  for (std::size_t i = 0; i < file.model.lights.size(); ++i) {
+    const Light& light = file.model.lights[i];
+    const double d = glm::length(light.position - file.model.probe);
+    const std::string at = "lights[" + std::to_string(i) + "]";
+    if (light.positioned && light.type == LightType::Sphere && d <= light.radius) fail(source, at, "the probe position is inside the sphere light");
+    if (light.positioned && light.type != LightType::Sphere && d == 0.0) fail(source, at + ".position", "is the probe position itself");
   }
   return file;  // residual_coefficients are stored windowed: no window to apply again
 }

@@ -1,0 +1,26 @@
+// Mesh loading (assimp + envlight's checks, welding and validation). The first byte
+// picks the format by extension; the rest is the file. A load either gives a mesh that
+// passes validateMesh or throws envlight::Error(Input).
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "envlight/core/error.h"
+#include "envlight/occlusion/mesh.h"
+#include "envlight/occlusion/mesh_io.h"
+#include "fuzz_temp_file.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  // The formats the README promises plus OFF and STL (simple, common).
+  static const char* const kExtensions[] = {".obj", ".ply", ".md2", ".off", ".stl", ".gltf"};
+  const std::string ext = kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
+  const std::string path = envlight::fuzz::writeFuzzFile(data + 1, size - 1, ext);
+  try {
+    const envlight::Mesh mesh = envlight::loadMesh(path);
+    envlight::validateMesh(mesh, path);  // must not throw on what loadMesh returned
+  } catch (const envlight::Error& e) {
+    if (e.kind() != envlight::ErrorKind::Input) std::abort();
+  }
+  return 0;
+}
