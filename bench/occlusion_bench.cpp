@@ -18,6 +18,13 @@ Mesh torusOf(int vertices) {
   return makeTorus(std::max(3, vertices / tube), tube);
 }
 
+// Arg 1: the coverage kernel (0 subcells, 1 cap, 2 adaptive). The counters are the
+// profile of the cost: occluders per receiver, cells each touches, and the share of
+// those cells measured on 25 sub-cells.
+CoverageKernel kernelArg(std::int64_t k) {
+  return k == 0 ? CoverageKernel::SubCells : k == 1 ? CoverageKernel::Cap : CoverageKernel::Adaptive;
+}
+
 void run(benchmark::State& state, bool brute) {
   const Mesh mesh = torusOf(int(state.range(0)));
   const DiskSet disks = buildDisks(mesh.positions, mesh.triangles);
@@ -25,16 +32,28 @@ void run(benchmark::State& state, bool brute) {
   const HemisphereDirections dirs = makeHemisphereDirections(16);
   OcclusionOptions options;
   options.bruteForce = brute;
-  for (auto _ : state) benchmark::DoNotOptimize(computeOcclusion(disks, tree, dirs, options));
+  options.kernel = kernelArg(state.range(1));
+  OcclusionResult last;
+  for (auto _ : state) {
+    last = computeOcclusion(disks, tree, dirs, options);
+    benchmark::DoNotOptimize(last.ao.data());
+  }
   state.SetItemsProcessed(state.iterations() * std::int64_t(disks.size()));  // receivers per second
+  state.SetLabel(coverageKernelName(options.kernel));
   state.counters["vertices"] = double(disks.size());
+  state.counters["occluders/rcv"] = double(last.nodesVisited) / double(disks.size());
+  state.counters["cells/occluder"] = double(last.cellsTouched) / double(std::max<std::uint64_t>(last.nodesVisited, 1));
+  state.counters["subcell_share"] = double(last.subCellCells) / double(std::max<std::uint64_t>(last.cellsTouched, 1));
 }
 
 void BM_OcclusionTree(benchmark::State& state) { run(state, false); }
 void BM_OcclusionBrute(benchmark::State& state) { run(state, true); }
 
-BENCHMARK(BM_OcclusionTree)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_OcclusionBrute)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OcclusionTree)
+    ->ArgsProduct({{1000, 10000, 100000}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_OcclusionBrute)->ArgsProduct({{1000, 10000}, {0, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
@@ -120,6 +139,7 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull) {
   GpuFrameOptions options;
   options.lighting = &sky;
   options.profile = state.range(0) != 0;
+  options.occlusion.kernel = kernelArg(state.range(1));
   GpuFramePipeline pipeline(mesh, options);
   const glm::mat4 camera = cameraFor(mesh);
   double t = 0.0;
@@ -134,6 +154,7 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull) {
     receivers = pipeline.receiverCount();
   }
   const double n = double(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  state.SetLabel(coverageKernelName(options.occlusion.kernel));
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["vertices"] = double(pipeline.vertexCount());
   state.counters["receivers"] = double(receivers);
@@ -160,12 +181,13 @@ const Mesh& sceneNamed(const std::string& name) {
   return cache.emplace(name, std::move(m)).first->second;
 }
 
-// Arg 1: profile (glFinish between passes, per-pass wall times; on llvmpipe the frame
+// Arg 0: profile (glFinish between passes, per-pass wall times; on llvmpipe the frame
 // time is the same either way, as the work runs at the first synchronisation). Run with
-// --benchmark_min_time=0.01: a frame on llvmpipe takes seconds.
+// --benchmark_min_time=0.01: a frame on llvmpipe takes seconds. Arg 1: the kernel, as for
+// BM_OcclusionTree.
 #define ENVLIGHT_FRAME_BENCH(label, scene, cull)                                                     \
   void BM_Frame_##label(benchmark::State& state) { runPipeline(state, sceneNamed(scene), cull); } \
-  BENCHMARK(BM_Frame_##label)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
+  BENCHMARK(BM_Frame_##label)->ArgsProduct({{1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()
 
 ENVLIGHT_FRAME_BENCH(Torus, "torus", false);
 ENVLIGHT_FRAME_BENCH(TwistingTorus, "twisting-torus", false);
@@ -176,6 +198,6 @@ ENVLIGHT_FRAME_BENCH(Torus10k, "10k", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_NoCull, "10k+wall", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_Cull, "10k+wall", true);
 void BM_Frame_Torus100k(benchmark::State& state) { runPipeline(state, sceneNamed("100k"), false); }
-BENCHMARK(BM_Frame_Torus100k)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Frame_Torus100k)->ArgsProduct({{1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -27,6 +27,7 @@ envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/deform.comp.glsl
   shaders/disks.comp.glsl
   shaders/refit.comp.glsl
+  shaders/node_ao.comp.glsl
   shaders/depth.vert.glsl
   shaders/depth.frag.glsl
   shaders/cull.comp.glsl

@@ -5,7 +5,9 @@
 // occlusion/src/occlusion.cpp, line for line (tests hold the two equal). One invocation
 // per receiver disk: every disk, or (useReceiverList) the visible disks of the
 // image-space culling pass (paper, sec. 4) through an indirect dispatch. The disks and
-// nodes are read where the frame pipeline's disk and refit passes left them.
+// nodes are read where the frame pipeline's disk and refit passes left them. The cell
+// coverage is one of occlusion.h's CoverageKernel (coverageKernel); Bunnell's combine
+// is two dispatches of this pass, the second with weightByAo.
 layout(local_size_x = 64) in;
 
 struct Node {
@@ -32,6 +34,12 @@ layout(std430, binding = 9) buffer Stats { uint nodesVisited; };
 // (light_cap.glsl) are queried in the same traversal as the cells: the occluders a
 // receiver sees do not depend on the direction.
 layout(std430, binding = 14) buffer LightVisibility { float lightVisibility[]; };
+// Per cell (sub_cells.h): x the cell's own cap radius, y its solid angle, z / w cos / sin
+// of its bound (cellDirBound.w), for the cheap kernels and the cull.
+layout(std430, binding = 15) readonly buffer CellCaps { vec4 cellCap[]; };
+// Bunnell's second pass (weightByAo): each node's first-pass AO (node_ao.comp.glsl); the
+// cells' coverages are weighted by it, the lights' are not (occlusion.h).
+layout(std430, binding = 16) readonly buffer NodeAo { float nodeAo[]; };
 
 uniform uint receiverCount;
 uniform uint nodeCount;
@@ -40,41 +48,65 @@ uniform float lod;
 uniform float minCoherence;
 uniform uint combineMode;  // 0 multiply, 1 sum, 2 exp
 uniform bool useReceiverList;
+uniform bool weightByAo;
+uniform uint coverageKernel;  // 0 subcells, 1 cap, 2 adaptive (occlusion.h's CoverageKernel)
 
 const float PI = 3.14159265358979323846;
 
+// kernel.h: Mesa's acos and asin are polynomials good to ~1e-4, its atan to ~1e-6; the
+// CPU's are exact to an ulp. Taken from atan, the GPU follows the CPU to ~1e-6.
+float acosAccurate(float x) { return 2.0 * atan(sqrt(max(0.0, 1.0 - x)), sqrt(max(0.0, 1.0 + x))); }
+float asinAccurate(float x) { return atan(x, sqrt(max(0.0, (1.0 - x) * (1.0 + x)))); }
+
 float circularSegmentFraction(float x) {
   x = clamp(x, -1.0, 1.0);
-  return (acos(x) - x * sqrt(max(0.0, 1.0 - x * x))) / PI;
+  return (acosAccurate(x) - x * sqrt(max(0.0, 1.0 - x * x))) / PI;
 }
 
-// kernel.h's piecewise form: segment, planar lens, or the closed form for large caps.
+
+// kernel.h's piecewise form with its linear hand-overs (planarLens, capPairClosedForm).
+float planarLens(float a1, float a2, float g, float small, float smallCap) {
+  float x1 = clamp((g * g + a1 * a1 - a2 * a2) / (2.0 * g * a1), -1.0, 1.0);
+  float x2 = clamp((g * g + a2 * a2 - a1 * a1) / (2.0 * g * a2), -1.0, 1.0);
+  float k = max(0.0, (-g + a1 + a2) * (g + a1 - a2) * (g - a1 + a2) * (g + a1 + a2));
+  float lens = a1 * a1 * acosAccurate(x1) + a2 * a2 * acosAccurate(x2) - 0.5 * sqrt(k);
+  return clamp(lens * smallCap / (PI * small * small), 0.0, smallCap);
+}
+
+float capPairClosedForm(float a1, float a2, float g, float smallCap) {
+  float c1 = cos(a1), c2 = cos(a2), cg = cos(g);
+  float s1 = sin(a1), s2 = sin(a2), sg = sin(g);
+  float t0 = acosAccurate(clamp((cg - c1 * c2) / (s1 * s2), -1.0, 1.0));
+  float t1 = acosAccurate(clamp((c2 - cg * c1) / (sg * s1), -1.0, 1.0));
+  float t2 = acosAccurate(clamp((c1 - cg * c2) / (sg * s2), -1.0, 1.0));
+  return clamp(2.0 * (PI - t0 - c1 * t1 - c2 * t2), 0.0, smallCap);
+}
+
 float capIntersection(float a1, float a2, float g) {
   if (g >= a1 + a2) return 0.0;
   float small = min(a1, a2), large = max(a1, a2);
   float s = sin(0.5 * small);
   float smallCap = 4.0 * PI * s * s;
   if (g <= large - small) return smallCap;
-  if (small < 0.25 * large) return smallCap * circularSegmentFraction((g - large) / small);
-  if (a1 + a2 < 0.8) {
-    float x1 = clamp((g * g + a1 * a1 - a2 * a2) / (2.0 * g * a1), -1.0, 1.0);
-    float x2 = clamp((g * g + a2 * a2 - a1 * a1) / (2.0 * g * a2), -1.0, 1.0);
-    float k = max(0.0, (-g + a1 + a2) * (g + a1 - a2) * (g - a1 + a2) * (g + a1 + a2));
-    float lens = a1 * a1 * acos(x1) + a2 * a2 * acos(x2) - 0.5 * sqrt(k);
-    return clamp(lens * smallCap / (PI * small * small), 0.0, smallCap);
+  float ratio = small / large;
+  float segment = 0.0, pair = 0.0;
+  if (ratio < 0.25) {
+    segment = smallCap * circularSegmentFraction((g - large) / small);
+    if (ratio <= 0.2) return segment;
   }
-  float c1 = cos(a1), c2 = cos(a2), cg = cos(g);
-  float s1 = sin(a1), s2 = sin(a2), sg = sin(g);
-  float t0 = acos(clamp((cg - c1 * c2) / (s1 * s2), -1.0, 1.0));
-  float t1 = acos(clamp((c2 - cg * c1) / (sg * s1), -1.0, 1.0));
-  float t2 = acos(clamp((c1 - cg * c2) / (sg * s2), -1.0, 1.0));
-  return clamp(2.0 * (PI - t0 - c1 * t1 - c2 * t2), 0.0, smallCap);
+  float u = clamp((a1 + a2 - 0.6) / 0.2, 0.0, 1.0);
+  float lens = u < 1.0 ? planarLens(a1, a2, g, small, smallCap) : 0.0;
+  float exact = u > 0.0 ? capPairClosedForm(a1, a2, g, smallCap) : 0.0;
+  pair = lens + u * (exact - lens);
+  if (ratio >= 0.25) return pair;
+  float v = (ratio - 0.2) / 0.05;
+  return segment + v * (pair - segment);
 }
 
 float fractionAbovePlane(float h, float reach) {
   if (!(reach > 0.0)) return h > 0.0 ? 1.0 : 0.0;
   float x = clamp(-h / reach, -1.0, 1.0);
-  return (acos(x) - x * sqrt(max(0.0, 1.0 - x * x))) / PI;
+  return (acosAccurate(x) - x * sqrt(max(0.0, 1.0 - x * x))) / PI;
 }
 
 // Returns the cap radius (0: not visible) and the view direction.
@@ -89,6 +121,7 @@ float viewDisk(vec3 p, vec3 n, vec3 c, vec3 m, float area, out vec3 dir) {
   float mn = dot(m, n);
   float sinBeta = sqrt(max(0.0, 1.0 - mn * mn));
   float above = fractionAbovePlane(dot(v, n), sqrt(r2) * sinBeta);
+  if (!(above > 0.0)) return 0.0;  // kernel.h: wholly below the tangent plane
   float re2 = r2 * abs(dot(m, w));
   float hyp = sqrt(d2 + re2);
   float omega = 2.0 * PI * (re2 / (hyp * (hyp + d))) * above;
@@ -106,7 +139,7 @@ float viewDisk(vec3 p, vec3 n, vec3 c, vec3 m, float area, out vec3 dir) {
     omega = max(omega, nearOmega);
   }
   if (!(omega > 0.0)) return 0.0;
-  return 2.0 * asin(sqrt(min(1.0, omega / (4.0 * PI))));
+  return 2.0 * asinAccurate(sqrt(min(1.0, omega / (4.0 * PI))));
 }
 
 void main() {
@@ -133,29 +166,37 @@ void main() {
   uint lightBase = r * lightCount;
   for (uint l = 0u; l < lightCount; ++l) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
 
+  // llvmpipe runs both sides of every branch, masked, across its SIMD lanes; only a loop
+  // whose lanes are all done is skipped. So the costly work sits in loops that run only
+  // as often as needed: the traversal finds each lane's next occluder in an inner loop
+  // (the evaluation then runs once per occluder, not once per node examined), the cells
+  // an occluder touches are collected as a bit mask and visited bit by bit (about one of
+  // 16 per occluder), and the sub-cells and the cell cap run in loops of zero or one trip.
   uint i = 0u, visited = 0u;
-  while (i < nodeCount) {
-    Node node = nodes[i];
-    int disk = node.disk;
-    uint skip = node.skip;
-    bool use = false;
-    if (disk >= 0) {
-      use = disk != self;
-      i = skip;
-    } else {
+  while (true) {
+    uint current = nodeCount;
+    while (i < nodeCount) {
+      Node node = nodes[i];
       vec3 v = node.positionArea.xyz - p;
-      float rad = node.radius;
-      if (node.normalCoherence.w >= minCoherence && rad * rad < lod * lod * dot(v, v)) {
-        use = true;
-        i = skip;
+      if (dot(v, n) < -node.radius) {
+        i = node.skip;  // occlusion.cpp: the subtree lies wholly below the tangent plane
+      } else if (node.disk >= 0) {
+        if (node.disk != self) current = i;
+        i = node.skip;
+      } else if (node.normalCoherence.w >= minCoherence && node.radius * node.radius < lod * lod * dot(v, v)) {
+        current = i;
+        i = node.skip;
       } else {
         i = i + 1u;
       }
+      if (current < nodeCount) break;
     }
-    if (!use) continue;
+    if (current >= nodeCount) break;
     ++visited;
+    vec4 occluderPositionArea = nodes[current].positionArea;
+    vec3 occluderNormal = nodes[current].normalCoherence.xyz;
     vec3 dir;
-    float capRadius = viewDisk(p, n, node.positionArea.xyz, node.normalCoherence.xyz, node.positionArea.w, dir);
+    float capRadius = viewDisk(p, n, occluderPositionArea.xyz, occluderNormal, occluderPositionArea.w, dir);
     if (capRadius <= 0.0) continue;
     for (uint l = 0u; l < lightCount; ++l) {
       vec3 axis, irradiance;
@@ -164,31 +205,64 @@ void main() {
       // occlusion.cpp's coneQueryRadius: at least 0.25 degrees; solid angle 4 pi sin^2(a / 2).
       coneRadius = max(coneRadius, 0.25 * PI / 180.0);
       float sc = sin(0.5 * coneRadius);
-      float g = 2.0 * asin(min(1.0, 0.5 * length(dir - axis)));
+      float g = 2.0 * asinAccurate(min(1.0, 0.5 * length(dir - axis)));
       float o = min(1.0, capIntersection(capRadius, coneRadius, g) / (4.0 * PI * sc * sc));
       if (o > 0.0) {
         if (combineMode == 0u) lightVisibility[lightBase + l] *= 1.0 - o;
         else lightVisibility[lightBase + l] += o;
       }
     }
+    float weight = weightByAo ? nodeAo[current] : 1.0;
+    // Into the tangent frame once per occluder: the cells are then compared as uploaded,
+    // three multiplies per cell instead of a rotation (occlusion.cpp does the same).
+    dir = vec3(dot(dir, t), dot(dir, b), dot(dir, n));
+    // occlusion.cpp's cell loop: one trig pair per occluder for the cull. The touched
+    // cells (up to 64) as a mask, visited in ascending order, the CPU's order.
+    float ca = cos(capRadius), sa = sin(capRadius);
+    uvec2 touched = uvec2(0u);
     for (uint k = 0u; k < cellCount; ++k) {
       vec4 cb = cellDirBound[k];
-      vec3 cellDir = cb.x * t + cb.y * b + cb.z * n;
-      if (dot(dir, cellDir) <= cos(min(capRadius + cb.w, PI))) continue;
+      vec4 cc = cellCap[k];
+      float touch = capRadius + cb.w >= PI ? -1.0 : ca * cc.z - sa * cc.w;
+      if (dot(dir, cb.xyz) > touch) {
+        if (k < 32u) touched.x |= 1u << k;
+        else touched.y |= 1u << (k - 32u);
+      }
+    }
+    while ((touched.x | touched.y) != 0u) {
+      uint k;
+      if (touched.x != 0u) {
+        k = uint(findLSB(touched.x));
+        touched.x &= touched.x - 1u;
+      } else {
+        k = 32u + uint(findLSB(touched.y));
+        touched.y &= touched.y - 1u;
+      }
+      vec4 cb = cellDirBound[k];
+      vec4 cc = cellCap[k];
+      float g = 2.0 * asinAccurate(min(1.0, 0.5 * length(dir - cb.xyz)));  // both in tangent space
+      bool capPath = coverageKernel == 1u || (coverageKernel == 2u && capRadius <= cc.x);
+      // Inside the occluder's cap, every sub-cap is covered.
+      float o = !capPath && g + cb.w <= capRadius ? 1.0 : 0.0;
+      for (uint once = capPath ? 0u : 1u; once < 1u; ++once) {
+        o = min(1.0, capIntersection(capRadius, cc.x, g) / cc.y);
+      }
       // The 25 sub-cells, unrolled: llvmpipe caps the iterations of each loop of an
-      // invocation at 65535 in total (its guard against endless loops), and a loop here
-      // would pass that after about a thousand occluders.
-      float o = 0.0;
-      uint first = k * 25u;
-#define SUB(q) { vec4 sc = subCell[first + q]; vec3 sd = sc.x * t + sc.y * b + sc.z * n; \
-    float g = 2.0 * asin(min(1.0, 0.5 * length(dir - sd))); \
-    o += min(1.0, capIntersection(capRadius, sc.w, g) / subOmega[first + q]); }
-      SUB(0u) SUB(1u) SUB(2u) SUB(3u) SUB(4u) SUB(5u) SUB(6u) SUB(7u) SUB(8u) SUB(9u)
-      SUB(10u) SUB(11u) SUB(12u) SUB(13u) SUB(14u) SUB(15u) SUB(16u) SUB(17u) SUB(18u) SUB(19u)
-      SUB(20u) SUB(21u) SUB(22u) SUB(23u) SUB(24u)
+      // invocation at 65535 in total (its guard against endless loops), and a loop over
+      // them would pass that after about a thousand occluders.
+      for (uint once = !capPath && g + cb.w > capRadius ? 0u : 1u; once < 1u; ++once) {
+        uint first = k * 25u;
+#define SUB(q) { vec4 sc = subCell[first + q]; \
+    float gs = 2.0 * asinAccurate(min(1.0, 0.5 * length(dir - sc.xyz))); \
+    o += min(1.0, capIntersection(capRadius, sc.w, gs) / subOmega[first + q]); }
+        SUB(0u) SUB(1u) SUB(2u) SUB(3u) SUB(4u) SUB(5u) SUB(6u) SUB(7u) SUB(8u) SUB(9u)
+        SUB(10u) SUB(11u) SUB(12u) SUB(13u) SUB(14u) SUB(15u) SUB(16u) SUB(17u) SUB(18u) SUB(19u)
+        SUB(20u) SUB(21u) SUB(22u) SUB(23u) SUB(24u)
 #undef SUB
-      if (o > 0.0) {
         o /= 25.0;
+      }
+      o *= weight;
+      if (o > 0.0) {
         if (combineMode == 0u) visibility[base + k] *= 1.0 - o;
         else visibility[base + k] += o;
       }

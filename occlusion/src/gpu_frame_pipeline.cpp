@@ -88,10 +88,11 @@ struct GpuFramePipeline::State {
   int shOrder = 0;
   bool shading = false, posed = false, culled = false;
 
-  gl::Program deform, diskPass, refit, cull, depth, occlusion, shade, scatter;
+  gl::Program deform, diskPass, refit, cull, depth, occlusion, nodeAoPass, shade, scatter;
   gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
   gl::Buffer diskPosition, diskNormal, nodes, levelNodes;
-  gl::Buffer subCells, subOmega, cellBound, visibility, receiverList, ao, stats;
+  gl::Buffer nodeAo;  // Bunnell's second pass: per node, the first pass's AO
+  gl::Buffer subCells, subOmega, cellBound, cellCaps, visibility, receiverList, ao, stats;
   gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer, lightVisibility;
   gl::VertexArray vao;
   gl::Framebuffer fbo;
@@ -134,6 +135,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.refit = compute(shaders::refit_comp, "refit.comp.glsl");
   s.cull = compute(shaders::cull_comp, "cull.comp.glsl");
   s.occlusion = compute(shaders::occlusion_comp, "occlusion.comp.glsl");
+  s.nodeAoPass = compute(shaders::node_ao_comp, "node_ao.comp.glsl");
   s.shade = compute(shaders::shade_comp, "shade.comp.glsl");
   s.scatter = compute(shaders::scatter_comp, "scatter.comp.glsl");
   s.depth = gl::linkProgram({{GL_VERTEX_SHADER, shaders::depth_vert, "depth.vert.glsl"},
@@ -163,17 +165,15 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   gpu::allocate<glm::vec4>(s.diskNormal, s.disks);
   upload(s.nodes, gpu::packNodes(s.tree));
   upload(s.levelNodes, s.levels.node, GL_STATIC_DRAW);
+  gpu::allocate<float>(s.nodeAo, s.tree.nodeCount());
 
-  const SubCells cells = makeSubCells(s.dirs);
-  std::vector<glm::vec4> sub(cells.local.size()), bound(std::size_t(s.dirs.count)), local(std::size_t(s.dirs.count));
-  for (std::size_t q = 0; q < cells.local.size(); ++q) sub[q] = glm::vec4(cells.local[q], cells.radius[q]);
-  for (std::size_t k = 0; k < bound.size(); ++k) {
-    bound[k] = glm::vec4(s.dirs.local[k], cells.cellBound[k]);
-    local[k] = glm::vec4(s.dirs.local[k], 0.0f);
-  }
-  upload(s.subCells, sub, GL_STATIC_DRAW);
-  upload(s.subOmega, cells.omega, GL_STATIC_DRAW);
-  upload(s.cellBound, bound, GL_STATIC_DRAW);
+  const gpu::CellTables cells = gpu::packCells(s.dirs);
+  std::vector<glm::vec4> local(std::size_t(s.dirs.count));
+  for (std::size_t k = 0; k < local.size(); ++k) local[k] = glm::vec4(s.dirs.local[k], 0.0f);
+  upload(s.subCells, cells.subCells, GL_STATIC_DRAW);
+  upload(s.subOmega, cells.subOmega, GL_STATIC_DRAW);
+  upload(s.cellBound, cells.cellBound, GL_STATIC_DRAW);
+  upload(s.cellCaps, cells.cellCaps, GL_STATIC_DRAW);
   upload(s.localDirections, local, GL_STATIC_DRAW);
   // Culled receivers keep these: open, unoccluded, black.
   const float one = 1.0f;
@@ -220,9 +220,9 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setUint(s.occlusion, "cellCount", std::size_t(s.dirs.count));
   setFloat(s.occlusion, "lod", options.occlusion.bruteForce ? 0.0f : options.occlusion.lod);
   setFloat(s.occlusion, "minCoherence", options.occlusion.minCoherence);
-  setUint(s.occlusion, "combineMode", options.occlusion.combine == CombineMode::Multiplicative ? 0u
-                                      : options.occlusion.combine == CombineMode::SumClamp   ? 1u
-                                                                                              : 2u);
+  setUint(s.occlusion, "combineMode", gpu::combineCode(options.occlusion.combine));
+  setUint(s.occlusion, "coverageKernel", gpu::kernelCode(options.occlusion.kernel));
+  setInt(s.occlusion, "weightByAo", 0);
   setUint(s.shade, "receiverCount", s.disks);
   setUint(s.shade, "cellCount", std::size_t(s.dirs.count));
   setInt(s.shade, "order", s.shOrder);
@@ -393,7 +393,24 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
     for (GLuint b = 0; b < 10; ++b) bind(b, buffers[b]);
     bind(13, s.lightBuffer);
     bind(14, s.lightVisibility);
-    dispatchReceivers(s.occlusion);
+    bind(15, s.cellCaps);
+    bind(16, s.nodeAo);
+    if (s.options.occlusion.combine == CombineMode::Bunnell) {
+      // Bunnell's first pass on every disk (culled ones occlude too), each node's AO,
+      // then the weighted second pass on the receivers (occlusion.h).
+      setInt(s.occlusion, "useReceiverList", 0);
+      glUseProgram(s.occlusion);
+      glDispatchCompute(groups(s.disks), 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      bind(3, s.levelNodes);
+      gpu::dispatchNodeAo(s.nodeAoPass, s.levels);
+      bind(3, s.subCells);
+      setInt(s.occlusion, "weightByAo", 1);
+      dispatchReceivers(s.occlusion);
+      setInt(s.occlusion, "weightByAo", 0);
+    } else {
+      dispatchReceivers(s.occlusion);
+    }
   });
   if (s.shading && !s.options.geometryOnly) {
     pass(Shade, [&] {

@@ -11,7 +11,11 @@
 #include <epoxy/gl.h>
 #include <glm/vec4.hpp>
 
+#include "envlight/occlusion/directions.h"
 #include "envlight/occlusion/disk_tree.h"
+#include "envlight/occlusion/frame_topology.h"
+#include "envlight/occlusion/occlusion.h"
+#include "envlight/occlusion/sub_cells.h"
 #include "envlight_occlusion_embedded.h"
 
 namespace envlight::gpu {
@@ -35,6 +39,49 @@ inline std::vector<GpuNode> packNodes(const DiskTree& tree) {
                 tree.skip[i], tree.disk[i], tree.secondChild[i]};
   }
   return nodes;
+}
+
+// sub_cells.h's tables as occlusion.comp.glsl reads them (bindings 3, 4, 5, 15).
+struct CellTables {
+  std::vector<glm::vec4> subCells;   // xyz: tangent-space direction, w: cap radius
+  std::vector<float> subOmega;
+  std::vector<glm::vec4> cellBound;  // xyz: tangent-space centre, w: bound
+  std::vector<glm::vec4> cellCaps;   // x: cell cap radius, y: solid angle, z, w: cos, sin of the bound
+};
+
+inline CellTables packCells(const HemisphereDirections& dirs) {
+  const SubCells cells = makeSubCells(dirs);
+  CellTables t;
+  for (std::size_t q = 0; q < cells.local.size(); ++q) t.subCells.push_back(glm::vec4(cells.local[q], cells.radius[q]));
+  t.subOmega = cells.omega;
+  for (std::size_t k = 0; k < std::size_t(dirs.count); ++k) {
+    t.cellBound.push_back(glm::vec4(dirs.local[k], cells.cellBound[k]));
+    t.cellCaps.push_back(glm::vec4(cells.cellRadius[k], cells.cellOmega[k], cells.cosBound[k], cells.sinBound[k]));
+  }
+  return t;
+}
+
+// occlusion.comp.glsl's uniforms for the enums.
+inline unsigned combineCode(CombineMode m) {
+  // Bunnell runs as two sum passes, the second weighted (weightByAo).
+  return m == CombineMode::Multiplicative ? 0u : m == CombineMode::Exponential ? 2u : 1u;
+}
+inline unsigned kernelCode(CoverageKernel k) {
+  return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
+}
+
+// node_ao.comp.glsl over the tree, deepest level first (children before parents), with
+// Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound by the caller.
+inline void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
+  glUseProgram(program);
+  const GLint first = glGetUniformLocation(program, "levelFirst"), count = glGetUniformLocation(program, "levelCount");
+  for (std::size_t l = levels.levels(); l-- > 0;) {
+    const std::uint32_t begin = levels.offset[l], n = levels.offset[l + 1] - begin;
+    glUniform1ui(first, begin);
+    glUniform1ui(count, n);
+    glDispatchCompute((n + 63) / 64, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
 }
 
 // (Re)specifies a buffer with `data` (at least one element: GL wants a size > 0).

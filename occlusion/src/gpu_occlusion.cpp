@@ -6,6 +6,7 @@
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/gl/program.h"
+#include "envlight/occlusion/frame_topology.h"
 #include "envlight/occlusion/sub_cells.h"
 #include "gpu_layout.h"
 #include "envlight_occlusion_embedded.h"
@@ -18,6 +19,7 @@ static_assert(kSub * kSub == 25, "occlusion.comp.glsl unrolls 25 sub-cells per c
 GpuOcclusion::GpuOcclusion() {
   const std::string code = gpu::withIncludes(shaders::occlusion_comp);
   program_ = gl::linkProgram({{GL_COMPUTE_SHADER, code, "occlusion.comp.glsl"}});
+  nodeAoProgram_ = gl::linkProgram({{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
 }
 
 OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
@@ -32,22 +34,24 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
     receivers[r] = glm::vec4(disks.position[r], 0.0f);
     normals[r] = glm::vec4(disks.normal[r], 0.0f);
   }
-  const SubCells cells = makeSubCells(dirs);
-  std::vector<glm::vec4> subCells(cells.local.size()), cellBound(n);
-  for (std::size_t q = 0; q < cells.local.size(); ++q) subCells[q] = glm::vec4(cells.local[q], cells.radius[q]);
-  for (std::size_t k = 0; k < n; ++k) cellBound[k] = glm::vec4(dirs.local[k], cells.cellBound[k]);
+  const gpu::CellTables cells = gpu::packCells(dirs);
 
   using gpu::upload;
   upload(nodes_, nodes);
   upload(receivers_, receivers);
   upload(normals_, normals);
-  upload(subCells_, subCells);
-  upload(subOmega_, cells.omega);
-  upload(cellBound_, cellBound);
+  upload(subCells_, cells.subCells);
+  upload(subOmega_, cells.subOmega);
+  upload(cellBound_, cells.cellBound);
+  upload(cellCaps_, cells.cellCaps);
   gpu::allocate<float>(visibility_, disks.size() * n, GL_DYNAMIC_READ);
   gpu::allocate<float>(ao_, disks.size(), GL_DYNAMIC_READ);
   upload(stats_, std::vector<std::uint32_t>{0u});
   upload(receiverList_, std::vector<std::uint32_t>{0u, 0u, 0u, 0u});  // unused: every disk receives
+  const bool bunnell = options.combine == CombineMode::Bunnell;
+  const TreeLevels levels = bunnell ? treeLevels(tree) : TreeLevels{};
+  upload(levelNodes_, levels.node);
+  gpu::allocate<float>(nodeAo_, tree.nodeCount());
 
   glUseProgram(program_);
   auto set = [&](const char* name, GLuint v) { glUniform1ui(glGetUniformLocation(program_, name), v); };
@@ -57,16 +61,30 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
   // Brute force equals the tree with every node opened.
   glUniform1f(glGetUniformLocation(program_, "lod"), options.bruteForce ? 0.0f : options.lod);
   glUniform1f(glGetUniformLocation(program_, "minCoherence"), options.minCoherence);
-  set("combineMode", options.combine == CombineMode::Multiplicative ? 0u : options.combine == CombineMode::SumClamp ? 1u : 2u);
+  set("combineMode", gpu::combineCode(options.combine));
+  set("coverageKernel", gpu::kernelCode(options.kernel));
   glUniform1i(glGetUniformLocation(program_, "useReceiverList"), 0);
+  glUniform1i(glGetUniformLocation(program_, "weightByAo"), 0);
   const GLuint buffers[] = {nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, visibility_, receiverList_, ao_, stats_};
   for (GLuint b = 0; b < 10; ++b) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, buffers[b]);
   // No lights here (lightCount stays 0): their buffers are bound to something valid.
   glUniform1ui(glGetUniformLocation(program_, "lightCount"), 0u);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 13, receiverList_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 14, stats_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, cellCaps_);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, nodeAo_);
   glBeginQuery(GL_TIME_ELAPSED, timer_);
   glDispatchCompute(GLuint((disks.size() + 63) / 64), 1, 1);
+  if (bunnell) {
+    // Bunnell's second pass (occlusion.h): each node's first-pass AO, then the weighted sum.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, levelNodes_);
+    gpu::dispatchNodeAo(nodeAoProgram_, levels);
+    glUseProgram(program_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, subCells_);
+    glUniform1i(glGetUniformLocation(program_, "weightByAo"), 1);
+    glDispatchCompute(GLuint((disks.size() + 63) / 64), 1, 1);
+  }
   glEndQuery(GL_TIME_ELAPSED);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
 

@@ -17,7 +17,8 @@ CombineMode parseCombineMode(const std::string& name) {
   if (name == "multiply") return CombineMode::Multiplicative;
   if (name == "sum") return CombineMode::SumClamp;
   if (name == "exp") return CombineMode::Exponential;
-  throwUsageError("--combine", "unknown combine mode '" + name + "' (multiply, sum, exp)");
+  if (name == "bunnell") return CombineMode::Bunnell;
+  throwUsageError("--combine", "unknown combine mode '" + name + "' (multiply, sum, exp, bunnell)");
 }
 
 std::string combineModeName(CombineMode mode) {
@@ -25,6 +26,23 @@ std::string combineModeName(CombineMode mode) {
     case CombineMode::Multiplicative: return "multiply";
     case CombineMode::SumClamp: return "sum";
     case CombineMode::Exponential: return "exp";
+    case CombineMode::Bunnell: return "bunnell";
+  }
+  return "?";
+}
+
+CoverageKernel parseCoverageKernel(const std::string& name) {
+  if (name == "subcells") return CoverageKernel::SubCells;
+  if (name == "cap") return CoverageKernel::Cap;
+  if (name == "adaptive") return CoverageKernel::Adaptive;
+  throwUsageError("--kernel", "unknown coverage kernel '" + name + "' (subcells, cap, adaptive)");
+}
+
+std::string coverageKernelName(CoverageKernel kernel) {
+  switch (kernel) {
+    case CoverageKernel::SubCells: return "subcells";
+    case CoverageKernel::Cap: return "cap";
+    case CoverageKernel::Adaptive: return "adaptive";
   }
   return "?";
 }
@@ -44,7 +62,8 @@ struct Accumulator {
   float visibility(std::size_t k) const {
     switch (mode) {
       case CombineMode::Multiplicative: return value[k];
-      case CombineMode::SumClamp: return std::max(0.0f, 1.0f - value[k]);
+      case CombineMode::SumClamp:
+      case CombineMode::Bunnell: return std::max(0.0f, 1.0f - value[k]);
       case CombineMode::Exponential: return std::exp(-value[k]);
     }
     return 1.0f;
@@ -53,25 +72,33 @@ struct Accumulator {
 
 // Visits every occluder a receiver sees at the given LOD: leaves (except `self`) and
 // far, coherent inner nodes; stackless, by skip pointers. Returns the count visited.
+// `weight` (per node, or null for 1) scales each occluder's coverage: Bunnell's second pass.
+// A subtree whose bounding sphere lies wholly below the receiver's tangent plane (normal
+// `n`) is skipped: none of its disks can rise above the plane, which the kernel clips at
+// (kernel.h, step 2), so it would occlude nothing (exactly: their `above` fraction is 0).
 template <typename F>
-std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, std::int32_t self, const OcclusionOptions& o,
-                       F&& occluder) {
+std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3& n, std::int32_t self,
+                       const OcclusionOptions& o, const std::vector<float>* weight, F&& occluder) {
   std::uint64_t visited = 0;
   std::size_t i = 0;
-  const std::size_t n = tree.nodeCount();
-  while (i < n) {
+  const std::size_t count = tree.nodeCount();
+  while (i < count) {
+    const glm::vec3 v = tree.position[i] - p;
+    const float r = tree.radius[i];
+    if (glm::dot(v, n) < -r) {
+      i = tree.skip[i];
+      continue;
+    }
     if (tree.isLeaf(i)) {
       if (tree.disk[i] != self) {
-        occluder(tree.position[i], tree.normal[i], tree.area[i]);
+        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f);
         ++visited;
       }
       i = tree.skip[i];
       continue;
     }
-    const glm::vec3 v = tree.position[i] - p;
-    const float r = tree.radius[i];
     if (tree.coherence[i] >= o.minCoherence && r * r < o.lod * o.lod * glm::dot(v, v)) {
-      occluder(tree.position[i], tree.normal[i], tree.area[i]);
+      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f);
       ++visited;
       i = tree.skip[i];
     } else {
@@ -81,58 +108,70 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, std::int32_t se
   return visited;
 }
 
+// `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1.
 template <typename F>
 std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
-                              const OcclusionOptions& o, F&& occluder) {
-  if (!o.bruteForce) return traverse(tree, disks.position[receiver], std::int32_t(receiver), o, occluder);
+                              const OcclusionOptions& o, const std::vector<float>* nodeWeight,
+                              const std::vector<float>* diskWeight, F&& occluder) {
+  if (!o.bruteForce) return traverse(tree, disks.position[receiver], disks.normal[receiver], std::int32_t(receiver), o, nodeWeight,
+                                     occluder);
   for (std::size_t d = 0; d < disks.size(); ++d) {
-    if (d != receiver) occluder(disks.position[d], disks.normal[d], disks.area[d]);
+    if (d != receiver) occluder(disks.position[d], disks.normal[d], disks.area[d], diskWeight ? (*diskWeight)[d] : 1.0f);
   }
   return disks.size() - 1;
 }
 
-}  // namespace
-
-OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                                 const OcclusionOptions& options) {
-  const Stopwatch time;
+// One traversal per receiver; with weights, each occluder's coverage is scaled by its own
+// (Bunnell's second pass).
+OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
+                              const OcclusionOptions& options, const std::vector<float>* nodeWeight,
+                              const std::vector<float>* diskWeight) {
   const std::size_t n = std::size_t(dirs.count);
   OcclusionResult result;
   result.visibility.assign(disks.size() * n, 1.0f);
   result.ao.assign(disks.size(), 1.0f);
   const SubCells cells = makeSubCells(dirs);
   constexpr std::size_t perCell = kSub * kSub;
-  std::atomic<std::uint64_t> visited{0};
+  std::atomic<std::uint64_t> visited{0}, touched{0}, subCellCells{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    std::vector<glm::vec3> subDir(cells.local.size()), cellDir(n);
     Accumulator acc{options.combine, {}};
-    std::uint64_t localVisited = 0;
+    std::uint64_t localVisited = 0, localTouched = 0, localSub = 0;
     for (std::size_t r = range.begin(); r < range.end(); ++r) {
       const glm::vec3 p = disks.position[r], normal = disks.normal[r];
       glm::vec3 t, b;
       tangentFrame(normal, t, b);
-      for (std::size_t q = 0; q < subDir.size(); ++q) {
-        const glm::vec3& l = cells.local[q];
-        subDir[q] = l.x * t + l.y * b + l.z * normal;
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        const glm::vec3& l = dirs.local[k];
-        cellDir[k] = l.x * t + l.y * b + l.z * normal;
-      }
       acc.reset(n);
-      localVisited += forEachOccluder(disks, tree, r, options, [&](const glm::vec3& c, const glm::vec3& m, float a) {
-        const kernel::DiskView view = kernel::viewDisk(p, normal, c, m, a);
+      localVisited += forEachOccluder(disks, tree, r, options, nodeWeight, diskWeight,
+                                      [&](const glm::vec3& c, const glm::vec3& m, float a, float w) {
+        kernel::DiskView view = kernel::viewDisk(p, normal, c, m, a);
         if (!view.visible) return;
+        // The occluder's direction into the receiver's tangent frame, once: the cells and
+        // sub-cells are then used as tabulated (no per-cell rotation; the GPU's profile).
+        view.direction = glm::vec3(glm::dot(view.direction, t), glm::dot(view.direction, b), glm::dot(view.direction, normal));
+        // One trig pair per occluder for the cull below (it was a cos per cell).
+        const float ca = std::cos(view.capRadius), sa = std::sin(view.capRadius);
         for (std::size_t k = 0; k < n; ++k) {
           // Most occluders are small and touch one or two cells: skip the rest cheaply.
-          if (glm::dot(view.direction, cellDir[k]) <= std::cos(std::min(view.capRadius + cells.cellBound[k], kernel::kPi))) {
+          if (glm::dot(view.direction, dirs.local[k]) <=
+              kernel::touchCosine(view.capRadius, ca, sa, cells.cellBound[k], cells.cosBound[k], cells.sinBound[k])) {
             continue;
           }
+          const float g = kernel::angleBetween(view.direction, dirs.local[k]);
+          ++localTouched;
           float o = 0.0f;
-          for (std::size_t q = k * perCell; q < (k + 1) * perCell; ++q) {
-            o += kernel::coverage(view, subDir[q], cells.radius[q], cells.omega[q]);
+          if (options.kernel == CoverageKernel::Cap ||
+              (options.kernel == CoverageKernel::Adaptive && view.capRadius <= cells.cellRadius[k])) {
+            o = std::min(1.0f, kernel::capIntersection(view.capRadius, cells.cellRadius[k], g) / cells.cellOmega[k]);
+          } else if (g + cells.cellBound[k] <= view.capRadius) {
+            o = 1.0f;  // every sub-cap lies inside the occluder's cap
+          } else {
+            ++localSub;
+            for (std::size_t q = k * perCell; q < (k + 1) * perCell; ++q) {
+              o += kernel::coverage(view, cells.local[q], cells.radius[q], cells.omega[q]);
+            }
+            o /= float(perCell);
           }
-          if (o > 0.0f) acc.add(k, o / float(perCell));
+          if (o > 0.0f) acc.add(k, w * o);
         }
       });
       float sum = 0.0f;
@@ -144,8 +183,49 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
       result.ao[r] = sum / float(n);
     }
     visited += localVisited;
+    touched += localTouched;
+    subCellCells += localSub;
   });
   result.nodesVisited = visited;
+  result.cellsTouched = touched;
+  result.subCellCells = subCellCells;
+  return result;
+}
+
+}  // namespace
+
+std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float>& perDisk) {
+  std::vector<float> value(tree.nodeCount(), 0.0f);
+  // Pre-order: children follow their parent, so a reverse sweep sees them first.
+  for (std::size_t i = tree.nodeCount(); i-- > 0;) {
+    if (tree.isLeaf(i)) {
+      value[i] = perDisk[std::size_t(tree.disk[i])];
+      continue;
+    }
+    const std::size_t a = i + 1, b = tree.secondChild[i];
+    const float area = tree.area[a] + tree.area[b];
+    const float wa = area > 0.0f ? tree.area[a] / area : 0.5f, wb = 1.0f - wa;
+    value[i] = wa * value[a] + wb * value[b];
+  }
+  return value;
+}
+
+OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
+                                 const OcclusionOptions& options) {
+  const Stopwatch time;
+  OcclusionResult result;
+  if (options.combine != CombineMode::Bunnell) {
+    result = occlusionPass(disks, tree, dirs, options, nullptr, nullptr);
+  } else {
+    OcclusionOptions first = options;
+    first.combine = CombineMode::SumClamp;
+    const OcclusionResult pass1 = occlusionPass(disks, tree, dirs, first, nullptr, nullptr);
+    const std::vector<float> nodeAo = nodeMeanOfDisks(tree, pass1.ao);
+    result = occlusionPass(disks, tree, dirs, options, &nodeAo, &pass1.ao);
+    result.nodesVisited += pass1.nodesVisited;
+    result.cellsTouched += pass1.cellsTouched;
+    result.subCellCells += pass1.subCellCells;
+  }
   result.milliseconds = time.milliseconds();
   return result;
 }
@@ -166,7 +246,7 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
     const float radius = coneQueryRadius(angularRadii[r]), omega = kernel::capSolidAngle(radius);
     Accumulator acc{options.combine, {}};
     acc.reset(1);
-    forEachOccluder(disks, tree, r, options, [&](const glm::vec3& c, const glm::vec3& m, float a) {
+    forEachOccluder(disks, tree, r, options, nullptr, nullptr, [&](const glm::vec3& c, const glm::vec3& m, float a, float) {
       const kernel::DiskView view = kernel::viewDisk(p, normal, c, m, a);
       if (view.visible) acc.add(0, kernel::coverage(view, axes[r], radius, omega));
     });

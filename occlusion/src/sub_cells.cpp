@@ -29,7 +29,16 @@ SubCells makeSubCells(const HemisphereDirections& dirs) {
       const float angle = std::acos(std::clamp(glm::dot(cells.local[q], dirs.local[k]), -1.0f, 1.0f));
       bound = std::max(bound, angle + cells.radius[q]);
     }
+    float omega = 0.0f;
+    for (std::size_t q = std::size_t(k) * kSub * kSub; q < cells.local.size(); ++q) omega += cells.omega[q];
+    cells.cellOmega.push_back(omega);
+    cells.cellRadius.push_back(kernel::capRadius(omega));
+    // The bound must also hold the cell's own cap (the cheap kernels), or the cull would
+    // cut a coverage that is not yet 0 and CPU and GPU rounding could flip it.
+    bound = std::max(bound, cells.cellRadius.back());
     cells.cellBound.push_back(bound);
+    cells.cosBound.push_back(std::cos(bound));
+    cells.sinBound.push_back(std::sin(bound));
   }
   return cells;
 }

@@ -146,6 +146,27 @@ TEST(GpuFramePipeline, OcclusionEqualsTheCpuOnTheStaticScenes) {
   }
 }
 
+// The cheap kernels and Bunnell's two passes (two dispatches and the node-AO levels)
+// through the whole frame: torus, bunny and the character at a posed frame, 4 cells.
+TEST(GpuFramePipeline, CheapKernelsAndBunnellEqualTheCpu) {
+  auto context = gl::createHeadlessContext();
+  const Mesh torus = makeTorus();
+  const Mesh bunny = loadMesh(test::sourcePath("meshes/bunny.obj"));
+  const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
+  for (const Mesh* mesh : {&torus, &bunny, &sydney}) {
+    for (auto [kernel, combine] : {std::pair{CoverageKernel::Adaptive, CombineMode::Multiplicative},
+                                   std::pair{CoverageKernel::Cap, CombineMode::Bunnell},
+                                   std::pair{CoverageKernel::Adaptive, CombineMode::Bunnell}}) {
+      GpuFrameOptions options;
+      options.directions = 4;
+      options.occlusion.kernel = kernel;
+      options.occlusion.combine = combine;
+      GpuFramePipeline pipeline(*mesh, options);
+      expectFrameEqualsCpu(pipeline, *mesh, mesh == &sydney ? 0.55 : 0.0, options, true);
+    }
+  }
+}
+
 TEST(GpuFramePipeline, StaticMeshesArePosedOnce) {
   auto context = gl::createHeadlessContext();
   GpuFrameOptions options;

@@ -17,7 +17,8 @@ namespace {
 // CPU uses double for the plane clip and cap intersection; the difference is rounding.
 constexpr float kGpuCpuTolerance = 1e-3f;
 
-void expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& positions, CombineMode combine, int n) {
+void expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& positions, CombineMode combine, int n,
+                        CoverageKernel kernel = CoverageKernel::SubCells) {
   std::size_t count = 0;
   const auto weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &count);
   const DiskSet disks = buildDisks(positions, mesh.triangles, weld, count);
@@ -25,6 +26,7 @@ void expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& position
   const HemisphereDirections dirs = makeHemisphereDirections(n);
   OcclusionOptions options;
   options.combine = combine;
+  options.kernel = kernel;
   const OcclusionResult cpu = computeOcclusion(disks, tree, dirs, options);
   GpuOcclusion gpu;
   const OcclusionResult g = gpu.compute(disks, tree, dirs, options);
@@ -55,14 +57,46 @@ TEST(GpuOcclusion, EqualsTheCpuOnTheAnimatedCharacterAtSeveralFrames) {
   for (int frame : {0, 40, 120}) expectGpuEqualsCpu(sydney, sydney.keyframes[frame], CombineMode::Multiplicative, 16);
 }
 
+// The cheap kernels (one cap per cell; sub-cells only for large occluders) at 9 cells,
+// to keep llvmpipe's time low.
+TEST(GpuOcclusion, CheapKernelsEqualTheCpu) {
+  auto context = gl::createHeadlessContext();
+  const Mesh torus = makeTorus();
+  const Mesh bunny = loadMesh(test::sourcePath("meshes/bunny.obj"));
+  const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
+  for (CoverageKernel kernel : {CoverageKernel::Cap, CoverageKernel::Adaptive}) {
+    expectGpuEqualsCpu(torus, torus.positions, CombineMode::Multiplicative, 9, kernel);
+    expectGpuEqualsCpu(bunny, bunny.positions, CombineMode::Exponential, 9, kernel);
+    expectGpuEqualsCpu(sydney, sydney.keyframes[40], CombineMode::SumClamp, 9, kernel);
+    expectGpuEqualsCpu(sydney, sydney.keyframes[0], CombineMode::Multiplicative, 9, kernel);
+  }
+}
+
+// Bunnell's second pass: two dispatches with the node AO between them.
+TEST(GpuOcclusion, BunnellEqualsTheCpu) {
+  auto context = gl::createHeadlessContext();
+  const Mesh torus = makeTorus();
+  const Mesh bunny = loadMesh(test::sourcePath("meshes/bunny.obj"));
+  const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
+  for (CoverageKernel kernel : {CoverageKernel::SubCells, CoverageKernel::Adaptive}) {
+    expectGpuEqualsCpu(torus, torus.positions, CombineMode::Bunnell, 9, kernel);
+    expectGpuEqualsCpu(bunny, bunny.positions, CombineMode::Bunnell, 4, kernel);
+    expectGpuEqualsCpu(sydney, sydney.keyframes[120], CombineMode::Bunnell, 9, kernel);
+  }
+}
+
 TEST(GpuOcclusion, PlanesStayOpenOnTheGpu) {
   auto context = gl::createHeadlessContext();
   const Mesh plane = makePlane(16, 2.0f);
   const DiskSet disks = buildDisks(plane.positions, plane.triangles);
   const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
   GpuOcclusion gpu;
-  const OcclusionResult r = gpu.compute(disks, tree, makeHemisphereDirections(16), {});
-  for (float a : r.ao) EXPECT_GE(a, 0.999f);
+  for (CoverageKernel kernel : {CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive}) {
+    OcclusionOptions options;
+    options.kernel = kernel;
+    const OcclusionResult r = gpu.compute(disks, tree, makeHemisphereDirections(16), options);
+    for (float a : r.ao) EXPECT_GE(a, 0.999f) << coverageKernelName(kernel);
+  }
 }
 
 }  // namespace

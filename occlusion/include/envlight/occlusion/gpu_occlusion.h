@@ -26,8 +26,9 @@ class GpuOcclusion {
   double lastGpuMilliseconds() const { return gpuMs_; }
 
  private:
-  gl::Program program_;
-  gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, visibility_, receiverList_, ao_, stats_;
+  gl::Program program_, nodeAoProgram_;  // the pass; Bunnell's node AO (node_ao.comp.glsl)
+  gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, cellCaps_, visibility_, receiverList_, ao_, stats_;
+  gl::Buffer levelNodes_, nodeAo_;  // Bunnell's second pass
   gl::Query timer_{GL_TIME_ELAPSED};
   double gpuMs_ = 0.0;
 };

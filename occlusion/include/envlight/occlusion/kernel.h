@@ -16,7 +16,10 @@
 //    (which dip below the tangent plane) occlude nothing or next to nothing.
 // 3. The silhouette is taken as a spherical cap of that solid angle, each sub-cell of a
 //    cell (sub_cells.h) as a cap of its own solid angle, and the coverage is the solid
-//    angle of their intersection (capIntersection) over the sub-cell's.
+//    angle of their intersection (capIntersection) over the sub-cell's. The cheaper
+//    kernels of occlusion.h's CoverageKernel take the whole cell as one cap of its solid
+//    angle instead: one intersection per touched cell, exact for an occluder inside the
+//    cell, off by the cell's shape (an annular sector, not a disk) at its rim.
 //
 // Written in float with GLM in GLSL's vocabulary (dot, sqrt, asin, clamp):
 // occlusion/shaders/occlusion.comp.glsl follows it line for line and the tests hold the
@@ -60,30 +63,54 @@ inline float circularSegmentFraction(float x) {  // area share of a unit disk be
   return (std::acos(x) - x * std::sqrt(std::max(0.0f, 1.0f - x * x))) / kPi;
 }
 
-inline float capIntersection(float a1, float a2, float g) {
-  if (g >= a1 + a2) return 0.0f;
-  const float small = std::min(a1, a2), large = std::max(a1, a2);
-  const float smallCap = capSolidAngle(small);
-  if (g <= large - small) return smallCap;
-  if (small < 0.25f * large) {
-    // The rim of the large cap passes (large - g) inside the small cap's centre.
-    return smallCap * circularSegmentFraction((g - large) / small);
-  }
-  if (a1 + a2 < 0.8f) {
-    const float r1 = a1, r2 = a2;
-    const float x1 = std::clamp((g * g + r1 * r1 - r2 * r2) / (2.0f * g * r1), -1.0f, 1.0f);
-    const float x2 = std::clamp((g * g + r2 * r2 - r1 * r1) / (2.0f * g * r2), -1.0f, 1.0f);
-    const float k = std::max(0.0f, (-g + r1 + r2) * (g + r1 - r2) * (g - r1 + r2) * (g + r1 + r2));
-    const float lens = r1 * r1 * std::acos(x1) + r2 * r2 * std::acos(x2) - 0.5f * std::sqrt(k);
-    // Planar lens area, scaled to the caps' true solid angles (4 pi sin^2(a/2) vs pi a^2).
-    return std::clamp(lens * smallCap / (kPi * small * small), 0.0f, smallCap);
-  }
+// The CPU's std::acos / std::asin are correct to an ulp; Mesa's GLSL acos and asin are
+// polynomials good to ~1e-4, which the closed form for two large caps amplifies (three
+// angles subtracted) into 1e-3 of a cell's coverage once a cell is one cap
+// (CoverageKernel::Cap). occlusion.comp.glsl therefore takes both from atan (~1e-6).
+// The lens of two circles of radii a1, a2 (small the smaller) g apart in the tangent
+// plane, scaled to the caps' true solid angles (4 pi sin^2(a/2) vs pi a^2).
+inline float planarLens(float a1, float a2, float g, float small, float smallCap) {
+  const float x1 = std::clamp((g * g + a1 * a1 - a2 * a2) / (2.0f * g * a1), -1.0f, 1.0f);
+  const float x2 = std::clamp((g * g + a2 * a2 - a1 * a1) / (2.0f * g * a2), -1.0f, 1.0f);
+  const float k = std::max(0.0f, (-g + a1 + a2) * (g + a1 - a2) * (g - a1 + a2) * (g + a1 + a2));
+  const float lens = a1 * a1 * std::acos(x1) + a2 * a2 * std::acos(x2) - 0.5f * std::sqrt(k);
+  return std::clamp(lens * smallCap / (kPi * small * small), 0.0f, smallCap);
+}
+
+// The exact closed form for two caps (Tovchigrechko & Vakser 2001).
+inline float capPairClosedForm(float a1, float a2, float g, float smallCap) {
   const float c1 = std::cos(a1), c2 = std::cos(a2), cg = std::cos(g);
   const float s1 = std::sin(a1), s2 = std::sin(a2), sg = std::sin(g);
   const float t0 = std::acos(std::clamp((cg - c1 * c2) / (s1 * s2), -1.0f, 1.0f));
   const float t1 = std::acos(std::clamp((c2 - cg * c1) / (sg * s1), -1.0f, 1.0f));
   const float t2 = std::acos(std::clamp((c1 - cg * c2) / (sg * s2), -1.0f, 1.0f));
   return std::clamp(2.0f * (kPi - t0 - c1 * t1 - c2 * t2), 0.0f, smallCap);
+}
+
+// The forms hand over linearly across narrow bands (segment to pair for small / large
+// in [0.2, 0.25], lens to closed form for a1 + a2 in [0.6, 0.8]) instead of switching:
+// at a switch the forms differ by their O(a^2) error, a few per cent, and a radius the
+// CPU and the GPU round 1e-7 apart would land on different sides (1.5e-3 of a cell's
+// coverage on the character with one cap per cell).
+inline float capIntersection(float a1, float a2, float g) {
+  if (g >= a1 + a2) return 0.0f;
+  const float small = std::min(a1, a2), large = std::max(a1, a2);
+  const float smallCap = capSolidAngle(small);
+  if (g <= large - small) return smallCap;
+  const float ratio = small / large;
+  float segment = 0.0f, pair = 0.0f;
+  if (ratio < 0.25f) {
+    // The rim of the large cap passes (large - g) inside the small cap's centre.
+    segment = smallCap * circularSegmentFraction((g - large) / small);
+    if (ratio <= 0.2f) return segment;
+  }
+  const float u = std::clamp((a1 + a2 - 0.6f) / 0.2f, 0.0f, 1.0f);
+  const float lens = u < 1.0f ? planarLens(a1, a2, g, small, smallCap) : 0.0f;
+  const float exact = u > 0.0f ? capPairClosedForm(a1, a2, g, smallCap) : 0.0f;
+  pair = lens + u * (exact - lens);
+  if (ratio >= 0.25f) return pair;
+  const float v = (ratio - 0.2f) / 0.05f;
+  return segment + v * (pair - segment);
 }
 
 // Fraction of a disk's area on the positive side of a plane at signed distance `h` of
@@ -114,6 +141,9 @@ inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3
   const float mn = glm::dot(m, n);
   const float sinBeta = std::sqrt(std::max(0.0f, 1.0f - mn * mn));
   const float above = fractionAbovePlane(glm::dot(v, n), std::sqrt(r2) * sinBeta);
+  // Wholly below the tangent plane: so is the sub-disk of the near field. Most occluders
+  // of a curved surface end here, before the costly part.
+  if (!(above > 0.0f)) return view;
   const float re2 = r2 * std::abs(glm::dot(m, w));
   // 1 - d / sqrt(d^2 + re^2) without the cancellation that loses far disks.
   const float hyp = std::sqrt(d2 + re2);
@@ -142,6 +172,19 @@ inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3
   view.capRadius = 2.0f * std::asin(std::sqrt(std::min(1.0f, omega / (4.0f * kPi))));
   view.visible = true;
   return view;
+}
+
+// The angle between unit vectors from the chord, 2 asin(|a - b| / 2): acos of a dot
+// product near 1 loses half its digits exactly where small caps need them.
+inline float angleBetween(const glm::vec3& a, const glm::vec3& b) {
+  return 2.0f * std::asin(std::min(1.0f, 0.5f * glm::length(a - b)));
+}
+
+// The cull of the cell loop: a cap of radius a (cos ca, sin sa) can touch a cell bounded by
+// b around its centre only where the cosine of their centres' angle exceeds cos(a + b),
+// taken from precomputed cosines; -1 (never cull) when a + b reaches pi.
+inline float touchCosine(float a, float ca, float sa, float b, float cb, float sb) {
+  return a + b >= kPi ? -1.0f : ca * cb - sa * sb;
 }
 
 // Coverage of a cell (unit direction `cellDir`, angular radius `cellRadius`, solid angle

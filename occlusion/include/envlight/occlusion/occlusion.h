@@ -21,11 +21,30 @@ enum class CombineMode {
   Multiplicative,  // V = prod (1 - O_i): occluders independent
   SumClamp,        // V = max(0, 1 - sum O_i): the paper's and Bunnell's first pass
   Exponential,     // V = exp(-sum O_i): a random medium of occluders
+  // Bunnell 2005 (GPU Gems 2, ch. 14), two passes: the first sums (SumClamp) and gives
+  // each disk its AO; the second sums each occluder's coverage weighted by that
+  // occluder's own first-pass AO (a node: the area-weighted mean of its disks',
+  // nodeMeanOfDisks), V = max(0, 1 - sum AO_i O_i). An occluder that is itself occluded
+  // mostly lies behind what occludes it, so this undoes much of the double counting of
+  // overlap. The per-light cone queries take it as SumClamp (one pass).
+  Bunnell,
 };
 
-// "multiply" | "sum" | "exp"; throws Error(Usage, "--combine").
+// "multiply" | "sum" | "exp" | "bunnell"; throws Error(Usage, "--combine").
 CombineMode parseCombineMode(const std::string& name);
 std::string combineModeName(CombineMode mode);
+
+// How much of a hemisphere cell an occluder's cap covers (kernel.h, step 3).
+enum class CoverageKernel {
+  SubCells,  // the cell as 5 x 5 sub-caps, 25 cap intersections: exact for large occluders, costly
+  Cap,       // the cell as ONE cap of its solid angle: one cap intersection per touched cell
+  Adaptive,  // Cap for occluders whose cap is no larger than the cell's (most of them: far or
+             // small), SubCells for the large near ones, where a cap misjudges the cell's shape
+};
+
+// "subcells" | "cap" | "adaptive"; throws Error(Usage, "--kernel").
+CoverageKernel parseCoverageKernel(const std::string& name);
+std::string coverageKernelName(CoverageKernel kernel);
 
 struct OcclusionOptions {
   // A tree node stands for its subtree when its bounding radius is below `lod` times its
@@ -35,6 +54,10 @@ struct OcclusionOptions {
   // opened whatever their distance.
   float minCoherence = 0.5f;
   CombineMode combine = CombineMode::Multiplicative;
+  // Adaptive: as accurate as SubCells against the ray reference on the paper's scenes
+  // (slightly better: README, "Occlusion") at a third of the CPU cost, and it keeps the
+  // closed form of a large occluder that Cap misses (disks_test.cpp).
+  CoverageKernel kernel = CoverageKernel::Adaptive;
   bool bruteForce = false;  // every disk against every receiver, no tree
 };
 
@@ -42,12 +65,21 @@ struct OcclusionResult {
   std::vector<float> visibility;  // receivers x dirs.count, 1 = open
   std::vector<float> ao;          // per receiver: mean of its visibilities (cells have equal weight)
   std::uint64_t nodesVisited = 0; // occluders evaluated, over all receivers
+  // The profile of the kernel's cost, over all receivers (CPU only): cells an occluder
+  // touched past the cull, and of those the ones measured on the 25 sub-cells.
+  std::uint64_t cellsTouched = 0, subCellCells = 0;
   double milliseconds = 0.0;
 };
 
 // Receivers are disks of `disks` (their positions and normals); each ignores its own disk.
 OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
                                  const OcclusionOptions& options);
+
+// Per node of `tree`, the area-weighted mean of `perDisk` over its subtree's disks, merged
+// child by child as refit merges positions (leaves copy their disk; inner nodes
+// wa a + (1 - wa) b, wa = area_a / (area_a + area_b)); the GPU's node_ao.comp.glsl does
+// the same in the same order.
+std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float>& perDisk);
 
 // Visibility of one cone (unit axis, angular radius; 0 = a ray, given 0.25 degree) from
 // every receiver disk, through the same tree and kernel: the per-light shadow query.
