@@ -10,6 +10,7 @@
 
 #include "bake_outputs.h"
 #include "commands.h"
+#include "envlight/occlusion/auto_quality.h"
 #include "environment_input.h"
 #include "text_file.h"
 #include "envlight/core/atomic_file.h"
@@ -49,21 +50,6 @@ constexpr int kAutoMaxOrder = 8;
 // The most lights `--extract-lights auto` tries.
 constexpr int kAutoMaxLights = 4;
 
-double parseTolerance(const std::string& text) {
-  std::string t = text;
-  double scale = 1.0;
-  if (!t.empty() && t.back() == '%') {
-    t.pop_back();
-    scale = 0.01;
-  }
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(t, &used) * scale;
-    if (used == t.size() && v > 0.0 && v < 1.0) return v;
-  } catch (const std::exception&) {
-  }
-  throwUsageError("--tolerance", "'" + text + "' is not a tolerance between 0 and 100% (e.g. 1% or 0.01)");
-}
 
 
 struct Candidate {
@@ -122,7 +108,7 @@ int runBake(const BakeOptions& o) {
       throwUsageError("--order", std::to_string(order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
     }
   }
-  const double tolerance = parseTolerance(o.tolerance);
+  const double tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
   const sh::WindowKind window = sh::parseWindowKind(o.window);
   const BakeFormat format = parseBakeFormat(o.format);
   if (o.size < 1 || o.size > 4096) throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");

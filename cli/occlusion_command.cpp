@@ -10,7 +10,10 @@
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/mesh_shading.h"
+#include "envlight/occlusion/ray_shading.h"
+#include "environment_input.h"
 #include "gl_options.h"
 #include "lighting_input.h"
 #include "mesh_input.h"
@@ -24,6 +27,9 @@ struct OcclusionOptionsCli {
   int frame = 0, dirs = 16, rays = 64, order = 4;
   std::string tree = "auto", combine = "multiply", backend = "cpu", mode = "aniso";
   float lod = 0.25f, albedo = 0.8f;
+  std::string kernel = coverageKernelName(OcclusionOptions{}.kernel);  // --kernel
+  std::string quality;                  // --quality: auto lod and dirs within this AO error
+  bool lodOrDirsGiven = false;
 };
 
 
@@ -37,9 +43,13 @@ nlohmann::json vec3Array(const std::vector<glm::vec3>& v) {
 int runOcclusion(const OcclusionOptionsCli& o) {
   const Stopwatch total;
   // Options first.
-  const HemisphereDirections dirs = makeHemisphereDirections(o.dirs);
+  HemisphereDirections dirs = makeHemisphereDirections(o.dirs);
+  const double qualityTolerance = o.quality.empty() ? 0.0 : parseQualityTolerance(o.quality);
+  if (!o.quality.empty() && o.lodOrDirsGiven) throwUsageError("--quality", "chooses --lod and --dirs; give one or the other");
+  if (!o.quality.empty() && o.backend == "reference") throwUsageError("--quality", "applies to the disk tree, not --backend reference");
   OcclusionOptions occ;
   occ.combine = parseCombineMode(o.combine);
+  occ.kernel = parseCoverageKernel(o.kernel);
   if (!(o.lod >= 0.0f && o.lod <= 4.0f)) throwUsageError("--lod", "must be in [0, 4] (radius over distance; 0 = exact)");
   occ.lod = o.lod;
   if (o.rays < 1 || o.rays > 65536) throwUsageError("--rays", "must be 1..65536");
@@ -74,12 +84,35 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   // Occlusion and shading, in one pass whatever the backend.
   shading.directions = o.dirs;
   shading.occlusion = occ;
+  nlohmann::json qualityJson;
+  if (!o.quality.empty()) {
+    OcclusionQualityOptions qo;
+    qo.tree = o.tree;
+    qo.combine = occ.combine;
+    const OcclusionQualityChoice q = chooseOcclusionQuality(mesh, input.positions(), qualityTolerance, qo);
+    applyQuality(q, shading);
+    dirs = makeHemisphereDirections(q.directions);
+    std::cerr << "envlight: quality " << o.quality << ": " << describe(q) << "\n";
+    qualityJson = {{"tolerance", qualityTolerance}, {"lod", q.lod}, {"dirs", q.directions}, {"met", q.met},
+                   {"ao_error_mean", q.meanError}, {"ao_error_p95", q.p95Error}, {"receivers", q.receivers},
+                   {"reference", "lod-0 tree at 64 directions on a random subsample of receivers"}};
+  }
   shading.tree = o.tree;
   shading.mode = mode;
   shading.albedo = o.albedo;
   shading.rays = o.rays;
   std::unique_ptr<gl::GlContext> context;
-  if (shading.backend == OcclusionBackend::Gpu) context = gl::createHeadlessContext(glOptions());
+  std::string backend = o.backend;  // the one that ran: gpu falls back to cpu without GL
+  if (shading.backend == OcclusionBackend::Gpu) {
+    try {
+      context = gl::createHeadlessContext(glOptions());
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::Runtime) throw;
+      std::cerr << "envlight: note: " << e.what() << "; --backend gpu falls back to cpu (the same method)\n";
+      shading.backend = OcclusionBackend::Cpu;
+      backend = "cpu";
+    }
+  }
   const MeshShadingResult result = shadeMesh(mesh, input.positions(), lit ? &lighting : nullptr, shading);
   const DiskSet& disks = result.disks;
   const std::vector<float>& visibility = result.occlusion.visibility;
@@ -121,21 +154,42 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   j["weights"] = std::vector<float>(n, dirs.weight);
   j["visibility"] = vis;
   j["ao"] = aoJson;
-  j["backend"] = o.backend;
-  j["settings"] = {{"dirs", o.dirs}, {"lod", o.lod}, {"combine", combineModeName(occ.combine)}, {"rays", o.rays},
+  j["backend"] = backend;
+  if (backend != o.backend) j["backend_requested"] = o.backend;
+  j["settings"] = {{"dirs", dirs.count}, {"lod", shading.occlusion.lod}, {"combine", combineModeName(occ.combine)},
+                   {"kernel", coverageKernelName(occ.kernel)}, {"rays", o.rays},
                    {"frame", o.frame}, {"mode", o.mode}, {"albedo", o.albedo}};
   if (lit) {
     j["shading"] = vec3Array(result.vertexRadiance);
     j["lights"] = lighting.lights.size();
   }
+  if (lit && shading.backend == OcclusionBackend::Reference) {
+    // The ground truth of the shading itself, not only of the visibility: the full
+    // integral of L V cos by rays, with the SH model (occlusion error alone) and, given a
+    // map, with the map itself (occlusion plus lighting-representation error).
+    const Stopwatch traceTime;
+    const RayScene scene(input.positions(), mesh.triangles);
+    RayShadingOptions rs;
+    rs.samples = o.rays * dirs.count;
+    rs.lightRays = o.rays;
+    rs.albedo = o.albedo;
+    j["shading_traced"] = vec3Array(traceModelShading(scene, vPos, vNormal, lighting, rs));
+    if (!o.env.empty()) {
+      const EnvironmentInput env = loadEnvironment(o.env);
+      j["shading_environment"] = vec3Array(traceEnvironmentShading(scene, vPos, vNormal, env.image, rs));
+    }
+    j["shading_traced_samples"] = rs.samples;
+    j["shading_traced_ms"] = traceTime.milliseconds();
+  }
   j["stats"] = stats;
+  if (!qualityJson.is_null()) j["quality"] = qualityJson;
   j["timing_ms"] = {{"total", total.milliseconds()}, {"load", loadMs}, {"tree_build", result.treeMs},
                     {"occlusion", result.occlusionMs}, {"shading", result.shadeMs}};
   writeTextFileAtomically(o.out, j.dump() + "\n");
   double meanAo = 0.0;
   for (float a : ao) meanAo += a;
   std::printf("wrote %s: %zu vertices (%zu disks), %d directions, backend %s, mean AO %.4f, %.1f ms (occlusion %.1f ms)\n",
-              o.out.c_str(), nv, disks.size(), o.dirs, o.backend.c_str(), meanAo / std::max<std::size_t>(ao.size(), 1),
+              o.out.c_str(), nv, disks.size(), dirs.count, o.backend.c_str(), meanAo / std::max<std::size_t>(ao.size(), 1),
               total.milliseconds(), result.occlusionMs);
   return 0;
 }
@@ -155,13 +209,20 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--dirs", o->dirs, "Hemisphere directions n (a square: 4, 9, 16, 25, 36, 64)")->capture_default_str();
   cmd->add_option("--tree", o->tree, "Disk tree: uv, spatial, auto (uv when the mesh has usable UVs)")->capture_default_str();
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
-  cmd->add_option("--combine", o->combine, "Occluder combination: sum, multiply, exp")->capture_default_str();
+  cmd->add_option("--combine", o->combine, "Occluder combination: sum, multiply, exp, bunnell (two passes, Bunnell 2005)")->capture_default_str();
+  cmd->add_option("--kernel", o->kernel, "Cell coverage: subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
   cmd->add_option("--backend", o->backend, "cpu (disk tree), gpu (the same as an OpenGL compute pass), brute (every disk), reference (Embree rays)")->capture_default_str();
   cmd->add_option("--rays", o->rays, "Reference: rays per direction cell (and per light)")->capture_default_str();
   cmd->add_option("--mode", o->mode, "Shading: none, ao, aniso (reference: use --backend reference)")->capture_default_str();
   cmd->add_option("--albedo", o->albedo, "Lambertian albedo")->capture_default_str();
   cmd->add_option("-o,--out", o->out, "Output JSON")->required();
-  cmd->callback([o, &action] { action = [o] { return runOcclusion(*o); }; });
+  cmd->add_option("--quality", o->quality,
+                  "Auto quality: the cheapest --lod and --dirs whose AO is within this error (e.g. 2%) of the exact "
+                  "tree, measured on a subsample of this mesh's vertices");
+  cmd->callback([o, cmd, &action] {
+    o->lodOrDirsGiven = cmd->count("--lod") > 0 || cmd->count("--dirs") > 0;
+    action = [o] { return runOcclusion(*o); };
+  });
 }
 
 }  // namespace envlight::cli
