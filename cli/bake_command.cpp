@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "bake_outputs.h"
@@ -236,6 +237,9 @@ int runBake(const BakeOptions& o) {
 
   progress("writing " + o.out);
   const bool created = !fs::exists(o.out, ec);
+  // An interrupt while writing removes the folder this bake created (once emptied).
+  std::optional<RemovedOnSignal> createdFolder;
+  if (created) createdFolder.emplace(o.out, RemovedOnSignal::Kind::Folder);
   fs::create_directory(o.out, ec);
   if (ec) throwRuntimeError(o.out, "cannot create output folder: " + ec.message());
   try {
@@ -245,6 +249,7 @@ int runBake(const BakeOptions& o) {
     if (created) fs::remove(o.out, ec);  // leave nothing behind
     throw;
   }
+  if (createdFolder) createdFolder->release();
 
   const double totalMs = total.milliseconds();
   const int l = file.model.residual.order;

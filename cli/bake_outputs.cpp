@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/cubemap.h"
@@ -24,7 +25,9 @@ ImageRGB sampleLatLong(const DirectionalFunction& f, int height) {
   return image;
 }
 
-// Removes the listed files unless dismissed: a bake that fails half-way leaves nothing.
+// Removes the listed files unless dismissed: a bake that fails half-way leaves nothing,
+// and neither does one interrupted half-way (each path is registered with the signal
+// clean-up before it is written).
 class WrittenFiles {
  public:
   ~WrittenFiles() {
@@ -32,11 +35,18 @@ class WrittenFiles {
     std::error_code ec;
     for (const std::string& p : paths_) std::filesystem::remove(p, ec);
   }
-  void add(const std::string& p) { paths_.push_back(p); }
-  void keep() { keep_ = true; }
+  void add(const std::string& p) {
+    paths_.push_back(p);
+    guards_.push_back(std::make_unique<RemovedOnSignal>(p));
+  }
+  void keep() {
+    keep_ = true;
+    for (auto& g : guards_) g->release();
+  }
 
  private:
   std::vector<std::string> paths_;
+  std::vector<std::unique_ptr<RemovedOnSignal>> guards_;
   bool keep_ = false;
 };
 
@@ -76,25 +86,26 @@ void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std:
     const std::string path = (base / (std::string(name) + ".exr")).string();
     switch (format) {
       case BakeFormat::LatLong:
-        writeLinearImage(path, sampleLatLong(f, size));
         written.add(path);
+        writeLinearImage(path, sampleLatLong(f, size));
         break;
       case BakeFormat::Cube:
-        writeCubemap(path, sampleCube(f, size), CubeLayout::Stacked);
         written.add(path);
+        writeCubemap(path, sampleCube(f, size), CubeLayout::Stacked);
         break;
       case BakeFormat::Cross:
-        writeCubemap(path, sampleCube(f, size), CubeLayout::HorizontalCross);
         written.add(path);
+        writeCubemap(path, sampleCube(f, size), CubeLayout::HorizontalCross);
         break;
       case BakeFormat::Faces: {
         const std::string pattern = (base / (std::string(name) + "_%s.exr")).string();
-        writeCubemap(pattern, sampleCube(f, size), CubeLayout::FaceFiles);
         for (CubeFace face : kCubeFaces) written.add(cubeFacePath(pattern, face));
+        writeCubemap(pattern, sampleCube(f, size), CubeLayout::FaceFiles);
         break;
       }
     }
   }
+  written.add((base / "sh.json").string());
   writeTextFileAtomically((base / "sh.json").string(), json);
   written.keep();
 }

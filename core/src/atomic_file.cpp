@@ -22,14 +22,16 @@ std::atomic<int> g_counter{0};
 constexpr int kSlots = 64;
 constexpr std::size_t kPathMax = 4096;
 char g_paths[kSlots][kPathMax];
+bool g_isFolder[kSlots];
 std::atomic<bool> g_used[kSlots];
 
-int claimSlot(const std::string& path) {
+int claimSlot(const std::string& path, bool folder = false) {
   if (path.size() >= kPathMax) return -1;
   for (int i = 0; i < kSlots; ++i) {
     bool expected = false;
     if (g_used[i].compare_exchange_strong(expected, true)) {
       std::memcpy(g_paths[i], path.c_str(), path.size() + 1);
+      g_isFolder[i] = folder;
       return i;
     }
   }
@@ -42,9 +44,23 @@ void releaseSlot(int slot) {
 }  // namespace
 
 void removeTemporaryFilesForSignal() noexcept {
+  // Files first, then the folders they emptied (rmdir only removes an empty folder).
   for (int i = 0; i < kSlots; ++i) {
-    if (g_used[i].load()) ::unlink(g_paths[i]);
+    if (g_used[i].load() && !g_isFolder[i]) ::unlink(g_paths[i]);
   }
+  for (int i = 0; i < kSlots; ++i) {
+    if (g_used[i].load() && g_isFolder[i]) ::rmdir(g_paths[i]);
+  }
+}
+
+RemovedOnSignal::RemovedOnSignal(const std::string& path, Kind kind)
+    : slot_(claimSlot(path, kind == Kind::Folder)) {}
+
+RemovedOnSignal::~RemovedOnSignal() { releaseSlot(slot_); }
+
+void RemovedOnSignal::release() {
+  releaseSlot(slot_);
+  slot_ = -1;
 }
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {

@@ -33,7 +33,25 @@ class AtomicFile {
 // Writes `contents` to `path` atomically.
 void writeTextFileAtomically(const std::string& path, const std::string& contents);
 
-// Removes every temporary file of AtomicFiles still alive. Async-signal-safe (unlink
+// A finished output that belongs to a set (a bake's folder of maps and sh.json): while
+// alive and not released, removeTemporaryFilesForSignal removes it too, so an interrupt
+// between the first and the last file of the set leaves none of them. Register each path
+// before writing it; a folder is removed (if empty) after the files.
+class RemovedOnSignal {
+ public:
+  enum class Kind { File, Folder };
+  explicit RemovedOnSignal(const std::string& path, Kind kind = Kind::File);
+  ~RemovedOnSignal();
+  RemovedOnSignal(const RemovedOnSignal&) = delete;
+  RemovedOnSignal& operator=(const RemovedOnSignal&) = delete;
+  void release();  // the set is complete: keep it
+
+ private:
+  int slot_ = -1;
+};
+
+// Removes every temporary file of AtomicFiles still alive, and the paths of live
+// RemovedOnSignal guards. Async-signal-safe (unlink
 // over a fixed table), so an application's SIGINT/SIGTERM handler can call it before it
 // exits: an interrupted run leaves no temporary behind (the targets were never touched).
 void removeTemporaryFilesForSignal() noexcept;
