@@ -33,12 +33,24 @@ std::string slurp(const fs::path& p) {
 
 // Runs envlight-view under xvfb-run with `args`; `env` is prefixed (VAR=value ...).
 ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::string& env = "", bool xvfb = true) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = env + " " + (xvfb ? std::string(ENVLIGHT_XVFB_RUN) + " -a -s '-screen 0 640x480x24' " : "") +
-                              ENVLIGHT_VIEW + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(command.c_str());
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", code = dir / "exit-code.txt";
   ViewerRun r;
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (!xvfb) {
+    const std::string command =
+        env + " " + ENVLIGHT_VIEW + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  } else {
+    // The viewer's own exit code, written from inside the X session: xvfb-run's may be
+    // its own ("problem while cleaning up temporary directory" when runs overlap).
+    const std::string command = env + " " + std::string(ENVLIGHT_XVFB_RUN) + " -a -s '-screen 0 640x480x24' sh -c '\"$0\" \"$@\" >" +
+                                out.string() + " 2>" + err.string() + "; echo $? >" + code.string() + "' " +
+                                ENVLIGHT_VIEW + " " + args + " >/dev/null 2>&1";
+    fs::remove(code);
+    std::system(command.c_str());
+    const std::string text = slurp(code);
+    r.exitCode = text.empty() ? -1 : std::atoi(text.c_str());
+  }
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
