@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.h"
+#include "tests/cli/cli_run.h"
 #include "generated_inputs.h"
 #include "tests/test_paths.h"
 

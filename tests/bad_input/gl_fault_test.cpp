@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli_runner.h"
+#include "tests/cli/cli_run.h"
 #include "tests/test_paths.h"
 
 namespace envlight::test {
@@ -26,7 +26,7 @@ std::string readAll(const fs::path& p) {
 
 TEST(GlFault, GpuOcclusionFallsBackToCpuWithANote) {
   const fs::path dir = scratchDir();
-  const CliRun r = runCli("occlusion --scene torus --backend gpu -o " + (dir / "o.json").string(), kNoGl);
+  const CliRun r = runCli("occlusion --scene torus --backend gpu -o " + (dir / "o.json").string(), false, kNoGl);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("envlight: note: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ENVLIGHT_GL_DISABLE"), std::string::npos) << r.output;
@@ -41,7 +41,7 @@ TEST(GlFault, RenderWithoutGlFailsWithExit3AndWritesNothing) {
   const fs::path dir = scratchDir();
   const CliRun r = runCli("render --scene torus --size 16x16 -o " + (dir / "r.png").string() + " --exr " +
                               (dir / "r.exr").string(),
-                          kNoGl);
+                          false, kNoGl);
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("envlight: error: OpenGL: cannot create a headless OpenGL"), std::string::npos)
       << r.output;
@@ -49,7 +49,7 @@ TEST(GlFault, RenderWithoutGlFailsWithExit3AndWritesNothing) {
 }
 
 TEST(GlFault, InfoWithoutGlSaysWhy) {
-  const CliRun r = runCli("info", kNoGl);
+  const CliRun r = runCli("info", false, kNoGl);
   EXPECT_EQ(r.exitCode, 3) << r.output;
   EXPECT_NE(r.output.find("ENVLIGHT_GL_DISABLE"), std::string::npos) << r.output;
 }
@@ -58,7 +58,7 @@ TEST(GlFault, BakeNeedsNoGl) {
   const fs::path dir = scratchDir();
   const CliRun r = runCli("bake " + sourcePath("envmaps/furnace.exr") + " --order 1 --format latlong --size 4 -q -o " +
                               (dir / "b").string(),
-                          kNoGl);
+                          false, kNoGl);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(filesIn(dir / "b"), (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
 }
