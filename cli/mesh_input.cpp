@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/mesh_io.h"
 #include "envlight/occlusion/scenes.h"
 
@@ -20,12 +21,13 @@ MeshInput loadMeshInput(const std::string& meshPath, const std::string& scene, i
     if (input.name.empty()) throwUsageError("--mesh", "give --mesh FILE or --scene NAME");
     input.mesh = loadMesh(input.name);
   }
-  const int frames = int(input.mesh.keyframes.size());
-  if (frame < 0 || (frame > 0 && frame >= frames)) {
+  const int frames = int(frameCount(input.mesh));
+  if (frame < 0 || frame >= frames) {
     throwUsageError("--frame", "frame " + std::to_string(frame) + " out of range (the mesh has " +
-                                   std::to_string(std::max(frames, 1)) + " frames)");
+                                   std::to_string(frames) + " frames)");
   }
   input.frame = frame;
+  input.pose = poseAtFrame(input.mesh, std::size_t(frame));
   return input;
 }
 

@@ -13,10 +13,9 @@ struct MeshInput {
   Mesh mesh;
   std::string name;  // the file, or "scene NAME"
   int frame = 0;
-  // The pose: the keyframe of an animated mesh, else the rest positions.
-  const std::vector<glm::vec3>& positions() const {
-    return mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[std::size_t(frame)];
-  }
+  std::vector<glm::vec3> pose;  // animation.h's poseAtFrame(mesh, frame)
+  // The pose: the frame of an animated mesh (keyframe or skinned), else the rest positions.
+  const std::vector<glm::vec3>& positions() const { return pose; }
 };
 
 // `defaultMesh` is used when both `meshPath` and `scene` are empty (empty: a usage error).

@@ -14,6 +14,7 @@
 #include "envlight/core/latlong.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/gl/context.h"
+#include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
@@ -171,7 +172,7 @@ int runRender(const RenderOptions& o) {
   renderer.setMesh(input.positions(), mesh.triangles);
   renderer.setEnvironment(background);
 
-  const std::size_t keyframes = std::max<std::size_t>(mesh.keyframes.size(), 1);
+  const std::size_t keyframes = frameCount(mesh);
   const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats}, mesh, keyframes, width, height, camera,
                        colorConfig, view, renderer};
   const LoopReport report = shading.backend == OcclusionBackend::Gpu ? renderOnGpu(loop, lighting, shading)
@@ -203,7 +204,7 @@ void addRenderCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render a mesh with anisotropic occlusion, headless, to PNG or EXR");
   auto* mesh = cmd->add_option("--mesh", options->mesh, "Mesh file (OBJ, PLY, glTF, FBX, MD2); default: bundled bunny");
-  auto* scene = cmd->add_option("--scene", options->scene, "Built-in scene: torus, shapes, twisting-torus");
+  auto* scene = cmd->add_option("--scene", options->scene, "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
   mesh->excludes(scene);
   cmd->add_option("--env", options->env, "Environment map: the lighting (baked on the spot) and the background")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/gpu_frame_pipeline.h"
 #include "render_output.h"
 
@@ -50,7 +51,7 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   double shadeMs = 0.0, drawMs = 0.0;
   const Stopwatch frames;
   for (int f = 0; f < loop.seq.count; ++f) {
-    const std::vector<glm::vec3>& pose = loop.mesh.animated() ? loop.mesh.keyframes[loop.key(f)] : loop.mesh.positions;
+    const std::vector<glm::vec3> pose = poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(f) : 0);
     if (f == 0 || loop.mesh.animated()) {
       const Stopwatch shadeTime;
       shaded = shadeMesh(loop.mesh, pose, &lighting, shading);

@@ -14,6 +14,8 @@ add_library(envlight_occlusion STATIC
   src/mesh.cpp
   src/mesh_io.cpp
   src/mesh_shading.cpp
+  src/skin.cpp
+  src/skin_import.cpp
   src/scenes.cpp
   src/shading.cpp
   src/sub_cells.cpp)
@@ -25,6 +27,7 @@ target_link_libraries(envlight_occlusion
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
   shaders/deform.comp.glsl
+  shaders/skin.comp.glsl
   shaders/disks.comp.glsl
   shaders/refit.comp.glsl
   shaders/node_ao.comp.glsl

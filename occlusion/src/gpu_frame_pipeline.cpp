@@ -14,6 +14,7 @@
 #include "envlight/gl/program.h"
 #include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/frame_topology.h"
+#include "envlight/occlusion/skin.h"
 #include "envlight/occlusion/sub_cells.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/coefficients.h"
@@ -87,8 +88,10 @@ struct GpuFramePipeline::State {
   float worldBias = 0.0f;
   int shOrder = 0;
   bool shading = false, posed = false, culled = false;
+  std::shared_ptr<const Skin> skin;  // skinned meshes: the joints posed each frame
 
-  gl::Program deform, diskPass, refit, cull, depth, occlusion, nodeAoPass, shade, scatter;
+  gl::Program deform, skinPass, diskPass, refit, cull, depth, occlusion, nodeAoPass, shade, scatter;
+  gl::Buffer bindPositions, skinJoints, skinWeights, jointMatrices;
   gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
   gl::Buffer diskPosition, diskNormal, nodes, levelNodes;
   gl::Buffer nodeAo;  // Bunnell's second pass: per node, the first pass's AO
@@ -120,6 +123,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.vertices = rest.size();
   s.triangleCount = mesh.triangles.size();
   s.keyframes = mesh.keyframes.size();
+  s.skin = mesh.skin;
   s.framesPerSecond = mesh.framesPerSecond;
   s.weld = weldByPosition(rest, &s.disks);
   const DiskSet restDisks = buildDisks(rest, mesh.triangles, s.weld, s.disks);
@@ -131,6 +135,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.worldBias = options.depthBias * computeBounds(rest).radius();
 
   s.deform = compute(shaders::deform_comp, "deform.comp.glsl");
+  s.skinPass = compute(shaders::skin_comp, "skin.comp.glsl");
   s.diskPass = compute(shaders::disks_comp, "disks.comp.glsl");
   s.refit = compute(shaders::refit_comp, "refit.comp.glsl");
   s.cull = compute(shaders::cull_comp, "cull.comp.glsl");
@@ -142,7 +147,13 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
                              {GL_FRAGMENT_SHADER, shaders::depth_frag, "depth.frag.glsl"}});
 
   using gpu::upload;
-  if (mesh.animated()) {
+  if (s.skin) {
+    if (s.skin->bindPositions.size() != s.vertices) throwInputError(mesh.name, "skin and mesh differ in vertex count");
+    upload(s.bindPositions, toVec4(s.skin->bindPositions, 1.0f), GL_STATIC_DRAW);
+    upload(s.skinJoints, s.skin->joints, GL_STATIC_DRAW);
+    upload(s.skinWeights, s.skin->weights, GL_STATIC_DRAW);
+    gpu::allocate<glm::mat4>(s.jointMatrices, s.skin->jointNode.size());
+  } else if (mesh.animated()) {
     std::vector<float> packed;
     packed.reserve(s.keyframes * s.vertices * 3);
     for (const auto& frame : mesh.keyframes) {
@@ -211,6 +222,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
 
   // Uniforms that never change.
   setUint(s.deform, "vertexCount", s.vertices);
+  setUint(s.skinPass, "vertexCount", s.vertices);
   setUint(s.diskPass, "diskCount", s.disks);
   setUint(s.cull, "diskCount", s.disks);
   setFloat(s.cull, "worldBias", s.worldBias);
@@ -262,9 +274,23 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
   auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
 
   // (a)-(c): the pose, its disks and the tree; once for a static mesh.
-  const bool animated = s.keyframes > 0;
+  const bool animated = s.keyframes > 0 || s.skin;
   if (animated || !s.posed) {
-    if (animated) {
+    if (s.skin) {
+      pass(Deform, [&] {
+        // The skeleton on the CPU (a few matrices), the vertices here.
+        const std::vector<glm::mat4> joints = jointMatrices(*s.skin, timeSeconds);
+        glNamedBufferSubData(s.jointMatrices, 0, GLsizeiptr(joints.size() * sizeof(glm::mat4)), joints.data());
+        glUseProgram(s.skinPass);
+        bind(0, s.bindPositions);
+        bind(1, s.skinJoints);
+        bind(2, s.skinWeights);
+        bind(3, s.jointMatrices);
+        bind(4, s.positions);
+        glDispatchCompute(groups(s.vertices), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+      });
+    } else if (animated) {
       pass(Deform, [&] {
         const PosePhase phase = posePhase(s.keyframes, s.framesPerSecond, timeSeconds);
         setUint(s.deform, "firstFrame", phase.first);

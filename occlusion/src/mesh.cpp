@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/skin.h"
 
 namespace envlight {
 
@@ -43,6 +44,40 @@ namespace {
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+
+// A skin whose indices or numbers are wrong would read out of bounds on the GPU.
+void validateSkin(const Skin& skin, std::size_t vertices, const std::string& source) {
+  const std::size_t nodes = skin.nodes.size(), joints = skin.jointNode.size();
+  if (skin.bindPositions.size() != vertices || skin.joints.size() != vertices || skin.weights.size() != vertices) {
+    throwInputError(source, "skin has per-vertex data for a different number of vertices");
+  }
+  if (joints == 0 || skin.inverseBind.size() != joints) throwInputError(source, "skin has no joints, or joints without bind matrices");
+  if (!(skin.durationSeconds >= 0.0) || !std::isfinite(skin.durationSeconds)) {
+    throwInputError(source, "animation has a negative or non-finite duration");
+  }
+  for (std::size_t i = 0; i < nodes; ++i) {
+    const int parent = skin.nodes[i].parent;
+    if (parent >= int(i)) throwInputError(source, "skeleton node " + std::to_string(i) + " has a parent after it");
+  }
+  for (std::size_t j = 0; j < joints; ++j) {
+    if (skin.jointNode[j] < 0 || std::size_t(skin.jointNode[j]) >= nodes) {
+      throwInputError(source, "joint " + std::to_string(j) + " refers to a node that does not exist");
+    }
+  }
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const glm::uvec4 j = skin.joints[v];
+    const glm::vec4 w = skin.weights[v];
+    if (std::max({j.x, j.y, j.z, j.w}) >= joints) {
+      throwInputError(source, "vertex " + std::to_string(v) + " is weighted to joint " +
+                                  std::to_string(std::max({j.x, j.y, j.z, j.w})) + " of " + std::to_string(joints));
+    }
+    const float sum = w.x + w.y + w.z + w.w;
+    if (!finite(skin.bindPositions[v]) || !std::isfinite(sum) || std::min({w.x, w.y, w.z, w.w}) < 0.0f ||
+        std::abs(sum - 1.0f) > 1e-3f) {
+      throwInputError(source, "vertex " + std::to_string(v) + " has a non-finite bind position or skin weights that do not sum to 1");
+    }
+  }
+}
 }  // namespace
 
 std::size_t validateMesh(const Mesh& mesh, const std::string& source) {
@@ -65,6 +100,7 @@ std::size_t validateMesh(const Mesh& mesh, const std::string& source) {
     }
     checkPositions(mesh.keyframes[f], " in keyframe " + std::to_string(f));
   }
+  if (mesh.skin) validateSkin(*mesh.skin, n, source);
   if (mesh.normals.size() != n) throwInputError(source, "normal count does not match vertex count");
   for (std::size_t i = 0; i < n; ++i) {
     if (!finite(mesh.normals[i])) {

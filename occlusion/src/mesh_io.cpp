@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <assimp/Importer.hpp>
 #include <unordered_map>
@@ -17,26 +18,37 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/skin.h"
+#include "skin_import.h"
 
 namespace envlight {
 
 namespace {
 
-// One face corner as assimp gives it, before welding.
+// Frame k of a skinned clip is the time k / 30 s: --frame and the viewer step by it.
+constexpr double kSkinFramesPerSecond = 30.0;
+
+// One face corner as assimp gives it, before welding. In an animated scene, `bind` is the
+// mesh-space position, skinned by `skin`, and `position` the pose at time 0.
 struct Corner {
   glm::vec3 position;
   glm::vec3 normal;
   glm::vec2 uv;
+  glm::vec3 bind;
+  skin_import::VertexSkin skin;
 };
 
 struct Soup {
   std::vector<Corner> corners;  // 3 per triangle
   bool hasNormals = true;
   bool hasUvs = true;
+  std::shared_ptr<Skin> skeleton;  // animated scenes: nodes and joints, no per-vertex data
 };
 
+// `skins` is set for an animated scene: corners keep mesh-space positions and their
+// joints, posed later; node transforms come in through the joints instead.
 void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent, Soup& soup,
-                const std::string& path) {
+                const std::string& path, skin_import::SkinBuilder* skins) {
   const aiMatrix4x4 transform = parent * node->mTransformation;
   aiMatrix3x3 normalTransform(transform);
   normalTransform.Inverse().Transpose();
@@ -46,6 +58,8 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     soup.hasNormals = soup.hasNormals && mesh->HasNormals();
     soup.hasUvs = soup.hasUvs && mesh->HasTextureCoords(0);
+    const std::vector<skin_import::VertexSkin> vertexSkins = skins ? skins->vertexSkins(mesh, node)
+                                                                   : std::vector<skin_import::VertexSkin>{};
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
@@ -66,11 +80,23 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
         if (mesh->HasTextureCoords(0)) {
           corner.uv = {mesh->mTextureCoords[0][v].x, mesh->mTextureCoords[0][v].y};
         }
+        if (skins) {
+          corner.bind = {mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z};
+          corner.skin = vertexSkins[v];
+        }
         soup.corners.push_back(corner);
       }
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], transform, soup, path);
+  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], transform, soup, path, skins);
+}
+
+// Poses an animated soup at time 0. File normals are in mesh space, not posed: the
+// rest normals are recomputed from the faces.
+void poseSkinnedSoup(Soup& soup) {
+  const std::vector<glm::mat4> joints = jointMatrices(*soup.skeleton, 0.0);
+  for (Corner& c : soup.corners) c.position = skinPosition(joints.data(), c.skin.joints, c.skin.weights, c.bind);
+  soup.hasNormals = false;
 }
 
 Soup importSoup(const std::string& path, int md2Keyframe) {
@@ -101,7 +127,14 @@ Soup importSoup(const std::string& path, int md2Keyframe) {
     throwInputError(path, "cannot read mesh: " + (why.empty() ? std::string("invalid file") : why));
   }
   Soup soup;
-  appendNode(scene, scene->mRootNode, aiMatrix4x4(), soup, path);
+  if (md2Keyframe < 0 && scene->mNumAnimations > 0) {
+    skin_import::SkinBuilder skins(scene, path);
+    appendNode(scene, scene->mRootNode, aiMatrix4x4(), soup, path, &skins);
+    soup.skeleton = std::make_shared<Skin>(skins.skeleton());
+    poseSkinnedSoup(soup);
+  } else {
+    appendNode(scene, scene->mRootNode, aiMatrix4x4(), soup, path, nullptr);
+  }
   if (soup.corners.empty()) throwInputError(path, "file has no triangles");
   return soup;
 }
@@ -210,6 +243,11 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
     for (const Soup& s : frames) key.append(reinterpret_cast<const char*>(&s.corners[c].position), sizeof(glm::vec3));
     if (base.hasNormals) key.append(reinterpret_cast<const char*>(&base.corners[c].normal), sizeof(glm::vec3));
     if (base.hasUvs) key.append(reinterpret_cast<const char*>(&base.corners[c].uv), sizeof(glm::vec2));
+    if (base.skeleton) {
+      // Corners that coincide at rest but move differently stay apart.
+      key.append(reinterpret_cast<const char*>(&base.corners[c].bind), sizeof(glm::vec3));
+      key.append(reinterpret_cast<const char*>(&base.corners[c].skin), sizeof(skin_import::VertexSkin));
+    }
     auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(firstCorner.size()));
     if (inserted) firstCorner.push_back(c);
     cornerVertex[c] = it->second;
@@ -221,6 +259,16 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   }
   for (std::size_t t = 0; t < cornerCount / 3; ++t) {
     mesh.triangles.emplace_back(cornerVertex[3 * t], cornerVertex[3 * t + 1], cornerVertex[3 * t + 2]);
+  }
+  if (base.skeleton) {
+    auto skin = std::make_shared<Skin>(*base.skeleton);
+    for (std::size_t c : firstCorner) {
+      skin->bindPositions.push_back(base.corners[c].bind);
+      skin->joints.push_back(base.corners[c].skin.joints);
+      skin->weights.push_back(base.corners[c].skin.weights);
+    }
+    mesh.skin = std::move(skin);
+    mesh.framesPerSecond = kSkinFramesPerSecond;
   }
   if (frames.size() > 1) {
     mesh.framesPerSecond = 10.0;
@@ -252,6 +300,8 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
     report->degenerateTriangles = degenerate;
     report->normalsFromFile = useFileNormals;
     report->keyframes = mesh.keyframes.size();
+    report->skinJoints = mesh.skin ? mesh.skin->jointNode.size() : 0;
+    report->animationSeconds = mesh.skin ? mesh.skin->durationSeconds : 0.0;
   }
   return mesh;
 }

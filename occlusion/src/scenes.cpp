@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/skin.h"
 
 namespace envlight {
 
@@ -220,12 +221,71 @@ Mesh makeTwistingTorus(int frames) {
   return m;
 }
 
-std::vector<std::string> builtinSceneNames() { return {"torus", "shapes", "twisting-torus"}; }
+Mesh makeBendingTube() {
+  constexpr int kAlong = 32, kAround = 16;
+  constexpr float kRadius = 0.2f, kHeight = 0.5f;
+  Mesh tube;
+  for (int a = 0; a < kAlong; ++a) {
+    const float x = -1.0f + 2.0f * float(a) / float(kAlong - 1);
+    for (int r = 0; r < kAround; ++r) {
+      const float phi = 2.0f * kPi * float(r) / float(kAround);
+      const glm::vec3 n(0.0f, std::cos(phi), std::sin(phi));
+      tube.positions.push_back(glm::vec3(x, kHeight, 0.0f) + kRadius * n);
+      tube.normals.push_back(n);
+      tube.uvs.emplace_back(float(a) / float(kAlong - 1), float(r) / float(kAround));
+    }
+  }
+  gridTriangles(tube, 0, kAlong, kAround, false, true);
+  Mesh m;
+  m.name = "bending-tube";
+  appendMesh(m, tube, glm::vec3(0.0f));
+  appendMesh(m, makePlane(16, 3.0f), glm::vec3(0.0f));
+
+  // Skeleton: a static root (the ground's joint), the tube's base and its elbow at x = 0,
+  // which bends by up to 70 degrees about Z and back over two seconds.
+  auto skin = std::make_shared<Skin>();
+  skin->nodes.resize(3);
+  skin->nodes[1].parent = 0;
+  skin->nodes[1].restLocal = glm::mat4(1.0f);
+  skin->nodes[1].restLocal[3] = glm::vec4(0.0f, kHeight, 0.0f, 1.0f);
+  skin->nodes[2].parent = 1;
+  const glm::vec3 noTranslation(0.0f), unitScale(1.0f);
+  skin->nodes[2].translation = {{0.0, noTranslation}};
+  skin->nodes[2].scale = {{0.0, unitScale}};
+  const float bend = 70.0f * kPi / 180.0f;
+  skin->nodes[2].rotation = {{0.0, glm::quat(1.0f, 0.0f, 0.0f, 0.0f)},
+                             {1.0, glm::angleAxis(bend, glm::vec3(0.0f, 0.0f, 1.0f))},
+                             {2.0, glm::quat(1.0f, 0.0f, 0.0f, 0.0f)}};
+  glm::mat4 lower(1.0f);
+  lower[3] = glm::vec4(0.0f, -kHeight, 0.0f, 1.0f);  // inverse of the joints' bind pose
+  skin->jointNode = {0, 1, 2};
+  skin->inverseBind = {glm::mat4(1.0f), lower, lower};
+  skin->durationSeconds = 2.0;
+  for (std::size_t v = 0; v < m.positions.size(); ++v) {
+    const glm::vec3 p = m.positions[v];
+    skin->bindPositions.push_back(p);
+    if (v < tube.positions.size()) {
+      // Blend from the base to the elbow over |x| < 0.3: a smooth bend, two joints each.
+      const float u = std::clamp((p.x + 0.3f) / 0.6f, 0.0f, 1.0f), w = u * u * (3.0f - 2.0f * u);
+      skin->joints.emplace_back(1u, 2u, 0u, 0u);
+      skin->weights.emplace_back(1.0f - w, w, 0.0f, 0.0f);
+    } else {
+      skin->joints.emplace_back(0u, 0u, 0u, 0u);
+      skin->weights.emplace_back(1.0f, 0.0f, 0.0f, 0.0f);
+    }
+  }
+  m.skin = std::move(skin);
+  m.framesPerSecond = 30.0;
+  return m;
+}
+
+std::vector<std::string> builtinSceneNames() { return {"torus", "shapes", "twisting-torus", "bending-tube"}; }
 
 Mesh makeBuiltinScene(const std::string& name) {
   if (name == "torus") return makeTorus();
   if (name == "shapes") return makeShapes();
   if (name == "twisting-torus") return makeTwistingTorus();
+  if (name == "bending-tube") return makeBendingTube();
   std::string valid;
   for (const std::string& n : builtinSceneNames()) valid += (valid.empty() ? "" : ", ") + n;
   throwUsageError("--scene", "unknown scene '" + name + "' (valid: " + valid + ")");

@@ -1,1 +1,1 @@
-envlight_test(occlusion_tests SOURCES animation_test.cpp gpu_frame_pipeline_test.cpp gpu_shading_test.cpp directions_test.cpp disks_test.cpp gpu_occlusion_test.cpp mesh_io_test.cpp ray_reference_test.cpp ray_shading_test.cpp scenes_test.cpp LIBS envlight::occlusion)
+envlight_test(occlusion_tests SOURCES animation_test.cpp skin_test.cpp gpu_frame_pipeline_test.cpp gpu_shading_test.cpp directions_test.cpp disks_test.cpp gpu_occlusion_test.cpp mesh_io_test.cpp ray_reference_test.cpp ray_shading_test.cpp scenes_test.cpp LIBS envlight::occlusion)

@@ -23,11 +23,17 @@ constexpr float kOcclusionTolerance = 1e-3f;  // the GPU occlusion pass's bound 
 
 float relative(float a, float b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-30f}); }
 
-void expectDisksEqual(const DiskSet& gpu, const DiskSet& cpu, const std::string& what) {
+// Keyframed poses are bit-identical (`precise` blends); skinned ones are matrix products,
+// equal to float rounding: `positionTolerance` is absolute.
+void expectDisksEqual(const DiskSet& gpu, const DiskSet& cpu, const std::string& what, float positionTolerance = 0.0f) {
   ASSERT_EQ(gpu.size(), cpu.size()) << what;
   float worstArea = 0.0f, worstNormal = 0.0f;
   for (std::size_t d = 0; d < cpu.size(); ++d) {
-    ASSERT_EQ(gpu.position[d], cpu.position[d]) << what << " disk " << d;  // copied, not computed
+    if (positionTolerance == 0.0f) {
+      ASSERT_EQ(gpu.position[d], cpu.position[d]) << what << " disk " << d;  // copied, not computed
+    } else {
+      ASSERT_LE(glm::length(gpu.position[d] - cpu.position[d]), positionTolerance) << what << " disk " << d;
+    }
     worstArea = std::max(worstArea, relative(gpu.area[d], cpu.area[d]));
     worstNormal = std::max(worstNormal, glm::length(gpu.normal[d] - cpu.normal[d]));
   }
@@ -91,7 +97,8 @@ void expectFrameEqualsCpu(GpuFramePipeline& pipeline, const Mesh& mesh, double t
   pipeline.runFrame(t, test::frontCamera(), 1, 1, false);
   const test::CpuFrame cpu = test::cpuFrame(mesh, t, options.tree);
   const DiskSet gpuDisks = pipeline.readDisks();
-  expectDisksEqual(gpuDisks, cpu.disks, what);
+  const float positionTolerance = mesh.skin ? kDiskTolerance * computeBounds(cpu.positions).radius() : 0.0f;
+  expectDisksEqual(gpuDisks, cpu.disks, what, positionTolerance);
   const DiskTree gpuTree = pipeline.readTree();
   // The refit pass is disk_tree.cpp's refit: on the GPU's own disks to float rounding,
   // and on the CPU's disks to what the disks differ by.
@@ -119,7 +126,8 @@ TEST(GpuFramePipeline, DisksRefitAndOcclusionEqualTheCpuOnTheAnimatedMeshes) {
   auto context = gl::createHeadlessContext();
   const Mesh twisting = makeTwistingTorus();
   const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
-  for (const Mesh* mesh : {&twisting, &sydney}) {
+  const Mesh tube = makeBendingTube();  // skinned: the deform pass is linear blend skinning
+  for (const Mesh* mesh : {&twisting, &sydney, &tube}) {
     GpuFrameOptions options;
     options.directions = 9;  // fewer cells than the default 16: llvmpipe is slow
     GpuFramePipeline pipeline(*mesh, options);

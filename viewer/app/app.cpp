@@ -18,6 +18,7 @@
 
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
+#include "envlight/occlusion/animation.h"
 #include "orbit_camera.h"
 #include "scene_source.h"
 #include "screenshot.h"
@@ -207,7 +208,7 @@ void App::frame() {
     imgui_->beginFrame();
     UiInfo info;
     info.meshName = mesh_->name + " (" + std::to_string(mesh_->vertexCount()) + " vertices)";
-    info.keyframes = mesh_->keyframes.size();
+    info.keyframes = mesh_->animated() ? frameCount(*mesh_) : 0;
     info.keyframeRate = mesh_->framesPerSecond;
     info.envmaps = envmaps_;
     info.env = envModel_ ? &*envModel_ : nullptr;

@@ -11,6 +11,7 @@
 
 #include "app.h"
 #include "envlight/core/error.h"
+#include "envlight/occlusion/animation.h"
 #include "orbit_camera.h"
 #include "scene_source.h"
 
@@ -19,14 +20,8 @@ namespace envlight::view {
 bool App::referenceAllowed() const { return !mesh_ || !mesh_->animated(); }
 
 std::vector<glm::vec3> App::poseAt(double frame) const {
-  const auto& keys = mesh_->keyframes;
-  const std::size_t n = keys.size();
-  const double f = std::fmod(frame, double(n));
-  const std::size_t k0 = std::size_t(f) % n, k1 = (k0 + 1) % n;
-  const float t = float(f - std::floor(f));
-  std::vector<glm::vec3> pose(keys[k0].size());
-  for (std::size_t v = 0; v < pose.size(); ++v) pose[v] = glm::mix(keys[k0][v], keys[k1][v], t);
-  return pose;
+  // Frames are the mesh's (keyframes, or a skin's clip sampled at framesPerSecond).
+  return interpolatePose(*mesh_, mesh_->framesPerSecond > 0.0 ? frame / mesh_->framesPerSecond : 0.0);
 }
 
 void App::syncMesh() {
@@ -106,7 +101,7 @@ void App::syncEnvironment() {
 
 void App::syncPose() {
   if (!mesh_->animated()) return;
-  const double n = double(mesh_->keyframes.size());
+  const double n = double(frameCount(*mesh_));
   state_.animationFrame = std::fmod(std::max(state_.animationFrame, 0.0), n);
   if (state_.animationFrame == poseFrame_) return;
   pose_ = poseAt(state_.animationFrame);

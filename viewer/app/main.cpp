@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
   int frames = 3;
   float exposure = 0.0f;
   bool noSettings = false, helpScript = false;
-  cli.add_option("mesh", meshPath, "Mesh file, or a builtin scene: torus, shapes, twisting-torus")->capture_default_str();
+  cli.add_option("mesh", meshPath, "Mesh file, or a builtin scene: torus, shapes, twisting-torus, bending-tube")->capture_default_str();
   cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")->capture_default_str();
   auto* modeOpt = cli.add_option("--mode", mode, "Shading: none, ao, aniso, reference");
   auto* exposureOpt = cli.add_option("--exposure", exposure, "Exposure in EV")->check(CLI::Range(-64.0f, 64.0f));

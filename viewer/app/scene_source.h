@@ -10,7 +10,7 @@
 
 namespace envlight::view {
 
-// A file path as it is, or a builtin scene name (torus, shapes, twisting-torus) when no
+// A file path as it is, or a builtin scene name (torus, shapes, twisting-torus, bending-tube) when no
 // such file exists. Throws Error(Input) for an unreadable file.
 Mesh loadSceneMesh(const std::string& pathOrScene);
 

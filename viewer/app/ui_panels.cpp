@@ -215,7 +215,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
   if (info.keyframes > 0 && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::Button(s.playing ? "pause" : "play")) s.playing = !s.playing;
     ImGui::SameLine();
-    ImGui::Text("%zu keyframes at %.0f fps", info.keyframes, info.keyframeRate);
+    ImGui::Text("%zu frames at %.0f fps", info.keyframes, info.keyframeRate);
     float f = float(s.animationFrame);
     if (ImGui::SliderFloat("frame", &f, 0.0f, float(info.keyframes), "%.2f")) s.animationFrame = f;
     ImGui::SliderFloat("speed", &s.animationSpeed, 0.0f, 4.0f, "%.2fx");

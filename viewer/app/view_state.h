@@ -62,7 +62,7 @@ struct DisplaySettings {
 };
 
 struct ViewState {
-  std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus)
+  std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
   EnvironmentSettings env;
   float envRotationDegrees = 0.0f;
   float envIntensity = 1.0f;  // scales the whole environment: lighting and background

@@ -2,7 +2,7 @@
 // a time, by linear interpolation between consecutive keyframes, looping. The CPU
 // reference of the GPU frame pipeline's deform pass (shaders/deform.comp.glsl), which
 // takes its keyframe pair and weight from posePhase so both interpolate the same pair.
-// Skinned meshes (glTF/FBX bones) are not handled here.
+// Skinned meshes (glTF/FBX bones) pose through skin.h's joint matrices instead.
 #pragma once
 
 #include <cstddef>
@@ -31,7 +31,15 @@ inline glm::vec3 interpolatePosition(const glm::vec3& a, const glm::vec3& b, flo
   return (1.0f - t) * a + t * b;
 }
 
-// The pose at `timeSeconds`: mesh.positions for a static mesh.
+// The pose at `timeSeconds`: keyframes blended, or the skin at that time, or
+// mesh.positions for a static mesh.
 std::vector<glm::vec3> interpolatePose(const Mesh& mesh, double timeSeconds);
+
+// Frames a command or the viewer can step through: the keyframes, or for a skinned mesh
+// its clip sampled at framesPerSecond (at least 1); 1 for a static mesh.
+std::size_t frameCount(const Mesh& mesh);
+
+// The pose at frame k < frameCount (keyframe k exactly, or the skin at k / fps).
+std::vector<glm::vec3> poseAtFrame(const Mesh& mesh, std::size_t k);
 
 }  // namespace envlight

@@ -1,6 +1,7 @@
 // The per-frame GPU path for a deforming mesh (paper, sec. 2-4), as OpenGL 4.5 compute
 // passes on GPU-resident buffers, each inside a GL timer query:
-//   deform     keyframe interpolation (animation.h; skinning is not supported)
+//   deform     keyframe interpolation (animation.h), or linear blend skinning with the
+//              joint matrices posed on the CPU (skin.h)
 //   disks      disk per welded vertex from the deformed triangles (disks.h), gathered
 //              through a CSR vertex-to-triangle adjacency: fixed order, no float atomics
 //   refit      the disk tree bottom-up, one dispatch per level (disk_tree.h's refit)

@@ -1,9 +1,10 @@
 // A triangle mesh as envlight's modules see it: plain arrays in the world frame of
 // conventions.md (+Y up, right-handed, counter-clockwise front faces), optionally with
-// keyframes of positions for animated meshes (MD2, procedural deformers).
+// keyframes of positions (MD2, procedural deformers) or a skin (glTF, FBX) when animated.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@
 #include <glm/vec3.hpp>
 
 namespace envlight {
+
+struct Skin;
 
 struct Mesh {
   std::string name;
@@ -21,11 +24,14 @@ struct Mesh {
 
   // Keyframes: each holds one position per vertex. Empty for a static mesh.
   std::vector<std::vector<glm::vec3>> keyframes;
+  // A skinned mesh has no keyframes: its poses come from the skin (skin.h), and frame k
+  // is the time k / framesPerSecond. Shared: poses never change the skin.
+  std::shared_ptr<const Skin> skin;
   double framesPerSecond = 0.0;
 
   std::size_t vertexCount() const { return positions.size(); }
   std::size_t triangleCount() const { return triangles.size(); }
-  bool animated() const { return !keyframes.empty(); }
+  bool animated() const { return !keyframes.empty() || skin != nullptr; }
 };
 
 struct Bounds {

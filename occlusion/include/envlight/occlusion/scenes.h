@@ -1,5 +1,5 @@
 // Procedural test scenes, generated so that tests and benchmarks need no files:
-// the paper's "Torus" and "Shapes" scenes (its table 1) and a deforming torus.
+// the paper's "Torus" and "Shapes" scenes (its table 1), a deforming torus and a skinned tube.
 #pragma once
 
 #include <string>
@@ -25,6 +25,11 @@ Mesh makeShapes();
 // to +-60 degrees at the top and bottom, over `frames` keyframes at 30 fps (one period).
 Mesh makeTwistingTorus(int frames = 60);
 
+// A tube lying above a ground plane, skinned to two joints (skin.h), whose outer half
+// bends up by up to 70 degrees at its middle and back over a 2 s loop (60 frames at
+// 30 fps): the skinned counterpart of the twisting torus. 512 + 289 vertices.
+Mesh makeBendingTube();
+
 // Icosahedron subdivided `levels` times, projected to a sphere (convex: a test case
 // that must stay unoccluded).
 Mesh makeIcosphere(int levels, float radius = 1.0f);
@@ -32,7 +37,8 @@ Mesh makeIcosphere(int levels, float radius = 1.0f);
 // A flat square grid in the XZ plane, facing +Y, `cells` x `cells` quads.
 Mesh makePlane(int cells, float size);
 
-// The built-in scene names accepted by the command line: torus, shapes, twisting-torus.
+// The built-in scene names accepted by the command line: torus, shapes, twisting-torus,
+// bending-tube.
 std::vector<std::string> builtinSceneNames();
 // Throws Error(Usage) for an unknown name, listing the valid ones.
 Mesh makeBuiltinScene(const std::string& name);
