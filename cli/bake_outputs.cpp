@@ -50,16 +50,6 @@ class WrittenFiles {
   bool keep_ = false;
 };
 
-// Samples `f` at the texel centres of a size x size cubemap (conventions.md: OpenGL
-// faces and orientation).
-Cubemap sampleCube(const DirectionalFunction& f, int size) {
-  Cubemap cube(size);
-  for (CubeFace face : kCubeFaces)
-    for (int j = 0; j < size; ++j)
-      for (int i = 0; i < size; ++i) cube.face(face).at(i, j) = glm::vec3(f(cube::texelCentreDirection(face, i, j, size)));
-  return cube;
-}
-
 }  // namespace
 
 BakeFormat parseBakeFormat(const std::string& name) {
@@ -91,16 +81,16 @@ void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std:
         break;
       case BakeFormat::Cube:
         written.add(path);
-        writeCubemap(path, sampleCube(f, size), CubeLayout::Stacked);
+        writeCubemap(path, cubemapFromFunction(f, size), CubeLayout::Stacked);
         break;
       case BakeFormat::Cross:
         written.add(path);
-        writeCubemap(path, sampleCube(f, size), CubeLayout::HorizontalCross);
+        writeCubemap(path, cubemapFromFunction(f, size), CubeLayout::HorizontalCross);
         break;
       case BakeFormat::Faces: {
         const std::string pattern = (base / (std::string(name) + "_%s.exr")).string();
         for (CubeFace face : kCubeFaces) written.add(cubeFacePath(pattern, face));
-        writeCubemap(pattern, sampleCube(f, size), CubeLayout::FaceFiles);
+        writeCubemap(pattern, cubemapFromFunction(f, size), CubeLayout::FaceFiles);
         break;
       }
     }

@@ -194,4 +194,12 @@ ImageRGB latLongFromCubemap(const Cubemap& c, int width, int height) {
   return out;
 }
 
+Cubemap cubemapFromFunction(const std::function<glm::dvec3(const glm::dvec3&)>& f, int size) {
+  Cubemap cube(size);
+  for (CubeFace face : kCubeFaces)
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) cube.face(face).at(i, j) = glm::vec3(f(cube::texelCentreDirection(face, i, j, size)));
+  return cube;
+}
+
 }  // namespace envlight

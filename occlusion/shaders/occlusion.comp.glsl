@@ -28,7 +28,17 @@ layout(std430, binding = 6) buffer Visibility { float visibility[]; };  // also 
 // The compacted visible disks: the indirect dispatch's group counts, then the list.
 layout(std430, binding = 7) readonly buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
 layout(std430, binding = 8) writeonly buffer Ao { float ao[]; };
-layout(std430, binding = 9) buffer Stats { uint nodesVisited; };
+layout(std430, binding = 9) buffer Stats { uint nodesVisited; uint unfinished; };
+// Resumable traversal: per receiver, the node to go on from (0: not begun; DONE:
+// finished). llvmpipe ends a shader's loops after 65535 iterations (its guard against
+// endless loops), counted per SIMD vector of 8 invocations: a loop iterates while any
+// lane is in it, so the vector's count is at most the sum of its lanes'. A receiver with
+// thousands of occluders passes that; so each dispatch does at most `workBudget` loop
+// iterations per receiver (budget x 8 lanes < 65535), saves where it stopped, counts
+// itself in `unfinished`, and the host dispatches again until none is (gpu_layout.h's
+// dispatchUntilDone). One dispatch suffices for most receivers.
+layout(std430, binding = 17) buffer Cursor { uint cursor[]; };
+const uint DONE = 0xffffffffu;
 // Per receiver and light: the visibility of the light's cone (mesh_shading.cpp's
 // per-light query, occlusion.cpp's coneVisibility), also the accumulators. The lights
 // (light_cap.glsl) are queried in the same traversal as the cells: the occluders a
@@ -50,6 +60,7 @@ uniform uint combineMode;  // 0 multiply, 1 sum, 2 exp
 uniform bool useReceiverList;
 uniform bool weightByAo;
 uniform uint coverageKernel;  // 0 subcells, 1 cap, 2 adaptive (occlusion.h's CoverageKernel)
+uniform uint workBudget;      // loop iterations per receiver and dispatch, all loops together
 
 const float PI = 3.14159265358979323846;
 
@@ -161,10 +172,15 @@ void main() {
   // indexed local array is spilled to scratch memory by llvmpipe, and it mixed up
   // invocations there in divergent loops.
   uint base = r * cellCount;
-  for (uint k = 0u; k < cellCount; ++k) visibility[base + k] = combineMode == 0u ? 1.0 : 0.0;
-
   uint lightBase = r * lightCount;
-  for (uint l = 0u; l < lightCount; ++l) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
+  uint i = cursor[r];
+  if (i == DONE) return;  // finished in an earlier dispatch
+  uint work = 0u;
+  if (i == 0u) {
+    for (uint k = 0u; k < cellCount; ++k) visibility[base + k] = combineMode == 0u ? 1.0 : 0.0;
+    for (uint l = 0u; l < lightCount; ++l) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
+    work = cellCount + lightCount;
+  }
 
   // llvmpipe runs both sides of every branch, masked, across its SIMD lanes; only a loop
   // whose lanes are all done is skipped. So the costly work sits in loops that run only
@@ -172,10 +188,12 @@ void main() {
   // (the evaluation then runs once per occluder, not once per node examined), the cells
   // an occluder touches are collected as a bit mask and visited bit by bit (about one of
   // 16 per occluder), and the sub-cells and the cell cap run in loops of zero or one trip.
-  uint i = 0u, visited = 0u;
+  uint visited = 0u;
+  bool suspended = false;
   while (true) {
     uint current = nodeCount;
     while (i < nodeCount) {
+      if (++work > workBudget) break;
       Node node = nodes[i];
       vec3 v = node.positionArea.xyz - p;
       if (dot(v, n) < -node.radius) {
@@ -191,8 +209,14 @@ void main() {
       }
       if (current < nodeCount) break;
     }
-    if (current >= nodeCount) break;
+    if (current >= nodeCount) {
+      suspended = i < nodeCount;  // out of budget before the next occluder was found
+      break;
+    }
     ++visited;
+    // Each loop entry counts once even when it makes no trip (llvmpipe's loops test at
+    // the top and count at the bottom): the light loop, the cell loop, the touched loop.
+    work += 3u + lightCount + cellCount;
     vec4 occluderPositionArea = nodes[current].positionArea;
     vec3 occluderNormal = nodes[current].normalCoherence.xyz;
     vec3 dir;
@@ -238,6 +262,7 @@ void main() {
         k = 32u + uint(findLSB(touched.y));
         touched.y &= touched.y - 1u;
       }
+      work += 3u;  // this trip and the two zero-or-one-trip loops below
       vec4 cb = cellDirBound[k];
       vec4 cc = cellCap[k];
       float g = 2.0 * asinAccurate(min(1.0, 0.5 * length(dir - cb.xyz)));  // both in tangent space
@@ -268,6 +293,13 @@ void main() {
       }
     }
   }
+  if (suspended) {
+    cursor[r] = i;
+    atomicAdd(unfinished, 1u);
+    atomicAdd(nodesVisited, visited);
+    return;
+  }
+  cursor[r] = DONE;
   // AO as occlusion.cpp sums it: the cells in order, in float.
   float sum = 0.0;
   for (uint k = 0u; k < cellCount; ++k) {

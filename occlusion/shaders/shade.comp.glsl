@@ -28,6 +28,10 @@ uniform float cellWeight;  // pi / n
 uniform float scale;       // albedo / pi
 uniform uint mode;         // 0 none, 1 ao, 2 aniso
 uniform bool useReceiverList;
+// The paper's lighting: L~(w_k) looked up in a radiance cube (shading.h's
+// cellRadianceCubemap) instead of evaluated from the filtered SH.
+uniform bool useCube;
+layout(binding = 1) uniform samplerCube radianceCube;
 
 const float PI = 3.14159265358979323846;
 const float SQRT2 = 1.41421356237309505;
@@ -148,7 +152,8 @@ void main() {
     for (uint k = 0u; k < cellCount; ++k) {
       vec3 l = localDirection[k].xyz;
       vec3 w = l.x * t + l.y * b + l.z * n;
-      vec3 radiance = max(evalSh(filtered, w), vec3(0.0)) * cellWeight;
+      vec3 lw = useCube ? textureLod(radianceCube, w, 0.0).rgb : evalSh(filtered, w);
+      vec3 radiance = max(lw, vec3(0.0)) * cellWeight;
       occluded += radiance * visibility[r * cellCount + k];
       open += radiance;
     }

@@ -95,17 +95,31 @@ struct GpuFramePipeline::State {
   gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
   gl::Buffer diskPosition, diskNormal, nodes, levelNodes;
   gl::Buffer nodeAo;  // Bunnell's second pass: per node, the first pass's AO
-  gl::Buffer subCells, subOmega, cellBound, cellCaps, visibility, receiverList, ao, stats;
+  gl::Buffer subCells, subOmega, cellBound, cellCaps, visibility, receiverList, ao, stats, cursor;
   gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer, lightVisibility;
   gl::VertexArray vao;
   gl::Framebuffer fbo;
   gl::Texture depthTexture{GL_TEXTURE_2D};
+  gl::Texture radianceCube{GL_TEXTURE_CUBE_MAP};
+  bool useCube = false;
   int depthWidth = 0, depthHeight = 0;
   std::array<gl::Query, PassCount> queries{gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED),
                                            gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED),
                                            gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED)};
   std::array<bool, PassCount> ran{};
 };
+
+GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting) {
+  GpuFrameOptions g;
+  g.directions = shading.directions;
+  g.occlusion = shading.occlusion;
+  g.tree = shading.tree;
+  g.mode = shading.mode;
+  g.albedo = shading.albedo;
+  g.lighting = lighting;
+  g.radianceCube = shading.radianceCube;
+  return g;
+}
 
 GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& options) : s_(std::make_unique<State>()) {
   State& s = *s_;
@@ -195,7 +209,8 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   std::vector<std::uint32_t> list(4 + s.disks, 0u);
   std::copy(kEmptyList.begin(), kEmptyList.end(), list.begin());
   upload(s.receiverList, list);
-  upload(s.stats, std::vector<std::uint32_t>{0u});
+  upload(s.stats, std::vector<std::uint32_t>{0u, 0u});  // nodes visited, unfinished receivers
+  gpu::allocate<std::uint32_t>(s.cursor, s.disks);
   upload(s.lightBuffer, s.lights.empty() ? std::vector<gpu::GpuLight>(1) : s.lights, GL_STATIC_DRAW);
   gpu::allocate<float>(s.lightVisibility, s.disks * s.lights.size());
   glClearNamedBufferData(s.lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
@@ -211,6 +226,21 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
     upload(s.coefficients, c, GL_STATIC_DRAW);
   } else {
     upload(s.coefficients, std::vector<glm::vec4>{glm::vec4(0.0f)});
+  }
+  if (options.radianceCube && s.shading) {
+    const Cubemap& cube = *options.radianceCube;
+    if (!cube.valid()) throwUsageError("--lighting", "the radiance cube has faces of different sizes");
+    glTextureStorage2D(s.radianceCube, 1, GL_RGB32F, cube.size, cube.size);
+    for (int f = 0; f < kCubeFaceCount; ++f) {
+      // Row 0 first: core/cubemap.h's layout is OpenGL's, no flip.
+      glTextureSubImage3D(s.radianceCube, 0, 0, 0, f, cube.size, cube.size, 1, GL_RGB, GL_FLOAT,
+                          cube.faces[std::size_t(f)].pixels.data());
+    }
+    glTextureParameteri(s.radianceCube, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(s.radianceCube, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(s.radianceCube, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(s.radianceCube, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    s.useCube = true;
   }
 
   // The depth pre-pass draws the position buffer with the mesh's indices.
@@ -238,6 +268,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setUint(s.shade, "receiverCount", s.disks);
   setUint(s.shade, "cellCount", std::size_t(s.dirs.count));
   setInt(s.shade, "order", s.shOrder);
+  setInt(s.shade, "useCube", s.useCube ? 1 : 0);
   setFloat(s.shade, "cellWeight", s.dirs.weight);
   setFloat(s.shade, "scale", float(double(options.albedo) / std::numbers::pi));
   setUint(s.shade, "mode", options.mode == ShadingMode::None ? 0u : options.mode == ShadingMode::Ao ? 1u : 2u);
@@ -421,21 +452,25 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
     bind(14, s.lightVisibility);
     bind(15, s.cellCaps);
     bind(16, s.nodeAo);
+    // Each occlusion dispatch resumes until every receiver has finished (gpu_layout.h).
+    auto occlude = [&](auto&& dispatch) { gpu::dispatchUntilDone(s.occlusion, s.cursor, s.stats, s.tree.nodeCount(), dispatch,
+                                                                       s.options.occlusionWorkBudget); };
     if (s.options.occlusion.combine == CombineMode::Bunnell) {
       // Bunnell's first pass on every disk (culled ones occlude too), each node's AO,
       // then the weighted second pass on the receivers (occlusion.h).
-      setInt(s.occlusion, "useReceiverList", 0);
-      glUseProgram(s.occlusion);
-      glDispatchCompute(groups(s.disks), 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      occlude([&] {
+        setInt(s.occlusion, "useReceiverList", 0);
+        glUseProgram(s.occlusion);
+        glDispatchCompute(groups(s.disks), 1, 1);
+      });
       bind(3, s.levelNodes);
       gpu::dispatchNodeAo(s.nodeAoPass, s.levels);
       bind(3, s.subCells);
       setInt(s.occlusion, "weightByAo", 1);
-      dispatchReceivers(s.occlusion);
+      occlude([&] { dispatchReceivers(s.occlusion); });
       setInt(s.occlusion, "weightByAo", 0);
     } else {
-      dispatchReceivers(s.occlusion);
+      occlude([&] { dispatchReceivers(s.occlusion); });
     }
   });
   if (s.shading && !s.options.geometryOnly) {
@@ -450,7 +485,14 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       bind(12, s.diskRadiance);
       bind(13, s.lightBuffer);
       bind(14, s.lightVisibility);
+      // Seamless filtering across faces, as sampleCubemap does; the caller's setting is kept.
+      const GLboolean seamless = glIsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+      if (s.useCube) {
+        glBindTextureUnit(1, s.radianceCube);
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+      }
       dispatchReceivers(s.shade);
+      if (s.useCube && !seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
       glUseProgram(s.scatter);
       bind(0, s.diskOfVertex);
       bind(1, s.diskRadiance);

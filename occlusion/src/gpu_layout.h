@@ -9,11 +9,15 @@
 #include <vector>
 
 #include <epoxy/gl.h>
+
 #include <glm/vec4.hpp>
+
+#include "envlight/core/error.h"
 
 #include "envlight/occlusion/directions.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/frame_topology.h"
+#include "envlight/occlusion/gpu_frame_pipeline.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/sub_cells.h"
 #include "envlight_occlusion_embedded.h"
@@ -81,6 +85,29 @@ inline void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
     glUniform1ui(count, n);
     glDispatchCompute((n + 63) / 64, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
+}
+
+// Runs the occlusion pass to the end: clears the receivers' cursors (binding 17) and the
+// stats' `unfinished` count (its second uint), calls `dispatch` (bound and ready), and
+// dispatches again while any receiver stopped at its budget. Each round advances every
+// unfinished receiver by at least one node, so there are at most `nodeCount` rounds;
+// one for most scenes, each a 4-byte read-back.
+template <typename Dispatch>
+void dispatchUntilDone(GLuint program, GLuint cursor, GLuint stats, std::size_t nodeCount, Dispatch&& dispatch,
+                       unsigned workBudget = kOcclusionWorkBudget) {
+  const GLuint zero = 0;
+  glClearNamedBufferData(cursor, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glProgramUniform1ui(program, glGetUniformLocation(program, "workBudget"), GLuint(std::max(workBudget, 1u)));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor);
+  for (std::size_t round = 0;; ++round) {
+    glClearNamedBufferSubData(stats, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    dispatch();
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    GLuint unfinished = 0;
+    glGetNamedBufferSubData(stats, sizeof(GLuint), sizeof(GLuint), &unfinished);
+    if (unfinished == 0) return;
+    if (round > nodeCount) throwRuntimeError("OpenGL", "the occlusion traversal made no progress");
   }
 }
 

@@ -46,7 +46,8 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
   upload(cellCaps_, cells.cellCaps);
   gpu::allocate<float>(visibility_, disks.size() * n, GL_DYNAMIC_READ);
   gpu::allocate<float>(ao_, disks.size(), GL_DYNAMIC_READ);
-  upload(stats_, std::vector<std::uint32_t>{0u});
+  upload(stats_, std::vector<std::uint32_t>{0u, 0u});  // nodes visited, unfinished receivers
+  gpu::allocate<std::uint32_t>(cursor_, disks.size());
   upload(receiverList_, std::vector<std::uint32_t>{0u, 0u, 0u, 0u});  // unused: every disk receives
   const bool bunnell = options.combine == CombineMode::Bunnell;
   const TreeLevels levels = bunnell ? treeLevels(tree) : TreeLevels{};
@@ -74,16 +75,22 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, cellCaps_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, nodeAo_);
   glBeginQuery(GL_TIME_ELAPSED, timer_);
-  glDispatchCompute(GLuint((disks.size() + 63) / 64), 1, 1);
+  // Every receiver to the end of its traversal, in as many dispatches as it takes.
+  const auto occlude = [&] {
+    gpu::dispatchUntilDone(program_, cursor_, stats_, tree.nodeCount(), [&] {
+      glUseProgram(program_);
+      glDispatchCompute(GLuint((disks.size() + 63) / 64), 1, 1);
+    });
+  };
+  occlude();
   if (bunnell) {
     // Bunnell's second pass (occlusion.h): each node's first-pass AO, then the weighted sum.
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, levelNodes_);
     gpu::dispatchNodeAo(nodeAoProgram_, levels);
     glUseProgram(program_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, subCells_);
     glUniform1i(glGetUniformLocation(program_, "weightByAo"), 1);
-    glDispatchCompute(GLuint((disks.size() + 63) / 64), 1, 1);
+    occlude();
   }
   glEndQuery(GL_TIME_ELAPSED);
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

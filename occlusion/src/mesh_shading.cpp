@@ -82,7 +82,7 @@ MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& posi
 
   if (lighting) {
     const Stopwatch shadeTime;
-    const ShadingInput input{lighting, options.albedo, options.mode};
+    const ShadingInput input{lighting, options.albedo, options.mode, options.radianceCube};
     r.diskRadiance = shadeReceivers(input, r.disks.position, r.disks.normal, r.dirs, r.occlusion.visibility,
                                     r.occlusion.ao, r.lightVisibility);
     r.vertexRadiance.resize(mesh.vertexCount());

@@ -34,6 +34,11 @@ sh::ShRgb prefilterForCells(const sh::ShRgb& radiance, int cellCount) {
   return out;
 }
 
+Cubemap cellRadianceCubemap(const sh::LightingModel& lighting, int cellCount, int size) {
+  const sh::ShRgb filtered = prefilterForCells(lighting.windowedResidual(), cellCount);
+  return cubemapFromFunction([&](const glm::dvec3& d) { return glm::max(filtered.eval(d), glm::dvec3(0.0)); }, size);
+}
+
 std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vector<glm::vec3>& positions,
                                       const std::vector<glm::vec3>& normals, const HemisphereDirections& dirs,
                                       const std::vector<float>& visibility, const std::vector<float>& ao,
@@ -58,7 +63,8 @@ std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vect
         glm::dvec3 occluded(0.0), open(0.0);
         for (int k = 0; k < dirs.count; ++k) {
           const glm::dvec3 w(worldDirection(dirs, k, normals[r]));
-          const glm::dvec3 l = glm::max(filtered.eval(w), glm::dvec3(0.0)) * double(dirs.weight);
+          const glm::dvec3 lw = input.radianceCube ? glm::dvec3(sampleCubemap(*input.radianceCube, w)) : filtered.eval(w);
+          const glm::dvec3 l = glm::max(lw, glm::dvec3(0.0)) * double(dirs.weight);
           occluded += l * double(visibility[r * dirs.count + k]);
           open += l;
         }

@@ -12,6 +12,7 @@
 #include "envlight/occlusion/mesh_io.h"
 #include "envlight/occlusion/scenes.h"
 #include "envlight/sh/accuracy.h"
+#include "envlight/sh/lights.h"
 #include "tests/occlusion/frame_reference.h"
 #include "tests/test_paths.h"
 
@@ -151,6 +152,48 @@ TEST(GpuFramePipeline, OcclusionEqualsTheCpuOnTheStaticScenes) {
     options.occlusion.combine = mesh == &shapes ? CombineMode::SumClamp : CombineMode::Multiplicative;
     GpuFramePipeline pipeline(*mesh, options);
     expectFrameEqualsCpu(pipeline, *mesh, 0.0, options, true);  // a static pose is the same at every time
+  }
+}
+
+// A receiver whose traversal takes more loop iterations than llvmpipe allows one
+// invocation (65535) finishes in further dispatches: shapes with its uv tree (its charts
+// overlap, ~1800 occluders per receiver) at 16 directions, every value equal to the CPU.
+TEST(GpuFramePipeline, TraversalsPastTheDriversLoopLimitResumeAndFinish) {
+  auto context = gl::createHeadlessContext();
+  const Mesh shapes = makeShapes();
+  GpuFrameOptions options;  // the defaults: 16 directions, auto (uv) tree
+  GpuFramePipeline pipeline(shapes, options);
+  EXPECT_EQ(pipeline.treeKind(), TreeKind::Uv);
+  expectFrameEqualsCpu(pipeline, shapes, 0.0, options, true);
+}
+
+// Resuming is exact: a budget of a few dozen iterations (every receiver stops and goes
+// on hundreds of times) gives bit for bit what one dispatch gives, lights included.
+TEST(GpuFramePipeline, ResumingTheTraversalChangesNothing) {
+  auto context = gl::createHeadlessContext();
+  const Mesh scene = test::sphereOnPlane();
+  sh::LightingModel lighting;
+  lighting.residual = sh::ShRgb(2);
+  lighting.residual.coeffs[0] = {1.0, 1.0, 1.0};
+  sh::Light sun;
+  sun.direction = glm::normalize(glm::dvec3(0.3, 1.0, 0.2));
+  sun.intensity = 3.0;
+  lighting.lights = {sun};
+  for (CombineMode combine : {CombineMode::Multiplicative, CombineMode::Bunnell}) {
+    GpuFrameOptions options;
+    options.directions = 9;
+    options.lighting = &lighting;
+    options.occlusion.combine = combine;
+    GpuFramePipeline whole(scene, options);
+    options.occlusionWorkBudget = 40;
+    GpuFramePipeline resumed(scene, options);
+    whole.runFrame(0.0, test::frontCamera(), 1, 1, false);
+    resumed.runFrame(0.0, test::frontCamera(), 1, 1, false);
+    EXPECT_EQ(resumed.readVisibility(), whole.readVisibility()) << int(combine);
+    EXPECT_EQ(resumed.readAo(), whole.readAo()) << int(combine);
+    EXPECT_EQ(resumed.readLightVisibility(), whole.readLightVisibility()) << int(combine);
+    EXPECT_EQ(resumed.readVertexRadiance(), whole.readVertexRadiance()) << int(combine);
+    EXPECT_EQ(resumed.nodesVisited(), whole.nodesVisited()) << int(combine);
   }
 }
 

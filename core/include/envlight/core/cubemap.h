@@ -26,6 +26,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 
 #include <glm/vec3.hpp>
 
@@ -97,6 +98,9 @@ double texelSolidAngle(int i, int j, int size);
 // s = (i + 0.5) / N; taps that fall off a face are fetched from the neighbouring face
 // (the texel containing the extrapolated direction), so there are no seams at edges.
 glm::vec3 sampleCubemap(const Cubemap& cube, const glm::dvec3& d);
+
+// A cube of face size `size` holding f at each texel's centre direction (texelCentreDirection).
+Cubemap cubemapFromFunction(const std::function<glm::dvec3(const glm::dvec3&)>& f, int size);
 
 // Resamples a lat-long map (latlong.h mapping, non-empty) onto a cube of face size `size`:
 // each texel takes the bilinear lookup of the map at its centre direction (u wraps,

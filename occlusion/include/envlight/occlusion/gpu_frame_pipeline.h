@@ -25,10 +25,18 @@
 #include "envlight/gl/objects.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/mesh.h"
+#include "envlight/occlusion/mesh_shading.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/shading.h"
 
 namespace envlight {
+
+// occlusion.comp.glsl's resumable traversal: at most this many loop iterations per
+// receiver and dispatch, resumed in further dispatches until every receiver has
+// finished. llvmpipe ends a SIMD vector's loops after 65535 iterations, and a vector of
+// 8 lanes iterates at most the sum of its lanes: 8 x (6144 + one occluder's ~260 past
+// the budget + the final loops' 64 + lights) stays below it.
+constexpr unsigned kOcclusionWorkBudget = 6144;
 
 struct GpuFrameOptions {
   int directions = 16;            // at most 64, as GpuOcclusion
@@ -39,15 +47,26 @@ struct GpuFrameOptions {
   // Residual SH plus lights; copied at construction. Null: occlusion only, no shading.
   // Hemisphere lights are Error(Usage), as in shadeMesh.
   const sh::LightingModel* lighting = nullptr;
+  // Aniso: light the directions from this radiance cube (shading.h's ShadingInput::
+  // radianceCube: the paper's way) instead of the SH; uploaded at construction, sampled
+  // bilinearly and seamlessly. Null: the SH.
+  const Cubemap* radianceCube = nullptr;
   // Culling keeps a disk whose depth-buffer surface is no more than this fraction of the
   // rest pose's bounding radius in front of it.
   float depthBias = 0.01f;
   // glFinish around each pass and record its CPU wall time (llvmpipe's timer queries
   // read ~0: it runs the work at the next synchronisation).
   bool profile = false;
+  // Loop iterations per receiver and occlusion dispatch; tests lower it to make every
+  // receiver resume many times (the results must not change).
+  unsigned occlusionWorkBudget = kOcclusionWorkBudget;
   // Stop after the refit (pose, disks and tree only: no culling, occlusion or shading).
   bool geometryOnly = false;
 };
+
+// The pipeline options that run what shadeMesh would with `shading` (directions,
+// occlusion, tree, mode, albedo, radiance cube) and `lighting` (may be null).
+GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting);
 
 // Milliseconds per pass; 0 for a pass that did not run this frame.
 struct GpuPassTimes {

@@ -29,6 +29,7 @@ class GpuOcclusion {
   gl::Program program_, nodeAoProgram_;  // the pass; Bunnell's node AO (node_ao.comp.glsl)
   gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, cellCaps_, visibility_, receiverList_, ao_, stats_;
   gl::Buffer levelNodes_, nodeAo_;  // Bunnell's second pass
+  gl::Buffer cursor_;  // per receiver: where its traversal resumes (occlusion.comp.glsl)
   gl::Query timer_{GL_TIME_ELAPSED};
   double gpuMs_ = 0.0;
 };

@@ -28,6 +28,7 @@ struct MeshShadingOptions {
   // Gpu: the per-light cone queries and shading stay on the CPU for now.
   OcclusionBackend backend = OcclusionBackend::Cpu;
   int rays = 64;  // Reference only
+  const Cubemap* radianceCube = nullptr;  // ShadingInput::radianceCube (tree backends)
 };
 
 struct MeshShadingResult {

@@ -15,6 +15,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "envlight/core/cubemap.h"
 #include "envlight/occlusion/directions.h"
 #include "envlight/sh/accuracy.h"
 
@@ -34,10 +35,20 @@ ShadingMode parseShadingMode(const std::string& name);
 // band 0.
 sh::ShRgb prefilterForCells(const sh::ShRgb& radiance, int cellCount);
 
+// The paper's way of lighting the n directions (sec. 3): a radiance cubemap sampled at
+// each w_k, here the cell-prefiltered SH radiance (prefilterForCells) baked into a cube of
+// face size `size` (core/cubemap.h's OpenGL layout). Against evaluating the SH at w_k it
+// trades an O(order^2) sum per direction for one bilinear lookup; any other cube (a
+// prefiltered full-resolution map, say) can stand in for it.
+Cubemap cellRadianceCubemap(const sh::LightingModel& lighting, int cellCount, int size);
+
 struct ShadingInput {
   const sh::LightingModel* lighting = nullptr;  // residual SH + analytic lights
   float albedo = 0.8f;
   ShadingMode mode = ShadingMode::Aniso;
+  // Aniso: L~(w_k) from this cube (bilinear, sampleCubemap) instead of the SH; the exact
+  // SH irradiance E(n) still scales the ratio. Null: the SH.
+  const Cubemap* radianceCube = nullptr;
 };
 
 // positions/normals per receiver; visibility receivers x dirs.count; ao per receiver;
