@@ -1,10 +1,12 @@
 // `envlight occlusion`: anisotropic occlusion (and shading) of a mesh's vertices with
-// one backend -- the disk tree on the CPU, brute force, or the Embree ray-traced
-// reference -- written to JSON for comparison between backends and with other tracers.
+// one backend -- the disk tree on the CPU, the per-frame GPU pipeline, brute force, or
+// the Embree ray-traced reference -- written to JSON for comparison between backends and
+// with other tracers. Every backend's result is a MeshShadingResult, so one writer.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "envlight/core/atomic_file.h"
@@ -17,6 +19,7 @@
 #include "gl_options.h"
 #include "lighting_input.h"
 #include "mesh_input.h"
+#include "occlusion_gpu.h"
 
 namespace envlight::cli {
 
@@ -31,7 +34,6 @@ struct OcclusionOptionsCli {
   std::string quality;                  // --quality: auto lod and dirs within this AO error
   bool lodOrDirsGiven = false;
 };
-
 
 
 nlohmann::json vec3Array(const std::vector<glm::vec3>& v) {
@@ -103,9 +105,12 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   shading.rays = o.rays;
   std::unique_ptr<gl::GlContext> context;
   std::string backend = o.backend;  // the one that ran: gpu falls back to cpu without GL
+  double contextMs = 0.0;
   if (shading.backend == OcclusionBackend::Gpu) {
     try {
+      const Stopwatch contextTime;
       context = gl::createHeadlessContext(glOptions());
+      contextMs = contextTime.milliseconds();
     } catch (const Error& e) {
       if (e.kind() != ErrorKind::Runtime) throw;
       std::cerr << "envlight: note: " << e.what() << "; --backend gpu falls back to cpu (the same method)\n";
@@ -113,7 +118,16 @@ int runOcclusion(const OcclusionOptionsCli& o) {
       backend = "cpu";
     }
   }
-  const MeshShadingResult result = shadeMesh(mesh, input.positions(), lit ? &lighting : nullptr, shading);
+  // gpu: the whole per-frame pipeline (deform, disks, refit, occlusion, shade) at the
+  // pose of --frame, not the occlusion pass alone, so the command measures what a frame
+  // of `render --backend gpu` runs.
+  std::optional<GpuOcclusionFrame> gpuFrame;
+  if (context) {
+    gpuFrame = runGpuOcclusionFrame(mesh, input.frame, lit ? &lighting : nullptr, shading);
+    for (const std::string& line : gpuFrameMessages(*gpuFrame, mesh, input.frame)) std::cerr << "envlight: " << line << "\n";
+  }
+  const MeshShadingResult result =
+      gpuFrame ? std::move(gpuFrame->result) : shadeMesh(mesh, input.positions(), lit ? &lighting : nullptr, shading);
   const DiskSet& disks = result.disks;
   const std::vector<float>& visibility = result.occlusion.visibility;
   const std::vector<float>& ao = result.occlusion.ao;
@@ -124,15 +138,13 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   if (shading.backend == OcclusionBackend::Reference) {
     stats["rays"] = result.rays;
   } else {
-    if (shading.backend == OcclusionBackend::Cpu) stats["nodes_visited"] = result.occlusion.nodesVisited;
+    stats["nodes_visited"] = result.occlusion.nodesVisited;
     stats["tree_depth"] = result.treeDepth;
     stats["tree"] = result.treeKind == TreeKind::Uv ? "uv" : "spatial";
     stats["tree_nodes"] = result.treeNodes;
+    stats["tree_topology"] = gpuFrame ? "rest pose, refitted" : "this pose";
   }
-  if (context) {
-    stats["gpu_ms"] = result.gpuMs;
-    stats["gpu"] = context->info().renderer;
-  }
+  if (gpuFrame) addGpuFrameStats(*gpuFrame, result, context->info().renderer, stats);
 
   // Per mesh vertex, through its disk.
   const std::size_t n = std::size_t(dirs.count), nv = mesh.vertexCount();
@@ -183,13 +195,17 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   }
   j["stats"] = stats;
   if (!qualityJson.is_null()) j["quality"] = qualityJson;
-  j["timing_ms"] = {{"total", total.milliseconds()}, {"load", loadMs}, {"tree_build", result.treeMs},
-                    {"occlusion", result.occlusionMs}, {"shading", result.shadeMs}};
+  if (gpuFrame) {
+    j["timing_ms"] = gpuFrameTimings(*gpuFrame, total.milliseconds(), loadMs, contextMs);
+  } else {
+    j["timing_ms"] = {{"total", total.milliseconds()}, {"load", loadMs}, {"tree_build", result.treeMs},
+                      {"occlusion", result.occlusionMs}, {"shading", result.shadeMs}};
+  }
   writeTextFileAtomically(o.out, j.dump() + "\n");
   double meanAo = 0.0;
   for (float a : ao) meanAo += a;
   std::printf("wrote %s: %zu vertices (%zu disks), %d directions, backend %s, mean AO %.4f, %.1f ms (occlusion %.1f ms)\n",
-              o.out.c_str(), nv, disks.size(), dirs.count, o.backend.c_str(), meanAo / std::max<std::size_t>(ao.size(), 1),
+              o.out.c_str(), nv, disks.size(), dirs.count, backend.c_str(), meanAo / std::max<std::size_t>(ao.size(), 1),
               total.milliseconds(), result.occlusionMs);
   return 0;
 }
@@ -200,7 +216,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   auto o = std::make_shared<OcclusionOptionsCli>();
   CLI::App* cmd = app.add_subcommand("occlusion", "Per-vertex anisotropic occlusion (and shading) to JSON");
   cmd->add_option("--mesh", o->mesh, "Mesh file (OBJ, PLY, glTF, FBX, MD2)");
-  cmd->add_option("--scene", o->scene, "Built-in scene: torus, shapes, twisting-torus");
+  cmd->add_option("--scene", o->scene, "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
   cmd->add_option("--frame", o->frame, "Keyframe of an animated mesh")->capture_default_str();
   cmd->add_option("--env", o->env, "Environment map (lat-long): lighting, SH + extracted lights");
   cmd->add_option("--sh", o->shFile, "Baked sh.json: lighting");
@@ -211,7 +227,8 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
   cmd->add_option("--combine", o->combine, "Occluder combination: sum, multiply, exp, bunnell (two passes, Bunnell 2005)")->capture_default_str();
   cmd->add_option("--kernel", o->kernel, "Cell coverage: subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
-  cmd->add_option("--backend", o->backend, "cpu (disk tree), gpu (the same as an OpenGL compute pass), brute (every disk), reference (Embree rays)")->capture_default_str();
+  cmd->add_option("--backend", o->backend, "cpu (disk tree), gpu (the per-frame OpenGL compute pipeline: deform, disks, refit, occlusion, shade), "
+                  "brute (every disk), reference (Embree rays)")->capture_default_str();
   cmd->add_option("--rays", o->rays, "Reference: rays per direction cell (and per light)")->capture_default_str();
   cmd->add_option("--mode", o->mode, "Shading: none, ao, aniso (reference: use --backend reference)")->capture_default_str();
   cmd->add_option("--albedo", o->albedo, "Lambertian albedo")->capture_default_str();
