@@ -69,20 +69,16 @@ ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel
   if (!pipeline_ || pipelineKey_ != buildKey) {
     pipeline_.reset();
     const MeshShadingOptions o = shadingOptionsFor(mode, settings);
-    GpuFrameOptions options;
-    options.directions = o.directions;
-    options.occlusion = o.occlusion;
-    options.tree = o.tree;
-    options.mode = o.mode;
-    options.albedo = o.albedo;
-    options.lighting = &lighting;
+    GpuFrameOptions options = frameOptionsFor(o, &lighting);
     options.profile = true;  // per-pass wall times for the stats (llvmpipe's timer queries read ~0)
     pipeline_ = std::make_unique<GpuFramePipeline>(mesh, options);
     pipelineKey_ = buildKey;
   }
   pipeline_->runFrame(timeSeconds, viewProjection, width, height, settings.culling);
   ShadeOutput out;
-  out.vertexRadiance = pipeline_->readVertexRadiance();
+  out.positionBuffer = pipeline_->positionBuffer();
+  out.radianceBuffer = pipeline_->radianceBuffer();
+  out.vertexCount = pipeline_->vertexCount();
   const GpuFrameTimings& t = pipeline_->timings();
   out.stats.treeMs = t.wall.refit;
   out.stats.occlusionMs = t.wall.occlusion;

@@ -31,8 +31,12 @@ struct ShadeStats {
 };
 
 struct ShadeOutput {
-  std::vector<glm::vec3> vertexRadiance;
+  std::vector<glm::vec3> vertexRadiance;  // empty from the GPU pipeline: see the buffers
   ShadeStats stats;
+  // runPipeline: the pipeline's vec4 position and radiance buffers, valid until the
+  // next runPipeline or dropPipeline (SceneRenderer::useVertexBuffers draws them).
+  GLuint positionBuffer = 0, radianceBuffer = 0;
+  std::size_t vertexCount = 0;
 };
 
 // The shadeMesh options of a view mode and the occlusion settings.

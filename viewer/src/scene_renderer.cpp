@@ -48,6 +48,19 @@ void SceneRenderer::setPositions(std::span<const glm::vec3> positions) {
                                            std::to_string(vertexCount_));
   }
   glNamedBufferSubData(positions_, 0, GLsizeiptr(positions.size_bytes()), positions.data());
+  glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
+  externalPositions_ = false;
+}
+
+void SceneRenderer::useVertexBuffers(GLuint positions, GLuint radiance, std::size_t vertexCount) {
+  if (vertexCount != vertexCount_) {
+    throwRuntimeError("SceneRenderer", "buffers hold " + std::to_string(vertexCount) + " vertices, the mesh " +
+                                           std::to_string(vertexCount_));
+  }
+  // The attributes read three floats each; a vec4 stride skips the fourth.
+  glVertexArrayVertexBuffer(meshVao_, 0, positions, 0, 4 * sizeof(float));
+  glVertexArrayVertexBuffer(meshVao_, 1, radiance, 0, 4 * sizeof(float));
+  externalPositions_ = true;
 }
 
 void SceneRenderer::setMarkers(std::span<const Marker> markers) {
@@ -65,6 +78,9 @@ void SceneRenderer::setMesh(std::span<const glm::vec3> positions, std::span<cons
   glNamedBufferData(radiance_, GLsizeiptr(grey.size() * sizeof(glm::vec3)), grey.data(), GL_DYNAMIC_DRAW);
   indexCount_ = GLsizei(triangles.size() * 3);
   vertexCount_ = positions.size();
+  glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
+  glVertexArrayVertexBuffer(meshVao_, 1, radiance_, 0, sizeof(glm::vec3));
+  externalPositions_ = false;
 }
 
 void SceneRenderer::setVertexRadiance(std::span<const glm::vec3> radiance) {
@@ -73,6 +89,7 @@ void SceneRenderer::setVertexRadiance(std::span<const glm::vec3> radiance) {
                                            " does not match vertex count " + std::to_string(vertexCount_));
   }
   glNamedBufferSubData(radiance_, 0, GLsizeiptr(radiance.size_bytes()), radiance.data());
+  glVertexArrayVertexBuffer(meshVao_, 1, radiance_, 0, sizeof(glm::vec3));
 }
 
 void SceneRenderer::setEnvironment(const ImageRGB& latlong, float intensity) {

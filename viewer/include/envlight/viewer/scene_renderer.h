@@ -32,6 +32,12 @@ class SceneRenderer {
   // A new pose of the same mesh (an animation frame): same vertex count as setMesh.
   void setPositions(std::span<const glm::vec3> positions);
   void setVertexRadiance(std::span<const glm::vec3> radiance);
+  // Draws from another pass's GPU buffers, a vec4 per vertex (position xyz; radiance
+  // rgb), such as GpuFramePipeline's positionBuffer and radianceBuffer: no read-back. The
+  // buffers must outlive the draws that use them; setPositions goes back to the
+  // renderer's own positions, setVertexRadiance to its own radiance, setMesh to both.
+  void useVertexBuffers(GLuint positions, GLuint radiance, std::size_t vertexCount);
+  bool drawsExternalPositions() const { return externalPositions_; }
   // The background environment (lat-long, scene-linear), scaled by `intensity`.
   void setEnvironment(const ImageRGB& latlong, float intensity = 1.0f);
   void setEnvironmentIntensity(float intensity) { envIntensity_ = intensity; }
@@ -76,6 +82,7 @@ class SceneRenderer {
   float envRotation_ = 0.0f;
   bool hasEnvironment_ = false;
   bool backgroundVisible_ = true;
+  bool externalPositions_ = false;
 };
 
 }  // namespace envlight::viewer
