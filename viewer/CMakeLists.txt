@@ -54,6 +54,7 @@ target_link_libraries(envlight_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig:
 # The viewer's state, script, settings, camera and environment model: no window, no GL,
 # so tests/viewer links it directly.
 add_library(envlight_view_core STATIC
+  app/auto_quality_setting.cpp
   app/environment_model.cpp
   app/orbit_camera.cpp
   app/scene_source.cpp

@@ -10,6 +10,9 @@
 
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
+#include "auto_quality_setting.h"
+#include "envlight/occlusion/auto_quality.h"
+#include "envlight/occlusion/scenes.h"
 #include "environment_model.h"
 #include "orbit_camera.h"
 #include "script.h"
@@ -44,6 +47,31 @@ TEST(Script, CommandsEditTheState) {
   EXPECT_EQ(s.compareMode, ViewMode::Reference);
   EXPECT_EQ(applyCommand(line({"frames", "7"}), s).count, 7);
   EXPECT_EQ(applyCommand(line({"screenshot", "a.png"}), s).kind, ScriptAction::Screenshot);
+  applyCommand(line({"quality", "2%"}), s);
+  EXPECT_FLOAT_EQ(s.occlusion.autoTolerance, 0.02f);
+  applyCommand(line({"quality", "off"}), s);
+  EXPECT_EQ(s.occlusion.autoTolerance, 0.0f);
+}
+
+// "auto": the viewer takes auto_quality.h's choice for the mesh, as `envlight render
+// --quality` does, and leaves the settings alone when off.
+TEST(AutoQuality, TheViewerTakesTheLibrarysChoiceForTheMesh) {
+  const Mesh torus = makeTorus();
+  OcclusionSettings settings;
+  settings.lod = 0.77f;
+  settings.directions = 49;
+  EXPECT_EQ(applyAutoQuality(settings, torus, torus.positions), "");
+  EXPECT_EQ(settings.lod, 0.77f);
+  EXPECT_EQ(settings.directions, 49);
+  settings.autoTolerance = 0.02f;
+  const std::string report = applyAutoQuality(settings, torus, torus.positions);
+  const OcclusionQualityChoice want = chooseOcclusionQuality(torus, torus.positions, 0.02);
+  EXPECT_EQ(settings.lod, want.lod);
+  EXPECT_EQ(settings.directions, want.directions);
+  EXPECT_TRUE(want.met) << report;
+  // The same description up to its timings.
+  const std::string d = describe(want);
+  EXPECT_EQ(report.substr(0, report.find(';')), d.substr(0, d.find(';')));
 }
 
 TEST(Script, BadArgumentsAreUsageErrors) {
@@ -52,7 +80,7 @@ TEST(Script, BadArgumentsAreUsageErrors) {
            {"mode"}, {"mode", "x"}, {"dirs", "0"}, {"dirs", "2.5"}, {"lod", "abc"}, {"light", "laser"},
            {"light", "directional", "dir=0,0,0"}, {"light", "directional", "colour=-1,0,0"},
            {"light-remove", "0"}, {"camera", "spin"}, {"camera", "orbit", "0", "95"}, {"combine", "max"},
-           {"window", "box"}, {"frames", "0"}, {"nonsense"}}) {
+           {"window", "box"}, {"frames", "0"}, {"quality", "150%"}, {"quality"}, {"nonsense"}}) {
     EXPECT_THROW(applyCommand(line(words), s), Error) << words[0];
   }
 }

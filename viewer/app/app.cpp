@@ -209,6 +209,7 @@ void App::frame() {
     UiInfo info;
     info.meshName = mesh_->name + " (" + std::to_string(mesh_->vertexCount()) + " vertices)";
     info.keyframes = mesh_->animated() ? frameCount(*mesh_) : 0;
+    info.autoQuality = qualityReport_;
     info.keyframeRate = mesh_->framesPerSecond;
     info.envmaps = envmaps_;
     info.env = envModel_ ? &*envModel_ : nullptr;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "auto_quality_setting.h"
 #include "display_output.h"
 #include "environment_model.h"
 #include "envlight/viewer/compositor.h"
@@ -54,6 +55,7 @@ class App {
   void syncMesh();
   void syncEnvironment();
   void syncPose();
+  void syncQuality();
   void syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView);
   bool referenceAllowed() const;
   std::vector<glm::vec3> poseAt(double frame) const;
@@ -99,6 +101,9 @@ class App {
   std::uint64_t inputsGen_ = 0;  // bumped by every change that alters shading
   std::uint64_t staticGen_ = 0;  // the same but for poses: what the GPU pipeline is built from
   Layer main_, other_;
+  AutoQualityKey qualityKey_;          // what the "auto" choice was made for
+  OcclusionSettings qualityChoice_;    // its lod and directions
+  std::string qualityReport_;
 
   FrameStats stats_;
   std::vector<std::string> messages_;

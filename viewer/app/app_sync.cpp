@@ -110,6 +110,25 @@ void App::syncPose() {
   ++inputsGen_;
 }
 
+void App::syncQuality() {
+  const OcclusionSettings& o = state_.occlusion;
+  const AutoQualityKey key{state_.meshPath, o.autoTolerance, o.tree, o.combine};
+  if (!(o.autoTolerance > 0.0f)) {
+    qualityReport_.clear();
+    return;
+  }
+  if (key != qualityKey_ || qualityReport_.empty()) {
+    qualityChoice_ = o;
+    qualityReport_ = applyAutoQuality(qualityChoice_, *mesh_, pose_);
+    qualityKey_ = key;
+    note("auto quality: " + qualityReport_);
+  }
+  // The choice holds while auto is on (the sliders are disabled; a script's lod or dirs
+  // give way to it too).
+  state_.occlusion.lod = qualityChoice_.lod;
+  state_.occlusion.directions = qualityChoice_.directions;
+}
+
 void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
   const bool pipeline = mainView && state_.occlusion.pipeline && mode != ViewMode::Reference;
   if (pipeline) {
@@ -123,10 +142,12 @@ void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode
     const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0 ? state_.animationFrame / mesh_->framesPerSecond : 0.0;
     const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, staticGen_ * 4 + unsigned(mode),
                                                 seconds, vp, lastWidth_, lastHeight_);
-    renderer.setVertexRadiance(out.vertexRadiance);
+    // The pipeline's pose and radiance, drawn from its buffers with no read-back.
+    renderer.useVertexBuffers(out.positionBuffer, out.radianceBuffer, out.vertexCount);
     layer = {mode, inputsGen_, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
     return;
   }
+  if (renderer.drawsExternalPositions()) renderer.setPositions(pose_);  // back from the pipeline
   if (layer.mode == mode && layer.inputs == inputsGen_ && layer.shown && !layer.pipeline) return;
   if (mode != ViewMode::Reference) {
     const ShadeOutput out = engine_.shade(*mesh_, pose_, lighting_, mode, state_.occlusion);
@@ -153,6 +174,7 @@ void App::sync() {
   syncMesh();
   syncEnvironment();
   syncPose();
+  syncQuality();
   if (state_.occlusion != built_.occlusion) {
     built_.occlusion = state_.occlusion;
     ++inputsGen_;

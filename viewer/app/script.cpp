@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/sh/window.h"
 #include "scene_source.h"
@@ -205,6 +206,9 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
   } else if (c == "lod") {
     expectArgs(l, 1, 1, "lod T (0..4)");
     s.occlusion.lod = float(parseRange(arg(1), "lod", 0, 4));
+  } else if (c == "quality") {
+    expectArgs(l, 1, 1, "quality TOLERANCE|off (e.g. 2%)");
+    s.occlusion.autoTolerance = arg(1) == "off" ? 0.0f : float(parseQualityTolerance(arg(1), "quality"));
   } else if (c == "combine") {
     expectArgs(l, 1, 1, "combine multiply|sum|exp");
     parseCombineMode(arg(1));
@@ -334,7 +338,7 @@ const std::vector<std::string>& scriptCommandHelp() {
       "env-rotate DEGREES", "exposure EV", "gamma G", "display NAME", "view NAME", "look NAME|none",
       "intensity X", "background map|sh|black", "order N", "window none|hann|lanczos|gauss|auto", "extract N",
       "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R angle=DEG",
-      "light-edit INDEX key=value...", "light-remove INDEX", "light-clear", "dirs N", "lod T",
+      "light-edit INDEX key=value...", "light-remove INDEX", "light-clear", "dirs N", "lod T", "quality TOL|off",
       "combine multiply|sum|exp", "tree auto|uv|spatial", "culling on|off", "pipeline on|off", "backend cpu|gpu", "rays N",
       "albedo A", "camera orbit AZ EL | camera zoom F | camera pan X Y | camera frame | camera reset",
       "split MODE [POSITION]", "error-map [SCALE]", "compare off", "play", "pause", "frame K", "speed S",

@@ -99,6 +99,8 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   field<int>(j, "extract_lights", warnings, path, [&](int v) { s.env.extractLights = std::clamp(v, 0, 4); });
   field<int>(j, "directions", warnings, path, [&](int v) { s.occlusion.directions = std::clamp(v, 1, 256); });
   field<float>(j, "lod", warnings, path, [&](float v) { s.occlusion.lod = std::clamp(v, 0.0f, 4.0f); });
+  field<float>(j, "auto_tolerance", warnings, path,
+               [&](float v) { s.occlusion.autoTolerance = v > 0.0f && v < 1.0f ? v : 0.0f; });
   field<std::string>(j, "combine", warnings, path, [&](const std::string& v) {
     parseCombineMode(v);
     s.occlusion.combine = v;
@@ -150,6 +152,7 @@ void saveSettings(const std::string& path, const ViewState& s) {
       {"extract_lights", s.env.extractLights},
       {"directions", s.occlusion.directions},
       {"lod", tidy(s.occlusion.lod)},
+      {"auto_tolerance", tidy(s.occlusion.autoTolerance)},
       {"combine", s.occlusion.combine},
       {"tree", s.occlusion.tree},
       {"culling", s.occlusion.culling},

@@ -188,8 +188,19 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
   }
 
   if (ImGui::CollapsingHeader("Occlusion", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool autoQuality = s.occlusion.autoTolerance > 0.0f;
+    if (ImGui::Checkbox("auto (cheapest within a tolerance)", &autoQuality)) {
+      s.occlusion.autoTolerance = autoQuality ? 0.02f : 0.0f;
+    }
+    if (autoQuality) {
+      float percent = s.occlusion.autoTolerance * 100.0f;
+      if (ImGui::SliderFloat("AO tolerance", &percent, 0.5f, 10.0f, "%.1f %%")) s.occlusion.autoTolerance = percent / 100.0f;
+      ImGui::TextWrapped("chose %s", info.autoQuality.c_str());
+    }
+    ImGui::BeginDisabled(autoQuality);
     ImGui::SliderInt("directions", &s.occlusion.directions, 1, 64);
     ImGui::SliderFloat("LOD threshold", &s.occlusion.lod, 0.0f, 1.0f, "%.3f");
+    ImGui::EndDisabled();
     static const std::vector<std::string> combines = {"multiply", "sum", "exp"};
     comboOf("combine", s.occlusion.combine, combines);
     static const std::vector<std::string> trees = {"auto", "uv", "spatial"};

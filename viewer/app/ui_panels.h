@@ -37,6 +37,7 @@ struct UiInfo {
   DisplaySettings resolvedDisplay;
   std::string lastScreenshot;
   std::vector<std::string> messages;  // newest last
+  std::string autoQuality;            // the "auto" occlusion choice, described; empty when off
   FrameStats stats;
 };
 

@@ -44,6 +44,9 @@ struct EnvironmentSettings {
 struct OcclusionSettings {
   int directions = 16;
   float lod = 0.25f;
+  // > 0: "auto" -- lod and directions are chosen for the mesh within this AO tolerance
+  // (auto_quality_setting.h); 0: as set.
+  float autoTolerance = 0.0f;
   std::string combine = "multiply";  // multiply|sum|exp
   std::string tree = "auto";         // auto|uv|spatial
   bool gpu = false;       // shadeMesh's occlusion as the OpenGL compute pass instead of the CPU
