@@ -38,6 +38,8 @@ struct RenderOptions {
   std::string backend = "auto";
   std::string camera;
   std::string display, view, look, quality;
+  std::string lightingPath = "sh";
+  int cubeSize = 32;
   float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = 0.25f;
   int dirs = 16, frame = 0, frames = 1, rays = 64;
   bool stats = false, cull = false, lodGiven = false, dirsGiven = false;
@@ -102,6 +104,10 @@ MeshShadingOptions shadingOptions(const RenderOptions& o) {
   s.occlusion.lod = o.lod;
   s.rays = o.rays;
   makeHemisphereDirections(o.dirs);  // validates --dirs before any work
+  if (o.lightingPath != "sh" && o.lightingPath != "cube") {
+    throwUsageError("--lighting", "unknown lighting path '" + o.lightingPath + "' (sh, cube)");
+  }
+  if (o.cubeSize < 2 || o.cubeSize > 1024) throwUsageError("--cube-size", "must be 2..1024 texels");
   return s;
 }
 
@@ -155,6 +161,12 @@ int runRender(const RenderOptions& o) {
     const OcclusionQualityChoice q = chooseOcclusionQuality(mesh, input.positions(), tolerance, qo);
     applyQuality(q, shading);
     std::cerr << "envlight: quality " << o.quality << ": occlusion " << describe(q) << "\n";
+  }
+  // The paper's lighting path: the directions lit from a radiance cube, not the SH.
+  Cubemap radianceCube;
+  if (o.lightingPath == "cube") {
+    radianceCube = cellRadianceCubemap(lighting, shading.directions, o.cubeSize);
+    shading.radianceCube = &radianceCube;
   }
   const double lightMs = lightTime.milliseconds();
   for (const std::string& note : notes) std::cerr << "envlight: note: " << note << "\n";
@@ -218,6 +230,10 @@ void addRenderCommand(CLI::App& app, Action& action) {
   auto* lod = cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
   cmd->add_option("--quality", options->quality,
                   "Tolerance (e.g. 2%): the cheapest SH order, lights, LOD and directions that meet it, reported");
+  cmd->add_option("--lighting", options->lightingPath,
+                  "Light the aniso directions from: sh (the coefficients) or cube (a cell-prefiltered radiance "
+                  "cubemap, the paper's way)")->capture_default_str();
+  cmd->add_option("--cube-size", options->cubeSize, "Face size of the --lighting cube, in texels")->capture_default_str();
   cmd->add_option("--rays", options->rays, "Rays per direction cell and light for --mode reference")
       ->capture_default_str();
   cmd->add_option("-o,--out", options->out, "Output: .png (display-referred through OCIO) or .exr (scene-linear); "

@@ -74,15 +74,9 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
 }
 
 // The GPU path: the per-frame pipeline (deform, disks, refit, cull, occlusion, shade as
-// compute passes); its pose and radiance are read back for the headless draw.
+// compute passes); the draw reads its pose and radiance buffers directly.
 LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
-  GpuFrameOptions g;
-  g.directions = shading.directions;
-  g.occlusion = shading.occlusion;
-  g.tree = shading.tree;
-  g.mode = shading.mode;
-  g.albedo = shading.albedo;
-  g.lighting = &lighting;
+  GpuFrameOptions g = frameOptionsFor(shading, &lighting);
   g.profile = loop.seq.profile;
   GpuFramePipeline pipeline(loop.mesh, g);
   const float aspect = float(loop.width) / float(loop.height);
@@ -103,8 +97,8 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
       sum->cull += add->cull, sum->occlusion += add->occlusion, sum->shade += add->shade;
     }
     receivers = pipeline.receiverCount();
-    if (f == 0 || loop.mesh.animated()) loop.renderer.setMesh(pipeline.readPositions(), loop.mesh.triangles);
-    loop.renderer.setVertexRadiance(pipeline.readVertexRadiance());
+    // The pipeline's own buffers, drawn as they are: no read-back per frame.
+    loop.renderer.useVertexBuffers(pipeline.positionBuffer(), pipeline.radianceBuffer(), pipeline.vertexCount());
     drawMs += loop.drawAndWrite(f);
     if (f == loop.seq.count - 1) meanAo = meanOf(pipeline.readAo());
   }

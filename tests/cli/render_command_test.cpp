@@ -97,6 +97,51 @@ TEST(RenderCommand, EveryModeIsFiniteAndNotFlatAndAnisoIsDarkerThanNone) {
   EXPECT_LT(mean["reference"], mean["none"] * 0.98);
 }
 
+// Relative to the brightest channel of `b`: the images' scale.
+double relativeMaxDifference(const ImageRGB& a, const ImageRGB& b) {
+  double peak = 0.0;
+  for (const glm::vec3& p : b.pixels) peak = std::max({peak, double(p.x), double(p.y), double(p.z)});
+  return maxDifference(a, b) / std::max(peak, 1e-30);
+}
+
+// The GPU backend draws the pipeline's own position and radiance buffers (no read-back):
+// the image is the CPU backend's, to the shading's 1e-3 and the EXR's half floats. The
+// skinned tube half bent: the pose comes from the GPU deform pass too.
+TEST(RenderCommand, GpuPipelineBuffersDrawTheCpuImage) {
+  const auto dir = test::scratchDir();
+  std::map<std::string, ImageRGB> image;
+  for (const std::string backend : {"cpu", "gpu"}) {
+    const std::string exr = (dir / (backend + ".exr")).string();
+    const test::CliRun r =
+        runCli("render --scene bending-tube --frame 30 --size 96x64 --camera 20,25 --backend " + backend + " -o " + exr);
+    ASSERT_EQ(r.exitCode, 0) << backend << "\n" << r.output;
+    image[backend] = loadImage(exr).image;
+  }
+  EXPECT_LE(relativeMaxDifference(image["gpu"], image["cpu"]), 3e-3);
+}
+
+// The paper's lighting path (a radiance cube sampled per direction) against the SH path:
+// the same image to the cube's interpolation error (tests/occlusion/cube_lighting_test:
+// ~1e-3 at 32 texels), on both backends alike; a bad path is a usage error.
+TEST(RenderCommand, CubeLightingPathMatchesTheShPath) {
+  const auto dir = test::scratchDir();
+  std::map<std::string, ImageRGB> image;
+  for (const std::string run : {"sh cpu", "cube cpu", "cube gpu"}) {
+    const std::string path = run.substr(0, run.find(' ')), backend = run.substr(run.find(' ') + 1);
+    const std::string exr = (dir / (path + "-" + backend + ".exr")).string();
+    const test::CliRun r = runCli("render --scene torus --size 96x64 --lighting " + path + " --backend " + backend + " -o " + exr);
+    ASSERT_EQ(r.exitCode, 0) << run << "\n" << r.output;
+    image[run] = loadImage(exr).image;
+  }
+  EXPECT_LE(relativeMaxDifference(image["cube cpu"], image["sh cpu"]), 5e-3);
+  EXPECT_GT(relativeMaxDifference(image["cube cpu"], image["sh cpu"]), 0.0) << "the cube was not used";
+  EXPECT_LE(relativeMaxDifference(image["cube gpu"], image["cube cpu"]), 3e-3);
+  const test::CliRun bad = runCli("render --scene torus --lighting probes -o " + (dir / "x.png").string());
+  EXPECT_EQ(bad.exitCode, 1) << bad.output;
+  EXPECT_NE(bad.output.find("--lighting"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
 TEST(RenderCommand, FramesWriteANumberedSequenceOfTheAnimation) {
   const auto dir = test::scratchDir();
   const test::CliRun r = runCli("render --scene twisting-torus --size 64x48 --backend cpu --frame 2 --frames 3 --stats -o " +
