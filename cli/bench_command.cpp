@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "bench_occlusion_scene.h"
 #include "bench_plan.h"
 #include "bench_report.h"
 #include "commands.h"
@@ -27,7 +29,7 @@ namespace {
 struct BenchOptionsCli {
   bool quick = false;
   std::string scenes, out;
-  int repeats = 0;  // 0: 3, or 2 with --quick
+  int repeats = 0;  // 0: 3
 };
 
 std::atomic<int> gInterrupts{0};
@@ -56,6 +58,14 @@ std::string cpuModel() {
   return "unknown CPU";
 }
 
+// The 1-minute load average, as /proc/loadavg gives it ("" where it cannot be read).
+std::string loadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string first;
+  in >> first;
+  return first;
+}
+
 std::string shellQuoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -74,14 +84,22 @@ std::string chartScript() {
   return {};
 }
 
-std::string makeCharts(const std::string& outDir) {
+// The defaults as bench_charts.py's --defaults takes them.
+std::string defaultsArgument(const DiskDefaults& d) {
+  char lod[32];
+  std::snprintf(lod, sizeof lod, "%g", d.lod);
+  return "lod=" + std::string(lod) + ";dirs=" + std::to_string(d.dirs) + ";kernel=" + d.kernel + ";combine=" + d.combine;
+}
+
+std::string makeCharts(const std::string& outDir, const DiskDefaults& defaults) {
   const std::string python = "/usr/bin/python3";
   const std::string script = chartScript();
   if (script.empty()) return "skipped: bench/bench_charts.py was not found (set ENVLIGHT_DATA to the source tree)";
   if (::access(python.c_str(), X_OK) != 0) return "skipped: " + python + " is missing (apt-get install python3-matplotlib)";
   if (std::system((python + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0)
     return "skipped: " + python + " has no matplotlib (apt-get install python3-matplotlib)";
-  const int rc = std::system((python + " " + shellQuoted(script) + " " + shellQuoted(outDir) + " >&2").c_str());
+  const int rc = std::system((python + " " + shellQuoted(script) + " --defaults " +
+                              shellQuoted(defaultsArgument(defaults)) + " " + shellQuoted(outDir) + " >&2").c_str());
   if (rc != 0) return "skipped: " + script + " failed (exit " + std::to_string(rc) + "); results.csv and report.md are complete";
   std::vector<std::string> pngs;
   namespace fs = std::filesystem;
@@ -92,7 +110,9 @@ std::string makeCharts(const std::string& outDir) {
   std::string list;
   for (const std::string& p : pngs) list += (list.empty() ? "`" : ", `") + p + "`";
   return list + " by `bench/bench_charts.py` (sh: irradiance error vs bake ms and vs coefficients; occlusion: AO "
-                "error vs ms per frame, disk tree and Embree; scaling: log-log ms vs vertices); Pareto fronts drawn as lines.";
+                "error vs ms per frame, disk tree and Embree, the disk-cpu front's knee and the defaults marked, and "
+                "Embree's front at 1/5 of its ms: a tree point left of that line would be >= 5x faster at equal or "
+                "lower error; scaling: log-log ms vs vertices); Pareto fronts drawn as lines.";
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -108,7 +128,7 @@ int runBench(const BenchOptionsCli& o) {
   namespace fs = std::filesystem;
   BenchSettings settings;
   settings.quick = o.quick;
-  settings.repeats = o.repeats > 0 ? o.repeats : (o.quick ? 2 : 3);
+  settings.repeats = o.repeats > 0 ? o.repeats : 3;
   if (o.repeats < 0 || o.repeats > 100) throwUsageError("--repeats", "must be 1..100");
   settings.scenes = splitList(o.scenes);
   settings.outDir = o.out;
@@ -145,6 +165,7 @@ int runBench(const BenchOptionsCli& o) {
   gInterrupts = 0;
   std::signal(SIGINT, onBenchInterrupt);
   std::signal(SIGTERM, onBenchInterrupt);
+  const std::string loadStart = loadAverage();
   const Stopwatch total;
   std::size_t done = 0;
   for (const BenchJob& job : jobs) {
@@ -170,11 +191,14 @@ int runBench(const BenchOptionsCli& o) {
   info.jobsDone = done;
   info.jobsTotal = jobs.size();
   info.interrupted = gInterrupts > 0;
+  info.defaults = libraryDefaults();
+  info.loadStart = loadStart;
+  info.loadEnd = loadAverage();
   info.seconds = total.milliseconds() / 1000.0;
   const std::string reportPath = (fs::path(o.out) / "report.md").string();
   info.charts = "(being drawn)";
   writeTextFileAtomically(reportPath, benchReport(info, settings, table.rows(), notes));  // kept if charting fails
-  info.charts = makeCharts(o.out);
+  info.charts = makeCharts(o.out, info.defaults);
   writeTextFileAtomically(reportPath, benchReport(info, settings, table.rows(), notes));
   std::printf("wrote %s (%zu rows), %s; %zu of %zu jobs in %.0f s%s\n", table.path().c_str(), table.rows().size(),
               reportPath.c_str(), done, jobs.size(), info.seconds, info.interrupted ? " (interrupted)" : "");
@@ -191,7 +215,7 @@ void addBenchCommand(CLI::App& app, Action& action) {
   cmd->add_option("--scenes", o->scenes,
                   "Comma-separated subset: groups sh, occlusion, scaling; maps city, furnace, park, sky, studio; "
                   "scenes torus, shapes, bunny, sydney[-f0|-f40|-f120], torus-100k");
-  cmd->add_option("--repeats", o->repeats, "Timing repeats per configuration (median; default 3, --quick 2)");
+  cmd->add_option("--repeats", o->repeats, "Timing repeats per configuration (the fastest counts; default 3)");
   cmd->add_option("-o,--out", o->out, "Output folder: results.csv, report.md, *.png")->required();
   cmd->callback([o, &action] { action = [o] { return runBench(*o); }; });
 }

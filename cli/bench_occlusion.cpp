@@ -1,8 +1,9 @@
 // `envlight bench`, occlusion group: per scene, the disk tree (LOD threshold x directions x
-// tree x combine mode, on the CPU, brute force, and the GPU pass) and Embree at 1..256
-// rays per vertex, each as AO error per vertex against Embree against ms per frame.
+// tree x combine mode x coverage kernel, on the CPU, brute force, and the GPU pass) and
+// Embree at 1..256 rays per vertex, each as AO error per vertex against Embree against ms
+// per frame.
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 
 #include "bench_occlusion_scene.h"
@@ -10,6 +11,7 @@
 #include "envlight/core/data_paths.h"
 #include "envlight/core/error.h"
 #include "envlight/occlusion/mesh_io.h"
+#include "envlight/occlusion/mesh_shading.h"
 #include "envlight/occlusion/scenes.h"
 #include "gl_options.h"
 
@@ -24,59 +26,83 @@ struct SceneSpec {
   bool large = false;  // the 100k-vertex mesh: a reduced sweep
 };
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-std::string treeName(TreeKind k) { return k == TreeKind::Uv ? "uv" : "spatial"; }
-
 struct DiskConfig {
   std::string method;  // disk-cpu, disk-brute, disk-gpu
   float lod;
   int dirs;
   TreeKind tree;
   CombineMode combine;
+  CoverageKernel kernel;
 };
 
+// `values` with `v` added in order when missing: the sweeps always measure the defaults.
+template <class T>
+std::vector<T> withValue(std::vector<T> values, T v) {
+  if (std::find(values.begin(), values.end(), v) == values.end()) values.insert(std::upper_bound(values.begin(), values.end(), v), v);
+  return values;
+}
+
+// The sweep around the library's defaults (MeshShadingOptions{}, so a changed default is
+// measured and judged without touching the bench): lod x dirs with the default kernel and
+// combine mode; each other kernel, combine mode and the other tree along lod at the
+// default dirs and at 36 (the full run: lod x dirs on both trees, the modes on both).
 std::vector<DiskConfig> diskConfigs(bool quick, bool large, TreeKind primary, bool hasUv) {
+  const MeshShadingOptions d;
+  const float lod0 = d.occlusion.lod;
+  const int dirs0 = d.directions;
+  const CombineMode combine0 = d.occlusion.combine;
+  const CoverageKernel kernel0 = d.occlusion.kernel;
   std::vector<DiskConfig> c;
   const TreeKind other = primary == TreeKind::Uv ? TreeKind::Spatial : TreeKind::Uv;
-  auto cpu = [&](float lod, int dirs, TreeKind t, CombineMode m) { c.push_back({"disk-cpu", lod, dirs, t, m}); };
+  auto cpu = [&](float lod, int dirs, TreeKind t, CombineMode m, CoverageKernel k) {
+    c.push_back({"disk-cpu", lod, dirs, t, m, k});
+  };
   if (large) {
-    // --quick: lod 0.25 at 100k is timed by the scaling group (the same torus size).
-    for (float lod : quick ? std::vector<float>{0.5f, 1.0f} : std::vector<float>{0.25f, 0.5f, 1.0f})
-      cpu(lod, 16, primary, CombineMode::Multiplicative);
+    // --quick: the default lod at 100k is timed by the scaling group (the same torus size);
+    // one cap-kernel row says whether the cheaper kernel holds up at this size.
+    for (float lod : quick ? std::vector<float>{0.5f, 1.0f} : withValue<float>({0.5f, 1.0f}, lod0))
+      cpu(lod, dirs0, primary, combine0, kernel0);
+    cpu(1.0f, dirs0, primary, combine0, CoverageKernel::Cap);
     if (!quick) {
-      cpu(0.25f, 4, primary, CombineMode::Multiplicative);
-      cpu(0.5f, 4, primary, CombineMode::Multiplicative);
+      cpu(lod0, 4, primary, combine0, kernel0);
+      cpu(0.5f, 4, primary, combine0, kernel0);
     }
     return c;
   }
-  const std::vector<float> lods = quick ? std::vector<float>{0.1f, 0.25f, 0.5f, 1.0f}
-                                        : std::vector<float>{0.05f, 0.1f, 0.25f, 0.5f, 1.0f, 2.0f};
-  const std::vector<int> dirs = quick ? std::vector<int>{4, 16, 36} : std::vector<int>{4, 9, 16, 36, 64};
+  // Both ends reach past the knee (lod 1, 36 directions on the torus and the bunny), so the
+  // knee is not the sweep's edge.
+  const std::vector<float> lods = withValue<float>(quick ? std::vector<float>{0.1f, 0.25f, 0.5f, 1.0f, 2.0f}
+                                                         : std::vector<float>{0.05f, 0.1f, 0.25f, 0.5f, 1.0f, 2.0f}, lod0);
+  const std::vector<int> dirs = withValue<int>(quick ? std::vector<int>{4, 16, 36, 64} : std::vector<int>{4, 9, 16, 36, 64}, dirs0);
   std::vector<TreeKind> trees{primary};
   if (!quick && hasUv) trees.push_back(other);
   for (TreeKind t : trees)
     for (float lod : lods)
-      for (int n : dirs) cpu(lod, n, t, CombineMode::Multiplicative);
-  if (quick && hasUv) cpu(0.25f, 16, other, CombineMode::Multiplicative);
-  for (CombineMode m : {CombineMode::SumClamp, CombineMode::Exponential}) {
-    if (quick) {
-      cpu(0.25f, 16, primary, m);
-    } else {
-      for (TreeKind t : trees)
-        for (float lod : lods) cpu(lod, 16, t, m);
-    }
+      for (int n : dirs) cpu(lod, n, t, combine0, kernel0);
+  // Every other kernel, combine mode and (--quick) the other tree along lod at the default
+  // dirs and at 36 (the knee's on the torus and the bunny): their cost shares shift with
+  // lod, so one point would not say where each wins.
+  const std::vector<int> axisDirs = withValue<int>({36}, dirs0);
+  if (quick && hasUv)
+    for (int n : axisDirs)
+      for (float lod : lods) cpu(lod, n, other, combine0, kernel0);
+  for (CoverageKernel k : {CoverageKernel::Adaptive, CoverageKernel::SubCells, CoverageKernel::Cap}) {
+    if (k == kernel0) continue;
+    for (int n : axisDirs)
+      for (float lod : lods) cpu(lod, n, primary, combine0, k);
   }
-  for (int n : quick ? std::vector<int>{16} : std::vector<int>{4, 16, 64})
-    c.push_back({"disk-brute", 0.0f, n, primary, CombineMode::Multiplicative});
+  for (CombineMode m : {CombineMode::Multiplicative, CombineMode::SumClamp, CombineMode::Exponential, CombineMode::Bunnell}) {
+    if (m == combine0) continue;
+    for (TreeKind t : trees)
+      for (int n : axisDirs)
+        for (float lod : lods) cpu(lod, n, t, m, kernel0);
+  }
+  for (int n : quick ? std::vector<int>{dirs0} : withValue<int>({4, 16, 64}, dirs0))
+    c.push_back({"disk-brute", 0.0f, n, primary, combine0, kernel0});
   // llvmpipe caps an invocation's loops at 65535 iterations: no GPU below lod 0.1.
-  for (float lod : quick ? std::vector<float>{0.25f, 1.0f} : std::vector<float>{0.1f, 0.25f, 0.5f, 1.0f, 2.0f})
-    for (int n : quick ? std::vector<int>{16} : std::vector<int>{4, 16, 36})
-      c.push_back({"disk-gpu", lod, n, primary, CombineMode::Multiplicative});
+  for (float lod : quick ? withValue<float>({1.0f}, lod0) : withValue<float>({0.1f, 0.25f, 0.5f, 1.0f, 2.0f}, lod0))
+    for (int n : quick ? std::vector<int>{dirs0} : withValue<int>({4, 16, 36}, dirs0))
+      c.push_back({"disk-gpu", lod, n, primary, combine0, kernel0});
   return c;
 }
 
@@ -112,7 +138,7 @@ void addSceneJobs(const SceneSpec& spec, const BenchSettings& settings, std::vec
                       BenchRow row{.group = "occlusion", .method = "embree", .scene = scene->name,
                                    .params = "rays=" + std::to_string(rays)};
                       std::vector<float> ao;
-                      row.ms = medianMs(repeats, [&] { ao = embreeFrame(*scene, rays, 1); }, row.repeats);
+                      row.ms = fastestMs(repeats, [&] { ao = embreeFrame(*scene, rays, 1); }, row.repeats);
                       const AoError e = aoError(ao, scene->ref1024);
                       row.error = e.mean;
                       row.errorP95 = e.p95;
@@ -129,8 +155,7 @@ void addSceneJobs(const SceneSpec& spec, const BenchSettings& settings, std::vec
   const TreeKind primary = hasUv ? TreeKind::Uv : TreeKind::Spatial;
   if (!hasUv) notes.add("bunny has no UVs: its disk tree is spatial only (a uv tree falls back to spatial)");
   for (const DiskConfig& c : diskConfigs(settings.quick, spec.large, primary, hasUv)) {
-    const std::string params = "lod=" + fmt(c.lod) + ";dirs=" + std::to_string(c.dirs) + ";tree=" + treeName(c.tree) +
-                               ";combine=" + combineModeName(c.combine);
+    const std::string params = diskParams(c.lod, c.dirs, c.tree, c.combine, c.kernel);
     jobs.push_back({"occlusion " + spec.name + " " + c.method + " " + params,
                     [scene, c, params, repeats, gpu, notesPtr](ResultsTable& table) {
                       if (!scene->trees.count(c.tree)) {
@@ -140,15 +165,16 @@ void addSceneJobs(const SceneSpec& spec, const BenchSettings& settings, std::vec
                       OcclusionOptions options;
                       options.lod = c.lod;
                       options.combine = c.combine;
+                      options.kernel = c.kernel;
                       options.bruteForce = c.method == "disk-brute";
                       BenchRow row{.group = "occlusion", .method = c.method, .scene = scene->name, .params = params};
                       std::vector<float> ao;
                       if (c.method == "disk-gpu") {
                         gpuReady(*gpu, *notesPtr);
                         if (!gpu->pass) return;
-                        row.ms = medianMs(repeats, [&] { ao = diskFrameGpu(*scene, *gpu->pass, c.tree, c.dirs, options); }, row.repeats);
+                        row.ms = fastestMs(repeats, [&] { ao = diskFrameGpu(*scene, *gpu->pass, c.tree, c.dirs, options); }, row.repeats);
                       } else {
-                        row.ms = medianMs(repeats, [&] { ao = diskFrame(*scene, c.tree, c.dirs, options); }, row.repeats);
+                        row.ms = fastestMs(repeats, [&] { ao = diskFrame(*scene, c.tree, c.dirs, options); }, row.repeats);
                       }
                       const AoError e = aoError(ao, scene->groundTruth);
                       row.error = e.mean;

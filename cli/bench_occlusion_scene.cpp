@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "envlight/occlusion/mesh_shading.h"
 
 namespace envlight::cli {
 
@@ -44,6 +47,20 @@ std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, s
   options.raysPerCell = raysPerVertex / cells;
   options.seed = seed;
   return traceVisibility(rays, scene.disks.position, scene.disks.normal, makeHemisphereDirections(cells), options).ao;
+}
+
+std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine, CoverageKernel kernel) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", double(lod));
+  return "lod=" + std::string(buf) + ";dirs=" + std::to_string(dirs) + ";tree=" +
+         (tree == TreeKind::Uv ? "uv" : "spatial") + ";combine=" + combineModeName(combine) +
+         ";kernel=" + coverageKernelName(kernel);
+}
+
+DiskDefaults libraryDefaults() {
+  const MeshShadingOptions d;
+  return {.lod = double(d.occlusion.lod), .dirs = d.directions, .kernel = coverageKernelName(d.occlusion.kernel),
+          .combine = combineModeName(d.occlusion.combine)};
 }
 
 AoError aoError(const std::vector<float>& ao, const std::vector<float>& reference) {

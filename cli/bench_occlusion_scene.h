@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_front.h"
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/gpu_occlusion.h"
@@ -43,6 +44,14 @@ std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass,
 // One frame of Embree: the scene build and `raysPerVertex` rays per receiver
 // (min(R, 16) cells of R / cells rays). AO per disk.
 std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, std::uint32_t seed);
+
+// A disk row's params: "lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"
+// (isDefaultRow reads them back).
+std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine, CoverageKernel kernel);
+
+// The library's defaults as report.md judges them: MeshShadingOptions{} (what shadeMesh,
+// `envlight occlusion` and the viewer start from).
+DiskDefaults libraryDefaults();
 
 // A torus of about `vertices` vertices (ring : tube = 5 : 3), as bench/occlusion_bench.cpp.
 Mesh benchTorus(int vertices);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace envlight::cli {
 
 struct BenchSettings {
   bool quick = false;
-  int repeats = 3;                  // timing repeats (median); heavy configurations fewer
+  int repeats = 3;                  // timing repeats (the fastest counts); heavy configurations fewer
   std::vector<std::string> scenes;  // empty: every scene and map; else names to keep
   std::string outDir;
   bool wants(const std::string& name) const {
@@ -29,20 +30,25 @@ struct BenchJob {
   std::function<void(ResultsTable&)> run;     // measures and adds its rows
 };
 
-// Median wall time of `f` over up to `repeats` runs; stops repeating once one run took
-// over `budgetMs` (a heavy configuration is measured once). `runs` gets the count.
+// The fastest wall time of `f` over up to `repeats` runs; stops repeating once one run
+// took over `budgetMs` (a heavy configuration is measured once). `runs` gets the count.
+// The fastest, not the median: other jobs on a shared machine only ever add time, so the
+// fastest run is the least disturbed. It cannot undo load that lasts a whole
+// configuration (two --quick runs minutes apart read the bunny's rows 2.4-5.6x apart), so
+// report.md gives the load average at the start and the end of the run.
 template <class F>
-double medianMs(int repeats, F&& f, int& runs, double budgetMs = 2000.0) {
-  std::vector<double> t;
+double fastestMs(int repeats, F&& f, int& runs, double budgetMs = 2000.0) {
+  double best = INFINITY;
+  runs = 0;
   for (int i = 0; i < std::max(repeats, 1); ++i) {
     const Stopwatch sw;
     f();
-    t.push_back(sw.milliseconds());
-    if (t.back() > budgetMs) break;
+    const double ms = sw.milliseconds();
+    best = std::min(best, ms);
+    ++runs;
+    if (ms > budgetMs) break;
   }
-  std::sort(t.begin(), t.end());
-  runs = int(t.size());
-  return t.size() % 2 ? t[t.size() / 2] : 0.5 * (t[t.size() / 2 - 1] + t[t.size() / 2]);
+  return best;
 }
 
 // What the jobs learn that report.md states: the GL renderer, skipped parts and why.

@@ -1,11 +1,12 @@
 // `envlight bench`: report.md from the measured rows: the metric of each group, the
-// machine, the Pareto fronts, where the disk tree is and is not >= 5x faster than Embree at
-// equal or lower error, whether the defaults sit at the knee, and the scaling.
+// machine, the Pareto fronts and their knees, where the disk tree is and is not >= 5x faster
+// than Embree at equal or lower error, whether the defaults sit on the front, the scaling.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "bench_front.h"
 #include "bench_plan.h"
 #include "bench_results.h"
 
@@ -19,7 +20,14 @@ struct BenchRunInfo {
   bool interrupted = false;
   double seconds = 0.0;
   std::string charts;  // what happened to the charts
+  std::string loadStart, loadEnd;  // 1-minute load average (/proc/loadavg) before and after
+  // The library's defaults (the caller reads them from MeshShadingOptions{}, never a copy):
+  // report.md says whether they sit on each scene's disk-cpu front.
+  DiskDefaults defaults;
 };
+
+// The occlusion section alone (bench_report_occlusion.cpp), appended to `md`.
+void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const DiskDefaults& defaults);
 
 std::string benchReport(const BenchRunInfo& info, const BenchSettings& settings, const std::vector<BenchRow>& rows,
                         const BenchNotes& notes);

@@ -1,6 +1,7 @@
-// `envlight bench`: one measured configuration (a row of results.csv) and the table that
-// keeps results.csv on disk current after every row (rewritten atomically, so an
-// interrupted run leaves every finished row and never a half-written file).
+// `envlight bench`: one measured configuration (a row of results.csv), the csv text both
+// ways, and the table that keeps results.csv on disk current after every row (rewritten
+// atomically, so an interrupted run leaves every finished row and never a half-written
+// file).
 #pragma once
 
 #include <cmath>
@@ -16,7 +17,7 @@ struct BenchRow {
   std::string method;  // sh, disk-cpu, disk-gpu, disk-brute, embree
   std::string scene;   // map or scene name
   std::string params;  // "key=value;key=value"
-  double ms = kNoValue;         // median over the repeats
+  double ms = kNoValue;         // the fastest of the repeats (bench_plan.h, fastestMs)
   double error = kNoValue;      // the group's metric (report.md says which)
   double errorP95 = kNoValue;   // occlusion: 95th percentile of the per-vertex error
   double errorMax = kNoValue;   // sh: worst error over the mean irradiance
@@ -31,6 +32,18 @@ struct BenchRow {
 // The value of `key` in a row's params ("" when absent).
 std::string paramValue(const BenchRow& row, const std::string& key);
 
+// results.csv's header, in order (README, "Speed against accuracy").
+const std::vector<std::string>& resultsColumns();
+
+// The csv text of `rows` (RFC 4180 quoting where a field holds a comma, quote or newline;
+// a missing number is an empty field; numbers to 6 significant digits).
+std::string resultsCsv(const std::vector<BenchRow>& rows);
+
+// The rows of a results.csv text: columns found by the header's names (any order; unknown
+// ones ignored; group, method, scene, params, ms, error required). Throws Error(Input)
+// naming `source` on a malformed record, an unknown number or a missing column.
+std::vector<BenchRow> parseResultsCsv(const std::string& text, const std::string& source);
+
 class ResultsTable {
  public:
   explicit ResultsTable(std::string csvPath) : path_(std::move(csvPath)) {}
@@ -44,10 +57,5 @@ class ResultsTable {
   std::string path_;
   std::vector<BenchRow> rows_;
 };
-
-// Indices of the rows that no other row beats in both ms and `error` (lower is better),
-// sorted by ms. Rows with a missing ms or error are left out.
-std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
-                                     double BenchRow::*error = &BenchRow::error);
 
 }  // namespace envlight::cli

@@ -1,7 +1,9 @@
 // `envlight bench`, scaling group: ms per frame against vertex count (tori of 1k..1M
-// vertices) for the disk tree (lod 0.25, 16 directions), brute force while affordable, and
+// vertices) for the disk tree (the library's defaults), brute force while affordable, and
 // Embree at 64 rays per vertex.
 #include <memory>
+
+#include "envlight/occlusion/mesh_shading.h"
 
 #include "bench_occlusion_scene.h"
 #include "bench_plan.h"
@@ -28,20 +30,23 @@ void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, 
     auto add = [&](const std::string& method, const std::string& params) {
       jobs.push_back({"scaling " + scene->name + " " + method + " " + params, [scene, method, params, repeats](ResultsTable& table) {
                         BenchRow row{.group = "scaling", .method = method, .scene = "torus", .params = params};
-                        OcclusionOptions options;
+                        const MeshShadingOptions defaults;
+                        OcclusionOptions options = defaults.occlusion;
                         options.bruteForce = method == "disk-brute";
                         if (method == "embree") {
-                          row.ms = medianMs(repeats, [&] { embreeFrame(*scene, 64, 1); }, row.repeats);
+                          row.ms = fastestMs(repeats, [&] { embreeFrame(*scene, 64, 1); }, row.repeats);
                           row.rays = 64;
                         } else {
-                          row.ms = medianMs(repeats, [&] { diskFrame(*scene, TreeKind::Uv, 16, options); }, row.repeats);
+                          row.ms = fastestMs(repeats, [&] { diskFrame(*scene, TreeKind::Uv, defaults.directions, options); }, row.repeats);
                         }
                         row.vertices = (long long)scene->disks.size();
                         table.add(row);
                       }});
     };
-    add("disk-cpu", "lod=0.25;dirs=16;tree=uv;combine=multiply");
-    if (n <= bruteMax) add("disk-brute", "lod=0;dirs=16;tree=uv;combine=multiply");
+    const MeshShadingOptions d;
+    const OcclusionOptions& o = d.occlusion;
+    add("disk-cpu", diskParams(o.lod, d.directions, TreeKind::Uv, o.combine, o.kernel));
+    if (n <= bruteMax) add("disk-brute", diskParams(0.0f, d.directions, TreeKind::Uv, o.combine, o.kernel));
     add("embree", "rays=64");
     jobs.push_back({"scaling " + scene->name + ": release", [scene](ResultsTable&) { *scene = OcclusionScene{}; }});
   }

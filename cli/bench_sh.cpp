@@ -38,7 +38,7 @@ void measure(const MapState& map, int order, bool extract, int repeats, ResultsT
   int runs = 0;
   ImageRGB residual;
   std::vector<sh::Light> lights;
-  const double extractMs = medianMs(repeats, [&] {
+  const double extractMs = fastestMs(repeats, [&] {
     residual = map.image;
     lights.clear();
     if (extract) {
@@ -46,13 +46,13 @@ void measure(const MapState& map, int order, bool extract, int repeats, ResultsT
     }
   }, runs);
   sh::ShRgb coeffs;
-  const double projectMs = medianMs(repeats, [&] { coeffs = sh::projectLatLong(residual, order); }, runs);
+  const double projectMs = fastestMs(repeats, [&] { coeffs = sh::projectLatLong(residual, order); }, runs);
   for (sh::WindowKind kind : {sh::WindowKind::None, sh::WindowKind::Hann, sh::WindowKind::Lanczos,
                               sh::WindowKind::Gaussian, sh::WindowKind::Auto}) {
     sh::LightingModel model;
     model.residual = coeffs;
     model.lights = lights;
-    const double windowMs = medianMs(repeats, [&] { model.window = windowFor(kind, coeffs); }, runs);
+    const double windowMs = fastestMs(repeats, [&] { model.window = windowFor(kind, coeffs); }, runs);
     const sh::IrradianceError e = sh::irradianceError(model, map.normals, map.reference);
     BenchRow row{.group = "sh", .method = "sh", .scene = map.name,
                  .params = "order=" + std::to_string(order) + ";window=" + std::string(sh::windowKindName(kind)) +

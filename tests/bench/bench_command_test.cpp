@@ -1,0 +1,67 @@
+// `envlight bench` end to end on the smallest scene: the csv's columns, the kernel axis
+// (methods disk-*, params naming the kernel) around the library's defaults, and a report
+// that states the knee and the defaults.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cli/bench_front.h"
+#include "envlight/occlusion/mesh_shading.h"
+#include "tests/cli/cli_run.h"
+#include "tests/test_paths.h"
+
+namespace envlight::cli {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
+  const std::filesystem::path out = test::scratchDir();
+  const test::CliRun r = test::runCli("bench --quick --scenes sydney-f0 --repeats 1 --out " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string csv = slurp(out / "results.csv");
+  std::string header;
+  for (const std::string& c : resultsColumns()) {
+    if (!header.empty()) header += ',';
+    header += c;
+  }
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), header);
+  const std::vector<BenchRow> rows = parseResultsCsv(csv, "results.csv");
+  ASSERT_FALSE(rows.empty());
+
+  const MeshShadingOptions lib;
+  const DiskDefaults d{.lod = lib.occlusion.lod, .dirs = lib.directions, .kernel = coverageKernelName(lib.occlusion.kernel),
+                       .combine = combineModeName(lib.occlusion.combine)};
+  std::set<std::string> kernelsAtDefaults, methods;
+  for (const BenchRow& row : rows) {
+    EXPECT_EQ(row.group, "occlusion");
+    EXPECT_EQ(row.scene, "sydney-f0");
+    methods.insert(row.method);
+    if (row.method == "embree") continue;
+    EXPECT_EQ(row.method.rfind("disk", 0), 0u) << row.method;
+    const std::string kernel = paramValue(row, "kernel");
+    EXPECT_TRUE(kernel == "adaptive" || kernel == "subcells" || kernel == "cap") << row.params;
+    DiskDefaults withKernel = d;
+    withKernel.kernel = kernel;
+    if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, "uv")) kernelsAtDefaults.insert(kernel);
+  }
+  EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells"}));
+  EXPECT_TRUE(methods.count("disk-cpu") && methods.count("disk-brute") && methods.count("embree"));
+
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("### sydney-f0"), std::string::npos);
+  EXPECT_NE(md.find("Knee: `"), std::string::npos) << md;
+  // The defaults as the library has them, found among the rows and judged.
+  EXPECT_NE(md.find("Defaults: `lod="), std::string::npos) << md;
+  EXPECT_NE(md.find("kernel " + d.kernel + ", combine " + d.combine), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace envlight::cli
