@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -303,6 +304,17 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
     }
   };
   auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
+  // One compute dispatch over `invocations` with `buffers` bound to bindings 0, 1, ...
+  auto dispatchWith = [&](GLuint program, std::initializer_list<GLuint> buffers, std::size_t invocations,
+                          GLbitfield barrier) {
+    glUseProgram(program);
+    GLuint index = 0;
+    for (GLuint b : buffers) bind(index++, b);
+    glDispatchCompute(groups(invocations), 1, 1);
+    glMemoryBarrier(barrier);
+  };
+  // Buffers later passes read as storage and the renderer as vertex attributes.
+  constexpr GLbitfield kVertexDataBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT;
 
   // (a)-(c): the pose, its disks and the tree; once for a static mesh.
   const bool animated = s.keyframes > 0 || s.skin;
@@ -312,14 +324,8 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
         // The skeleton on the CPU (a few matrices), the vertices here.
         const std::vector<glm::mat4> joints = jointMatrices(*s.skin, timeSeconds);
         glNamedBufferSubData(s.jointMatrices, 0, GLsizeiptr(joints.size() * sizeof(glm::mat4)), joints.data());
-        glUseProgram(s.skinPass);
-        bind(0, s.bindPositions);
-        bind(1, s.skinJoints);
-        bind(2, s.skinWeights);
-        bind(3, s.jointMatrices);
-        bind(4, s.positions);
-        glDispatchCompute(groups(s.vertices), 1, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+        dispatchWith(s.skinPass, {s.bindPositions, s.skinJoints, s.skinWeights, s.jointMatrices, s.positions},
+                     s.vertices, kVertexDataBarrier);
       });
     } else if (animated) {
       pass(Deform, [&] {
@@ -327,24 +333,13 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
         setUint(s.deform, "firstFrame", phase.first);
         setUint(s.deform, "secondFrame", phase.second);
         setFloat(s.deform, "weight", phase.t);
-        glUseProgram(s.deform);
-        bind(0, s.keyframeData);
-        bind(1, s.positions);
-        glDispatchCompute(groups(s.vertices), 1, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+        dispatchWith(s.deform, {s.keyframeData, s.positions}, s.vertices, kVertexDataBarrier);
       });
     }
     pass(Disks, [&] {
-      glUseProgram(s.diskPass);
-      bind(0, s.positions);
-      bind(1, s.diskPosition);
-      bind(2, s.diskNormal);
-      bind(3, s.triangles);
-      bind(4, s.adjOffset);
-      bind(5, s.adjTriangle);
-      bind(6, s.representative);
-      glDispatchCompute(groups(s.disks), 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      dispatchWith(s.diskPass, {s.positions, s.diskPosition, s.diskNormal, s.triangles, s.adjOffset, s.adjTriangle,
+                                s.representative},
+                   s.disks, GL_SHADER_STORAGE_BARRIER_BIT);
     });
     pass(Refit, [&] {
       glUseProgram(s.refit);
@@ -493,12 +488,7 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       }
       dispatchReceivers(s.shade);
       if (s.useCube && !seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-      glUseProgram(s.scatter);
-      bind(0, s.diskOfVertex);
-      bind(1, s.diskRadiance);
-      bind(2, s.vertexRadiance);
-      glDispatchCompute(groups(s.vertices), 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+      dispatchWith(s.scatter, {s.diskOfVertex, s.diskRadiance, s.vertexRadiance}, s.vertices, kVertexDataBarrier);
     });
   }
   glUseProgram(0);
