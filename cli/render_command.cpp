@@ -143,6 +143,7 @@ int runRender(const RenderOptions& o) {
   const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
   loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, o.lights, 4, 4}, lighting, notes);
   const ImageRGB background = backgroundImage(o, lighting);
+  int shadeEvery = 1;  // the auto quality's update interval for an animation
   if (!o.quality.empty()) {
     // "Model no more than the scene needs": the cheapest SH order and extracted lights,
     // then LOD threshold and directions, that meet the tolerance on this map and mesh.
@@ -161,6 +162,11 @@ int runRender(const RenderOptions& o) {
     const OcclusionQualityChoice q = chooseOcclusionQuality(mesh, input.positions(), tolerance, qo);
     applyQuality(q, shading);
     std::cerr << "envlight: quality " << o.quality << ": occlusion " << describe(q) << "\n";
+    if (mesh.animated() && o.frames > 1) {
+      const UpdateIntervalChoice every = chooseUpdateInterval(mesh, tolerance, q, qo);
+      shadeEvery = every.every;
+      std::cerr << "envlight: quality " << o.quality << ": updates " << describe(every) << "\n";
+    }
   }
   // The paper's lighting path: the directions lit from a radiance cube, not the SH.
   Cubemap radianceCube;
@@ -185,7 +191,11 @@ int runRender(const RenderOptions& o) {
   renderer.setEnvironment(background);
 
   const std::size_t keyframes = frameCount(mesh);
-  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats}, mesh, keyframes, width, height, camera,
+  if (shadeEvery > 1 && shading.backend == OcclusionBackend::Gpu) {
+    std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies to --backend cpu\n";
+    shadeEvery = 1;
+  }
+  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats, shadeEvery}, mesh, keyframes, width, height, camera,
                        colorConfig, view, renderer};
   const LoopReport report = shading.backend == OcclusionBackend::Gpu ? renderOnGpu(loop, lighting, shading)
                                                                       : renderOnCpu(loop, lighting, shading);

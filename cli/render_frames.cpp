@@ -2,6 +2,7 @@
 // pipeline), the draw, and the output of a single image or a numbered sequence.
 #include "render_frames.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -49,25 +50,35 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   LoopReport report;
   MeshShadingResult shaded;
   double shadeMs = 0.0, drawMs = 0.0;
+  int shadedFrames = 0;
   const Stopwatch frames;
   for (int f = 0; f < loop.seq.count; ++f) {
     const std::vector<glm::vec3> pose = poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(f) : 0);
-    if (f == 0 || loop.mesh.animated()) {
+    // Every frame of an animation moves the mesh; its shading is redone every
+    // `shadeEvery` frames (the auto quality's update interval) and reused in between.
+    if (f == 0 || (loop.mesh.animated() && f % std::max(loop.seq.shadeEvery, 1) == 0)) {
       const Stopwatch shadeTime;
       shaded = shadeMesh(loop.mesh, pose, &lighting, shading);
       shadeMs += shadeTime.milliseconds();
+      ++shadedFrames;
       loop.renderer.setMesh(pose, loop.mesh.triangles);
       loop.renderer.setVertexRadiance(shaded.vertexRadiance);
+    } else if (loop.mesh.animated()) {
+      loop.renderer.setPositions(pose);
     }
     drawMs += loop.drawAndWrite(f);
   }
   report.loopMs = frames.milliseconds();
   report.disks = shaded.disks.size();
   report.meanAo = meanOf(shaded.occlusion.ao);
-  const double n = double(loop.seq.count), shadedFrames = loop.mesh.animated() ? n : 1.0;
+  const double n = double(loop.seq.count);
   report.statLines.push_back(formatLine("per shaded frame: %.2f ms (tree %.2f, occlusion %.2f, shading %.2f) on the CPU",
-                                    shadeMs / shadedFrames, shaded.treeMs, shaded.occlusionMs, shaded.shadeMs));
+                                    shadeMs / double(shadedFrames), shaded.treeMs, shaded.occlusionMs, shaded.shadeMs));
   report.statLines.push_back(formatLine("per frame: draw + read-back %.2f ms", drawMs / n));
+  if (loop.mesh.animated()) {
+    report.statLines.push_back(formatLine("shaded %d of %d frames (every %d)", shadedFrames, loop.seq.count,
+                                          std::max(loop.seq.shadeEvery, 1)));
+  }
   report.statLines.push_back(formatLine("receivers: %zu of %zu (the CPU path does not cull)", shaded.disks.size(),
                                     shaded.disks.size()));
   return report;

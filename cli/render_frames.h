@@ -20,6 +20,7 @@ struct FrameSequence {
   std::string out, exr;
   bool cull = false;     // GPU: image-space culling
   bool profile = false;  // GPU: per-pass wall times (glFinish between passes)
+  int shadeEvery = 1;    // CPU: re-shade every k-th frame of an animation (auto quality), reuse in between
 };
 
 struct FrameLoop {

@@ -8,6 +8,7 @@
 
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/extract.h"
@@ -127,10 +128,17 @@ ShQualityChoice chooseShQuality(const ImageRGB& map, double tolerance, const ShQ
   return chosen;
 }
 
-OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
-                                              double tolerance, const OcclusionQualityOptions& options) {
-  checkTolerance(tolerance);
-  if (options.lods.empty() || options.directions.empty()) throwUsageError("--quality", "no candidates to search");
+namespace {
+
+// The receivers every occlusion measurement here uses: the pose's disks in a fixed
+// random order (welded by the rest pose, so disk r is the same surface point in every
+// pose), their tree, and the first `options.receivers` of them.
+struct Subsample {
+  DiskSet all, receivers;
+  DiskTree tree;
+};
+
+Subsample makeSubsample(const Mesh& mesh, const std::vector<glm::vec3>& positions, const OcclusionQualityOptions& options) {
   std::size_t diskCount = 0;
   const std::vector<std::uint32_t> weld =
       weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &diskCount);
@@ -138,15 +146,29 @@ OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vecto
   std::vector<std::uint32_t> order(disks.size());
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), std::mt19937(options.seed));
-  const DiskSet all = permuted(disks, order);
+  Subsample s;
+  s.all = permuted(disks, order);
   const std::vector<glm::vec2> uvs0 = diskUvs(disks, mesh.uvs);
   std::vector<glm::vec2> uvs;
   if (!uvs0.empty())
     for (std::uint32_t i : order) uvs.push_back(uvs0[i]);
-  const TreeKind kind = options.tree == "auto" ? (usableUvs(uvs, all.size()) ? TreeKind::Uv : TreeKind::Spatial)
+  const TreeKind kind = options.tree == "auto" ? (usableUvs(uvs, s.all.size()) ? TreeKind::Uv : TreeKind::Spatial)
                                                : parseTreeKind(options.tree);
-  const DiskTree tree = buildDiskTree(all, kind, uvs);
-  const DiskSet receivers = prefix(all, std::min(options.receivers, all.size()));
+  s.tree = buildDiskTree(s.all, kind, uvs);
+  s.receivers = prefix(s.all, std::min(options.receivers, s.all.size()));
+  return s;
+}
+
+}  // namespace
+
+OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                                              double tolerance, const OcclusionQualityOptions& options) {
+  checkTolerance(tolerance);
+  if (options.lods.empty() || options.directions.empty()) throwUsageError("--quality", "no candidates to search");
+  const Subsample sample = makeSubsample(mesh, positions, options);
+  const DiskSet& all = sample.all;
+  const DiskSet& receivers = sample.receivers;
+  const DiskTree& tree = sample.tree;
 
   OcclusionOptions exact;
   exact.lod = 0.0f;  // every node opened: every disk, as brute force
@@ -187,6 +209,57 @@ OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vecto
   choice.estimatedFrameMs = best->ms * double(all.size()) / double(std::max<std::size_t>(receivers.size(), 1));
   choice.met = met;
   return choice;
+}
+
+UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance, const OcclusionQualityChoice& quality,
+                                          const OcclusionQualityOptions& options) {
+  checkTolerance(tolerance);
+  UpdateIntervalChoice choice;
+  const std::size_t frames = frameCount(mesh);
+  choice.animated = mesh.animated() && frames > 1;
+  if (!choice.animated) return choice;
+  OcclusionOptions o;
+  o.lod = quality.lod;
+  o.combine = options.combine;
+  const HemisphereDirections dirs = makeHemisphereDirections(quality.directions);
+  auto aoAt = [&](std::size_t f) {
+    const Subsample sample = makeSubsample(mesh, poseAtFrame(mesh, f % frames), options);
+    return computeOcclusion(sample.receivers, sample.tree, dirs, o).ao;
+  };
+  // Four start frames spread over the clip; for each interval the stalest frame it
+  // serves (k - 1 frames on) against the start.
+  std::vector<std::size_t> starts;
+  for (std::size_t q = 0; q < 4; ++q) starts.push_back(q * frames / 4);
+  std::vector<std::vector<float>> startAo;
+  for (std::size_t s0 : starts) startAo.push_back(aoAt(s0));
+  for (int k : {2, 4, 8}) {
+    if (std::size_t(k) > frames) break;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const std::vector<float> later = aoAt(starts[i] + std::size_t(k - 1));
+      double mean = 0.0, p95 = 0.0;
+      aoErrors(later, startAo[i], mean, p95);
+      worst = std::max(worst, mean);
+    }
+    choice.candidates.push_back({k, worst});
+    if (worst > tolerance) break;  // longer intervals only go staler
+    choice.every = k;
+    choice.staleError = worst;
+  }
+  return choice;
+}
+
+std::string describe(const UpdateIntervalChoice& c) {
+  if (!c.animated) return "static: shaded once";
+  char buf[200];
+  if (c.every == 1 && !c.candidates.empty()) {
+    std::snprintf(buf, sizeof buf, "shade every frame (reusing one for %d frames changes AO by %.4f mean, over the tolerance)",
+                  c.candidates[0].every, c.candidates[0].staleError);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "shade every %d frame%s (AO changes by %.4f mean at most over an interval)", c.every,
+                c.every == 1 ? "" : "s", c.staleError);
+  return buf;
 }
 
 void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& options) {

@@ -2,6 +2,8 @@
 // sequences, the camera, every shading mode, --sh from a bake folder, clear errors.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -209,6 +211,23 @@ TEST(RenderCommand, QualityChoosesAndReportsTheCheapestConfiguration) {
   const test::CliRun bad = runCli("render" + kSmall + " --quality 200% -o " + (dir / "x.png").string());
   EXPECT_EQ(bad.exitCode, 1) << bad.output;
   EXPECT_EQ(test::filesIn(dir), std::vector<std::string>{"q.png"});
+}
+
+// On an animation, --quality also chooses how often to re-shade (the update interval)
+// and the CPU loop shades exactly that often.
+TEST(RenderCommand, QualityChoosesTheUpdateIntervalOfAnAnimation) {
+  const auto dir = test::scratchDir();
+  const test::CliRun r = runCli("render --scene twisting-torus --quality 40% --frames 8 --stats --size 64x48 "
+                                "--backend cpu -o " + (dir / "f.#.png").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::size_t at = r.output.find("updates shade every ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const int every = std::atoi(r.output.c_str() + at + std::string("updates shade every ").size());
+  ASSERT_GE(every, 2) << "a 40 % tolerance allows reuse on the slowly twisting torus\n" << r.output;
+  const int shaded = (8 + every - 1) / every;
+  EXPECT_NE(r.output.find("shaded " + std::to_string(shaded) + " of 8 frames (every " + std::to_string(every) + ")"),
+            std::string::npos) << r.output;
+  EXPECT_EQ(test::filesIn(dir).size(), 8u);
 }
 
 TEST(RenderCommand, InfoWritesTheOcioConfigForOtherTools) {

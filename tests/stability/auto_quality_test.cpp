@@ -67,6 +67,38 @@ TEST(AutoQuality, TorusMeetsOrKeepsTheMostAccurate) {
 }
 
 // A constant map needs order 0 and no light; a sun needs an extracted light at 1 %.
+// Tree update frequency: a static mesh is shaded once; an animation whose keyframes do
+// not move occludes the same at every frame, so the longest interval is taken; a tight
+// tolerance on the twisting torus forces every frame, a loose one allows the longest.
+TEST(AutoQuality, UpdateIntervalFollowsHowFastTheOcclusionChanges) {
+  const OcclusionQualityChoice q{};  // lod 0.25, 16 directions
+  const UpdateIntervalChoice still = chooseUpdateInterval(makeTorus(24, 12), 0.01, q);
+  EXPECT_FALSE(still.animated);
+  EXPECT_EQ(still.every, 1);
+
+  Mesh frozen = makeTorus(24, 12);
+  frozen.framesPerSecond = 30.0;
+  frozen.keyframes.assign(16, frozen.positions);
+  const UpdateIntervalChoice same = chooseUpdateInterval(frozen, 1e-6, q);
+  EXPECT_TRUE(same.animated);
+  EXPECT_EQ(same.every, 8);
+  EXPECT_EQ(same.staleError, 0.0);
+
+  const Mesh twisting = makeTwistingTorus(60);
+  const UpdateIntervalChoice tight = chooseUpdateInterval(twisting, 1e-5, q);
+  EXPECT_EQ(tight.every, 1);
+  ASSERT_FALSE(tight.candidates.empty());
+  EXPECT_GT(tight.candidates[0].staleError, 1e-5) << "the twisting torus's occlusion changes between frames";
+  const UpdateIntervalChoice loose = chooseUpdateInterval(twisting, 0.5, q);
+  EXPECT_EQ(loose.every, 8);
+  EXPECT_LE(loose.staleError, 0.5);
+  // Longer intervals are staler (the torus twists smoothly).
+  for (std::size_t i = 1; i < loose.candidates.size(); ++i) {
+    EXPECT_GE(loose.candidates[i].staleError, loose.candidates[i - 1].staleError);
+  }
+  EXPECT_THROW(chooseUpdateInterval(twisting, 0.0, q), Error);
+}
+
 TEST(AutoQuality, ShOrderAndLightsFollowTheMap) {
   const ImageRGB constant(64, 32, glm::vec3(0.5f));
   const ShQualityChoice flat = chooseShQuality(constant, 0.01);

@@ -79,6 +79,27 @@ struct OcclusionQualityChoice {
 OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
                                               double tolerance, const OcclusionQualityOptions& options = {});
 
+// ---- tree update frequency (animated meshes) --------------------------------------------
+
+struct UpdateIntervalChoice {
+  bool animated = false;   // false: a static mesh, shaded once (every = 1)
+  int every = 1;           // re-shade every k-th frame (1, 2, 4 or 8), reusing it in between
+  double staleError = 0.0;  // of the choice: mean |AO(f + k - 1) - AO(f)|, worst of 4 start frames
+  struct Candidate {
+    int every = 1;
+    double staleError = 0.0;
+  };
+  std::vector<Candidate> candidates;  // measured, in order (stops at the first over the tolerance)
+};
+
+// The longest interval k in {1, 2, 4, 8} (at most the clip's frames) over which the
+// occlusion of `mesh` with `quality`'s lod and directions changes by no more than
+// `tolerance` (mean absolute AO on the same receiver subsample), so the disks, tree and
+// occlusion need updating only every k frames. Throws as chooseOcclusionQuality.
+UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance, const OcclusionQualityChoice& quality,
+                                          const OcclusionQualityOptions& options = {});
+std::string describe(const UpdateIntervalChoice& choice);
+
 // Writes the choice into shading options (lod, directions).
 void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& options);
 
