@@ -133,10 +133,11 @@ sh::LightingModel benchSky() {
   return model;
 }
 
-void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull) {
+void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geometryOnly = false) {
   context();
   const sh::LightingModel sky = benchSky();
   GpuFrameOptions options;
+  options.geometryOnly = geometryOnly;
   options.lighting = &sky;
   options.profile = state.range(0) != 0;
   options.occlusion.kernel = kernelArg(state.range(1));
@@ -177,6 +178,7 @@ const Mesh& sceneNamed(const std::string& name) {
   else if (name == "sydney") m = loadMesh(bundledPath("meshes/sydney.md2"));
   else if (name == "10k") m = twistingTorusOf(10000);
   else if (name == "100k") m = twistingTorusOf(100000);
+  else if (name == "1M") m = twistingTorusOf(1000000);
   else if (name == "10k+wall") m = withWall(twistingTorusOf(10000));
   return cache.emplace(name, std::move(m)).first->second;
 }
@@ -198,6 +200,14 @@ ENVLIGHT_FRAME_BENCH(Torus10k, "10k", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_NoCull, "10k+wall", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_Cull, "10k+wall", true);
 void BM_Frame_Torus100k(benchmark::State& state) { runPipeline(state, sceneNamed("100k"), false); }
+// The per-frame geometry passes alone (deform, disks, refit) of a deforming torus of 10k
+// to 1M vertices: their scaling, where a full frame at 1M (its occlusion pass) would take
+// hours on llvmpipe. Arg 0 = 1 (profiled), arg 1 unused (the kernel).
+void BM_FrameGeometry(benchmark::State& state) {
+  const char* names[] = {"10k", "100k", "1M"};
+  runPipeline(state, sceneNamed(names[state.range(2)]), false, true);
+}
+BENCHMARK(BM_FrameGeometry)->ArgsProduct({{1}, {2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame_Torus100k)->ArgsProduct({{1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
