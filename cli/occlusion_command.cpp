@@ -32,6 +32,8 @@ struct OcclusionOptionsCli {
   float lod = 0.25f, albedo = 0.8f;
   std::string kernel = coverageKernelName(OcclusionOptions{}.kernel);  // --kernel
   std::string quality;                  // --quality: auto lod and dirs within this AO error
+  std::string nearField = "off";        // --near-field: off | exact (CPU prototype, near_field.h)
+  float nearRadii = OcclusionOptions{}.nearFieldRadii;
   bool lodOrDirsGiven = false;
 };
 
@@ -54,6 +56,10 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   occ.kernel = parseCoverageKernel(o.kernel);
   if (!(o.lod >= 0.0f && o.lod <= 4.0f)) throwUsageError("--lod", "must be in [0, 4] (radius over distance; 0 = exact)");
   occ.lod = o.lod;
+  if (o.nearField != "off" && o.nearField != "exact") throwUsageError("--near-field", "unknown mode '" + o.nearField + "' (off, exact)");
+  occ.exactNearField = o.nearField == "exact";
+  if (!(o.nearRadii >= 1.0f && o.nearRadii <= 64.0f)) throwUsageError("--near-radii", "must be in [1, 64] disk radii");
+  occ.nearFieldRadii = o.nearRadii;
   if (o.rays < 1 || o.rays > 65536) throwUsageError("--rays", "must be 1..65536");
   if (!(o.albedo >= 0.0f && o.albedo <= 1.0f)) throwUsageError("--albedo", "must be in [0, 1]");
   if (o.order < 0 || o.order > 8) throwUsageError("--order", "must be 0..8");
@@ -170,6 +176,7 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   if (backend != o.backend) j["backend_requested"] = o.backend;
   j["settings"] = {{"dirs", dirs.count}, {"lod", shading.occlusion.lod}, {"combine", combineModeName(occ.combine)},
                    {"kernel", coverageKernelName(occ.kernel)}, {"rays", o.rays},
+                   {"near_field", o.nearField}, {"near_radii", occ.nearFieldRadii},
                    {"frame", o.frame}, {"mode", o.mode}, {"albedo", o.albedo}};
   if (lit) {
     j["shading"] = vec3Array(result.vertexRadiance);
@@ -227,6 +234,10 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
   cmd->add_option("--combine", o->combine, "Occluder combination: sum, multiply, exp, bunnell (two passes, Bunnell 2005)")->capture_default_str();
   cmd->add_option("--kernel", o->kernel, "Cell coverage: subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
+  cmd->add_option("--near-field", o->nearField,
+                  "off, or exact: occluders within --near-radii of their disk radius measured from their mesh triangles "
+                  "(CPU prototype; gpu refuses it)")->capture_default_str();
+  cmd->add_option("--near-radii", o->nearRadii, "Reach of --near-field exact, in occluder disk radii")->capture_default_str();
   cmd->add_option("--backend", o->backend, "cpu (disk tree), gpu (the per-frame OpenGL compute pipeline: deform, disks, refit, occlusion, shade), "
                   "brute (every disk), reference (Embree rays)")->capture_default_str();
   cmd->add_option("--rays", o->rays, "Reference: rays per direction cell (and per light)")->capture_default_str();

@@ -1,11 +1,13 @@
 // Mesh loading (assimp + envlight's checks, welding and validation). The first byte
 // picks the format by extension; the rest is the file. A load either gives a mesh that
 // passes validateMesh or throws envlight::Error(Input).
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "envlight/core/error.h"
+#include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/mesh.h"
 #include "envlight/occlusion/mesh_io.h"
 #include "fuzz_temp_file.h"
@@ -19,6 +21,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const envlight::Mesh mesh = envlight::loadMesh(path);
     envlight::validateMesh(mesh, path);  // must not throw on what loadMesh returned
+    // Every frame of an animation it accepted poses finite vertices (skins included).
+    const std::size_t frames = envlight::frameCount(mesh);
+    for (std::size_t f : {std::size_t(0), frames / 2, frames - 1}) {
+      for (const glm::vec3& p : envlight::poseAtFrame(mesh, f)) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) std::abort();
+      }
+    }
   } catch (const envlight::Error& e) {
     if (e.kind() != envlight::ErrorKind::Input) std::abort();
   }

@@ -5,6 +5,7 @@ add_library(envlight_occlusion STATIC
   src/gpu_frame_pipeline.cpp
   src/auto_quality.cpp
   src/directions.cpp
+  src/disk_regions.cpp
   src/disk_tree.cpp
   src/gpu_occlusion.cpp
   src/occlusion.cpp

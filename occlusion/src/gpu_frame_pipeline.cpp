@@ -127,6 +127,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.options = options;
   s.dirs = makeHemisphereDirections(options.directions);
   if (s.dirs.count > 64) throwUsageError("--dirs", "the GPU pass supports at most 64 directions");
+  if (options.occlusion.exactNearField) throwUsageError("--near-field", "the exact near field is a CPU prototype; the GPU pipeline does not have it");
   if (options.lighting) {
     for (const sh::Light& l : options.lighting->lights) {
       if (l.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");

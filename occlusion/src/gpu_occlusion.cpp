@@ -27,6 +27,7 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
   const Stopwatch time;
   const std::size_t n = std::size_t(dirs.count);
   if (n > 64) throwUsageError("--dirs", "the GPU pass supports at most 64 directions");
+  if (options.exactNearField) throwUsageError("--near-field", "the exact near field is a CPU prototype; the GPU pass does not have it");
 
   const std::vector<gpu::GpuNode> nodes = gpu::packNodes(tree);
   std::vector<glm::vec4> receivers(disks.size()), normals(disks.size());

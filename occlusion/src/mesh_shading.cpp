@@ -37,12 +37,15 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   r.treeDepth = tree.depth;
   r.treeNodes = tree.nodeCount();
   r.treeMs = treeTime.milliseconds();
+  // The exact near field's mesh pieces (CPU prototype; the GPU pass refuses the option).
+  DiskRegions regions;
+  if (options.occlusion.exactNearField) regions = buildDiskRegions(mesh.triangles, r.disks.diskOfVertex, r.disks.size());
   if (options.backend == OcclusionBackend::Gpu) {
     GpuOcclusion pass;
     r.occlusion = pass.compute(r.disks, tree, r.dirs, options.occlusion);
     r.gpuMs = pass.lastGpuMilliseconds();
   } else {
-    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, options.occlusion);
+    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, options.occlusion, &regions);
   }
   if (!lighting) return;
   for (const sh::Light& l : lighting->lights) {
@@ -53,7 +56,7 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
       axes[i] = glm::vec3(cap.axis);
       radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
     }
-    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, options.occlusion));
+    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, options.occlusion, &regions));
   }
 }
 

@@ -9,6 +9,7 @@
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/kernel.h"
+#include "envlight/occlusion/near_field.h"
 #include "envlight/occlusion/sub_cells.h"
 
 namespace envlight {
@@ -70,6 +71,24 @@ struct Accumulator {
   }
 };
 
+// The view of one occluder: kernel.h's disk, or near_field.h's exact piece of mesh for a
+// leaf when the prototype is on (regions non-null).
+kernel::DiskView viewOccluder(const glm::vec3& p, const glm::vec3& n, const glm::vec3& c, const glm::vec3& m, float a,
+                              std::int32_t disk, const DiskSet& disks, const DiskRegions* regions, float radii) {
+  if (regions && disk >= 0) return near_field::viewDiskNearField(p, n, disks, *regions, std::size_t(disk), radii);
+  return kernel::viewDisk(p, n, c, m, a);
+}
+
+// The regions to use: null unless options.exactNearField, which requires them.
+const DiskRegions* nearFieldRegions(const DiskSet& disks, const OcclusionOptions& options, const DiskRegions* regions) {
+  if (!options.exactNearField) return nullptr;
+  if (!regions || regions->size() != disks.size()) {
+    throwUsageError("--near-field", "the exact near field needs the disks' regions (buildDiskRegions) of the same disks");
+  }
+  if (!(options.nearFieldRadii >= 1.0f)) throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
+  return regions;
+}
+
 // Visits every occluder a receiver sees at the given LOD: leaves (except `self`) and
 // far, coherent inner nodes; stackless, by skip pointers. Returns the count visited.
 // `weight` (per node, or null for 1) scales each occluder's coverage: Bunnell's second pass.
@@ -91,14 +110,14 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3
     }
     if (tree.isLeaf(i)) {
       if (tree.disk[i] != self) {
-        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f);
+        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, tree.disk[i]);
         ++visited;
       }
       i = tree.skip[i];
       continue;
     }
     if (tree.coherence[i] >= o.minCoherence && r * r < o.lod * o.lod * glm::dot(v, v)) {
-      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f);
+      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, std::int32_t(-1));
       ++visited;
       i = tree.skip[i];
     } else {
@@ -108,7 +127,8 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3
   return visited;
 }
 
-// `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1.
+// `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1. The occluder
+// gets (position, normal, area, weight, disk): disk is the leaf's disk index, -1 for a node.
 template <typename F>
 std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
                               const OcclusionOptions& o, const std::vector<float>* nodeWeight,
@@ -116,7 +136,9 @@ std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::s
   if (!o.bruteForce) return traverse(tree, disks.position[receiver], disks.normal[receiver], std::int32_t(receiver), o, nodeWeight,
                                      occluder);
   for (std::size_t d = 0; d < disks.size(); ++d) {
-    if (d != receiver) occluder(disks.position[d], disks.normal[d], disks.area[d], diskWeight ? (*diskWeight)[d] : 1.0f);
+    if (d != receiver) {
+      occluder(disks.position[d], disks.normal[d], disks.area[d], diskWeight ? (*diskWeight)[d] : 1.0f, std::int32_t(d));
+    }
   }
   return disks.size() - 1;
 }
@@ -125,7 +147,7 @@ std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::s
 // (Bunnell's second pass).
 OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
                               const OcclusionOptions& options, const std::vector<float>* nodeWeight,
-                              const std::vector<float>* diskWeight) {
+                              const std::vector<float>* diskWeight, const DiskRegions* regions) {
   const std::size_t n = std::size_t(dirs.count);
   OcclusionResult result;
   result.visibility.assign(disks.size() * n, 1.0f);
@@ -142,8 +164,8 @@ OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const 
       tangentFrame(normal, t, b);
       acc.reset(n);
       localVisited += forEachOccluder(disks, tree, r, options, nodeWeight, diskWeight,
-                                      [&](const glm::vec3& c, const glm::vec3& m, float a, float w) {
-        kernel::DiskView view = kernel::viewDisk(p, normal, c, m, a);
+                                      [&](const glm::vec3& c, const glm::vec3& m, float a, float w, std::int32_t disk) {
+        kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options.nearFieldRadii);
         if (!view.visible) return;
         // The occluder's direction into the receiver's tangent frame, once: the cells and
         // sub-cells are then used as tabulated (no per-cell rotation; the GPU's profile).
@@ -211,17 +233,18 @@ std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float
 }
 
 OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                                 const OcclusionOptions& options) {
+                                 const OcclusionOptions& options, const DiskRegions* regionsIn) {
   const Stopwatch time;
+  const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
   OcclusionResult result;
   if (options.combine != CombineMode::Bunnell) {
-    result = occlusionPass(disks, tree, dirs, options, nullptr, nullptr);
+    result = occlusionPass(disks, tree, dirs, options, nullptr, nullptr, regions);
   } else {
     OcclusionOptions first = options;
     first.combine = CombineMode::SumClamp;
-    const OcclusionResult pass1 = occlusionPass(disks, tree, dirs, first, nullptr, nullptr);
+    const OcclusionResult pass1 = occlusionPass(disks, tree, dirs, first, nullptr, nullptr, regions);
     const std::vector<float> nodeAo = nodeMeanOfDisks(tree, pass1.ao);
-    result = occlusionPass(disks, tree, dirs, options, &nodeAo, &pass1.ao);
+    result = occlusionPass(disks, tree, dirs, options, &nodeAo, &pass1.ao, regions);
     result.nodesVisited += pass1.nodesVisited;
     result.cellsTouched += pass1.cellsTouched;
     result.subCellCells += pass1.subCellCells;
@@ -233,12 +256,14 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
 float coneQueryRadius(float angularRadius) { return std::max(angularRadius, 0.25f * kernel::kPi / 180.0f); }
 
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  float angularRadius, const OcclusionOptions& options) {
-  return coneVisibility(disks, tree, axes, std::vector<float>(disks.size(), angularRadius), options);
+                                  float angularRadius, const OcclusionOptions& options, const DiskRegions* regions) {
+  return coneVisibility(disks, tree, axes, std::vector<float>(disks.size(), angularRadius), options, regions);
 }
 
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  const std::vector<float>& angularRadii, const OcclusionOptions& options) {
+                                  const std::vector<float>& angularRadii, const OcclusionOptions& options,
+                                  const DiskRegions* regionsIn) {
+  const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
   std::vector<float> visibility(disks.size(), 1.0f);
   tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
     const glm::vec3 p = disks.position[r], normal = disks.normal[r];
@@ -246,8 +271,9 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
     const float radius = coneQueryRadius(angularRadii[r]), omega = kernel::capSolidAngle(radius);
     Accumulator acc{options.combine, {}};
     acc.reset(1);
-    forEachOccluder(disks, tree, r, options, nullptr, nullptr, [&](const glm::vec3& c, const glm::vec3& m, float a, float) {
-      const kernel::DiskView view = kernel::viewDisk(p, normal, c, m, a);
+    forEachOccluder(disks, tree, r, options, nullptr, nullptr,
+                    [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+      const kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options.nearFieldRadii);
       if (view.visible) acc.add(0, kernel::coverage(view, axes[r], radius, omega));
     });
     visibility[r] = acc.visibility(0);

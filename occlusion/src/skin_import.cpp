@@ -43,7 +43,14 @@ KeyTrack<T> track(const Key* keys, unsigned count, double ticksPerSecond, Conver
     if (!std::isfinite(t) || (!out.empty() && t < out.back().first)) {
       throwInputError(path, "animation channel '" + channel + "' has non-finite or decreasing key times");
     }
-    out.emplace_back(t, convert(keys[k].mValue));
+    const T value = convert(keys[k].mValue);
+    // A non-finite key would pose NaN vertices at some frames only, past validateMesh.
+    for (int c = 0; c < T::length(); ++c) {
+      if (!std::isfinite(value[c])) {
+        throwInputError(path, "animation channel '" + channel + "' has a non-finite key value");
+      }
+    }
+    out.emplace_back(t, value);
   }
   return out;
 }

@@ -139,6 +139,13 @@ TEST(OcclusionGpu, UnsupportedLightIsAUsageError) {
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_NE(r.output.find("envlight: error: --lights: hemisphere"), std::string::npos) << r.output;
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{"lights.json"});
+  // The exact near field is a CPU prototype: the GPU refuses it rather than ignore it.
+  const CliRun nf = runCli("occlusion --scene torus --backend gpu --near-field exact -o " + (dir / "n.json").string());
+  EXPECT_EQ(nf.exitCode, 1) << nf.output;
+  EXPECT_NE(nf.output.find("envlight: error: --near-field"), std::string::npos) << nf.output;
+  const CliRun bad = runCli("occlusion --scene torus --near-field approximate -o " + (dir / "n.json").string());
+  EXPECT_EQ(bad.exitCode, 1) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "n.json"));
 }
 
 }  // namespace

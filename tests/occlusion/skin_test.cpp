@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -141,7 +142,7 @@ std::size_t append(std::vector<unsigned char>& buffer, const std::vector<T>& val
 
 // A strip from x = 0 to 2 (y = 0 and 0.1, z = 0): x <= 1 on the root joint, x = 2 on the
 // elbow; the elbow's rotation keys at 0, 1 and 2 s are 0, 90 and 0 degrees about Z.
-std::string writeGltfChain(const std::filesystem::path& dir) {
+std::string writeGltfChain(const std::filesystem::path& dir, float middleRotationW = std::sqrt(0.5f)) {
   std::vector<unsigned char> b;
   const std::vector<float> positions{0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 0.1f, 0, 1, 0.1f, 0, 2, 0.1f, 0};
   const std::vector<unsigned char> joints{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0};
@@ -152,7 +153,7 @@ std::string writeGltfChain(const std::filesystem::path& dir) {
                          1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1};
   const std::vector<float> times{0, 1, 2};
   const float h = std::sqrt(0.5f);
-  const std::vector<float> rotations{0, 0, 0, 1, 0, 0, h, h, 0, 0, 0, 1};  // x y z w
+  const std::vector<float> rotations{0, 0, 0, 1, 0, 0, h, middleRotationW, 0, 0, 0, 1};  // x y z w
   const std::size_t oPos = append(b, positions), oJoints = append(b, joints), oWeights = append(b, weights),
                     oIndices = append(b, indices), oIbm = append(b, ibm), oTimes = append(b, times),
                     oRot = append(b, rotations);
@@ -202,6 +203,19 @@ TEST(Skin, AGltfSkinIsReadAndPosedAsWritten) {
       if (p.x > 1.5f) want = {1.0f + std::cos(a) * (p.x - 1.0f) - std::sin(a) * p.y, std::sin(a) * (p.x - 1.0f) + std::cos(a) * p.y, 0};
       expectNear(pose[v], want, "vertex at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") t=" + std::to_string(t));
     }
+  }
+}
+
+// A key that is not a number would pose NaN vertices at some frames only: refused at load.
+TEST(Skin, ANonFiniteKeyIsAnInputError) {
+  const std::string path = writeGltfChain(test::scratchDir(), std::numeric_limits<float>::quiet_NaN());
+  try {
+    loadMesh(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_EQ(e.subject(), path);
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
   }
 }
 

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "envlight/occlusion/directions.h"
+#include "envlight/occlusion/disk_regions.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/disks.h"
 
@@ -59,6 +60,12 @@ struct OcclusionOptions {
   // closed form of a large occluder that Cap misses (disks_test.cpp).
   CoverageKernel kernel = CoverageKernel::Adaptive;
   bool bruteForce = false;  // every disk against every receiver, no tree
+  // CPU prototype, off by default (near_field.h): leaf occluders within nearFieldRadii of
+  // their own radii are measured from the exact solid angle of the mesh piece they stand
+  // for (disk_regions.h) instead of the disk's cap. Needs the DiskRegions argument of
+  // computeOcclusion / coneVisibility; the GPU passes refuse it (Error(Usage)).
+  bool exactNearField = false;
+  float nearFieldRadii = 4.0f;
 };
 
 struct OcclusionResult {
@@ -72,8 +79,10 @@ struct OcclusionResult {
 };
 
 // Receivers are disks of `disks` (their positions and normals); each ignores its own disk.
+// `regions` (of the same disks) is required when options.exactNearField is set, and
+// ignored otherwise: Error(Usage, "--near-field") when it is missing or of another size.
 OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                                 const OcclusionOptions& options);
+                                 const OcclusionOptions& options, const DiskRegions* regions = nullptr);
 
 // Per node of `tree`, the area-weighted mean of `perDisk` over its subtree's disks, merged
 // child by child as refit merges positions (leaves copy their disk; inner nodes
@@ -84,11 +93,13 @@ std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float
 // Visibility of one cone (unit axis, angular radius; 0 = a ray, given 0.25 degree) from
 // every receiver disk, through the same tree and kernel: the per-light shadow query.
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  float angularRadius, const OcclusionOptions& options);
+                                  float angularRadius, const OcclusionOptions& options,
+                                  const DiskRegions* regions = nullptr);
 // The same with a radius per receiver (a positioned sphere light subtends a different
 // cap from each receiver).
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  const std::vector<float>& angularRadii, const OcclusionOptions& options);
+                                  const std::vector<float>& angularRadii, const OcclusionOptions& options,
+                                  const DiskRegions* regions = nullptr);
 
 // The cone a light query uses for a cap of `angularRadius`: at least 0.25 degrees (a
 // ray), and its solid angle in the half-angle form that stays accurate for tiny cones
