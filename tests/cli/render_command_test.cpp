@@ -13,11 +13,14 @@
 #include "envlight/color/display_transform.h"
 #include "envlight/core/image_io.h"
 #include "tests/cli/cli_run.h"
+#include "tests/image_metrics.h"
 #include "tests/test_paths.h"
 
 namespace envlight {
 namespace {
 
+using test::maxDifference;
+using test::meanLuminance;
 using test::runCli;
 
 float srgbEncode(float linear) {
@@ -32,20 +35,7 @@ ImageRGB displayValues(const std::string& png) {
   return image;
 }
 
-double meanLuminance(const ImageRGB& image) {
-  double s = 0.0;
-  for (const glm::vec3& p : image.pixels) s += 0.2126 * p.x + 0.7152 * p.y + 0.0722 * p.z;
-  return s / double(image.pixels.size());
-}
 
-double maxDifference(const ImageRGB& a, const ImageRGB& b) {
-  double worst = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
-    worst = std::max({worst, double(d.x), double(d.y), double(d.z)});
-  }
-  return worst;
-}
 
 const std::string kSmall = " --scene torus --size 96x64 --backend cpu";
 

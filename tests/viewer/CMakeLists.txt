@@ -21,6 +21,7 @@ target_link_libraries(viewer_window_tests PRIVATE envlight::core glm::glm GTest:
 target_compile_definitions(viewer_window_tests PRIVATE
   ENVLIGHT_VIEW="$<TARGET_FILE:envlight-view>"
   ENVLIGHT_XVFB_RUN="${XVFB_RUN}")
+target_include_directories(viewer_window_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_window_tests envlight-view)
 add_test(NAME viewer.window_script COMMAND viewer_window_tests)
 set_tests_properties(viewer.window_script PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240 LABELS viewer_window)

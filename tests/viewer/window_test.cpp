@@ -13,11 +13,14 @@
 #include <glm/common.hpp>
 
 #include "envlight/core/image_io.h"
+#include "tests/image_metrics.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using envlight::ImageRGB;
+using envlight::test::meanAbsDifference;
+using envlight::test::meanLuminance;
 
 struct ViewerRun {
   int exitCode = -1;
@@ -56,20 +59,7 @@ ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::str
   return r;
 }
 
-double meanLuminance(const ImageRGB& image) {
-  double sum = 0.0;
-  for (const glm::vec3& p : image.pixels) sum += 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
-  return sum / double(image.pixels.size());
-}
 
-double meanAbsDifference(const ImageRGB& a, const ImageRGB& b) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < a.pixels.size(); ++i) {
-    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
-    sum += d.r + d.g + d.b;
-  }
-  return sum / double(a.pixels.size());
-}
 
 class ViewerWindow : public ::testing::Test {
  protected:
