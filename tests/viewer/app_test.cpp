@@ -54,24 +54,29 @@ TEST(Script, CommandsEditTheState) {
 }
 
 // "auto": the viewer takes auto_quality.h's choice for the mesh, as `envlight render
-// --quality` does, and leaves the settings alone when off.
+// --quality` does, and leaves the settings alone when off. The choice is timed, so the
+// test checks the rule, not one configuration: what the settings hold is the cheapest of
+// the measured candidates that meet the tolerance.
 TEST(AutoQuality, TheViewerTakesTheLibrarysChoiceForTheMesh) {
   const Mesh torus = makeTorus();
   OcclusionSettings settings;
   settings.lod = 0.77f;
   settings.directions = 49;
-  EXPECT_EQ(applyAutoQuality(settings, torus, torus.positions), "");
+  EXPECT_FALSE(applyAutoQuality(settings, torus, torus.positions));
   EXPECT_EQ(settings.lod, 0.77f);
   EXPECT_EQ(settings.directions, 49);
   settings.autoTolerance = 0.02f;
-  const std::string report = applyAutoQuality(settings, torus, torus.positions);
-  const OcclusionQualityChoice want = chooseOcclusionQuality(torus, torus.positions, 0.02);
-  EXPECT_EQ(settings.lod, want.lod);
-  EXPECT_EQ(settings.directions, want.directions);
-  EXPECT_TRUE(want.met) << report;
-  // The same description up to its timings.
-  const std::string d = describe(want);
-  EXPECT_EQ(report.substr(0, report.find(';')), d.substr(0, d.find(';')));
+  const std::optional<OcclusionQualityChoice> choice = applyAutoQuality(settings, torus, torus.positions);
+  ASSERT_TRUE(choice);
+  EXPECT_EQ(settings.lod, choice->lod);
+  EXPECT_EQ(settings.directions, choice->directions);
+  ASSERT_TRUE(choice->met) << describe(*choice);
+  EXPECT_LE(choice->meanError, 0.02);
+  for (const OcclusionCandidate& c : choice->candidates) {
+    if (c.meanError <= 0.02) {
+      EXPECT_LE(choice->ms, c.ms) << "lod " << c.lod << ", " << c.directions << " directions";
+    }
+  }
 }
 
 TEST(Script, BadArgumentsAreUsageErrors) {

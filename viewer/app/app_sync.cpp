@@ -119,7 +119,8 @@ void App::syncQuality() {
   }
   if (key != qualityKey_ || qualityReport_.empty()) {
     qualityChoice_ = o;
-    qualityReport_ = applyAutoQuality(qualityChoice_, *mesh_, pose_);
+    const std::optional<OcclusionQualityChoice> choice = applyAutoQuality(qualityChoice_, *mesh_, pose_);
+    qualityReport_ = choice ? describe(*choice) : "";
     qualityKey_ = key;
     note("auto quality: " + qualityReport_);
   }

@@ -1,19 +1,19 @@
 #include "auto_quality_setting.h"
 
-#include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/occlusion.h"
 
 namespace envlight::view {
 
-std::string applyAutoQuality(OcclusionSettings& settings, const Mesh& mesh, const std::vector<glm::vec3>& pose) {
-  if (!(settings.autoTolerance > 0.0f)) return "";
+std::optional<OcclusionQualityChoice> applyAutoQuality(OcclusionSettings& settings, const Mesh& mesh,
+                                                       const std::vector<glm::vec3>& pose) {
+  if (!(settings.autoTolerance > 0.0f)) return std::nullopt;
   OcclusionQualityOptions options;
   options.tree = settings.tree;
   options.combine = parseCombineMode(settings.combine);
   const OcclusionQualityChoice choice = chooseOcclusionQuality(mesh, pose, settings.autoTolerance, options);
   settings.lod = choice.lod;
   settings.directions = choice.directions;
-  return describe(choice);
+  return choice;
 }
 
 }  // namespace envlight::view

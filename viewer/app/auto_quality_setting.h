@@ -5,11 +5,13 @@
 // the choice is made on the pose shown when it is made). Window-free, so tests link it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/mesh.h"
 #include "view_state.h"
 
@@ -23,8 +25,10 @@ struct AutoQualityKey {
 };
 
 // When settings.autoTolerance > 0: sets settings.lod and settings.directions to the
-// choice and returns its one-line description (auto_quality.h's describe). Otherwise
-// leaves them and returns "".
-std::string applyAutoQuality(OcclusionSettings& settings, const Mesh& mesh, const std::vector<glm::vec3>& pose);
+// choice and returns it (auto_quality.h's describe words it; it is timed, so two calls
+// may choose differently when candidates cost about the same). Otherwise leaves them and
+// returns nothing.
+std::optional<OcclusionQualityChoice> applyAutoQuality(OcclusionSettings& settings, const Mesh& mesh,
+                                                       const std::vector<glm::vec3>& pose);
 
 }  // namespace envlight::view
