@@ -99,7 +99,8 @@ std::map<std::string, std::string> expected(const std::vector<BenchRow>& rows, c
 }
 
 TEST(BenchChartsAgreement, PythonDrawsTheFrontsKneesAndSpeedupsTheReportStates) {
-  if (::access(kPython, X_OK) != 0) GTEST_SKIP() << kPython << " is missing";
+  // scripts/install-deps installs python3-matplotlib: a missing interpreter is a failure.
+  ASSERT_EQ(::access(kPython, X_OK), 0) << kPython << " is missing (scripts/install-deps installs it)";
   const std::string csvPath = (test::scratchDir() / "results.csv").string();
   // Through the writer and the reader: the C++ side judges the numbers as the file has them.
   const std::vector<BenchRow> rows = parseResultsCsv(resultsCsv(sample()), "sample");
