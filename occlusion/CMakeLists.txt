@@ -8,6 +8,7 @@ add_library(envlight_occlusion STATIC
   src/disk_regions.cpp
   src/disk_tree.cpp
   src/gpu_occlusion.cpp
+  src/gpu_occlusion_pass.cpp
   src/occlusion.cpp
   src/disks.cpp
   src/ray_reference.cpp

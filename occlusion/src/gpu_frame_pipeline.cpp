@@ -22,6 +22,7 @@
 #include "envlight/sh/lights.h"
 #include "envlight_occlusion_embedded.h"
 #include "gpu_layout.h"
+#include "gpu_occlusion_pass.h"
 
 namespace envlight {
 
@@ -91,14 +92,11 @@ struct GpuFramePipeline::State {
   bool shading = false, posed = false, culled = false;
   std::shared_ptr<const Skin> skin;  // skinned meshes: the joints posed each frame
 
-  gl::Program deform, skinPass, diskPass, refit, cull, depth, occlusion, nodeAoPass, shade, scatter;
+  gl::Program deform, skinPass, diskPass, refit, cull, depth, shade, scatter;
+  std::unique_ptr<gpu::OcclusionPass> occlusion;  // occlusion.comp.glsl, as GpuOcclusion runs it
   gl::Buffer bindPositions, skinJoints, skinWeights, jointMatrices;
   gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
-  gl::Buffer diskPosition, diskNormal, nodes, levelNodes;
-  gl::Buffer nodeAo;  // Bunnell's second pass: per node, the first pass's AO
-  gl::Buffer subCells, subOmega, cellBound, cellCaps, visibility, receiverList, ao, stats, cursor;
-  gl::Buffer regions;  // the exact near field's pieces (gpu_layout.h's packRegions)
-  std::size_t pieceTriangles = 0;  // their triangles (DiskRegions::others), 0 without
+  gl::Buffer diskPosition, diskNormal, nodes, levelNodes, receiverList;
   gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer, lightVisibility;
   gl::VertexArray vao;
   gl::Framebuffer fbo;
@@ -150,8 +148,6 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   // The exact near field's pieces: topology only, their corners are each pose's disks.
   DiskRegions regions;
   if (options.occlusion.exactNearField) regions = buildDiskRegions(mesh.triangles, s.weld, s.disks);
-  gpu::checkNearField(options.occlusion, &regions, s.disks);
-  s.pieceTriangles = regions.others.size();
   s.worldBias = options.depthBias * computeBounds(rest).radius();
 
   s.deform = compute(shaders::deform_comp, "deform.comp.glsl");
@@ -159,8 +155,7 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.diskPass = compute(shaders::disks_comp, "disks.comp.glsl");
   s.refit = compute(shaders::refit_comp, "refit.comp.glsl");
   s.cull = compute(shaders::cull_comp, "cull.comp.glsl");
-  s.occlusion = compute(shaders::occlusion_comp, "occlusion.comp.glsl");
-  s.nodeAoPass = compute(shaders::node_ao_comp, "node_ao.comp.glsl");
+  s.occlusion = std::make_unique<gpu::OcclusionPass>();
   s.shade = compute(shaders::shade_comp, "shade.comp.glsl");
   s.scatter = compute(shaders::scatter_comp, "scatter.comp.glsl");
   s.depth = gl::linkProgram({{GL_VERTEX_SHADER, shaders::depth_vert, "depth.vert.glsl"},
@@ -196,30 +191,18 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   gpu::allocate<glm::vec4>(s.diskNormal, s.disks);
   upload(s.nodes, gpu::packNodes(s.tree));
   upload(s.levelNodes, s.levels.node, GL_STATIC_DRAW);
-  gpu::allocate<float>(s.nodeAo, s.tree.nodeCount());
 
-  const gpu::CellTables cells = gpu::packCells(s.dirs);
   std::vector<glm::vec4> local(std::size_t(s.dirs.count));
   for (std::size_t k = 0; k < local.size(); ++k) local[k] = glm::vec4(s.dirs.local[k], 0.0f);
-  upload(s.subCells, cells.subCells, GL_STATIC_DRAW);
-  upload(s.subOmega, cells.subOmega, GL_STATIC_DRAW);
-  upload(s.cellBound, cells.cellBound, GL_STATIC_DRAW);
-  upload(s.cellCaps, cells.cellCaps, GL_STATIC_DRAW);
   upload(s.localDirections, local, GL_STATIC_DRAW);
-  // Culled receivers keep these: open, unoccluded, black.
+  // Culled receivers keep the pass's initial visibility and AO (1) and this: open, unoccluded, black.
+  s.occlusion->configure(s.dirs, options.occlusion, s.tree, s.disks, &regions, s.lights.size(),
+                         options.occlusionWorkBudget);
   const float one = 1.0f;
   const std::size_t sets = gpu::accumulatorSets(options.occlusion.combine);
-  gpu::allocate<float>(s.visibility, s.disks * std::size_t(s.dirs.count) * sets);
-  glClearNamedBufferData(s.visibility, GL_R32F, GL_RED, GL_FLOAT, &one);
-  gpu::allocate<float>(s.ao, s.disks);
-  glClearNamedBufferData(s.ao, GL_R32F, GL_RED, GL_FLOAT, &one);
   std::vector<std::uint32_t> list(4 + s.disks, 0u);
   std::copy(kEmptyList.begin(), kEmptyList.end(), list.begin());
   upload(s.receiverList, list);
-  upload(s.stats, std::vector<std::uint32_t>{0u, 0u});  // nodes visited, unfinished receivers
-  gpu::allocate<gpu::GpuCursor>(s.cursor, s.disks);
-  upload(s.regions, options.occlusion.exactNearField ? gpu::packRegions(regions) : std::vector<std::uint32_t>(2, 0u),
-         GL_STATIC_DRAW);
   upload(s.lightBuffer, s.lights.empty() ? std::vector<gpu::GpuLight>(1) : s.lights, GL_STATIC_DRAW);
   gpu::allocate<float>(s.lightVisibility, s.disks * s.lights.size() * sets);
   glClearNamedBufferData(s.lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
@@ -266,17 +249,6 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setUint(s.cull, "diskCount", s.disks);
   setFloat(s.cull, "worldBias", s.worldBias);
   setInt(s.cull, "depthMap", 0);
-  setUint(s.occlusion, "receiverCount", s.disks);
-  setUint(s.occlusion, "nodeCount", s.tree.nodeCount());
-  setUint(s.occlusion, "cellCount", std::size_t(s.dirs.count));
-  setFloat(s.occlusion, "lod", options.occlusion.bruteForce ? 0.0f : options.occlusion.lod);
-  setFloat(s.occlusion, "minCoherence", options.occlusion.minCoherence);
-  setUint(s.occlusion, "combineMode", gpu::combineCode(options.occlusion.combine));
-  setUint(s.occlusion, "coverageKernel", gpu::kernelCode(options.occlusion.kernel));
-  setInt(s.occlusion, "exactNearField", options.occlusion.exactNearField ? 1 : 0);
-  setInt(s.occlusion, "bunnellSolidAngle", options.occlusion.solidAngle == SolidAngleModel::Bunnell ? 1 : 0);
-  setFloat(s.occlusion, "nearFieldRadii", options.occlusion.nearFieldRadii);
-  setInt(s.occlusion, "weightByAo", 0);
   setUint(s.shade, "receiverCount", s.disks);
   setUint(s.shade, "cellCount", std::size_t(s.dirs.count));
   setInt(s.shade, "order", s.shOrder);
@@ -285,7 +257,6 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setFloat(s.shade, "scale", float(double(options.albedo) / std::numbers::pi));
   setUint(s.shade, "mode", options.mode == ShadingMode::None ? 0u : options.mode == ShadingMode::Ao ? 1u : 2u);
   setUint(s.scatter, "vertexCount", s.vertices);
-  setUint(s.occlusion, "lightCount", s.lights.size());
   setUint(s.shade, "lightCount", s.lights.size());
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
     throwRuntimeError("OpenGL", "setting up the frame pipeline failed with GL error " + std::to_string(e) +
@@ -448,47 +419,23 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
   };
 
   // (e): occlusion on the resident disks and tree, then shading.
+  // The near field's corners are the disks of this pose.
   if (!s.options.geometryOnly) pass(Occlude, [&] {
-    const std::uint32_t zero = 0;
-    glNamedBufferSubData(s.stats, 0, sizeof zero, &zero);
-    const GLuint buffers[] = {s.nodes,     s.diskPosition, s.diskNormal,   s.subCells, s.subOmega,
-                              s.cellBound, s.visibility,   s.receiverList, s.ao,       s.stats};
-    for (GLuint b = 0; b < 10; ++b) bind(b, buffers[b]);
-    bind(13, s.lightBuffer);
-    bind(14, s.lightVisibility);
-    bind(15, s.cellCaps);
-    bind(16, s.nodeAo);
-    bind(18, s.regions);  // corners: the disks of this pose (binding 1)
-    // Each occlusion dispatch resumes until every receiver has finished (gpu_layout.h).
-    auto occlude = [&](auto&& dispatch) {
-      gpu::dispatchUntilDone(s.occlusion, s.cursor, s.stats, s.tree.nodeCount() + s.pieceTriangles, dispatch,
-                             s.options.occlusionWorkBudget);
-    };
-    if (s.options.occlusion.combine == CombineMode::Bunnell) {
-      // Bunnell's first pass on every disk (culled ones occlude too), each node's AO,
-      // then the weighted second pass on the receivers (occlusion.h).
-      occlude([&] {
-        setInt(s.occlusion, "useReceiverList", 0);
-        glUseProgram(s.occlusion);
-        glDispatchCompute(groups(s.disks), 1, 1);
-      });
-      bind(3, s.levelNodes);
-      gpu::dispatchNodeAo(s.nodeAoPass, s.levels);
-      bind(3, s.subCells);
-      setInt(s.occlusion, "weightByAo", 1);
-      occlude([&] { dispatchReceivers(s.occlusion); });
-      setInt(s.occlusion, "weightByAo", 0);
-    } else {
-      occlude([&] { dispatchReceivers(s.occlusion); });
-    }
+    s.occlusion->run({.nodes = s.nodes,
+                      .positions = s.diskPosition,
+                      .normals = s.diskNormal,
+                      .receiverList = s.receiverList,
+                      .lights = s.lightBuffer,
+                      .lightVisibility = s.lightVisibility},
+                     cull);
   });
   if (s.shading && !s.options.geometryOnly) {
     pass(Shade, [&] {
       bind(1, s.diskPosition);
       bind(2, s.diskNormal);
-      bind(6, s.visibility);
+      bind(6, s.occlusion->visibility());
       bind(7, s.receiverList);
-      bind(8, s.ao);
+      bind(8, s.occlusion->ao());
       bind(10, s.coefficients);
       bind(11, s.localDirections);
       bind(12, s.diskRadiance);
@@ -537,7 +484,7 @@ std::size_t GpuFramePipeline::receiverCount() const {
   return gl::readBuffer<std::uint32_t>(s_->receiverList, 1, 3)[0];
 }
 
-std::uint64_t GpuFramePipeline::nodesVisited() const { return gl::readBuffer<std::uint32_t>(s_->stats, 1)[0]; }
+std::uint64_t GpuFramePipeline::nodesVisited() const { return s_->occlusion->nodesVisited(); }
 
 std::vector<glm::vec3> GpuFramePipeline::readPositions() const {
   const std::vector<glm::vec4> p = gl::readBuffer<glm::vec4>(s_->positions, s_->vertices);
@@ -574,9 +521,9 @@ DiskTree GpuFramePipeline::readTree() const {
 }
 
 std::vector<float> GpuFramePipeline::readVisibility() const {
-  return gl::readBuffer<float>(s_->visibility, s_->disks * std::size_t(s_->dirs.count));
+  return gl::readBuffer<float>(s_->occlusion->visibility(), s_->disks * std::size_t(s_->dirs.count));
 }
-std::vector<float> GpuFramePipeline::readAo() const { return gl::readBuffer<float>(s_->ao, s_->disks); }
+std::vector<float> GpuFramePipeline::readAo() const { return gl::readBuffer<float>(s_->occlusion->ao(), s_->disks); }
 
 std::vector<std::vector<float>> GpuFramePipeline::readLightVisibility() const {
   const std::size_t n = s_->lights.size();

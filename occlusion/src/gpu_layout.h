@@ -110,44 +110,6 @@ inline unsigned kernelCode(CoverageKernel k) {
   return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
 }
 
-// node_ao.comp.glsl over the tree, deepest level first (children before parents), with
-// Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound by the caller.
-inline void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
-  glUseProgram(program);
-  const GLint first = glGetUniformLocation(program, "levelFirst"), count = glGetUniformLocation(program, "levelCount");
-  for (std::size_t l = levels.levels(); l-- > 0;) {
-    const std::uint32_t begin = levels.offset[l], n = levels.offset[l + 1] - begin;
-    glUniform1ui(first, begin);
-    glUniform1ui(count, n);
-    glDispatchCompute((n + 63) / 64, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  }
-}
-
-// Runs the occlusion pass to the end: clears the receivers' cursors (binding 17, GpuCursor) and the
-// stats' `unfinished` count (its second uint), calls `dispatch` (bound and ready), and
-// dispatches again while any receiver stopped at its budget. Each round advances every
-// unfinished receiver by at least one node or one triangle of an exact near-field piece,
-// so there are at most `steps` rounds (the tree's nodes plus the pieces' triangles, each
-// piece measured at most once per receiver); one for most scenes, each a 4-byte read-back.
-template <typename Dispatch>
-void dispatchUntilDone(GLuint program, GLuint cursor, GLuint stats, std::size_t steps, Dispatch&& dispatch,
-                       unsigned workBudget = kOcclusionWorkBudget) {
-  const GLuint zero = 0;
-  glClearNamedBufferData(cursor, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glProgramUniform1ui(program, glGetUniformLocation(program, "workBudget"), GLuint(std::max(workBudget, 1u)));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor);
-  for (std::size_t round = 0;; ++round) {
-    glClearNamedBufferSubData(stats, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    dispatch();
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint unfinished = 0;
-    glGetNamedBufferSubData(stats, sizeof(GLuint), sizeof(GLuint), &unfinished);
-    if (unfinished == 0) return;
-    if (round > steps) throwRuntimeError("OpenGL", "the occlusion traversal made no progress");
-  }
-}
-
 // (Re)specifies a buffer with `data` (at least one element: GL wants a size > 0).
 template <typename T>
 void upload(GLuint buffer, const std::vector<T>& data, GLenum usage = GL_DYNAMIC_DRAW) {

@@ -4,15 +4,24 @@
 // (occlusion/shaders/occlusion.comp.glsl). Tests hold it equal to computeOcclusion.
 #pragma once
 
+#include <memory>
+
 #include "envlight/gl/objects.h"
 #include "envlight/occlusion/occlusion.h"
 
 namespace envlight {
 
+namespace gpu {
+class OcclusionPass;  // occlusion/src/gpu_occlusion_pass.h: the dispatch GpuFramePipeline shares
+}
+
 class GpuOcclusion {
  public:
   // Needs a current 4.5 context; compiles the pass (Error(Runtime) with the log).
   GpuOcclusion();
+  ~GpuOcclusion();
+  GpuOcclusion(const GpuOcclusion&) = delete;
+  GpuOcclusion& operator=(const GpuOcclusion&) = delete;
 
   // Uploads the tree and receivers, dispatches, reads the visibility back. `gpuMs` in
   // the result is the pass's GPU time from a timer query. bruteForce is not offered on the
@@ -28,11 +37,8 @@ class GpuOcclusion {
   double lastGpuMilliseconds() const { return gpuMs_; }
 
  private:
-  gl::Program program_, nodeAoProgram_;  // the pass; Bunnell's node AO (node_ao.comp.glsl)
-  gl::Buffer nodes_, receivers_, normals_, subCells_, subOmega_, cellBound_, cellCaps_, visibility_, receiverList_, ao_, stats_;
-  gl::Buffer levelNodes_, nodeAo_;  // Bunnell's second pass
-  gl::Buffer cursor_;  // per receiver: where its traversal resumes (occlusion.comp.glsl)
-  gl::Buffer regions_;  // the exact near field's pieces (gpu_layout.h's packRegions)
+  std::unique_ptr<gpu::OcclusionPass> pass_;
+  gl::Buffer nodes_, receivers_, normals_;  // the pass's inputs, uploaded by compute
   gl::Query timer_{GL_TIME_ELAPSED};
   double gpuMs_ = 0.0;
 };
