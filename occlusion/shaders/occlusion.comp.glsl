@@ -85,6 +85,16 @@ uniform uint workBudget;      // loop iterations per receiver and dispatch, all 
 uniform bool exactNearField;  // occlusion.h's OcclusionOptions::exactNearField
 uniform bool bunnellSolidAngle;  // OcclusionOptions::solidAngle == Bunnell (kernel.h's `bunnell`)
 uniform float nearFieldRadii; // its reach, in occluder disk radii
+// Only the lights' cone queries, of the lights in lightQuery's bits (light l: bit l % 32
+// of component l / 32): GpuFramePipeline's setLighting after a light moved. The cells,
+// the AO, the other lights' visibility and the nodes-visited count are left as they are;
+// the queried lights come out bit for bit as in a full pass (they never read the cells).
+uniform bool lightsOnly;
+uniform uvec2 lightQuery;
+
+bool queried(uint l) {
+  return !lightsOnly || ((l < 32u ? lightQuery.x >> l : lightQuery.y >> (l - 32u)) & 1u) != 0u;
+}
 
 const float PI = 3.14159265358979323846;
 
@@ -285,12 +295,17 @@ void main() {
   if (i == DONE) return;  // finished in an earlier dispatch
   uint resumeRegion = cursor[r].region;  // stopped inside node i's near-field piece
   uint work = 0u;
+  uint cells = lightsOnly ? 0u : cellCount;  // the cell loops run only in a full pass
   if (i == 0u && resumeRegion == 0u) {
-    for (uint k = 0u; k < cellCount; ++k) visibility[base + k] = combineMode == 0u ? 1.0 : 0.0;
-    for (uint l = 0u; l < lightCount; ++l) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
+    for (uint k = 0u; k < cells; ++k) visibility[base + k] = combineMode == 0u ? 1.0 : 0.0;
+    for (uint l = 0u; l < lightCount; ++l) {
+      if (queried(l)) lightVisibility[lightBase + l] = combineMode == 0u ? 1.0 : 0.0;
+    }
     work = cellCount + lightCount;
-    for (uint k = 0u; k < (combineMode == 3u ? cellCount : 0u); ++k) visibility[backBase + k] = 0.0;
-    for (uint l = 0u; l < (combineMode == 3u ? lightCount : 0u); ++l) lightVisibility[backLightBase + l] = 0.0;
+    for (uint k = 0u; k < (combineMode == 3u ? cells : 0u); ++k) visibility[backBase + k] = 0.0;
+    for (uint l = 0u; l < (combineMode == 3u ? lightCount : 0u); ++l) {
+      if (queried(l)) lightVisibility[backLightBase + l] = 0.0;
+    }
     work += combineMode == 3u ? cellCount + lightCount : 2u;
   }
 
@@ -403,12 +418,13 @@ void main() {
       float sc = sin(0.5 * coneRadius);
       float g = 2.0 * asinAccurate(min(1.0, 0.5 * length(dir - axis)));
       float o = min(1.0, capIntersection(capRadius, coneRadius, g) / (4.0 * PI * sc * sc));
-      if (o > 0.0) {
+      if (o > 0.0 && queried(l)) {
         if (combineMode == 0u) lightVisibility[lightBase + l] *= 1.0 - o;
         else if (back) lightVisibility[backLightBase + l] += o;
         else lightVisibility[lightBase + l] += o;
       }
     }
+    if (lightsOnly) continue;
     float weight = weightByAo ? nodeAo[current] : 1.0;
     // Into the tangent frame once per occluder: the cells are then compared as uploaded,
     // three multiplies per cell instead of a rotation (occlusion.cpp does the same).
@@ -475,24 +491,25 @@ void main() {
       cursor[r].mean = vec4(nearMean, 0.0);
     }
     atomicAdd(unfinished, 1u);
-    atomicAdd(nodesVisited, visited);
+    if (!lightsOnly) atomicAdd(nodesVisited, visited);
     return;
   }
   cursor[r].node = DONE;
   // AO as occlusion.cpp sums it: the cells in order, in float.
   float sum = 0.0;
-  for (uint k = 0u; k < cellCount; ++k) {
+  for (uint k = 0u; k < cells; ++k) {
     float a = visibility[base + k];
     if (combineMode == 3u) a = max(a, visibility[backBase + k]);
     float v = combineMode == 0u ? a : combineMode == 2u ? exp(-a) : max(0.0, 1.0 - a);
     visibility[base + k] = v;
     sum += v;
   }
-  ao[r] = sum / float(cellCount);
+  if (!lightsOnly) ao[r] = sum / float(cellCount);
   for (uint l = 0u; l < lightCount; ++l) {
+    if (!queried(l)) continue;
     float a = lightVisibility[lightBase + l];
     if (combineMode == 3u) a = max(a, lightVisibility[backLightBase + l]);
     lightVisibility[lightBase + l] = combineMode == 0u ? a : combineMode == 2u ? exp(-a) : max(0.0, 1.0 - a);
   }
-  atomicAdd(nodesVisited, visited);  // an integer atomic: the sum is exact in any order
+  if (!lightsOnly) atomicAdd(nodesVisited, visited);  // an integer atomic: exact in any order
 }

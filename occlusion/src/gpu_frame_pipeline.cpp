@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <numbers>
 
@@ -53,6 +54,29 @@ gpu::GpuLight packLight(const sh::Light& l) {
   g.kind[1] = l.positioned ? 1u : 0u;
   return g;
 }
+
+// The lights as light_cap.glsl reads them (none without a model); hemisphere lights are
+// Error(Usage), as in shadeMesh.
+std::vector<gpu::GpuLight> packLights(const sh::LightingModel* lighting) {
+  std::vector<gpu::GpuLight> lights;
+  if (!lighting) return lights;
+  for (const sh::Light& l : lighting->lights) {
+    if (l.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+    lights.push_back(packLight(l));
+  }
+  return lights;
+}
+
+// Whether two lights have the same cone as every receiver sees it, so one's cone query is
+// the other's: every field but the power's colour (bit for bit; a positioned light's
+// unused direction may be a NaN).
+bool sameCone(gpu::GpuLight a, gpu::GpuLight b) {
+  a.power = glm::vec4(0.0f, 0.0f, 0.0f, a.power.w);
+  b.power = glm::vec4(0.0f, 0.0f, 0.0f, b.power.w);
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+unsigned modeCode(ShadingMode m) { return m == ShadingMode::None ? 0u : m == ShadingMode::Ao ? 1u : 2u; }
 
 void setUint(GLuint program, const char* name, std::size_t v) {
   glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
@@ -108,7 +132,142 @@ struct GpuFramePipeline::State {
                                            gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED),
                                            gl::Query(GL_TIME_ELAPSED), gl::Query(GL_TIME_ELAPSED)};
   std::array<bool, PassCount> ran{};
+  // Lights whose cone queries setLighting left to run (bit l: light l), or all of the
+  // occlusion pass (more than 64 lights, one of which moved); cleared by each frame.
+  glm::uvec2 pendingLights{0u};
+  bool pendingOcclusion = false;
+  bool lightsAllocated = false;
+
+  gpu::OcclusionInputs occlusionInputs() const {
+    return {.nodes = nodes,
+            .positions = diskPosition,  // also the near field's corners: the disks of this pose
+            .normals = diskNormal,
+            .receiverList = receiverList,
+            .lights = lightBuffer,
+            .lightVisibility = lightVisibility};
+  }
+  // Runs `body` as pass `p` inside its timer query; with profile, to a glFinish, timed.
+  template <typename Body>
+  void timed(Pass p, GpuFrameTimings& t, Body&& body);
+  void shadePasses(GpuFrameTimings& t);
+  void readTimers(GpuFrameTimings& t);
+  void uploadLighting(const sh::LightingModel* lighting, const Cubemap* cube, std::vector<gpu::GpuLight> packed);
 };
+
+template <typename Body>
+void GpuFramePipeline::State::timed(Pass p, GpuFrameTimings& t, Body&& body) {
+  double* wall[PassCount] = {&t.wall.deform, &t.wall.disks, &t.wall.refit, &t.wall.cull, &t.wall.occlusion, &t.wall.shade};
+  const Stopwatch time;
+  glBeginQuery(GL_TIME_ELAPSED, queries[p]);
+  body();
+  glEndQuery(GL_TIME_ELAPSED);
+  ran[p] = true;
+  if (options.profile) {
+    glFinish();
+    *wall[p] = time.milliseconds();
+  }
+}
+
+void GpuFramePipeline::State::readTimers(GpuFrameTimings& t) {
+  double* gpu[PassCount] = {&t.gpu.deform, &t.gpu.disks, &t.gpu.refit, &t.gpu.cull, &t.gpu.occlusion, &t.gpu.shade};
+  for (int p = 0; p < PassCount; ++p) {
+    if (!ran[std::size_t(p)]) continue;
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(queries[std::size_t(p)], GL_QUERY_RESULT, &ns);  // waits for the pass
+    *gpu[p] = double(ns) * 1e-6;
+  }
+}
+
+// The shade pass on the last frame's receivers (all disks, or the culled list), then the
+// scatter of disk radiance to the mesh's vertices.
+void GpuFramePipeline::State::shadePasses(GpuFrameTimings& t) {
+  timed(Shade, t, [&] {
+    auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
+    bind(1, diskPosition);
+    bind(2, diskNormal);
+    bind(6, occlusion->visibility());
+    bind(7, receiverList);
+    bind(8, occlusion->ao());
+    bind(10, coefficients);
+    bind(11, localDirections);
+    bind(12, diskRadiance);
+    bind(13, lightBuffer);
+    bind(14, lightVisibility);
+    // Seamless filtering across faces, as sampleCubemap does; the caller's setting is kept.
+    const GLboolean seamless = glIsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    if (useCube) {
+      glBindTextureUnit(1, radianceCube);
+      glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    }
+    setInt(shade, "useReceiverList", culled ? 1 : 0);
+    glUseProgram(shade);
+    if (culled) {
+      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, receiverList);
+      glDispatchComputeIndirect(0);
+      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    } else {
+      glDispatchCompute(groups(disks), 1, 1);
+    }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    if (useCube && !seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    glUseProgram(scatter);
+    bind(0, diskOfVertex);
+    bind(1, diskRadiance);
+    bind(2, vertexRadiance);
+    glDispatchCompute(groups(vertices), 1, 1);
+    // The renderer reads the radiance as vertex attributes.
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT);
+  });
+}
+
+// The lights (`packed`: packLights(lighting)), the SH coefficients and the radiance cube.
+// A change of the number of lights re-sizes their visibility (to 1: open).
+void GpuFramePipeline::State::uploadLighting(const sh::LightingModel* lighting, const Cubemap* cube,
+                                             std::vector<gpu::GpuLight> packed) {
+  using gpu::upload;
+  if (cube && lighting && !cube->valid()) throwUsageError("--lighting", "the radiance cube has faces of different sizes");
+  const bool resized = !lightsAllocated || packed.size() != lights.size();
+  lights = std::move(packed);
+  shading = lighting != nullptr;
+  upload(lightBuffer, lights.empty() ? std::vector<gpu::GpuLight>(1) : lights, GL_STATIC_DRAW);
+  if (resized) {
+    const float one = 1.0f;
+    gpu::allocate<float>(lightVisibility, disks * lights.size() * gpu::accumulatorSets(options.occlusion.combine));
+    glClearNamedBufferData(lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
+    occlusion->setLightCount(lights.size());
+    setUint(shade, "lightCount", lights.size());
+    lightsAllocated = true;
+  }
+  shOrder = 0;
+  if (shading) {
+    // shading.cpp: exact SH irradiance, and the radiance pre-filtered for the cells.
+    const sh::ShRgb radiance = lighting->windowedResidual();
+    shOrder = radiance.order;
+    std::vector<glm::vec4> c = coefficientsOf(sh::irradianceFromRadiance(radiance));
+    const std::vector<glm::vec4> f = coefficientsOf(prefilterForCells(radiance, dirs.count));
+    c.insert(c.end(), f.begin(), f.end());
+    upload(coefficients, c, GL_STATIC_DRAW);
+  } else {
+    upload(coefficients, std::vector<glm::vec4>{glm::vec4(0.0f)});
+  }
+  setInt(shade, "order", shOrder);
+  useCube = false;
+  if (cube && shading) {
+    radianceCube = gl::Texture(GL_TEXTURE_CUBE_MAP);  // immutable storage: a new one per cube
+    glTextureStorage2D(radianceCube, 1, GL_RGB32F, cube->size, cube->size);
+    for (int f = 0; f < kCubeFaceCount; ++f) {
+      // Row 0 first: core/cubemap.h's layout is OpenGL's, no flip.
+      glTextureSubImage3D(radianceCube, 0, 0, 0, f, cube->size, cube->size, 1, GL_RGB, GL_FLOAT,
+                          cube->faces[std::size_t(f)].pixels.data());
+    }
+    glTextureParameteri(radianceCube, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(radianceCube, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(radianceCube, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(radianceCube, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    useCube = true;
+  }
+  setInt(shade, "useCube", useCube ? 1 : 0);
+}
 
 GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting) {
   GpuFrameOptions g;
@@ -127,12 +286,9 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   s.options = options;
   s.dirs = makeHemisphereDirections(options.directions);
   if (s.dirs.count > 64) throwUsageError("--dirs", "the GPU pass supports at most 64 directions");
-  if (options.lighting) {
-    for (const sh::Light& l : options.lighting->lights) {
-      if (l.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
-      s.lights.push_back(packLight(l));
-    }
-    s.shading = true;
+  std::vector<gpu::GpuLight> lights = packLights(options.lighting);  // validated before any GL work
+  if (options.radianceCube && options.lighting && !options.radianceCube->valid()) {
+    throwUsageError("--lighting", "the radiance cube has faces of different sizes");
   }
   const std::vector<glm::vec3>& rest = mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0];
   s.vertices = rest.size();
@@ -196,44 +352,14 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   for (std::size_t k = 0; k < local.size(); ++k) local[k] = glm::vec4(s.dirs.local[k], 0.0f);
   upload(s.localDirections, local, GL_STATIC_DRAW);
   // Culled receivers keep the pass's initial visibility and AO (1) and this: open, unoccluded, black.
-  s.occlusion->configure(s.dirs, options.occlusion, s.tree, s.disks, &regions, s.lights.size(),
+  s.occlusion->configure(s.dirs, options.occlusion, s.tree, s.disks, &regions, lights.size(),
                          options.occlusionWorkBudget);
-  const float one = 1.0f;
-  const std::size_t sets = gpu::accumulatorSets(options.occlusion.combine);
   std::vector<std::uint32_t> list(4 + s.disks, 0u);
   std::copy(kEmptyList.begin(), kEmptyList.end(), list.begin());
   upload(s.receiverList, list);
-  upload(s.lightBuffer, s.lights.empty() ? std::vector<gpu::GpuLight>(1) : s.lights, GL_STATIC_DRAW);
-  gpu::allocate<float>(s.lightVisibility, s.disks * s.lights.size() * sets);
-  glClearNamedBufferData(s.lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
   upload(s.diskRadiance, std::vector<glm::vec4>(s.disks, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
   upload(s.vertexRadiance, std::vector<glm::vec4>(s.vertices, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
-  if (s.shading) {
-    // shading.cpp: exact SH irradiance, and the radiance pre-filtered for the cells.
-    const sh::ShRgb radiance = options.lighting->windowedResidual();
-    s.shOrder = radiance.order;
-    std::vector<glm::vec4> c = coefficientsOf(sh::irradianceFromRadiance(radiance));
-    const std::vector<glm::vec4> f = coefficientsOf(prefilterForCells(radiance, s.dirs.count));
-    c.insert(c.end(), f.begin(), f.end());
-    upload(s.coefficients, c, GL_STATIC_DRAW);
-  } else {
-    upload(s.coefficients, std::vector<glm::vec4>{glm::vec4(0.0f)});
-  }
-  if (options.radianceCube && s.shading) {
-    const Cubemap& cube = *options.radianceCube;
-    if (!cube.valid()) throwUsageError("--lighting", "the radiance cube has faces of different sizes");
-    glTextureStorage2D(s.radianceCube, 1, GL_RGB32F, cube.size, cube.size);
-    for (int f = 0; f < kCubeFaceCount; ++f) {
-      // Row 0 first: core/cubemap.h's layout is OpenGL's, no flip.
-      glTextureSubImage3D(s.radianceCube, 0, 0, 0, f, cube.size, cube.size, 1, GL_RGB, GL_FLOAT,
-                          cube.faces[std::size_t(f)].pixels.data());
-    }
-    glTextureParameteri(s.radianceCube, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(s.radianceCube, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(s.radianceCube, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(s.radianceCube, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    s.useCube = true;
-  }
+  s.uploadLighting(options.lighting, options.radianceCube, std::move(lights));
 
   // The depth pre-pass draws the position buffer with the mesh's indices.
   glVertexArrayVertexBuffer(s.vao, 0, s.positions, 0, sizeof(glm::vec4));
@@ -251,13 +377,9 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setInt(s.cull, "depthMap", 0);
   setUint(s.shade, "receiverCount", s.disks);
   setUint(s.shade, "cellCount", std::size_t(s.dirs.count));
-  setInt(s.shade, "order", s.shOrder);
-  setInt(s.shade, "useCube", s.useCube ? 1 : 0);
   setFloat(s.shade, "cellWeight", s.dirs.weight);
-  setFloat(s.shade, "scale", float(double(options.albedo) / std::numbers::pi));
-  setUint(s.shade, "mode", options.mode == ShadingMode::None ? 0u : options.mode == ShadingMode::Ao ? 1u : 2u);
+  setShading(options.mode, options.albedo);
   setUint(s.scatter, "vertexCount", s.vertices);
-  setUint(s.shade, "lightCount", s.lights.size());
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
     throwRuntimeError("OpenGL", "setting up the frame pipeline failed with GL error " + std::to_string(e) +
                                     (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
@@ -272,19 +394,7 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
   const Stopwatch frameTime;
   timings_ = {};
   s.ran.fill(false);
-  double* wall[PassCount] = {&timings_.wall.deform, &timings_.wall.disks, &timings_.wall.refit,
-                             &timings_.wall.cull, &timings_.wall.occlusion, &timings_.wall.shade};
-  auto pass = [&](Pass p, auto&& body) {
-    const Stopwatch time;
-    glBeginQuery(GL_TIME_ELAPSED, s.queries[p]);
-    body();
-    glEndQuery(GL_TIME_ELAPSED);
-    s.ran[p] = true;
-    if (s.options.profile) {
-      glFinish();
-      *wall[p] = time.milliseconds();
-    }
-  };
+  auto pass = [&](Pass p, auto&& body) { s.timed(p, timings_, body); };
   auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
   // One compute dispatch over `invocations` with `buffers` bound to bindings 0, 1, ...
   auto dispatchWith = [&](GLuint program, std::initializer_list<GLuint> buffers, std::size_t invocations,
@@ -404,64 +514,15 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       glBindTextureUnit(0, 0);
     });
   }
-  // Every receiver: the list's dispatch (indirect) or all disks.
-  auto dispatchReceivers = [&](GLuint program) {
-    setInt(program, "useReceiverList", cull ? 1 : 0);
-    glUseProgram(program);
-    if (cull) {
-      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, s.receiverList);
-      glDispatchComputeIndirect(0);
-      glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
-    } else {
-      glDispatchCompute(groups(s.disks), 1, 1);
-    }
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  };
-
-  // (e): occlusion on the resident disks and tree, then shading.
-  // The near field's corners are the disks of this pose.
-  if (!s.options.geometryOnly) pass(Occlude, [&] {
-    s.occlusion->run({.nodes = s.nodes,
-                      .positions = s.diskPosition,
-                      .normals = s.diskNormal,
-                      .receiverList = s.receiverList,
-                      .lights = s.lightBuffer,
-                      .lightVisibility = s.lightVisibility},
-                     cull);
-  });
-  if (s.shading && !s.options.geometryOnly) {
-    pass(Shade, [&] {
-      bind(1, s.diskPosition);
-      bind(2, s.diskNormal);
-      bind(6, s.occlusion->visibility());
-      bind(7, s.receiverList);
-      bind(8, s.occlusion->ao());
-      bind(10, s.coefficients);
-      bind(11, s.localDirections);
-      bind(12, s.diskRadiance);
-      bind(13, s.lightBuffer);
-      bind(14, s.lightVisibility);
-      // Seamless filtering across faces, as sampleCubemap does; the caller's setting is kept.
-      const GLboolean seamless = glIsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-      if (s.useCube) {
-        glBindTextureUnit(1, s.radianceCube);
-        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-      }
-      dispatchReceivers(s.shade);
-      if (s.useCube && !seamless) glDisable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-      dispatchWith(s.scatter, {s.diskOfVertex, s.diskRadiance, s.vertexRadiance}, s.vertices, kVertexDataBarrier);
-    });
+  // (e): occlusion on the resident disks and tree (every light's cone query too), then shading.
+  if (!s.options.geometryOnly) {
+    pass(Occlude, [&] { s.occlusion->run(s.occlusionInputs(), cull); });
+    s.pendingLights = glm::uvec2(0u);
+    s.pendingOcclusion = false;
   }
+  if (s.shading && !s.options.geometryOnly) s.shadePasses(timings_);
   glUseProgram(0);
-
-  double* gpu[PassCount] = {&timings_.gpu.deform, &timings_.gpu.disks, &timings_.gpu.refit,
-                            &timings_.gpu.cull, &timings_.gpu.occlusion, &timings_.gpu.shade};
-  for (int p = 0; p < PassCount; ++p) {
-    if (!s.ran[std::size_t(p)]) continue;
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(s.queries[std::size_t(p)], GL_QUERY_RESULT, &ns);  // waits for the pass
-    *gpu[p] = double(ns) * 1e-6;
-  }
+  s.readTimers(timings_);
   if (s.options.profile) glFinish();
   timings_.frameMs = frameTime.milliseconds();
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
@@ -469,6 +530,59 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
                                     (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
   }
 }
+
+void GpuFramePipeline::setLighting(const sh::LightingModel* lighting, const Cubemap* radianceCube) {
+  State& s = *s_;
+  std::vector<gpu::GpuLight> next = packLights(lighting);  // throws before anything changes
+  const std::size_t n = next.size();
+  glm::uvec2 moved(0u);
+  bool movedBeyond64 = false;
+  for (std::size_t l = 0; l < n; ++l) {
+    if (n == s.lights.size() && sameCone(next[l], s.lights[l])) continue;
+    if (l < 32) moved.x |= 1u << l;
+    else if (l < 64) moved.y |= 1u << (l - 32);
+    else movedBeyond64 = true;
+  }
+  s.uploadLighting(lighting, radianceCube, std::move(next));
+  s.pendingLights |= moved;
+  s.pendingOcclusion = s.pendingOcclusion || movedBeyond64;
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    throwRuntimeError("OpenGL", "updating the frame pipeline's lighting failed with GL error " + std::to_string(e));
+  }
+}
+
+void GpuFramePipeline::setShading(ShadingMode mode, float albedo) {
+  setFloat(s_->shade, "scale", float(double(albedo) / std::numbers::pi));
+  setUint(s_->shade, "mode", modeCode(mode));
+}
+
+void GpuFramePipeline::reshade() {
+  State& s = *s_;
+  if (s.options.geometryOnly) throwUsageError("reshade", "the pipeline was built to stop after the refit");
+  if (!s.posed) throwUsageError("reshade", "needs a frame first (runFrame)");
+  const Stopwatch frameTime;
+  timings_ = {};
+  s.ran.fill(false);
+  if (s.pendingOcclusion) {
+    s.timed(Occlude, timings_, [&] { s.occlusion->run(s.occlusionInputs(), s.culled); });
+  } else if ((s.pendingLights.x | s.pendingLights.y) != 0u) {
+    s.timed(Occlude, timings_, [&] { s.occlusion->runLights(s.occlusionInputs(), s.culled, s.pendingLights); });
+  }
+  s.pendingLights = glm::uvec2(0u);
+  s.pendingOcclusion = false;
+  if (s.shading) s.shadePasses(timings_);
+  glUseProgram(0);
+  s.readTimers(timings_);
+  if (s.options.profile) glFinish();
+  timings_.frameMs = frameTime.milliseconds();
+  if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+    throwRuntimeError("OpenGL", "re-shading failed with GL error " + std::to_string(e) +
+                                    (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
+  }
+}
+
+std::uint64_t GpuFramePipeline::occlusionDispatches() const { return s_->occlusion->dispatchCount(); }
+std::uint64_t GpuFramePipeline::lightQueryDispatches() const { return s_->occlusion->lightDispatchCount(); }
 
 std::size_t GpuFramePipeline::diskCount() const { return s_->disks; }
 std::size_t GpuFramePipeline::vertexCount() const { return s_->vertices; }

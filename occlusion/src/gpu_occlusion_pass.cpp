@@ -91,9 +91,12 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setInt(program_, "bunnellSolidAngle", options.solidAngle == SolidAngleModel::Bunnell ? 1 : 0);
   setFloat(program_, "nearFieldRadii", options.nearFieldRadii);
   setInt(program_, "weightByAo", 0);
-  setUint(program_, "lightCount", lightCount);
+  setInt(program_, "lightsOnly", 0);
+  setLightCount(lightCount);
   setUint(program_, "workBudget", std::max(workBudget, 1u));
 }
+
+void OcclusionPass::setLightCount(std::size_t lightCount) { setUint(program_, "lightCount", lightCount); }
 
 void OcclusionPass::dispatchReceivers(bool useList, std::size_t receivers) {
   setInt(program_, "useReceiverList", useList ? 1 : 0);
@@ -103,7 +106,7 @@ void OcclusionPass::dispatchReceivers(bool useList, std::size_t receivers) {
   } else {
     glDispatchCompute(groups(receivers), 1, 1);
   }
-  ++dispatches_;
+  ++(lightsOnly_ ? lightDispatches_ : dispatches_);
 }
 
 // Runs the pass to the end: clears the receivers' cursors (binding 17) and the stats'
@@ -126,9 +129,7 @@ void OcclusionPass::runToEnd(bool useList, std::size_t receivers) {
   }
 }
 
-void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
-  const GLuint zero = 0;
-  glClearNamedBufferSubData(stats_, GL_R32UI, 0, sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+void OcclusionPass::bind(const OcclusionInputs& in, bool useList) {
   const GLuint list = in.receiverList ? in.receiverList : GLuint(emptyList_);
   const GLuint buffers[] = {in.nodes, in.positions, in.normals, subCells_, subOmega_,
                             cellBound_, visibility_, list,     ao_,       stats_};
@@ -141,6 +142,12 @@ void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 18, regions_);
   if (useList) glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list);
+}
+
+void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
+  const GLuint zero = 0;
+  glClearNamedBufferSubData(stats_, GL_R32UI, 0, sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  bind(in, useList);
   if (combine_ == CombineMode::Bunnell) {
     runToEnd(false, disks_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, levelNodes_);
@@ -152,6 +159,20 @@ void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
   } else {
     runToEnd(useList, disks_);
   }
+  if (useList) glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  glUseProgram(program_);
+}
+
+void OcclusionPass::runLights(const OcclusionInputs& in, bool useList, glm::uvec2 lights) {
+  if ((lights.x | lights.y) == 0u) return;
+  bind(in, useList);
+  // The lights are never weighted by AO: one pass gives what Bunnell's two leave.
+  setInt(program_, "lightsOnly", 1);
+  glProgramUniform2ui(program_, glGetUniformLocation(program_, "lightQuery"), lights.x, lights.y);
+  lightsOnly_ = true;
+  runToEnd(useList, disks_);
+  lightsOnly_ = false;
+  setInt(program_, "lightsOnly", 0);
   if (useList) glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
   glUseProgram(program_);
 }

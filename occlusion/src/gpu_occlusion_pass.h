@@ -10,6 +10,8 @@
 
 #include <epoxy/gl.h>
 
+#include <glm/vec2.hpp>
+
 #include "envlight/gl/objects.h"
 #include "envlight/occlusion/directions.h"
 #include "envlight/occlusion/disk_regions.h"
@@ -52,15 +54,27 @@ class OcclusionPass {
   // nodes-visited count. Leaves the program bound.
   void run(const OcclusionInputs& in, bool useList);
 
+  // Only the cone queries of the lights whose bits are set in `lights` (light l: bit
+  // l % 32 of word l / 32; so lights 0 to 63), on the receivers as run's: a light moved
+  // and the cells are still valid. The queried lights' visibility comes out bit for bit
+  // as run's; the cells, the AO, the others' visibility and nodesVisited are kept.
+  void runLights(const OcclusionInputs& in, bool useList, glm::uvec2 lights);
+
+  // The number of lights in the bound buffers (binding 13, 14), as configure's.
+  void setLightCount(std::size_t lightCount);
+
   // Per receiver and cell: visibility (disks x cells, then with the sides combine the
   // occluders facing away), and AO per receiver (bindings 6 and 8).
   GLuint visibility() const { return visibility_; }
   GLuint ao() const { return ao_; }
   std::uint64_t nodesVisited() const;  // of the last run (one read-back)
-  // occlusion.comp.glsl dispatches since construction (a test's witness that a pass ran).
+  // occlusion.comp.glsl dispatches since construction, by run and by runLights (a test's
+  // witness that a pass ran or did not).
   std::uint64_t dispatchCount() const { return dispatches_; }
+  std::uint64_t lightDispatchCount() const { return lightDispatches_; }
 
  private:
+  void bind(const OcclusionInputs& in, bool useList);
   void dispatchReceivers(bool useList, std::size_t receivers);
   void runToEnd(bool useList, std::size_t receivers);
 
@@ -73,7 +87,8 @@ class OcclusionPass {
   CombineMode combine_ = CombineMode::Multiplicative;
   std::size_t disks_ = 0, steps_ = 0;  // steps: nodes plus the pieces' triangles
   unsigned workBudget_ = 0;
-  std::uint64_t dispatches_ = 0;
+  std::uint64_t dispatches_ = 0, lightDispatches_ = 0;
+  bool lightsOnly_ = false;
 };
 
 }  // namespace envlight::gpu

@@ -99,6 +99,30 @@ class GpuFramePipeline {
   // framebuffer, viewport and depth state are left as they were.
   void runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height, bool cull);
 
+  // Lighting on a live pipeline (relighting): the residual SH, the lights and the radiance
+  // cube of `lighting` (copied; null: no shading) and `radianceCube` (null: the SH), as
+  // the options' at construction. Takes effect at the next reshade() or runFrame(). The
+  // cells' visibility does not depend on the lighting and is kept; so is each light's cone
+  // query while the light keeps its cone: only its colour or intensity changed. A light
+  // that moved (any other field: type, direction, position, radius, angular radius, spot),
+  // and every light when their number changed, has its cone query re-run by the next
+  // reshade() (only those lights' queries, with no cell work; all of the occlusion pass
+  // when one of more than 64 lights moved). Hemisphere lights are Error(Usage), and on
+  // any error nothing changes.
+  void setLighting(const sh::LightingModel* lighting, const Cubemap* radianceCube);
+  // The shading mode and albedo (the options' `mode`, `albedo`); take effect as setLighting's.
+  void setShading(ShadingMode mode, float albedo);
+  // The shade pass alone on the last frame's pose, visibility and receivers (every disk,
+  // or the culled list): no deform, disks, refit, culling or occlusion, except the cone
+  // queries setLighting left to run. For a new pose or camera, runFrame. timings() then
+  // holds this call's passes (occlusion only when cone queries ran). Error(Usage) before
+  // the first runFrame, or with geometryOnly.
+  void reshade();
+  // occlusion.comp.glsl dispatches since construction: full passes (runFrame) and
+  // light-only cone queries (reshade after a light moved); a witness of what ran.
+  std::uint64_t occlusionDispatches() const;
+  std::uint64_t lightQueryDispatches() const;
+
   const GpuFrameTimings& timings() const { return timings_; }
   std::size_t diskCount() const;
   std::size_t vertexCount() const;
