@@ -38,4 +38,5 @@ envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/cull.comp.glsl
   shaders/shade.comp.glsl
   shaders/scatter.comp.glsl
-  shaders/light_cap.glsl)
+  shaders/light_cap.glsl
+  shaders/kernel.glsl)

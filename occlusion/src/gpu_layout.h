@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -123,16 +125,32 @@ void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) 
   glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr, usage);
 }
 
-// GLSL has no #include: the shaders that share light_cap.glsl name it on a line of their
-// own, replaced here by its text; #line keeps the driver's line numbers those of the file.
-inline std::string withIncludes(std::string_view code) {
-  std::string s(code);
-  const std::string directive = "#include \"light_cap.glsl\"";
-  const std::size_t at = s.find(directive);
-  if (at == std::string::npos) return s;
-  const auto line = std::count(s.begin(), s.begin() + std::ptrdiff_t(at), '\n') + 1;
-  s.replace(at, directive.size(), std::string(shaders::light_cap) + "\n#line " + std::to_string(line + 1));
-  return s;
+// GLSL has no #include: a shader names a shared file (light_cap.glsl, kernel.glsl) on a
+// line of its own, replaced here by the file's text; each included text counts its lines
+// as source string 1, 2, ... and the file's own lines go on as source 0, so the driver's
+// messages name the right line. `extra`: further files a caller can include (a test's).
+inline std::string withIncludes(std::string_view code,
+                                std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
+  std::vector<std::pair<std::string_view, std::string_view>> files = {{"light_cap.glsl", shaders::light_cap},
+                                                                      {"kernel.glsl", shaders::kernel}};
+  files.insert(files.end(), extra.begin(), extra.end());
+  std::string out;
+  std::size_t line = 1;
+  for (std::size_t begin = 0; begin < code.size(); ++line) {
+    const std::size_t end = std::min(code.find('\n', begin), code.size());
+    const std::string_view text = code.substr(begin, end - begin);
+    begin = end + 1;
+    const auto file = std::find_if(files.begin(), files.end(), [&](const auto& f) {
+      return text == "#include \"" + std::string(f.first) + "\"";
+    });
+    if (file == files.end()) {
+      out.append(text).append("\n");
+      continue;
+    }
+    out += "#line 1 " + std::to_string(file - files.begin() + 1) + "\n";
+    out.append(file->second).append("\n#line " + std::to_string(line + 1) + " 0\n");
+  }
+  return out;
 }
 
 // The std430 layout of light_cap.glsl's Light (80 bytes).
