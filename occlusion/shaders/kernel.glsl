@@ -7,10 +7,33 @@
 
 const float PI = 3.14159265358979323846;
 
-// kernel.h: Mesa's acos and asin are polynomials good to ~1e-4, its atan to ~1e-6; the
-// CPU's are exact to an ulp. Taken from atan, the GPU follows the CPU to ~1e-6.
-float acosAccurate(float x) { return 2.0 * atan(sqrt(max(0.0, 1.0 - x)), sqrt(max(0.0, 1.0 + x))); }
-float asinAccurate(float x) { return atan(x, sqrt(max(0.0, (1.0 - x) * (1.0 + x)))); }
+// atan2(y, x) for y >= 0, to a couple of float ulps (std::atan2's answer): Mesa's atan
+// is a polynomial whose relative error reaches 2e-5 for small angles, and the mean
+// direction sums edge angles that nearly cancel (by the piece's angular size), which a
+// tiny light cone then reads at its rim. Cephes' atanf on [0, 1]: reduced by tan(pi / 8).
+float atan2Accurate(float y, float x) {
+  float ax = abs(x), big = max(y, ax), small = min(y, ax);
+  float q = big > 0.0 ? small / big : 0.0;  // in [0, 1]
+  bool reduce = q > 0.41421356;             // tan(pi / 8)
+  float z = reduce ? (q - 1.0) / (q + 1.0) : q;
+  float z2 = z * z;
+  float t = (((8.05374449538e-2 * z2 - 1.38776856032e-1) * z2 + 1.99777106478e-1) * z2 - 3.33329491539e-1) * z2 * z + z;
+  if (reduce) t += 0.78539816339744831;     // pi / 4
+  if (y > ax) t = 0.5 * PI - t;
+  return x < 0.0 ? PI - t : t;
+}
+
+// kernel.h's std::acos and std::asin: Mesa's acos and asin are polynomials good to
+// ~1e-4, and its atan's relative error reaches 2e-5 for small angles (4e-6 at pi / 4),
+// which fractionAbovePlane's cancellation near a disk's rim on the tangent plane turned
+// into per-cent errors of tiny fractions (the probe of gpu_kernel_conformance_test
+// measured 3e-3 in a disk's view direction). From atan2Accurate they follow the CPU to
+// a few ulps.
+float acosAccurate(float x) { return 2.0 * atan2Accurate(sqrt(max(0.0, 1.0 - x)), sqrt(max(0.0, 1.0 + x))); }
+float asinAccurate(float x) {
+  float t = atan2Accurate(abs(x), sqrt(max(0.0, (1.0 - x) * (1.0 + x))));
+  return x < 0.0 ? -t : t;
+}
 
 // kernel.h's capRadius (named so: occlusion.comp.glsl's locals are called capRadius): the
 // angular radius of a cap of solid angle omega, in the half-angle form.
@@ -113,22 +136,6 @@ float viewDisk(vec3 p, vec3 n, vec3 c, vec3 m, float area, bool bunnell, out vec
   }
   if (!(omega > 0.0)) return 0.0;
   return 2.0 * asinAccurate(sqrt(min(1.0, omega / (4.0 * PI))));
-}
-
-// atan2(y, x) for y >= 0, to a couple of float ulps (std::atan2's answer): Mesa's atan
-// is a polynomial whose relative error reaches 2e-5 for small angles, and the mean
-// direction sums edge angles that nearly cancel (by the piece's angular size), which a
-// tiny light cone then reads at its rim. Cephes' atanf on [0, 1]: reduced by tan(pi / 8).
-float atan2Accurate(float y, float x) {
-  float ax = abs(x), big = max(y, ax), small = min(y, ax);
-  float q = big > 0.0 ? small / big : 0.0;  // in [0, 1]
-  bool reduce = q > 0.41421356;             // tan(pi / 8)
-  float z = reduce ? (q - 1.0) / (q + 1.0) : q;
-  float z2 = z * z;
-  float t = (((8.05374449538e-2 * z2 - 1.38776856032e-1) * z2 + 1.99777106478e-1) * z2 - 3.33329491539e-1) * z2 * z + z;
-  if (reduce) t += 0.78539816339744831;     // pi / 4
-  if (y > ax) t = 0.5 * PI - t;
-  return x < 0.0 ? PI - t : t;
 }
 
 // near_field.h, line for line: the solid angle of a triangle (Van Oosterom & Strackee;
