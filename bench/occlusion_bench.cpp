@@ -134,7 +134,7 @@ sh::LightingModel benchSky() {
 }
 
 void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geometryOnly = false) {
-  context();
+  const gl::ContextInfo& gl = context().info();
   const sh::LightingModel sky = benchSky();
   GpuFrameOptions options;
   options.geometryOnly = geometryOnly;
@@ -144,7 +144,7 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geom
   GpuFramePipeline pipeline(mesh, options);
   const glm::mat4 camera = cameraFor(mesh);
   double t = 0.0;
-  GpuPassTimes sum;
+  GpuPassTimes sum, gpuSum;
   std::size_t receivers = 0;
   for (auto _ : state) {
     pipeline.runFrame(t, camera, 960, 540, cull);  // waits for the frame (timer query results)
@@ -152,10 +152,12 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geom
     const GpuFrameTimings& f = pipeline.timings();
     sum.deform += f.wall.deform, sum.disks += f.wall.disks, sum.refit += f.wall.refit;
     sum.cull += f.wall.cull, sum.occlusion += f.wall.occlusion, sum.shade += f.wall.shade;
+    gpuSum.deform += f.gpu.deform, gpuSum.disks += f.gpu.disks, gpuSum.refit += f.gpu.refit;
+    gpuSum.cull += f.gpu.cull, gpuSum.occlusion += f.gpu.occlusion, gpuSum.shade += f.gpu.shade;
     receivers = pipeline.receiverCount();
   }
   const double n = double(std::max<benchmark::IterationCount>(state.iterations(), 1));
-  state.SetLabel(coverageKernelName(options.occlusion.kernel));
+  state.SetLabel(coverageKernelName(options.occlusion.kernel) + ", " + gl.renderer);
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["vertices"] = double(pipeline.vertexCount());
   state.counters["receivers"] = double(receivers);
@@ -165,6 +167,11 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geom
     state.counters["refit_ms"] = sum.refit / n, state.counters["cull_ms"] = sum.cull / n;
     state.counters["occl_ms"] = sum.occlusion / n, state.counters["shade_ms"] = sum.shade / n;
   }
+  // The passes' GL timer queries: a GPU's own figures (llvmpipe answers ~0, its work
+  // running at the next synchronisation: the wall times above are its figures).
+  state.counters["gpu_deform_ms"] = gpuSum.deform / n, state.counters["gpu_disks_ms"] = gpuSum.disks / n;
+  state.counters["gpu_refit_ms"] = gpuSum.refit / n, state.counters["gpu_cull_ms"] = gpuSum.cull / n;
+  state.counters["gpu_occl_ms"] = gpuSum.occlusion / n, state.counters["gpu_shade_ms"] = gpuSum.shade / n;
 }
 
 const Mesh& sceneNamed(const std::string& name) {
@@ -209,5 +216,17 @@ void BM_FrameGeometry(benchmark::State& state) {
 }
 BENCHMARK(BM_FrameGeometry)->ArgsProduct({{1}, {2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame_Torus100k)->ArgsProduct({{1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+// A whole frame of a deforming torus of arg 2 vertices (scripts/gpu-bench: 1M on a GPU,
+// fewer with --quick on llvmpipe, where 1M would take hours). Args 0, 1 as BM_Frame_*.
+void BM_Frame_Deforming(benchmark::State& state) {
+  static std::map<std::int64_t, Mesh> meshes;
+  auto it = meshes.find(state.range(2));
+  if (it == meshes.end()) it = meshes.emplace(state.range(2), twistingTorusOf(int(state.range(2)))).first;
+  runPipeline(state, it->second, false);
+}
+BENCHMARK(BM_Frame_Deforming)
+    ->ArgsProduct({{1}, {0}, {10000, 100000, 1000000}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
