@@ -279,7 +279,7 @@ void addBakeCommand(CLI::App& app, Action& action) {
   auto o = std::make_shared<BakeOptions>();
   CLI::App* cmd = app.add_subcommand("bake", "Bake an environment (and lights) into SH: OUT/sh.json and cubemaps");
   cmd->add_option("env", o->env, "Environment map, lat-long (EXR, HDR, ...)")->required();
-  cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see README)");
+  cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see docs/cli.md)");
   cmd->add_option("--order", o->order, "Highest SH band L, or 'auto' (smallest within --tolerance)")
       ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance, "Irradiance error target of --order auto (mean; max is 5x)")

@@ -32,7 +32,7 @@ struct BenchRow {
 // The value of `key` in a row's params ("" when absent).
 std::string paramValue(const BenchRow& row, const std::string& key);
 
-// results.csv's header, in order (README, "Speed against accuracy").
+// results.csv's header, in order (docs/cli.md, "Benchmark sweep").
 const std::vector<std::string>& resultsColumns();
 
 // The csv text of `rows` (RFC 4180 quoting where a field holds a comma, quote or newline;

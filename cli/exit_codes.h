@@ -1,4 +1,4 @@
-// envlight's exit codes (README, "Errors and exit codes").
+// envlight's exit codes (docs/cli.md, "Errors and exit codes").
 #pragma once
 
 #include "envlight/core/error.h"

@@ -24,7 +24,7 @@ struct GpuOcclusionFrame {
   std::size_t receivers = 0;
   // Receivers whose AO is not the mean of their visibilities: the pass stopped before its
   // last loop (llvmpipe ends every loop of an invocation past 65535 iterations in all,
-  // README), so their values are truncated. 0 on a correct run.
+  // docs/design.md, "The GPU on llvmpipe"), so their values are truncated. 0 on a correct run.
   std::size_t truncatedReceivers = 0;
 };
 

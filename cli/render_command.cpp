@@ -180,7 +180,8 @@ int runRender(const RenderOptions& o) {
   auto context = gl::createHeadlessContext(glOptions());
   if (o.backend == "auto" && o.mode != "reference") {
     // On software GL (llvmpipe) the CPU tree is much faster than the same traversal as a
-    // compute shader (README, "Measured"); on a hardware GPU the per-frame GPU pipeline runs.
+    // compute shader (docs/results.md, "Speed against accuracy"); on a hardware GPU the
+    // per-frame GPU pipeline runs.
     const std::string& renderer = context->info().renderer;
     const bool software = renderer.find("llvmpipe") != std::string::npos ||
                           renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;

@@ -14,7 +14,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  // The formats the README promises plus OFF and STL (simple, common).
+  // The formats docs/cli.md promises ("Inputs") plus OFF and STL (simple, common).
   static const char* const kExtensions[] = {".obj", ".ply", ".md2", ".off", ".stl", ".gltf"};
   const std::string ext = kExtensions[data[0] % (sizeof kExtensions / sizeof *kExtensions)];
   const std::string path = envlight::fuzz::writeFuzzFile(data + 1, size - 1, ext);

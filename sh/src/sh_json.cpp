@@ -102,7 +102,7 @@ std::string toShJson(const ShFile& file) {
        "coefficients times the clamped-cosine bands A_l (A0 = pi, A1 = 2pi/3, A2 = pi/4, ...): E(n) = sum_k c_k "
        "Y_k(n); a Lambertian surface of albedo a exits a E / pi"},
       {"lights_are",
-       "analytic lights (README, lights.json) seen from probe_position; residual_coefficients + lights evaluated "
+       "analytic lights (docs/cli.md, lights.json) seen from probe_position; residual_coefficients + lights evaluated "
        "exactly is the accurate model, coefficients is both band-limited together"},
   };
   j["window"] = {{"kind", file.report.windowName},

@@ -1,4 +1,4 @@
-// results.csv both ways: the column set the README names, RFC 4180 quoting, and the
+// results.csv both ways: the column set docs/cli.md names, RFC 4180 quoting, and the
 // reader's errors on malformed text.
 #include <gtest/gtest.h>
 

@@ -13,7 +13,7 @@ constexpr double kTol = 1e-12;  // pure double arithmetic on O(1) values
 
 struct AxisCase {
   glm::dvec3 direction;
-  glm::dvec2 uv;  // conventions.md: centre = -Z, u = 0.75 = +X, u = 0.25 = -X, v = 0 = +Y
+  glm::dvec2 uv;  // docs/conventions.md: centre = -Z, u = 0.75 = +X, u = 0.25 = -X, v = 0 = +Y
 };
 
 TEST(LatLong, SixAxisDirectionsMapAsConventionsSay) {

@@ -109,7 +109,7 @@ TEST(GpuShading, EqualsShadeMeshEndToEnd) {
   }
 }
 
-// sky() plus one light of each kind the cone query supports (README's lights.json).
+// sky() plus one light of each kind the cone query supports (docs/cli.md's lights.json).
 sh::LightingModel skyWithLights() {
   sh::LightingModel model = sky();
   sh::Light directional;

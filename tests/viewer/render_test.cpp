@@ -17,7 +17,7 @@ namespace {
 TEST(ShadedRender, WhiteFurnaceRendersRadianceOneEverywhere) {
   // Constant radiance 1, albedo 1, a convex mesh (nothing occluding): exit radiance 1 in
   // every mode, and the background is the environment itself, so the whole image is 1
-  // (conventions.md, the white furnace).
+  // (docs/conventions.md, the white furnace).
   auto context = gl::createHeadlessContext();
   const ImageRGB furnace = loadImage(test::sourcePath("envmaps/furnace.exr")).image;
   const Mesh sphere = makeIcosphere(3);

@@ -54,7 +54,7 @@ AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::strin
 
 namespace {
 
-// The lat-long image of a lighting model's radiance: pixel centres per conventions.md
+// The lat-long image of a lighting model's radiance: pixel centres per docs/conventions.md
 // (u = 0.5 + atan2(x, -z) / 2 pi, v = acos(y) / pi, row 0 = +Y).
 ImageRGB reconstruct(const sh::LightingModel& model, int width, int height) {
   ImageRGB image(width, height);

@@ -34,7 +34,7 @@ std::vector<ScriptLine> loadScript(const std::string& path, const ViewState& ini
 // (no location; the caller adds it) for an unknown command or a bad argument.
 ScriptAction applyCommand(const ScriptLine& line, ViewState& state);
 
-// The command reference, one line per command (for --help and the README).
+// The command reference, one line per command (for --help-script and docs/viewer.md).
 const std::vector<std::string>& scriptCommandHelp();
 
 // Parses "x,y,z" (finite floats). Throws Error(Usage, what).

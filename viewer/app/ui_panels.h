@@ -52,7 +52,7 @@ void drawStatsOverlay(const FrameStats& stats, const ViewState& state);
 void drawHelpOverlay(bool& open);
 void drawErrorLegend(float scale);
 
-// Every shortcut: key, what it does (the help overlay and the README).
+// Every shortcut: key, what it does (the help overlay and docs/viewer.md).
 const std::vector<std::pair<std::string, std::string>>& shortcuts();
 
 }  // namespace envlight::view

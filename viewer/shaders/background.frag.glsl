@@ -1,6 +1,6 @@
 #version 450 core
 // The environment behind the mesh, looked up with the lat-long mapping of
-// conventions.md: u = 0.5 + atan2(x, -z) / (2 pi), v = acos(y) / pi, row 0 = +Y
+// docs/conventions.md: u = 0.5 + atan2(x, -z) / (2 pi), v = acos(y) / pi, row 0 = +Y
 // (rows are uploaded top first, so texture t = v).
 in vec2 ndc;
 uniform mat4 inverseViewProjection;

@@ -22,7 +22,7 @@
 // needed. (Shown as a picture, row 0 on top, a face therefore looks mirrored compared with
 // a camera inside the cube; that is the OpenGL/RenderMan convention, not an error.)
 //
-// World axes are those of conventions.md: right-handed, +Y up.
+// World axes are those of docs/conventions.md: right-handed, +Y up.
 #pragma once
 
 #include <array>

@@ -8,7 +8,7 @@
 namespace envlight {
 
 // What went wrong, in terms of who must fix it. The CLI maps each kind to an exit code
-// (see README, "Errors and exit codes").
+// (see docs/cli.md, "Errors and exit codes").
 enum class ErrorKind {
   Usage,    // an option or argument out of range: the caller must change the request
   Input,    // a file that cannot be read or is invalid: the data must change

@@ -1,5 +1,5 @@
 // A float RGB image in memory: scene-linear, Rec.709 primaries, row 0 at the top
-// (conventions.md). Plain data so every module can share it without pulling in I/O.
+// (docs/conventions.md). Plain data so every module can share it without pulling in I/O.
 #pragma once
 
 #include <cstddef>

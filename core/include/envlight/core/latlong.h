@@ -1,4 +1,4 @@
-// The lat-long (equirectangular) mapping of conventions.md, the single definition
+// The lat-long (equirectangular) mapping of docs/conventions.md, the single definition
 // every module uses:
 //   u = 0.5 + atan2(x, -z) / (2 pi),  v = acos(y) / pi,  row 0 = +Y,
 // so the image centre looks down -Z, u = 0.75 down +X, u = 0.25 down -X.

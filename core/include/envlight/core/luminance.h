@@ -1,4 +1,4 @@
-// Rec.709 luminance of scene-linear RGB (the working space of conventions.md).
+// Rec.709 luminance of scene-linear RGB (the working space of docs/conventions.md).
 #pragma once
 
 #include <glm/vec3.hpp>

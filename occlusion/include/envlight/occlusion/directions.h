@@ -4,10 +4,11 @@
 // The paper divides the hemisphere "by a uniform grid in the xz plane" and weights each
 // direction 2 pi / n times (n . w) (its eq. 3). A uniform grid on the disk lifted to the
 // hemisphere is cosine distributed (Malley's method), so that weighting counts the cosine
-// twice (design.md). Here the s x s grid is mapped to the unit disk by the concentric map
-// of Shirley & Chiu 1997, which preserves area, so every cell has the same projected solid
-// angle pi / n; direction k is the lifted centre of cell k and the irradiance of radiance
-// L is approximately sum_k (pi / n) L(w_k). A white furnace is exact: sum_k pi / n = pi.
+// twice (docs/design.md, "Directions"). Here the s x s grid is mapped to the unit disk by
+// the concentric map of Shirley & Chiu 1997, which preserves area, so every cell has the
+// same projected solid angle pi / n; direction k is the lifted centre of cell k and the
+// irradiance of radiance L is approximately sum_k (pi / n) L(w_k). A white furnace is
+// exact: sum_k pi / n = pi.
 #pragma once
 
 #include <vector>

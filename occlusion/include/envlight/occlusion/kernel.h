@@ -1,6 +1,6 @@
 // The per-direction occlusion kernel: how much of hemisphere cell k an occluding disk
 // covers, seen from a receiver (paper, sec. 3, eq. 5 -- garbled in the text and not
-// dimensionless as printed; design.md). Derived here instead:
+// dimensionless as printed; docs/design.md, "The kernel"). Derived here instead:
 //
 // 1. The disk (centre c, unit normal m, area A, radius r = sqrt(A / pi)) seen from the
 //    receiver p at distance d subtends the solid angle of a disk of radius r_e, where

@@ -1,5 +1,5 @@
 // A triangle mesh as envlight's modules see it: plain arrays in the world frame of
-// conventions.md (+Y up, right-handed, counter-clockwise front faces), optionally with
+// docs/conventions.md (+Y up, right-handed, counter-clockwise front faces), optionally with
 // keyframes of positions (MD2, procedural deformers) or a skin (glTF, FBX) when animated.
 #pragma once
 

@@ -2,7 +2,7 @@
 // reference that occlusion/shaders/occlusion.comp.glsl follows line for line.
 //
 // kernel.h's disk view is exact only for a receiver on the disk's axis. Close to an
-// occluder it fails two ways the ray reference shows (README, "Occlusion"; shapes and
+// occluder it fails two ways the ray reference shows (docs/results.md; shapes and
 // sydney): round disks leave gaps between them that the mesh does not have (a receiver a
 // few hundredths above the ground, between ground vertices, sees the ground's disks at
 // grazing angles and almost nothing of the ground: visibility 0.9 where rays give 0), and

@@ -16,8 +16,8 @@
 
 namespace envlight {
 
-// How the coverages of several occluders of one cell combine (design.md: summing
-// double-counts overlap).
+// How the coverages of several occluders of one cell combine (docs/design.md, "Combining
+// occluders": summing double-counts overlap).
 enum class CombineMode {
   Multiplicative,  // V = prod (1 - O_i): occluders independent
   SumClamp,        // V = max(0, 1 - sum O_i): the paper's and Bunnell's first pass
@@ -72,8 +72,9 @@ struct OcclusionOptions {
   // Nodes whose normals cancel (coherence below this: a two-sided sheet, a thin fin) are
   // opened whatever their distance.
   float minCoherence = 0.5f;
-  // Sides: against Embree, the most accurate on the paper's scenes (README, "Occlusion"),
-  // and exact for one occluder from either side (combine_test.cpp).
+  // Sides: against Embree, the most accurate on the paper's scenes (docs/results.md, "AO
+  // and shading against the ray reference"), and exact for one occluder from either side
+  // (combine_test.cpp).
   CombineMode combine = CombineMode::Sides;
   // SubCells: with the sides combine, which no longer hides one cap per cell's error
   // at the cells' rims under the product's, it is 2-3x more accurate than Adaptive on
@@ -81,7 +82,8 @@ struct OcclusionOptions {
   // front of all three (docs/results/report.md); Adaptive and Cap serve the cheap end.
   CoverageKernel kernel = CoverageKernel::SubCells;
   bool bruteForce = false;  // every disk against every receiver, no tree
-  // Disk: measured against Bunnell's form factor on the ray reference (README, "Occlusion").
+  // Disk: measured against Bunnell's form factor on the ray reference
+  // (docs/results.md, "Bunnell's form factor").
   SolidAngleModel solidAngle = SolidAngleModel::Disk;
   // (near_field.h) Leaf occluders within nearFieldRadii of their own radii are measured
   // from the exact solid angle of the mesh piece they stand for (disk_regions.h) instead

@@ -1,4 +1,4 @@
-// Real orthonormal spherical harmonics (conventions.md).
+// Real orthonormal spherical harmonics (docs/conventions.md).
 //
 // Basis: polar axis +Y (world up, the lat-long map's pole), polar angle theta from +Y,
 // azimuth phi = atan2(x, -z) -- the lat-long map's own azimuth (phi = 0 looks down -Z,

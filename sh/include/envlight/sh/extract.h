@@ -1,7 +1,7 @@
 // Bright-source extraction: the suns and softboxes of an HDR map, which SH of any low
 // order rings on, are fitted as analytic sphere lights (exact irradiance, shadow queries
-// of their own) and cut out of the map; only the residual is projected (design.md,
-// "Lighting").
+// of their own) and cut out of the map; only the residual is projected (docs/design.md,
+// "Baking").
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// Analytic lights (conventions.md, "Lights") and what a probe at one position sees of
+// Analytic lights (docs/conventions.md, "Lights") and what a probe at one position sees of
 // them: their SH projection, their exact irradiance and radiance.
 //
 // Units. Every light has an RGB `color` times a scalar `intensity`; their product is
@@ -77,7 +77,7 @@ std::vector<double> capZonalCoefficients(double radius, int order);
 // reconstruction of a zonal light looks like, as a 1-D function for per-receiver use.
 double bandLimitedLobe(const std::vector<double>& zonal, double cosGamma);
 
-// Parses lights.json text (README, "lights.json"); throws Error(Input) naming `source`,
+// Parses lights.json text (docs/cli.md, "lights.json"); throws Error(Input) naming `source`,
 // the field and the line. Returns the lights and sets `probe` from "probe_position".
 std::vector<Light> parseLightsJson(const std::string& text, const std::string& source, glm::dvec3& probe);
 

@@ -1,4 +1,4 @@
-// sh.json: envlight's baked-lighting file. It states its basis inside (conventions.md):
+// sh.json: envlight's baked-lighting file. It states its basis inside (docs/conventions.md):
 // polar axis, azimuth, phase, normalisation, what is folded in, and the first nine
 // basis polynomials, so a reader can reconstruct the lighting without envlight.
 //

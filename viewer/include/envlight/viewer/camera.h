@@ -1,4 +1,4 @@
-// A perspective camera in the world frame of conventions.md (OpenGL: looks down -Z
+// A perspective camera in the world frame of docs/conventions.md (OpenGL: looks down -Z
 // with identity orientation).
 #pragma once
 

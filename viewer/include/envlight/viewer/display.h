@@ -1,5 +1,6 @@
 // Display encoding of scene-linear images. Interim: exposure and the sRGB transfer
-// function with a clamp; OpenColorIO view transforms replace this (see README roadmap).
+// function with a clamp; the OpenColorIO display transform of color/
+// (docs/design.md, "Colour management") is the full one.
 #pragma once
 
 #include "envlight/core/image.h"
