@@ -30,7 +30,7 @@ inline sh::LightingModel sky() {
   return model;
 }
 
-// sky() plus one light of each kind the cone query supports (README's lights.json).
+// sky() plus one light of each kind the cone query supports (docs/cli.md's lights.json).
 inline sh::LightingModel skyWithLights() {
   sh::LightingModel model = sky();
   sh::Light directional;
