@@ -7,8 +7,8 @@
 #include "envlight/core/error.h"
 #include "envlight/gl/program.h"
 #include "envlight/occlusion/sub_cells.h"
-#include "gpu_layout.h"
 #include "envlight_occlusion_embedded.h"
+#include "gpu_layout.h"
 
 namespace envlight::gpu {
 
@@ -17,7 +17,9 @@ namespace {
 static_assert(kSub * kSub == 25, "occlusion.comp.glsl unrolls 25 sub-cells per cell");
 
 constexpr GLuint kGroup = 64;  // occlusion.comp.glsl's local_size_x
-GLuint groups(std::size_t n) { return GLuint((n + kGroup - 1) / kGroup); }
+GLuint groups(std::size_t n) {
+  return GLuint((n + kGroup - 1) / kGroup);
+}
 
 void setUint(GLuint program, const char* name, std::size_t v) {
   glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
@@ -33,7 +35,8 @@ void setInt(GLuint program, const char* name, int v) {
 // Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound.
 void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
   glUseProgram(program);
-  const GLint first = glGetUniformLocation(program, "levelFirst"), count = glGetUniformLocation(program, "levelCount");
+  const GLint first = glGetUniformLocation(program, "levelFirst"),
+              count = glGetUniformLocation(program, "levelCount");
   for (std::size_t l = levels.levels(); l-- > 0;) {
     const std::uint32_t begin = levels.offset[l], n = levels.offset[l + 1] - begin;
     glUniform1ui(first, begin);
@@ -46,15 +49,17 @@ void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
 }  // namespace
 
 OcclusionPass::OcclusionPass() {
-  program_ = gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_comp), "occlusion.comp.glsl"}});
-  nodeAoProgram_ = gl::linkProgram({{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
+  program_ = gl::linkProgram(
+      {{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_comp), "occlusion.comp.glsl"}});
+  nodeAoProgram_ = gl::linkProgram(
+      {{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
   // The list's header with no receivers: group counts 0, 1, 1, count 0.
   upload(emptyList_, std::vector<std::uint32_t>{0u, 1u, 1u, 0u}, GL_STATIC_DRAW);
 }
 
-void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionOptions& options, const DiskTree& tree,
-                              std::size_t disks, const DiskRegions* regions, std::size_t lightCount,
-                              unsigned workBudget) {
+void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionOptions& options,
+                              const DiskTree& tree, std::size_t disks, const DiskRegions* regions,
+                              std::size_t lightCount, unsigned workBudget) {
   const std::size_t n = std::size_t(dirs.count);
   if (n > 64) throwUsageError("--dirs", "the GPU pass supports at most 64 directions");
   checkNearField(options, regions, disks);
@@ -74,7 +79,9 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   upload(stats_, std::vector<std::uint32_t>{0u, 0u});  // nodes visited, unfinished receivers
   allocate<GpuCursor>(cursor_, disks);
   // The near field's pieces; their corners are the receivers' positions (binding 1).
-  upload(regions_, options.exactNearField ? packRegions(*regions) : std::vector<std::uint32_t>(2, 0u), GL_STATIC_DRAW);
+  upload(regions_,
+         options.exactNearField ? packRegions(*regions) : std::vector<std::uint32_t>(2, 0u),
+         GL_STATIC_DRAW);
   steps_ = tree.nodeCount() + (options.exactNearField ? regions->others.size() : 0);
   levels_ = options.combine == CombineMode::Bunnell ? treeLevels(tree) : TreeLevels{};
   upload(levelNodes_, levels_.node, GL_STATIC_DRAW);
@@ -83,7 +90,8 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setUint(program_, "receiverCount", disks);
   setUint(program_, "nodeCount", tree.nodeCount());
   setUint(program_, "cellCount", n);
-  setFloat(program_, "lod", options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
+  setFloat(program_, "lod",
+           options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
   setFloat(program_, "minCoherence", options.minCoherence);
   setUint(program_, "combineMode", combineCode(options.combine));
   setUint(program_, "coverageKernel", kernelCode(options.kernel));
@@ -96,7 +104,9 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setUint(program_, "workBudget", std::max(workBudget, 1u));
 }
 
-void OcclusionPass::setLightCount(std::size_t lightCount) { setUint(program_, "lightCount", lightCount); }
+void OcclusionPass::setLightCount(std::size_t lightCount) {
+  setUint(program_, "lightCount", lightCount);
+}
 
 void OcclusionPass::dispatchReceivers(bool useList, std::size_t receivers) {
   setInt(program_, "useReceiverList", useList ? 1 : 0);
@@ -119,7 +129,8 @@ void OcclusionPass::runToEnd(bool useList, std::size_t receivers) {
   const GLuint zero = 0;
   glClearNamedBufferData(cursor_, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
   for (std::size_t round = 0;; ++round) {
-    glClearNamedBufferSubData(stats_, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    glClearNamedBufferSubData(stats_, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER,
+                              GL_UNSIGNED_INT, &zero);
     dispatchReceivers(useList, receivers);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     GLuint unfinished = 0;
@@ -131,12 +142,13 @@ void OcclusionPass::runToEnd(bool useList, std::size_t receivers) {
 
 void OcclusionPass::bind(const OcclusionInputs& in, bool useList) {
   const GLuint list = in.receiverList ? in.receiverList : GLuint(emptyList_);
-  const GLuint buffers[] = {in.nodes, in.positions, in.normals, subCells_, subOmega_,
-                            cellBound_, visibility_, list,     ao_,       stats_};
+  const GLuint buffers[] = {in.nodes,   in.positions, in.normals, subCells_, subOmega_,
+                            cellBound_, visibility_,  list,       ao_,       stats_};
   for (GLuint b = 0; b < 10; ++b) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, buffers[b]);
   // With no lights (lightCount 0) their bindings are left unread but must be valid.
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 13, in.lights ? in.lights : GLuint(emptyList_));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 14, in.lightVisibility ? in.lightVisibility : GLuint(emptyList_));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 14,
+                   in.lightVisibility ? in.lightVisibility : GLuint(emptyList_));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, cellCaps_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, nodeAo_);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor_);
@@ -146,7 +158,8 @@ void OcclusionPass::bind(const OcclusionInputs& in, bool useList) {
 
 void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
   const GLuint zero = 0;
-  glClearNamedBufferSubData(stats_, GL_R32UI, 0, sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+  glClearNamedBufferSubData(stats_, GL_R32UI, 0, sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT,
+                            &zero);
   bind(in, useList);
   if (combine_ == CombineMode::Bunnell) {
     runToEnd(false, disks_);
@@ -177,6 +190,8 @@ void OcclusionPass::runLights(const OcclusionInputs& in, bool useList, glm::uvec
   glUseProgram(program_);
 }
 
-std::uint64_t OcclusionPass::nodesVisited() const { return gl::readBuffer<std::uint32_t>(stats_, 1)[0]; }
+std::uint64_t OcclusionPass::nodesVisited() const {
+  return gl::readBuffer<std::uint32_t>(stats_, 1)[0];
+}
 
 }  // namespace envlight::gpu

@@ -45,8 +45,9 @@ class OcclusionPass {
   // options.exactNearField (gpu_layout.h's checkNearField), else ignored. Visibility and
   // AO start at 1 (what a receiver never dispatched keeps). `workBudget`: loop
   // iterations per receiver and dispatch (gpu_frame_pipeline.h's kOcclusionWorkBudget).
-  void configure(const HemisphereDirections& dirs, const OcclusionOptions& options, const DiskTree& tree,
-                 std::size_t disks, const DiskRegions* regions, std::size_t lightCount, unsigned workBudget);
+  void configure(const HemisphereDirections& dirs, const OcclusionOptions& options,
+                 const DiskTree& tree, std::size_t disks, const DiskRegions* regions,
+                 std::size_t lightCount, unsigned workBudget);
 
   // Every receiver (or with `useList` the list's) to the end of its traversal; with
   // Bunnell's combine the first pass runs on every disk (culled ones occlude too), then
@@ -80,9 +81,9 @@ class OcclusionPass {
 
   gl::Program program_, nodeAoProgram_;
   gl::Buffer subCells_, subOmega_, cellBound_, cellCaps_, visibility_, ao_, stats_, cursor_;
-  gl::Buffer regions_;      // the exact near field's pieces (gpu_layout.h's packRegions)
+  gl::Buffer regions_;              // the exact near field's pieces (gpu_layout.h's packRegions)
   gl::Buffer levelNodes_, nodeAo_;  // Bunnell's second pass: the tree by level, each node's AO
-  gl::Buffer emptyList_;    // binding 7 (and the light bindings) when the host has none
+  gl::Buffer emptyList_;            // binding 7 (and the light bindings) when the host has none
   TreeLevels levels_;
   CombineMode combine_ = CombineMode::Multiplicative;
   std::size_t disks_ = 0, steps_ = 0;  // steps: nodes plus the pieces' triangles

@@ -152,7 +152,8 @@ std::vector<Sample> fractionAbovePlaneGrid() {
       for (float t : around(e)) ts.push_back(t);
     for (float t : ts) s.push_back({glm::vec4(t * reach, reach, 0.0f, 0.0f)});
   }
-  for (float h : {-1.0f, 0.0f, 1e-30f, 1.0f}) s.push_back({glm::vec4(h, 0.0f, 0.0f, 0.0f)});  // an edge-on disk
+  for (float h : {-1.0f, 0.0f, 1e-30f, 1.0f})
+    s.push_back({glm::vec4(h, 0.0f, 0.0f, 0.0f)});  // an edge-on disk
   return s;
 }
 
@@ -165,12 +166,13 @@ std::vector<Sample> fractionAbovePlaneGrid() {
 std::vector<Sample> viewDiskGrid() {
   std::vector<Sample> s;
   const float r = 0.1f, area = kPi * r * r;
-  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
+  const glm::mat4 turn =
+      glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
   std::vector<float> xs = linspace(-0.25f, 0.25f, 21);
   for (float e : {-r, r})
     for (float d : {-1e-4f, -1e-6f, 0.0f, 1e-6f, 1e-4f}) xs.push_back(e + d);
   const std::vector<float> heights = {-0.12f, -0.08f, -0.05f, -0.02f, -1e-3f, -1e-6f, 0.0f,
-                                      1e-6f,  1e-3f,  0.02f,  0.05f,  0.1f,  0.2f,   0.3f};
+                                      1e-6f,  1e-3f,  0.02f,  0.05f,  0.1f,   0.2f,   0.3f};
   for (bool turned : {false, true})
     for (float beta : {0.0f, 30.0f, 60.0f, 85.0f, 90.0f})
       for (float facing : {1.0f, -1.0f})
@@ -182,26 +184,30 @@ std::vector<Sample> viewDiskGrid() {
             for (float e : {-reach, reach})
               for (float f : {0.999f, 1.0f, 1.001f}) hs.push_back(e * f);
             for (float h : hs) {
-              glm::vec3 n(0.0f, 0.0f, 1.0f), c(x, 0.0f, h), m = facing * glm::vec3(std::sin(b), 0.0f, std::cos(b));
+              glm::vec3 n(0.0f, 0.0f, 1.0f), c(x, 0.0f, h),
+                  m = facing * glm::vec3(std::sin(b), 0.0f, std::cos(b));
               if (turned) {
                 n = glm::vec3(turn * glm::vec4(n, 0.0f));
                 c = glm::vec3(turn * glm::vec4(c, 0.0f));
                 m = glm::vec3(turn * glm::vec4(m, 0.0f));
               }
-              s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), glm::vec4(n, 0.0f), glm::vec4(c, 0.0f), glm::vec4(m, bunnell)});
+              s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), glm::vec4(n, 0.0f),
+                           glm::vec4(c, 0.0f), glm::vec4(m, bunnell)});
             }
           }
   const glm::vec4 up(0.0f, 0.0f, 1.0f, 0.0f);
-  s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), up, glm::vec4(0.0f), up});                   // at the receiver
-  s.push_back({glm::vec4(0.0f), up, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), up});                   // no area
-  s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), up, glm::vec4(0.0f, 0.0f, 0.5f, 0.0f), -up});  // on the axis
+  s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), up, glm::vec4(0.0f), up});  // at the receiver
+  s.push_back({glm::vec4(0.0f), up, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), up});  // no area
+  s.push_back({glm::vec4(0.0f, 0.0f, 0.0f, area), up, glm::vec4(0.0f, 0.0f, 0.5f, 0.0f),
+               -up});  // on the axis
   return s;
 }
 
 // Triangles of corners (relative to the receiver) from a lattice of `heights` about the
 // plane z = 0 (on it, across it), and near ones subtending almost a hemisphere, far small
 // ones. `normals`: the clipping planes' (probe 8).
-std::vector<Sample> triangleGrid(const std::vector<glm::vec3>& normals, const std::vector<float>& heights) {
+std::vector<Sample> triangleGrid(const std::vector<glm::vec3>& normals,
+                                 const std::vector<float>& heights) {
   std::vector<glm::vec3> points;
   for (float x : {-1.0f, 0.3f, 1.0f})
     for (float y : {-0.5f, 0.8f})
@@ -211,29 +217,33 @@ std::vector<Sample> triangleGrid(const std::vector<glm::vec3>& normals, const st
     for (std::size_t j = i + 1; j < points.size(); ++j)
       for (std::size_t k = j + 1; k < points.size(); ++k)
         for (const glm::vec3& n : normals) {
-          s.push_back({glm::vec4(points[i], 0.0f), glm::vec4(points[j], 0.0f), glm::vec4(points[k], 0.0f), glm::vec4(n, 0.0f)});
+          s.push_back({glm::vec4(points[i], 0.0f), glm::vec4(points[j], 0.0f),
+                       glm::vec4(points[k], 0.0f), glm::vec4(n, 0.0f)});
         }
   // Nearly a hemisphere: the receiver just above a large triangle; far and tiny.
   for (float d : {1e-3f, 1e-2f, 0.1f, 1.0f}) {
-    s.push_back({glm::vec4(-1.0f, -1.0f, d, 0.0f), glm::vec4(1.0f, -1.0f, d, 0.0f), glm::vec4(0.0f, 1.0f, d, 0.0f),
-                 glm::vec4(normals[0], 0.0f)});
-    s.push_back({glm::vec4(30.0f, 0.0f, 1.0f, 0.0f), glm::vec4(30.0f, 1e-2f, 1.0f, 0.0f), glm::vec4(30.0f, 0.0f, 1.0f + d, 0.0f),
-                 glm::vec4(normals[0], 0.0f)});
+    s.push_back({glm::vec4(-1.0f, -1.0f, d, 0.0f), glm::vec4(1.0f, -1.0f, d, 0.0f),
+                 glm::vec4(0.0f, 1.0f, d, 0.0f), glm::vec4(normals[0], 0.0f)});
+    s.push_back({glm::vec4(30.0f, 0.0f, 1.0f, 0.0f), glm::vec4(30.0f, 1e-2f, 1.0f, 0.0f),
+                 glm::vec4(30.0f, 0.0f, 1.0f + d, 0.0f), glm::vec4(normals[0], 0.0f)});
   }
   return s;
 }
 
 std::vector<Sample> solidAngleGrid() {  // 0 to beyond 4 pi, log-spaced below 1, and negative
   std::vector<Sample> s;
-  for (float e = -10.0f; e <= 0.0f; e += 0.25f) s.push_back({glm::vec4(std::pow(10.0f, e), 0.0f, 0.0f, 0.0f)});
+  for (float e = -10.0f; e <= 0.0f; e += 0.25f)
+    s.push_back({glm::vec4(std::pow(10.0f, e), 0.0f, 0.0f, 0.0f)});
   for (float w : linspace(1.0f, 4.0f * kPi, 60)) s.push_back({glm::vec4(w, 0.0f, 0.0f, 0.0f)});
-  for (float w : {-1.0f, 0.0f, std::nextafter(4.0f * kPi, 100.0f), 20.0f}) s.push_back({glm::vec4(w, 0.0f, 0.0f, 0.0f)});
+  for (float w : {-1.0f, 0.0f, std::nextafter(4.0f * kPi, 100.0f), 20.0f})
+    s.push_back({glm::vec4(w, 0.0f, 0.0f, 0.0f)});
   return s;
 }
 
 std::vector<Sample> capRadiusGrid() {  // 1e-6 to pi
   std::vector<Sample> s;
-  for (float e = -6.0f; e <= 0.0f; e += 0.25f) s.push_back({glm::vec4(std::pow(10.0f, e), 0.0f, 0.0f, 0.0f)});
+  for (float e = -6.0f; e <= 0.0f; e += 0.25f)
+    s.push_back({glm::vec4(std::pow(10.0f, e), 0.0f, 0.0f, 0.0f)});
   for (float a : linspace(1.0f, kPi, 40)) s.push_back({glm::vec4(a, 0.0f, 0.0f, 0.0f)});
   return s;
 }
@@ -259,23 +269,30 @@ std::vector<Sample> atan2Grid() {  // y >= 0 (the kernel's use), every x, over m
       s.push_back({glm::vec4(scale * std::abs(std::sin(t)), scale * std::cos(t), 0.0f, 0.0f)});
     }
   for (float t : {1e-7f, 1e-5f, 0.41421356f}) {
-    for (float y : around(t)) s.push_back({glm::vec4(y, 1.0f, 0.0f, 0.0f)});  // tiny angles; the reduction's edge
+    for (float y : around(t))
+      s.push_back({glm::vec4(y, 1.0f, 0.0f, 0.0f)});  // tiny angles; the reduction's edge
   }
   return s;
 }
 
-glm::vec4 scalar(float x) { return glm::vec4(x, 0.0f, 0.0f, 0.0f); }
-glm::vec3 xyz(const glm::vec4& v) { return glm::vec3(v); }
+glm::vec4 scalar(float x) {
+  return glm::vec4(x, 0.0f, 0.0f, 0.0f);
+}
+glm::vec3 xyz(const glm::vec4& v) {
+  return glm::vec3(v);
+}
 
 const std::vector<Probe>& probes() {
   static const std::vector<Probe> table = [] {
-    const std::vector<glm::vec3> clipNormals = {{0.0f, 0.0f, 1.0f}, glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f))};
+    const std::vector<glm::vec3> clipNormals = {{0.0f, 0.0f, 1.0f},
+                                                glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f))};
     // Heights 1e-6 off the plane put triangles through (nearly) the receiver on both sides
     // of triangleSolidAngle's edge-on test (|triple| > 1e-6 |a||b||c|), where it jumps from
     // 0 to up to 2 pi by design (near_field.h); exact corners land on the same side on CPU
     // and GPU. A clipped triangle's corners are interpolated, rounded differently, and a
     // fan triangle can land on the test's other side: the clip is probed clear of it.
-    const std::vector<float> heights = {-0.4f, -1e-6f, 0.0f, 1e-6f, 0.2f, 1.0f}, clear = {-0.4f, 0.0f, 0.2f, 1.0f};
+    const std::vector<float> heights = {-0.4f, -1e-6f, 0.0f, 1e-6f, 0.2f, 1.0f},
+                             clear = {-0.4f, 0.0f, 0.2f, 1.0f};
     // The cap forms' natural scale is the smaller cap's solid angle: a cell's coverage
     // divides by it.
     auto smallCap = [](const Sample& s) { return kernel::capSolidAngle(std::min(s.a.x, s.a.y)); };
@@ -283,33 +300,65 @@ const std::vector<Probe>& probes() {
         // The forms sum and subtract angles from acos (the GPU's from kernel.glsl's atan2,
         // a few ulps): the segment and the lens agree to ~1e-6 of the smaller cap; the
         // closed form subtracts three angles of up to pi, measured to 6e-5 of it.
-        {"capIntersection", 0, 1, {1e-4f, 0.0f}, capIntersectionGrid(false),
-         [](const Sample& s) { return scalar(kernel::capIntersection(s.a.x, s.a.y, s.a.z)); }, smallCap},
+        {"capIntersection",
+         0,
+         1,
+         {1e-4f, 0.0f},
+         capIntersectionGrid(false),
+         [](const Sample& s) { return scalar(kernel::capIntersection(s.a.x, s.a.y, s.a.z)); },
+         smallCap},
         // The closed form within 1e-4 of containment or disjointness (nearClosedFormEdge):
         // measured 1.6e-2 of the smaller cap (0.162 and 0.7 at 1e-8 from containment, in the
         // segment band's blend), the CPU's own rounding as much as the GPU's. A known
         // weakness of kernel.h's closed form, bounded here so it cannot grow unseen.
-        {"capIntersection, closed form at its edges", 0, 1, {2e-2f, 0.0f}, capIntersectionGrid(true),
-         [](const Sample& s) { return scalar(kernel::capIntersection(s.a.x, s.a.y, s.a.z)); }, smallCap},
-        {"planarLens", 1, 1, {1e-5f, 0.0f}, lensBandGrid(1e-3f, 0.8f),
+        {"capIntersection, closed form at its edges",
+         0,
+         1,
+         {2e-2f, 0.0f},
+         capIntersectionGrid(true),
+         [](const Sample& s) { return scalar(kernel::capIntersection(s.a.x, s.a.y, s.a.z)); },
+         smallCap},
+        {"planarLens",
+         1,
+         1,
+         {1e-5f, 0.0f},
+         lensBandGrid(1e-3f, 0.8f),
          [](const Sample& s) {
            const float small = std::min(s.a.x, s.a.y);
-           return scalar(kernel::planarLens(s.a.x, s.a.y, s.a.z, small, kernel::capSolidAngle(small)));
+           return scalar(
+               kernel::planarLens(s.a.x, s.a.y, s.a.z, small, kernel::capSolidAngle(small)));
          },
          smallCap},
-        {"capPairClosedForm", 2, 1, {1e-4f, 0.0f}, lensBandGrid(0.8f, 3.0f),
+        {"capPairClosedForm",
+         2,
+         1,
+         {1e-4f, 0.0f},
+         lensBandGrid(0.8f, 3.0f),
          [](const Sample& s) {
-           return scalar(kernel::capPairClosedForm(s.a.x, s.a.y, s.a.z, kernel::capSolidAngle(std::min(s.a.x, s.a.y))));
+           return scalar(kernel::capPairClosedForm(s.a.x, s.a.y, s.a.z,
+                                                   kernel::capSolidAngle(std::min(s.a.x, s.a.y))));
          },
          smallCap},
         // Fractions in [0, 1] from one acos: absolute.
-        {"circularSegmentFraction", 3, 1, {2e-6f, 0.0f}, unitIntervalGrid(),
+        {"circularSegmentFraction",
+         3,
+         1,
+         {2e-6f, 0.0f},
+         unitIntervalGrid(),
          [](const Sample& s) { return scalar(kernel::circularSegmentFraction(s.a.x)); }},
-        {"fractionAbovePlane", 4, 1, {2e-6f, 0.0f}, fractionAbovePlaneGrid(),
+        {"fractionAbovePlane",
+         4,
+         1,
+         {2e-6f, 0.0f},
+         fractionAbovePlaneGrid(),
          [](const Sample& s) { return scalar(kernel::fractionAbovePlane(s.a.x, s.a.y)); }},
         // Direction (unit, absolute) and cap radius (relative: far disks' caps are tiny)
         // from sqrt, normalize and one asin; the sub-disk blend is continuous.
-        {"viewDisk", 5, 4, {1e-5f, 1e-5f}, viewDiskGrid(),
+        {"viewDisk",
+         5,
+         4,
+         {1e-5f, 1e-5f},
+         viewDiskGrid(),
          [](const Sample& s) {
            const kernel::DiskView v =
                kernel::viewDisk(xyz(s.a), xyz(s.b), xyz(s.c), xyz(s.d), s.a.w, s.d.w > 0.0f);
@@ -317,30 +366,66 @@ const std::vector<Probe>& probes() {
          }},
         // Solid angles up to 2 pi from the accurate atan2; edge-on triangles near the 1e-6
         // test subtend ~1e-6 at most, which the absolute bound covers on either side of it.
-        {"triangleSolidAngle", 6, 1, {1e-5f, 1e-5f}, triangleGrid({clipNormals[0]}, heights),
-         [](const Sample& s) { return scalar(near_field::triangleSolidAngle(xyz(s.a), xyz(s.b), xyz(s.c))); }},
-        {"triangleMeanVector", 7, 3, {1e-5f, 1e-5f}, triangleGrid({clipNormals[0]}, heights),
-         [](const Sample& s) { return glm::vec4(near_field::triangleMeanVector(xyz(s.a), xyz(s.b), xyz(s.c)), 0.0f); }},
-        {"addClippedTriangle", 8, 4, {1e-5f, 1e-5f}, triangleGrid(clipNormals, clear),
+        {"triangleSolidAngle",
+         6,
+         1,
+         {1e-5f, 1e-5f},
+         triangleGrid({clipNormals[0]}, heights),
+         [](const Sample& s) {
+           return scalar(near_field::triangleSolidAngle(xyz(s.a), xyz(s.b), xyz(s.c)));
+         }},
+        {"triangleMeanVector",
+         7,
+         3,
+         {1e-5f, 1e-5f},
+         triangleGrid({clipNormals[0]}, heights),
+         [](const Sample& s) {
+           return glm::vec4(near_field::triangleMeanVector(xyz(s.a), xyz(s.b), xyz(s.c)), 0.0f);
+         }},
+        {"addClippedTriangle",
+         8,
+         4,
+         {1e-5f, 1e-5f},
+         triangleGrid(clipNormals, clear),
          [](const Sample& s) {
            near_field::Subtended out;
            near_field::addClippedTriangle(xyz(s.a), xyz(s.b), xyz(s.c), xyz(s.d), out);
            return glm::vec4(out.mean, out.omega);
          }},
         // Closed forms of one asin or sin: relative (tiny caps), plus rounding near 0.
-        {"capRadius", 9, 1, {1e-7f, 4e-6f}, solidAngleGrid(),
+        {"capRadius",
+         9,
+         1,
+         {1e-7f, 4e-6f},
+         solidAngleGrid(),
          [](const Sample& s) { return scalar(kernel::capRadius(s.a.x)); }},
-        {"capSolidAngle", 10, 1, {1e-7f, 4e-6f}, capRadiusGrid(),
+        {"capSolidAngle",
+         10,
+         1,
+         {1e-7f, 4e-6f},
+         capRadiusGrid(),
          [](const Sample& s) { return scalar(kernel::capSolidAngle(s.a.x)); }},
-        {"angleBetween", 11, 1, {1e-7f, 4e-6f}, anglePairGrid(),
+        {"angleBetween",
+         11,
+         1,
+         {1e-7f, 4e-6f},
+         anglePairGrid(),
          [](const Sample& s) { return scalar(kernel::angleBetween(xyz(s.a), xyz(s.b))); }},
         // kernel.glsl's acos / asin from atan against the C library's, which kernel.h uses.
-        {"acosAccurate, asinAccurate", 12, 2, {2e-6f, 2e-6f}, unitIntervalGrid(),
+        {"acosAccurate, asinAccurate",
+         12,
+         2,
+         {2e-6f, 2e-6f},
+         unitIntervalGrid(),
          [](const Sample& s) {
            const float x = std::clamp(s.a.x, -1.0f, 1.0f);
            return glm::vec4(std::acos(x), std::asin(x), 0.0f, 0.0f);
          }},
-        {"atan2Accurate", 13, 1, {0.0f, 1e-6f}, atan2Grid(),
+        {"atan2Accurate",
+         13,
+         1,
+         {0.0f, 1e-6f},
+         atan2Grid(),
          [](const Sample& s) { return scalar(std::atan2(s.a.x, s.a.y)); }},
     };
   }();
@@ -373,7 +458,8 @@ std::vector<glm::vec4> runProbe(GLuint program, const Probe& p) {
   gl::Buffer in, out;
   gpu::upload(in, args);
   gpu::allocate<glm::vec4>(out, p.samples.size());
-  glProgramUniform1ui(program, glGetUniformLocation(program, "sampleCount"), GLuint(p.samples.size()));
+  glProgramUniform1ui(program, glGetUniformLocation(program, "sampleCount"),
+                      GLuint(p.samples.size()));
   glProgramUniform1ui(program, glGetUniformLocation(program, "probe"), p.id);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out);
@@ -388,20 +474,23 @@ std::vector<glm::vec4> runProbe(GLuint program, const Probe& p) {
 std::string describe(const Sample& s) {
   std::ostringstream o;
   o.precision(9);
-  for (const glm::vec4& v : {s.a, s.b, s.c, s.d}) o << " (" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << ")";
+  for (const glm::vec4& v : {s.a, s.b, s.c, s.d})
+    o << " (" << v.x << ", " << v.y << ", " << v.z << ", " << v.w << ")";
   return o.str();
 }
 
 TEST(GpuKernelConformance, EveryKernelFunctionEqualsItsCppTwinAcrossItsBands) {
   auto context = gl::createHeadlessContext();
-  const gl::Program program = gl::linkProgram(
-      {{GL_COMPUTE_SHADER, gpu::withIncludes(test_shaders::gpu_kernel_probe_comp), "gpu_kernel_probe.comp.glsl"}});
+  const gl::Program program =
+      gl::linkProgram({{GL_COMPUTE_SHADER, gpu::withIncludes(test_shaders::gpu_kernel_probe_comp),
+                        "gpu_kernel_probe.comp.glsl"}});
   // ENVLIGHT_PROBE_DEBUG=<a probe's name> lists its every sample past the bound.
   const char* debug = std::getenv("ENVLIGHT_PROBE_DEBUG");
   for (const Probe& p : probes()) {
     ASSERT_FALSE(p.samples.empty()) << p.name;
     const std::vector<glm::vec4> gpu = runProbe(program, p);
-    float worst = 0.0f, worstStated = 0.0f, worstSpread = 0.0f;  // error over bound; over the stated part
+    float worst = 0.0f, worstStated = 0.0f,
+          worstSpread = 0.0f;  // error over bound; over the stated part
     std::size_t at = 0, spreadAt = 0, needed = 0;
     int component = 0;
     for (std::size_t i = 0; i < p.samples.size(); ++i) {
@@ -414,27 +503,34 @@ TEST(GpuKernelConformance, EveryKernelFunctionEqualsItsCppTwinAcrossItsBands) {
         const float err = std::abs(gpu[i][c] - cpu[c]);
         if (!(err <= stated) && !computed) spread = conditioning(p, p.samples[i]), computed = true;
         const float bound = stated + spread[c];
-        const float ratio = std::isnan(err) ? 1e30f : err == 0.0f ? 0.0f : bound > 0.0f ? err / bound : 1e30f;
+        const float ratio = std::isnan(err) ? 1e30f
+                            : err == 0.0f   ? 0.0f
+                            : bound > 0.0f  ? err / bound
+                                            : 1e30f;
         if (ratio > worst) worst = ratio, at = i, component = c;
         if (debug && ratio > 1.0f && p.name == std::string_view(debug)) {
-          std::printf("  component %d gpu %.7g cpu %.7g: %.3g of the bound (spread %.3g) at%s\n", c, double(gpu[i][c]),
-                      double(cpu[c]), double(ratio), double(spread[c]), describe(p.samples[i]).c_str());
+          std::printf("  component %d gpu %.7g cpu %.7g: %.3g of the bound (spread %.3g) at%s\n", c,
+                      double(gpu[i][c]), double(cpu[c]), double(ratio), double(spread[c]),
+                      describe(p.samples[i]).c_str());
         }
         if (!(err <= stated)) {
           neededHere = true;
-          worstStated = std::max(worstStated, std::isnan(err) ? 1e30f : err / std::max(stated, 1e-30f));
+          worstStated =
+              std::max(worstStated, std::isnan(err) ? 1e30f : err / std::max(stated, 1e-30f));
           if (spread[c] > worstSpread) worstSpread = spread[c], spreadAt = i;
         }
       }
       needed += neededHere ? 1 : 0;
     }
     const glm::vec4 cpu = p.cpu(p.samples[at]);
-    EXPECT_LE(worst, 1.0f) << p.name << ": component " << component << " gpu " << gpu[at][component] << " cpu "
-                           << cpu[component] << " at" << describe(p.samples[at]);
-    std::printf("%-26s %6zu samples: worst %.2g of the bound; %zu past the stated one (worst %.3g x), by the C++'s own "
-                "spread up to %.3g%s\n",
-                p.name, p.samples.size(), double(worst), needed, double(worstStated), double(worstSpread),
-                needed ? (" at" + describe(p.samples[spreadAt])).c_str() : "");
+    EXPECT_LE(worst, 1.0f) << p.name << ": component " << component << " gpu " << gpu[at][component]
+                           << " cpu " << cpu[component] << " at" << describe(p.samples[at]);
+    std::printf(
+        "%-26s %6zu samples: worst %.2g of the bound; %zu past the stated one (worst %.3g x), by "
+        "the C++'s own "
+        "spread up to %.3g%s\n",
+        p.name, p.samples.size(), double(worst), needed, double(worstStated), double(worstSpread),
+        needed ? (" at" + describe(p.samples[spreadAt])).c_str() : "");
   }
 }
 

@@ -16,7 +16,7 @@ inline sh::LightingModel sky() {
   sh::LightingModel model;
   model.residual = sh::ShRgb(4);
   model.residual.coeffs[0] = {2.0, 1.8, 1.6};
-  model.residual.coeffs[sh::index(1, 0)] = {1.0, 1.0, 1.3};   // +Y: the sky
+  model.residual.coeffs[sh::index(1, 0)] = {1.0, 1.0, 1.3};    // +Y: the sky
   model.residual.coeffs[sh::index(1, 1)] = {-0.3, -0.1, 0.0};  // towards +Z
   model.residual.coeffs[sh::index(1, -1)] = {0.2, 0.25, 0.1};  // towards +X
   model.residual.coeffs[sh::index(2, -2)] = {0.15, 0.1, 0.05};

@@ -28,7 +28,8 @@ float worstRelative(const std::vector<glm::vec3>& a, const std::vector<glm::vec3
   float worst = 0.0f;
   for (std::size_t i = 0; i < b.size(); ++i)
     for (int c = 0; c < 3; ++c) {
-      worst = std::max(worst, std::abs(a[i][c] - b[i][c]) / std::max(std::abs(b[i][c]), 1e-3f * mean));
+      worst =
+          std::max(worst, std::abs(a[i][c] - b[i][c]) / std::max(std::abs(b[i][c]), 1e-3f * mean));
     }
   return worst;
 }
@@ -66,8 +67,9 @@ GpuFrameOptions optionsFor(const Case& c, const sh::LightingModel* lighting) {
 
 // `pipeline` relit to `next` (with `cube`, `mode`, `albedo`) against a pipeline built
 // with them, same frame and camera: radiance and every receiver's light visibility.
-void expectEqualsFresh(GpuFramePipeline& pipeline, const Mesh& mesh, const Case& c, const sh::LightingModel& next,
-                       const Cubemap* cube, ShadingMode mode, float albedo, const std::string& what) {
+void expectEqualsFresh(GpuFramePipeline& pipeline, const Mesh& mesh, const Case& c,
+                       const sh::LightingModel& next, const Cubemap* cube, ShadingMode mode,
+                       float albedo, const std::string& what) {
   GpuFrameOptions options = optionsFor(c, &next);
   options.radianceCube = cube;
   options.mode = mode;
@@ -75,8 +77,10 @@ void expectEqualsFresh(GpuFramePipeline& pipeline, const Mesh& mesh, const Case&
   GpuFramePipeline fresh(mesh, options);
   fresh.runFrame(kTime, test::frontCamera(), kViewport, kViewport, c.cull);
   ASSERT_EQ(pipeline.readVisibleDisks(), fresh.readVisibleDisks()) << what;
-  EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), fresh.readVertexRadiance()), kTolerance) << what;
-  const auto lights = receiverLightVisibility(pipeline, c.cull), freshLights = receiverLightVisibility(fresh, c.cull);
+  EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), fresh.readVertexRadiance()), kTolerance)
+      << what;
+  const auto lights = receiverLightVisibility(pipeline, c.cull),
+             freshLights = receiverLightVisibility(fresh, c.cull);
   ASSERT_EQ(lights.size(), freshLights.size()) << what;
   for (std::size_t l = 0; l < lights.size(); ++l) {
     EXPECT_LE(worstAbsolute(lights[l], freshLights[l]), kTolerance) << what << " light " << l;
@@ -104,14 +108,15 @@ TEST(GpuRelighting, NewColoursSkyAlbedoAndModeReshadeWithoutOcclusion) {
       GpuFramePipeline pipeline(mesh, options);
       pipeline.runFrame(kTime, test::frontCamera(), kViewport, kViewport, c.cull);
       const std::vector<glm::vec3> old = pipeline.readVertexRadiance();
-      const std::uint64_t passes = pipeline.occlusionDispatches(), queries = pipeline.lightQueryDispatches();
+      const std::uint64_t passes = pipeline.occlusionDispatches(),
+                          queries = pipeline.lightQueryDispatches();
       EXPECT_GT(passes, 0u);
       pipeline.setLighting(&after, nullptr);
       pipeline.setShading(ShadingMode::Ao, 0.5f);
       pipeline.reshade();
       EXPECT_EQ(pipeline.occlusionDispatches(), passes) << what;
       EXPECT_EQ(pipeline.lightQueryDispatches(), queries) << what;  // no light moved
-      EXPECT_EQ(pipeline.timings().gpu.occlusion, 0.0) << what;   // the pass did not run
+      EXPECT_EQ(pipeline.timings().gpu.occlusion, 0.0) << what;     // the pass did not run
       EXPECT_GT(worstRelative(pipeline.readVertexRadiance(), old), 0.1f) << what;  // it did change
       expectEqualsFresh(pipeline, mesh, c, after, nullptr, ShadingMode::Ao, 0.5f, what);
     }
@@ -123,15 +128,18 @@ TEST(GpuRelighting, MovedLightsRequeryOnlyTheirCones) {
   const sh::LightingModel before = test::skyWithLights();
   sh::LightingModel after = before;
   after.lights[1].direction = glm::normalize(glm::dvec3(1.0, 0.4, -0.3));  // the sun, low
-  after.lights[3].position = {1.5, 0.6, 0.0};                              // the point light, near the plane
-  after.lights[4].intensity = 5.0;                                          // the spot: brightness only
+  after.lights[3].position = {1.5, 0.6, 0.0};  // the point light, near the plane
+  after.lights[4].intensity = 5.0;             // the spot: brightness only
   for (const Mesh& mesh : {test::sphereOnPlane(), test::smallTwistingTorus()}) {
-    for (const Case c : {Case{false}, Case{true, CombineMode::Bunnell}, Case{false, CombineMode::Sides}}) {
-      const std::string what = mesh.name + (c.cull ? " culled" : "") + " combine " + std::to_string(int(c.combine));
+    for (const Case c :
+         {Case{false}, Case{true, CombineMode::Bunnell}, Case{false, CombineMode::Sides}}) {
+      const std::string what =
+          mesh.name + (c.cull ? " culled" : "") + " combine " + std::to_string(int(c.combine));
       GpuFramePipeline pipeline(mesh, optionsFor(c, &before));
       pipeline.runFrame(kTime, test::frontCamera(), kViewport, kViewport, c.cull);
       const std::vector<std::vector<float>> old = pipeline.readLightVisibility();
-      const std::uint64_t passes = pipeline.occlusionDispatches(), queries = pipeline.lightQueryDispatches();
+      const std::uint64_t passes = pipeline.occlusionDispatches(),
+                          queries = pipeline.lightQueryDispatches();
       pipeline.setLighting(&after, nullptr);
       pipeline.reshade();
       EXPECT_EQ(pipeline.occlusionDispatches(), passes) << what;
@@ -140,7 +148,8 @@ TEST(GpuRelighting, MovedLightsRequeryOnlyTheirCones) {
       // The lights that kept their cone were not re-queried (not even rewritten); the moved
       // ones' visibility changed.
       for (std::size_t l : {0u, 2u, 4u}) EXPECT_EQ(now[l], old[l]) << what << " light " << l;
-      for (std::size_t l : {1u, 3u}) EXPECT_GT(worstAbsolute(now[l], old[l]), 0.05f) << what << " light " << l;
+      for (std::size_t l : {1u, 3u})
+        EXPECT_GT(worstAbsolute(now[l], old[l]), 0.05f) << what << " light " << l;
       expectEqualsFresh(pipeline, mesh, c, after, nullptr, ShadingMode::Aniso, 0.8f, what);
     }
   }
@@ -157,11 +166,13 @@ TEST(GpuRelighting, AddingALightAndARadianceCubeEqualsAFreshPipeline) {
     pipeline.runFrame(kTime, test::frontCamera(), kViewport, kViewport, c.cull);
     pipeline.setLighting(&after, &cube);
     pipeline.reshade();
-    expectEqualsFresh(pipeline, mesh, c, after, &cube, ShadingMode::Aniso, 0.8f, c.cull ? "culled" : "all");
+    expectEqualsFresh(pipeline, mesh, c, after, &cube, ShadingMode::Aniso, 0.8f,
+                      c.cull ? "culled" : "all");
     // And back: fewer lights, no cube.
     pipeline.setLighting(&before, nullptr);
     pipeline.reshade();
-    expectEqualsFresh(pipeline, mesh, c, before, nullptr, ShadingMode::Aniso, 0.8f, c.cull ? "culled, back" : "back");
+    expectEqualsFresh(pipeline, mesh, c, before, nullptr, ShadingMode::Aniso, 0.8f,
+                      c.cull ? "culled, back" : "back");
   }
 }
 
