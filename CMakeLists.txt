@@ -29,6 +29,7 @@ add_subdirectory(color)
 add_subdirectory(occlusion)
 add_subdirectory(viewer)
 add_subdirectory(cli)
+include(Install)
 
 if(ENVLIGHT_BUILD_BENCH)
   add_subdirectory(bench)

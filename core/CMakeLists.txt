@@ -9,8 +9,9 @@ add_library(envlight_core STATIC
   src/latlong.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/version.cpp")
 add_library(envlight::core ALIAS envlight_core)
-target_include_directories(envlight_core PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(envlight_core
   PUBLIC glm::glm
-  PRIVATE PkgConfig::OIIO envlight::warnings)
+  PRIVATE PkgConfig::OIIO $<BUILD_INTERFACE:envlight::warnings>)
 target_compile_definitions(envlight_core PRIVATE ENVLIGHT_DATA_DIR="${ENVLIGHT_DATA_DIR}")

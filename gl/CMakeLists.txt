@@ -5,7 +5,8 @@ add_library(envlight_gl STATIC
   src/egl_context.cpp
   src/program.cpp)
 add_library(envlight::gl ALIAS envlight_gl)
-target_include_directories(envlight_gl PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_gl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(envlight_gl
   PUBLIC envlight::core PkgConfig::EPOXY
-  PRIVATE PkgConfig::EGL envlight::warnings)
+  PRIVATE PkgConfig::EGL $<BUILD_INTERFACE:envlight::warnings>)

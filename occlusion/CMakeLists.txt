@@ -21,10 +21,11 @@ add_library(envlight_occlusion STATIC
   src/shading.cpp
   src/sub_cells.cpp)
 add_library(envlight::occlusion ALIAS envlight_occlusion)
-target_include_directories(envlight_occlusion PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_occlusion PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
-  PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)
+  PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
   shaders/deform.comp.glsl

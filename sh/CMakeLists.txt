@@ -14,7 +14,8 @@ add_library(envlight_sh STATIC
   src/cubemap_projection.cpp
   src/project.cpp)
 add_library(envlight::sh ALIAS envlight_sh)
-target_include_directories(envlight_sh PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_sh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(envlight_sh
   PUBLIC envlight::core glm::glm
-  PRIVATE TBB::tbb nlohmann_json::nlohmann_json envlight::warnings)
+  PRIVATE TBB::tbb nlohmann_json::nlohmann_json $<BUILD_INTERFACE:envlight::warnings>)

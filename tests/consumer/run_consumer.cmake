@@ -1,0 +1,29 @@
+# cmake -DMODE=sh|all|missing -DPREFIX=... -DSOURCE=... -DBINARY=... -DGENERATOR=... -DCXX=...
+#       [-DLAUNCHER=ccache] -P run_consumer.cmake
+# Configures the consumer project against the installed prefix only (no package registry,
+# nothing from the build tree), builds it and runs what it built.
+file(REMOVE_RECURSE "${BINARY}")
+set(args -S "${SOURCE}" -B "${BINARY}" -G "${GENERATOR}" -DCMAKE_BUILD_TYPE=Release -DCONSUMER_MODE=${MODE}
+         -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_PREFIX_PATH=${PREFIX}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+if(LAUNCHER)
+  list(APPEND args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+if(MODE STREQUAL "sh")
+  # A consumer of envlight::sh must not even look for these.
+  list(APPEND args -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_embree=ON
+                   -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON)
+elseif(MODE STREQUAL "missing")
+  list(APPEND args -DCMAKE_DISABLE_FIND_PACKAGE_embree=ON)
+endif()
+execute_process(COMMAND "${CMAKE_COMMAND}" ${args} COMMAND_ERROR_IS_FATAL ANY)
+if(MODE STREQUAL "missing")
+  return()  # the checks are the configuration's
+endif()
+execute_process(COMMAND "${CMAKE_COMMAND}" --build "${BINARY}" COMMAND_ERROR_IS_FATAL ANY)
+set(programs sh_consumer)
+if(MODE STREQUAL "all")
+  list(APPEND programs occlusion_consumer)
+endif()
+foreach(p IN LISTS programs)
+  execute_process(COMMAND "${BINARY}/${p}" COMMAND_ERROR_IS_FATAL ANY)
+endforeach()
