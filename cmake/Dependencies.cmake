@@ -71,4 +71,32 @@ if(ENVLIGHT_BUILD_BENCH)
   envlight_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
 endif()
 
-find_package(Python3 COMPONENTS Interpreter QUIET)
+# Debian's python3 (/usr/bin/python3) first: its numpy, pytest and dist-packages are what
+# the Python module is built, tested and installed for; a python3 earlier on PATH (pyenv,
+# conda) has none of them. -DPython3_EXECUTABLE=... chooses another.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python 3 interpreter")
+endif()
+# The Python module is not built in sanitised builds (ENVLIGHT_SANITIZE,
+# ENVLIGHT_BUILD_FUZZERS: cmake/Sanitizers.cmake): an ASan-instrumented extension only
+# loads into an interpreter started with the sanitizer runtimes preloaded (LD_PRELOAD of
+# libasan and libubsan), which then also judge CPython's and numpy's own code. The normal
+# build tests the module; the sanitised one tests the libraries it wraps.
+if((ENVLIGHT_SANITIZE OR ENVLIGHT_BUILD_FUZZERS) AND ENVLIGHT_BUILD_PYTHON)
+  message(STATUS "envlight: sanitised build: the Python module is not built (cmake/Dependencies.cmake)")
+  set(ENVLIGHT_BUILD_PYTHON OFF)
+endif()
+if(ENVLIGHT_BUILD_PYTHON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  envlight_require(Python3_Development.Module_FOUND "Python 3 headers (for the Python module)" "python3-dev")
+  execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy" RESULT_VARIABLE _envlight_no_numpy
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_envlight_no_numpy)
+    message(FATAL_ERROR "envlight: ${Python3_EXECUTABLE} cannot import numpy. Install the Debian package "
+                        "'python3-numpy' (or configure with -DENVLIGHT_BUILD_PYTHON=OFF).")
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+  envlight_require(pybind11_FOUND "pybind11" "pybind11-dev")
+else()
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+endif()
