@@ -4,6 +4,7 @@
 # checks). In a sanitised build the installed envlight::core carries the sanitizer link
 # flags (cmake/Install.cmake), so the consumer links their runtimes too.
 set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
+set(ENVLIGHT_TEST_PREFIX "${_prefix}" PARENT_SCOPE)  # tests/python: the installed module
 add_test(NAME consumer_install
          COMMAND "${CMAKE_COMMAND}" -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${_prefix}
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/install.cmake")
