@@ -8,6 +8,7 @@ Model = _native.Model
 project = _native.project
 brute_force_irradiance = _native.brute_force_irradiance
 max_supported_order = _native.max_supported_order
+fibonacci_sphere = _native.fibonacci_sphere
 irradiance = _native.irradiance
 radiance = _native.radiance
 rotate = _native.rotate
@@ -15,4 +16,4 @@ window = _native.window
 load = _native.load
 save = _native.save
 
-__all__ = ["Model", "project", "brute_force_irradiance", "max_supported_order", "irradiance", "radiance", "rotate", "window", "load", "save"]
+__all__ = ["Model", "project", "brute_force_irradiance", "max_supported_order", "fibonacci_sphere", "irradiance", "radiance", "rotate", "window", "load", "save"]

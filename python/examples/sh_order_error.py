@@ -20,20 +20,12 @@ import envlight
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])  # Rec.709, as the bake report
 
 
-def fibonacci_dirs(n):
-    k = np.arange(n) + 0.5
-    y = 1 - 2 * k / n
-    r = np.sqrt(1 - y * y)
-    phi = k * np.pi * (3 - np.sqrt(5))
-    return np.stack([r * np.cos(phi), y, r * np.sin(phi)], axis=1)
-
-
 def mean_relative_error(e, reference):
     return float(np.mean(np.abs((e - reference) @ LUMINANCE) / (reference @ LUMINANCE)))
 
 
 def main(out, maps):
-    normals = fibonacci_dirs(1024)
+    normals = envlight.sh.fibonacci_sphere(1024)
     orders = range(0, 9)
     fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=100)
     for path in maps:

@@ -35,7 +35,10 @@ cli::EnvironmentInput environmentOf(const py::object& source, bool fixNonFinite,
 }
 
 void warnAll(const std::vector<std::string>& notes) {
-  for (const std::string& note : notes) PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 2);
+  for (const std::string& note : notes) {
+    // -W error turns the warning into an exception, which is then the call's result.
+    if (PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 2) < 0) throw py::error_already_set();
+  }
 }
 
 Model bake(const py::object& source, const py::object& order, const py::object& extractLights,

@@ -67,6 +67,13 @@ void addShFunctions(py::module_& m) {
       "Ground truth: the irradiance (k, 3) of the piecewise-constant lat-long image itself at (k, 3)\n"
       "normals, integrated directly, no SH (sh/include/envlight/sh/accuracy.h; what `envlight\n"
       "bake` measures its error against, and `envlight sh eval --exact --irradiance`).");
+  m.def(
+      "fibonacci_sphere", [](int n) {
+        if (n < 1 || n > 10000000) throwUsageError("n", std::to_string(n) + " is out of range 1..10000000");
+        return arrayFromVectors(sh::fibonacciSphere(n));
+      },
+      py::arg("n"), "n nearly uniform unit directions (n, 3), the Fibonacci lattice: the normals the bake\n"
+      "measures its error at.");
   m.def("max_supported_order", &sh::maxSupportedOrder, py::arg("width"), py::arg("height"),
         "The highest order a width x height lat-long map resolves.");
   m.def(

@@ -8,6 +8,8 @@ import subprocess
 import numpy as np
 import pytest
 
+import envlight
+
 CLI = os.environ["ENVLIGHT_CLI"]
 SOURCE = pathlib.Path(os.environ["ENVLIGHT_SOURCE_DIR"])
 ENVMAPS = SOURCE / "envmaps"
@@ -30,12 +32,8 @@ def cli_error(*args):
 
 
 def fibonacci_dirs(n):
-    """n nearly uniform unit directions."""
-    k = np.arange(n) + 0.5
-    y = 1 - 2 * k / n
-    r = np.sqrt(1 - y * y)
-    phi = k * np.pi * (3 - np.sqrt(5))
-    return np.stack([r * np.cos(phi), y, r * np.sin(phi)], axis=1)
+    """n nearly uniform unit directions (checked in test_sh.py)."""
+    return envlight.sh.fibonacci_sphere(n)
 
 
 def write_dirs(path, dirs):

@@ -111,3 +111,11 @@ def test_bad_sources_for_bake():
         envlight.bake(image, order=1, extract_lights=0)
     with pytest.raises(envlight.UsageError, match="--normals"):
         envlight.bake(np.ones((16, 32, 3), np.float32), normals=3)
+
+
+def test_warnings_as_errors_raise_cleanly():
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning, match="clamped"):
+            envlight.load_environment(ENVMAPS / "park.exr")

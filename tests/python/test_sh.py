@@ -112,3 +112,11 @@ def test_brute_force_irradiance_equals_sh_eval_exact(tmp_path):
                                  "--dirs", tmp_path / "dirs.txt").stdout)
     e = envlight.sh.brute_force_irradiance(envlight.load_environment(ENVMAPS / "city.exr"), dirs)
     np.testing.assert_allclose(e, cli, rtol=1e-6)
+
+
+def test_fibonacci_sphere_is_unit_and_balanced():
+    d = envlight.sh.fibonacci_sphere(500)
+    assert d.shape == (500, 3)
+    np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0, rtol=1e-12)
+    # the lattice's centroid tends to 0 (each coordinate's sum is O(1), not O(n))
+    assert np.abs(d.sum(axis=0)).max() < 2.0
