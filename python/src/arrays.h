@@ -26,7 +26,7 @@ namespace py = pybind11;
 using FloatArray = py::array_t<float, py::array::c_style | py::array::forcecast>;
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// An H x W x 3 image (row 0 at the top, conventions.md); with `requireFinite`, a NaN or
+// An H x W x 3 image (row 0 at the top, docs/conventions.md); with `requireFinite`, a NaN or
 // infinite value is an Error(Usage) naming the pixel.
 ImageRGB imageFromArray(const FloatArray& image, const std::string& name, bool requireFinite = true);
 

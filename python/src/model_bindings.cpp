@@ -32,7 +32,7 @@ void save(const Model& model, const std::filesystem::path& path) {
 }
 
 // A model from plain coefficients and, optionally, lights in lights.json's form (a list of
-// light objects, README "lights.json") seen from `probe`.
+// light objects, docs/cli.md "lights.json") seen from `probe`.
 Model fromCoefficients(const DoubleArray& coeffs, const py::object& lights, const DoubleArray& probe) {
   Model model;
   model.file.model.residual = shFromArray(coeffs, "coeffs");
