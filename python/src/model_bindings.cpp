@@ -97,7 +97,11 @@ void addModelClass(py::module_& m) {
       .def("radiance", [](const Model& s, const DoubleArray& d) { return evaluate(s, d, false); },
            py::arg("dirs"), "Radiance (k, 3) arriving from (k, 3) directions, lights exact.")
       .def("save", &save, py::arg("path"), "Writes sh.json (atomically: no half-written file).")
-      .def("to_json", [](const Model& s) { return sh::toShJson(s.file); }, "The sh.json text.");
+      .def("to_json", [](const Model& s) { return sh::toShJson(s.file); }, "The sh.json text.")
+      .def("__repr__", [](const Model& s) {
+        return "envlight.sh.Model(order=" + std::to_string(s.file.model.residual.order) +
+               ", lights=" + std::to_string(s.file.model.lights.size()) + ")";
+      });
   m.def("load", &load, py::arg("path"), "Reads sh.json into a Model (Error naming the file and field).");
   m.def("save", &save, py::arg("model"), py::arg("path"), "Writes `model` as sh.json.");
   m.def(

@@ -120,3 +120,23 @@ def test_fibonacci_sphere_is_unit_and_balanced():
     np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0, rtol=1e-12)
     # the lattice's centroid tends to 0 (each coordinate's sum is O(1), not O(n))
     assert np.abs(d.sum(axis=0)).max() < 2.0
+
+
+def test_long_work_releases_the_gil():
+    # While a brute-force integral runs in another thread, this thread keeps running Python.
+    # Had the call held the GIL, this thread would stand still for all of it: its longest
+    # pause would be the call's whole duration, not a fraction.
+    import threading
+    import time
+    image = np.ones((64, 128, 3), np.float32)
+    normals = envlight.sh.fibonacci_sphere(200)
+    worker = threading.Thread(target=envlight.sh.brute_force_irradiance, args=(image, normals))
+    start = time.perf_counter()
+    stamps = [start]
+    worker.start()
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    elapsed = time.perf_counter() - start
+    assert elapsed > 0.05, elapsed  # long enough to tell
+    assert np.diff(stamps).max() < 0.5 * elapsed, (np.diff(stamps).max(), elapsed)
