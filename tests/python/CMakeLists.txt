@@ -12,6 +12,7 @@ set(_env
 foreach(name sh model bake occlusion errors)
   add_test(NAME python_${name}
            COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                   "--basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_${name}"  # its own, inside the build
                    "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py")
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${_env}" LABELS python)
 endforeach()
