@@ -30,9 +30,9 @@ add_subdirectory(occlusion)
 add_subdirectory(viewer)
 add_subdirectory(cli)
 
-if(ENVLIGHT_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
+# bench/: the `envlight bench` sweep library (always: the CLI registers the command) and,
+# with ENVLIGHT_BUILD_BENCH, the Google Benchmark targets.
+add_subdirectory(bench)
 if(ENVLIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

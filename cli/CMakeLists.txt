@@ -1,14 +1,13 @@
-# The pure part of `envlight bench` (results.csv both ways, fronts, knee, report.md), a
-# library so tests/bench can check it without running a sweep.
-add_library(envlight_bench STATIC bench_front.cpp bench_report.cpp bench_report_occlusion.cpp bench_results.cpp)
-add_library(envlight::bench ALIAS envlight_bench)
-target_link_libraries(envlight_bench PUBLIC envlight::core PRIVATE envlight::warnings)
+# The environment-map input policy of the commands (read, non-finite pixels an error,
+# negative pixels clamped and reported), a library so the bench sweep loads maps the same way.
+add_library(envlight_cli_environment STATIC environment_input.cpp)
+target_include_directories(envlight_cli_environment PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(envlight_cli_environment PUBLIC envlight::core PRIVATE envlight::sh envlight::warnings)
 
 add_executable(envlight
   bake_command.cpp
   bake_outputs.cpp
-  bench_command.cpp bench_occlusion.cpp bench_occlusion_scene.cpp bench_scaling.cpp bench_sh.cpp
-  environment_input.cpp
+  bench_command.cpp
   text_file.cpp
   lighting_input.cpp
   mesh_input.cpp
@@ -20,6 +19,7 @@ add_executable(envlight
   render_output.cpp
   sh_command.cpp)
 target_link_libraries(envlight PRIVATE
-  envlight::bench envlight::viewer envlight::color envlight::occlusion envlight::sh envlight::gl envlight::core
+  envlight::bench_sweep envlight_cli_environment envlight::viewer envlight::color envlight::occlusion envlight::sh
+  envlight::gl envlight::core
   CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::OIIO PkgConfig::OCIO embree assimp::assimp TBB::tbb
   envlight::warnings)

@@ -1,18 +1,18 @@
 // `envlight bench` end to end on the smallest scene: the csv's columns, the kernel axis
 // (methods disk-*, params naming the kernel) around the library's defaults, and a report
-// that states the knee and the defaults.
+// that states the knee and the defaults, and fronts.csv beside it.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
 #include <sstream>
 
-#include "cli/bench_front.h"
+#include "bench/sweep/front.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "tests/cli/cli_run.h"
 #include "tests/test_paths.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 namespace {
 
 std::string slurp(const std::filesystem::path& p) {
@@ -61,6 +61,12 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
   EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells"}));
   EXPECT_TRUE(methods.count("disk-cpu") && methods.count("disk-brute") && methods.count("embree"));
 
+  // The fronts the charts draw, written by the bench itself.
+  const std::string fronts = slurp(out / "fronts.csv");
+  EXPECT_EQ(fronts.substr(0, fronts.find('\n')), "group,scene,what,row,method,params,x,error,speedup");
+  EXPECT_NE(fronts.find("\nocclusion,sydney-f0,cpu_front,"), std::string::npos) << fronts;
+  EXPECT_NE(fronts.find("\nocclusion,sydney-f0,knee,"), std::string::npos) << fronts;
+
   const std::string md = slurp(out / "report.md");
   EXPECT_NE(md.find("### sydney-f0"), std::string::npos);
   EXPECT_NE(md.find("Knee: `"), std::string::npos) << md;
@@ -70,4 +76,4 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
 }
 
 }  // namespace
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/bench_results.h"
+#include "bench/sweep/results.h"
 #include "envlight/core/error.h"
 #include "tests/test_paths.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 namespace {
 
 // Designated initializers: GCC 12's -Wrestrict misfires on assigning a literal to a
@@ -142,4 +142,4 @@ TEST(BenchCsv, TableKeepsTheFileCurrentAfterEveryRow) {
 }
 
 }  // namespace
-}  // namespace envlight::cli
+}  // namespace envlight::bench

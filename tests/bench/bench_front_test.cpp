@@ -5,9 +5,9 @@
 #include <cmath>
 #include <utility>
 
-#include "cli/bench_front.h"
+#include "bench/sweep/front.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 namespace {
 
 constexpr std::size_t kNone = std::size_t(-1);
@@ -150,4 +150,4 @@ TEST(BenchFront, TreeAgainstEmbreeAtEqualOrLowerError) {
 }
 
 }  // namespace
-}  // namespace envlight::cli
+}  // namespace envlight::bench

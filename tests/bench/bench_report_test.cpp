@@ -2,9 +2,9 @@
 // tree-vs-Embree verdict for a hand-made scene, in words a reader can check.
 #include <gtest/gtest.h>
 
-#include "cli/bench_report.h"
+#include "bench/sweep/report.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 namespace {
 
 BenchRow row(const std::string& method, const std::string& params, double ms, double error) {
@@ -56,4 +56,4 @@ TEST(BenchReport, DefaultsMissingFromTheSweepAreSaidSo) {
 }
 
 }  // namespace
-}  // namespace envlight::cli
+}  // namespace envlight::bench

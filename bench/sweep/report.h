@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "bench_front.h"
-#include "bench_plan.h"
-#include "bench_results.h"
+#include "front.h"
+#include "plan.h"
+#include "results.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 struct BenchRunInfo {
   std::string command;
@@ -26,10 +26,10 @@ struct BenchRunInfo {
   DiskDefaults defaults;
 };
 
-// The occlusion section alone (bench_report_occlusion.cpp), appended to `md`.
+// The occlusion section alone (report_occlusion.cpp), appended to `md`.
 void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const DiskDefaults& defaults);
 
 std::string benchReport(const BenchRunInfo& info, const BenchSettings& settings, const std::vector<BenchRow>& rows,
                         const BenchNotes& notes);
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

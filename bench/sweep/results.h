@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 inline constexpr double kNoValue = std::nan("");
 
@@ -17,7 +17,7 @@ struct BenchRow {
   std::string method;  // sh, disk-cpu, disk-gpu, disk-brute, embree
   std::string scene;   // map or scene name
   std::string params;  // "key=value;key=value"
-  double ms = kNoValue;         // the fastest of the repeats (bench_plan.h, fastestMs)
+  double ms = kNoValue;         // the fastest of the repeats (plan.h, fastestMs)
   double error = kNoValue;      // the group's metric (report.md says which)
   double errorP95 = kNoValue;   // occlusion: 95th percentile of the per-vertex error
   double errorMax = kNoValue;   // sh: worst error over the mean irradiance
@@ -34,6 +34,11 @@ std::string paramValue(const BenchRow& row, const std::string& key);
 
 // results.csv's header, in order (docs/cli.md, "Benchmark sweep").
 const std::vector<std::string>& resultsColumns();
+
+// One csv field: `s` as it is, or quoted (RFC 4180) where it holds a comma, quote or
+// newline; a number to 6 significant digits, "" when not finite.
+std::string csvField(const std::string& s);
+std::string csvNumber(double v);
 
 // The csv text of `rows` (RFC 4180 quoting where a field holds a comma, quote or newline;
 // a missing number is an empty field; numbers to 6 significant digits).
@@ -58,4 +63,4 @@ class ResultsTable {
   std::vector<BenchRow> rows_;
 };
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

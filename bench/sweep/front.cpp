@@ -1,9 +1,9 @@
-#include "bench_front.h"
+#include "front.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
                                       ErrorColumn error) {
@@ -97,4 +97,4 @@ std::optional<SpeedMatch> bestSpeedup(const std::vector<SpeedMatch>& matches) {
   return best;
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

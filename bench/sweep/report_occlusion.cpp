@@ -1,38 +1,20 @@
 // report.md, occlusion section: per scene the disk-cpu front, its knee, the defaults on or
 // off it, the kernels and combine modes at the default lod and dirs, and the tree against
-// Embree at equal or lower error -- all from bench_front.h, which tests/bench checks.
+// Embree at equal or lower error -- all from findings.h and front.h, which tests/bench checks.
 #include <algorithm>
 
-#include "bench_report.h"
-#include "bench_report_util.h"
+#include "findings.h"
+#include "report.h"
+#include "report_util.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 namespace {
 
 using report::f;
 using report::select;
 
-constexpr std::size_t kNone = std::size_t(-1);
-constexpr ErrorColumn kYardstick = &BenchRow::errorRef1024;  // one reference for every method
-
-// The tree rows: the CPU traversal and the GPU pass (brute force is the kernel without the tree).
-std::vector<std::size_t> treeRows(const std::vector<BenchRow>& rows, const std::string& scene) {
-  std::vector<std::size_t> t = select(rows, "occlusion", scene, "disk-cpu");
-  for (std::size_t i : select(rows, "occlusion", scene, "disk-gpu")) t.push_back(i);
-  std::sort(t.begin(), t.end());  // row order: of equally cheap matches the first row, as bench_charts.py
-  return t;
-}
-
-// The tree "auto" picked: the brute-force rows' (the sweep's primary tree); without them,
-// uv where the sweep measured uv rows.
-std::string defaultTree(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& cpu,
-                        const std::vector<std::size_t>& brute) {
-  if (!brute.empty()) return paramValue(rows[brute.front()], "tree");
-  for (std::size_t i : cpu)
-    if (paramValue(rows[i], "tree") == "uv") return "uv";
-  return "spatial";
-}
+constexpr std::size_t kNone = kNoRow;
 
 std::string describe(const BenchRow& r) {
   return "`" + r.params + "` (" + f(r.ms, "%.1f") + " ms, error " + f(r.errorRef1024) + ")";
@@ -41,34 +23,6 @@ std::string describe(const BenchRow& r) {
 std::string defaultsText(const DiskDefaults& d) {
   return "lod " + f(d.lod, "%g") + ", " + std::to_string(d.dirs) + " directions, kernel " + d.kernel + ", combine " +
          d.combine + ", near field " + d.nearField;
-}
-
-// What one scene concludes; the summary table and the scene's section both use it.
-struct SceneFindings {
-  std::vector<std::size_t> cpu, front;
-  std::size_t knee = kNone, def = kNone, beatenBy = kNone;
-  bool defOnFront = false;
-  std::vector<SpeedMatch> matches;
-  std::optional<SpeedMatch> best;
-  std::size_t unmeasured = 0;
-};
-
-SceneFindings findings(const std::vector<BenchRow>& rows, const std::string& scene, const DiskDefaults& defaults) {
-  SceneFindings s;
-  s.cpu = select(rows, "occlusion", scene, "disk-cpu");
-  s.unmeasured = s.cpu.size() - measuredRows(rows, s.cpu, kYardstick).size();
-  s.front = paretoFront(rows, s.cpu, kYardstick);
-  s.knee = kneeOfFront(rows, s.front, kYardstick);
-  const std::string tree = defaultTree(rows, s.cpu, select(rows, "occlusion", scene, "disk-brute"));
-  for (std::size_t i : s.cpu)
-    if (s.def == kNone && isDefaultRow(rows[i], defaults, tree)) s.def = i;
-  if (s.def != kNone) {
-    s.defOnFront = std::find(s.front.begin(), s.front.end(), s.def) != s.front.end();
-    s.beatenBy = dominatingFrontRow(rows, s.front, s.def, kYardstick);
-  }
-  s.matches = treeAgainstEmbree(rows, treeRows(rows, scene), select(rows, "occlusion", scene, "embree"), kYardstick);
-  s.best = bestSpeedup(s.matches);
-  return s;
 }
 
 void sceneSection(std::string& md, const std::vector<BenchRow>& rows, const std::string& scene,
@@ -159,8 +113,8 @@ void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const 
         "`disk-gpu` is the OpenGL compute pass (`GpuOcclusion`, what shadeMesh's Gpu backend runs) with its "
         "program compiled once outside the timing; ms includes upload and read-back. `kernel=` names the coverage "
         "kernel (`CoverageKernel`: adaptive, subcells, cap).\n\n"
-        "How the conclusions are drawn (`cli/bench_front.h`, checked by `tests/bench`; `bench/bench_charts.py` "
-        "draws the same fronts and knees):\n\n"
+        "How the conclusions are drawn (`bench/sweep/front.h` and `findings.h`, checked by `tests/bench`; the "
+        "same fronts and knees are written to `fronts.csv`, which `bench/bench_charts.py` draws):\n\n"
         "- **Front**: the disk-cpu configurations no other beats in both ms and error (<= in both, < in one; of "
         "exact ties the first row).\n"
         "- **Knee**: the front point closest to the utopia point (the front's least ms and least error) once "
@@ -202,4 +156,4 @@ void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const 
   for (std::size_t k = 0; k < scenes.size(); ++k) sceneSection(md, rows, scenes[k], all[k], defaults);
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

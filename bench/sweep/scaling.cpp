@@ -5,10 +5,10 @@
 
 #include "envlight/occlusion/mesh_shading.h"
 
-#include "bench_occlusion_scene.h"
-#include "bench_plan.h"
+#include "occlusion_scene.h"
+#include "plan.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes) {
   if (!settings.wants("scaling")) return;
@@ -52,4 +52,4 @@ void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, 
   }
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -6,16 +6,15 @@
 #include <cmath>
 #include <memory>
 
-#include "bench_occlusion_scene.h"
-#include "bench_plan.h"
+#include "occlusion_scene.h"
+#include "plan.h"
 #include "envlight/core/data_paths.h"
 #include "envlight/core/error.h"
 #include "envlight/occlusion/mesh_io.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/occlusion/scenes.h"
-#include "gl_options.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 namespace {
 
@@ -119,7 +118,7 @@ void gpuReady(GpuState& gpu, BenchNotes& notes) {
   if (gpu.tried) return;
   gpu.tried = true;
   try {
-    gpu.context = gl::createHeadlessContext(glOptions());
+    gpu.context = gl::createHeadlessContext(gpu.contextOptions);
     notes.glRenderer = gpu.context->info().renderer + " (" + gpu.context->info().version + ")";
     gpu.pass = std::make_unique<GpuOcclusion>();
   } catch (const Error& e) {
@@ -222,9 +221,10 @@ void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs
     specs.push_back({"sydney-f" + std::to_string(frame), "sydney", [sydney] { return loadMesh(sydney); }, frame, false});
   specs.push_back({"torus-100k", "torus-100k", [] { return benchTorus(100000); }, 0, true});
   auto gpu = std::make_shared<GpuState>();
+  gpu->contextOptions = settings.glOptions;
   for (const SceneSpec& s : specs) {
     if (settings.wants(s.name) || settings.wants(s.base)) addSceneJobs(s, settings, jobs, notes, gpu);
   }
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

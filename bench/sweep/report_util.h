@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "bench_results.h"
+#include "results.h"
 
-namespace envlight::cli::report {
+namespace envlight::bench::report {
 
 // A number for a table ("-" when missing).
 inline std::string f(double v, const char* format = "%.4g") {
@@ -40,4 +40,4 @@ inline std::vector<std::string> scenesOf(const std::vector<BenchRow>& rows, cons
   return names;
 }
 
-}  // namespace envlight::cli::report
+}  // namespace envlight::bench::report

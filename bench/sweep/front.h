@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "bench_results.h"
+#include "results.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 using ErrorColumn = double BenchRow::*;
 
@@ -67,4 +67,4 @@ std::vector<SpeedMatch> treeAgainstEmbree(const std::vector<BenchRow>& rows, con
 // The match of the largest speed-up (none when no Embree row has a tree match).
 std::optional<SpeedMatch> bestSpeedup(const std::vector<SpeedMatch>& matches);
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -1,4 +1,4 @@
-#include "bench_occlusion_scene.h"
+#include "occlusion_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "envlight/occlusion/mesh_shading.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 void prepareScene(OcclusionScene& scene, const Mesh& mesh, const std::vector<glm::vec3>& pose) {
   scene.mesh = mesh;
@@ -76,4 +76,4 @@ AoError aoError(const std::vector<float>& ao, const std::vector<float>& referenc
   return e;
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -1,12 +1,12 @@
-#include "bench_report.h"
+#include "report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "bench_report_util.h"
+#include "report_util.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 namespace {
 
@@ -100,4 +100,4 @@ std::string benchReport(const BenchRunInfo& info, const BenchSettings& settings,
   return md;
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

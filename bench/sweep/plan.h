@@ -10,16 +10,18 @@
 #include <string>
 #include <vector>
 
-#include "bench_results.h"
+#include "results.h"
 #include "envlight/core/stopwatch.h"
+#include "envlight/gl/context.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 struct BenchSettings {
   bool quick = false;
   int repeats = 3;                  // timing repeats (the fastest counts); heavy configurations fewer
   std::vector<std::string> scenes;  // empty: every scene and map; else names to keep
   std::string outDir;
+  gl::ContextOptions glOptions;     // for the GPU rows' context (the caller's debug sink)
   bool wants(const std::string& name) const {
     return scenes.empty() || std::find(scenes.begin(), scenes.end(), name) != scenes.end();
   }
@@ -64,4 +66,4 @@ void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs);
 void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes);
 void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes);
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

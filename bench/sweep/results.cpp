@@ -1,4 +1,4 @@
-#include "bench_results.h"
+#include "results.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,25 +9,25 @@
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
-namespace {
-
-std::string number(double v) {
+std::string csvNumber(double v) {
   if (!std::isfinite(v)) return "";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
 }
 
-std::string integer(long long v) { return v < 0 ? "" : std::to_string(v); }
-
-std::string quoted(const std::string& s) {
+std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
+
+namespace {
+
+std::string integer(long long v) { return v < 0 ? "" : std::to_string(v); }
 
 // The records of a csv text, each a list of fields (RFC 4180: a quoted field may hold
 // commas, doubled quotes and newlines; \r\n ends a record as \n does).
@@ -111,9 +111,9 @@ std::string resultsCsv(const std::vector<BenchRow>& rows) {
   for (const std::string& c : resultsColumns()) csv += (csv.empty() ? "" : ",") + c;
   csv += "\n";
   for (const BenchRow& r : rows) {
-    csv += quoted(r.group) + "," + quoted(r.method) + "," + quoted(r.scene) + "," + quoted(r.params) + "," +
-           number(r.ms) + "," + number(r.error) + "," + number(r.errorP95) + "," + number(r.errorMax) + "," +
-           number(r.errorRef1024) + "," + integer(r.vertices) + "," + integer(r.rays) + "," + integer(r.coeffs) +
+    csv += csvField(r.group) + "," + csvField(r.method) + "," + csvField(r.scene) + "," + csvField(r.params) + "," +
+           csvNumber(r.ms) + "," + csvNumber(r.error) + "," + csvNumber(r.errorP95) + "," + csvNumber(r.errorMax) + "," +
+           csvNumber(r.errorRef1024) + "," + integer(r.vertices) + "," + integer(r.rays) + "," + integer(r.coeffs) +
            "," + integer(r.lights) + "," + std::to_string(r.repeats) + "\n";
   }
   return csv;
@@ -163,4 +163,4 @@ void ResultsTable::add(const BenchRow& row) {
 
 void ResultsTable::flush() const { writeTextFileAtomically(path_, resultsCsv(rows_)); }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_front.h"
+#include "front.h"
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/gpu_occlusion.h"
@@ -16,7 +16,7 @@
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/ray_reference.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 struct OcclusionScene {
   std::string name;
@@ -64,10 +64,11 @@ AoError aoError(const std::vector<float>& ao, const std::vector<float>& referenc
 
 // The headless context and the GPU pass, made on first use.
 struct GpuState {
+  gl::ContextOptions contextOptions;
   std::unique_ptr<gl::GlContext> context;
   std::unique_ptr<GpuOcclusion> pass;
   bool tried = false;
   std::string failure;
 };
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench

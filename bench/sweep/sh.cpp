@@ -4,15 +4,15 @@
 #include <filesystem>
 #include <memory>
 
-#include "bench_plan.h"
-#include "environment_input.h"
+#include "plan.h"
+#include "cli/environment_input.h"
 #include "envlight/core/data_paths.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/window.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 
 namespace {
 
@@ -85,7 +85,7 @@ void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs) {
     map->path = path.string();
     jobs.push_back({"sh " + map->name + " brute-force reference at " + std::to_string(normals) + " normals",
                     [map, normals](ResultsTable&) {
-                      map->image = loadEnvironment(map->path).image;
+                      map->image = cli::loadEnvironment(map->path).image;
                       map->normals = sh::fibonacciSphere(normals);
                       map->reference = sh::bruteForceIrradiance(map->image, map->normals);
                     }});
@@ -102,4 +102,4 @@ void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs) {
   }
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight::bench
