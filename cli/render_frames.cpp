@@ -122,10 +122,15 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
                                     "occlusion %.2f, shade %.2f",
                                     wall.deform / n, wall.disks / n, wall.refit / n, wall.cull / n, wall.occlusion / n,
                                     wall.shade / n));
+  // Some drivers (llvmpipe) implement timer queries that read about 0: say so when these
+  // do, not on every driver.
+  const double gpuTotal = gpu.deform + gpu.disks + gpu.refit + gpu.cull + gpu.occlusion + gpu.shade;
+  const double wallTotal = wall.deform + wall.disks + wall.refit + wall.cull + wall.occlusion + wall.shade;
+  const char* timerNote = gpuTotal < 1e-3 * wallTotal ? " (this driver's timer queries read ~0: see the wall times)" : "";
   report.statLines.push_back(formatLine("passes, GPU timer ms: deform %.3f, disks %.3f, refit %.3f, cull %.3f, "
                                     "occlusion %.3f, shade %.3f%s",
                                     gpu.deform / n, gpu.disks / n, gpu.refit / n, gpu.cull / n, gpu.occlusion / n,
-                                    gpu.shade / n, " (llvmpipe's timer queries read ~0)"));
+                                    gpu.shade / n, timerNote));
   report.statLines.push_back(formatLine("visible vertices (receivers): %zu of %zu disks%s; nodes visited %llu", receivers,
                                     pipeline.diskCount(), loop.seq.cull ? " (image-space culling)" : " (no culling)",
                                     (unsigned long long)pipeline.nodesVisited()));

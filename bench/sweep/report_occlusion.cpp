@@ -121,7 +121,8 @@ void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const 
         "log10 ms and log10 error are each scaled to [0, 1] over the front's range -- the best balance of the "
         "two, independent of units and of how many decades each spans.\n"
         "- **Defaults**: the library's, read from `MeshShadingOptions{}` at build time: " + defaultsText(defaults) +
-        "; tree `auto` (uv where the scene has usable UVs, else spatial).\n"
+        "; tree `auto` (`chooseTreeKind`: the uv tree unless the scene's UVs are unusable or its uv tree is over "
+        "twice as loose as the spatial tree; the brute-force rows name the tree it chose).\n"
         "- **Tree vs Embree at equal or lower error**: for each Embree configuration, the cheapest tree "
         "configuration (disk-cpu or disk-gpu) whose error is equal or lower; speed-up = Embree ms / tree ms. The "
         "target is >= 5x on at least one scene.\n\n";

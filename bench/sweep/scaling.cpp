@@ -14,7 +14,7 @@ void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, 
   if (!settings.wants("scaling")) return;
   const int bruteMax = settings.quick ? 3000 : 10000;
   notes.add("scaling: brute force only up to " + std::to_string(bruteMax) +
-            " vertices (it is quadratic: 10k vertices take ~7 s per frame on 2 cores)");
+            " vertices (its time grows with the square of the vertex count)");
   const int repeats = settings.repeats;
   // --quick stops at 100k: on 2 busy cores the tree takes minutes per frame at 300k and 1M.
   const std::vector<int> sizes = settings.quick ? std::vector<int>{1000, 3000, 10000, 30000, 100000}
