@@ -1,10 +1,11 @@
 # One folder per module; every test executable is discovered by CTest.
 include(GoogleTest)
 
-# envlight_test(NAME SOURCES... LIBS ...): a GoogleTest executable with the bundled data
-# path and the built tools' paths compiled in.
+# envlight_test(NAME SOURCES... LIBS ... [LABELS ...]): a GoogleTest executable with the
+# bundled data path and the built tools' paths compiled in; its tests carry the label NAME
+# and any LABELS (e.g. `accuracy`: `ctest -L accuracy`).
 function(envlight_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main envlight::warnings)
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")
@@ -12,7 +13,7 @@ function(envlight_test name)
     ENVLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ENVLIGHT_CLI="$<TARGET_FILE:envlight>"
     ENVLIGHT_VIEW="$<TARGET_FILE:envlight-view>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${name};${ARG_LABELS}")
 endfunction()
 
 add_subdirectory(core)
@@ -25,3 +26,4 @@ add_subdirectory(cli)
 add_subdirectory(stability)
 add_subdirectory(bad_input)
 add_subdirectory(bench)
+add_subdirectory(accuracy)

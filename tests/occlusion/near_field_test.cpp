@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "envlight/core/error.h"
 #include "envlight/occlusion/disk_tree.h"
@@ -99,12 +100,13 @@ TEST(NearField, RegionsTileTheCeilingExactly) {
 TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   // Cosine-weighted visibility (AO: the cells have equal projected solid angle) = 1 - F.
   // A ceiling 0.1 above the receiver with vertices 0.25 apart (disk radius 0.14). SumClamp,
-  // the right combination for one layer, isolates the kernel: the disks alone leave 0.22
-  // of the hemisphere open where 0.008 is, the exact near field 0.12. What remains is
-  // each piece taken as one round cap: the pieces near the horizon are thin slivers
-  // (kAoTolerance). (Multiplicative, the default, adds its own under-occlusion of a cell
-  // tiled by many pieces, (1 - 1/m)^m -> 1/e: 0.30 and 0.23 here.)
-  constexpr float kAoTolerance = 0.125f;
+  // the right combination for one layer, isolates the kernel: the disks alone leave 0.150
+  // of the hemisphere open where 0.008 is, the exact near field 0.085 (measured with the
+  // sub-cell kernel). What remains is each piece taken as one round cap: the pieces near
+  // the horizon are thin slivers. kAoTolerance is that measured error, 0.077, plus a
+  // small margin: a kernel that closes the gap lowers it. (Multiplicative adds its own
+  // under-occlusion of a cell tiled by many pieces, (1 - 1/m)^m -> 1/e.)
+  constexpr float kAoTolerance = 0.08f;
   const float a = 1.0f, h = 0.1f;
   const Ceiling c = makeCeiling(8, a, h);
   const DiskTree tree = buildDiskTree(c.disks, TreeKind::Spatial, {});
@@ -118,6 +120,7 @@ TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   const float expected = float(1.0 - squareFormFactor(a, h));
   const float near = computeOcclusion(c.disks, tree, dirs, exact, &c.regions).ao[c.receiver];
   const float plain = computeOcclusion(c.disks, tree, dirs, disksOnly).ao[c.receiver];
+  std::printf("ceiling: AO exact %.5f, near field %.5f, disks only %.5f\n", expected, near, plain);
   EXPECT_NEAR(near, expected, kAoTolerance);
   EXPECT_LT(std::abs(near - expected), 0.6f * std::abs(plain - expected));
   // Far from the ceiling (every occluder beyond the near-field reach) nothing changes.

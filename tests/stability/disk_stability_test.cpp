@@ -53,8 +53,9 @@ TEST(StabilityDisks, ZeroAreaTrianglesAreSkipped) {
 
 // A torus turned inside out (reversed winding, normals inward): every receiver looks
 // into the tube, which Embree sees as almost closed (AO < 0.05). The disks do not tile a
-// concave surface seen from inside, so the tree leaves light in (measured 0.33 mean): a
-// known limit, bounded here so a regression past it fails.
+// concave surface seen from inside, so the tree leaves some light in: measured 0.028 mean
+// with the defaults (sides and the near field; 0.33 without them), bounded at that plus a
+// small margin so a regression past it fails.
 TEST(StabilityDisks, FlippedNormalsLookIntoTheTube) {
   const Mesh inside = test::flipped(makeTorus());
   const MeshShadingResult r = treeAo(inside);
@@ -68,7 +69,7 @@ TEST(StabilityDisks, FlippedNormalsLookIntoTheTube) {
   refMean /= double(ref.size());
   std::printf("flipped torus: tree mean AO %.3f, Embree %.3f\n", mean, refMean);
   EXPECT_LT(refMean, 0.05);
-  EXPECT_LT(mean, 0.4);
+  EXPECT_LT(mean, 0.032);
 }
 
 // A thin two-sided sheet: a plane facing up and a copy facing down 1e-4 below it. Each

@@ -1,0 +1,44 @@
+// The accuracy guards of `ctest -L accuracy` in one place: per scene, the AO error of the
+// library's default CPU disk tree (MeshShadingOptions{}) against the Embree reference
+// (ray_reference.h), as measured, and the bound a regression must not pass.
+//
+// The reference is 16 cells x 16 stratified rays (256 per vertex, seed 1), as
+// `envlight bench` measures the tree's `error`. Its own noise is part of each figure:
+// against 1024 rays per vertex the 256-ray reference itself reads a mean abs AO error of
+// 0.0037 (torus) to 0.0061 (sydney), p95 0.015-0.019 (the `embree` `rays=256` rows of
+// docs/results/results.csv), so a figure is the tree's error plus up to that much. 256
+// rays per vertex cost well under a second per scene, so the test uses no fewer.
+//
+// Each bound is the measured figure plus kMargin of it (and at least kMinMargin), room for
+// rounding across compilers and thread counts, not for a worse kernel. A kernel that
+// changes the figures changes them here: measure (`ctest -L accuracy -V` prints them),
+// then write the new figures and bounds, lower where the kernel is better.
+#pragma once
+
+namespace envlight::test {
+
+struct AccuracyFigure {
+  const char* scene;
+  double maeMeasured;  // mean over vertices of |AO - AO_ref|
+  double p95Measured;  // its 95th percentile
+};
+
+inline constexpr double kMargin = 0.10;       // 10 % of the figure
+inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figures
+
+// Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, sub-cell kernel, sides,
+// exact near field, auto tree): the same figures as the bench's `error` for the default
+// rows of docs/results/results.csv. sydney is meshes/sydney.md2 at frame 0.
+inline constexpr AccuracyFigure kFigures[] = {
+    {"torus", 0.00450, 0.01937},   // 1320 receivers
+    {"shapes", 0.01630, 0.04897},  // 1939 receivers
+    {"bunny", 0.00688, 0.02363},   // 1839 receivers
+    {"sydney", 0.03232, 0.09987},  // 342 receivers
+};
+
+inline constexpr double boundOf(double measured) {
+  const double margin = measured * kMargin;
+  return measured + (margin > kMinMargin ? margin : kMinMargin);
+}
+
+}  // namespace envlight::test
