@@ -46,6 +46,13 @@ EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
       result.cube = splitCubemapImage(loaded.image, layout, path);
       cubeLayout = cubeLayoutName(layout);
     } else {
+      // docs/conventions.md: a lat-long map is W = 2H. Another size is read with the same
+      // mapping (u over 360 degrees, v over 180), so its texels are not square: likely a
+      // crop or a wrong file, worth a warning, not an error.
+      if (w != 2 * h)
+        result.notes.push_back(path + ": warning: " + std::to_string(w) + "x" + std::to_string(h) +
+                               " is not a 2:1 lat-long map; read as one all the same (360 degrees over its " +
+                               std::to_string(w) + " columns, 180 over its " + std::to_string(h) + " rows)");
       result.image = std::move(loaded.image);
     }
   }

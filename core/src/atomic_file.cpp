@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +70,7 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fs::path dir = t.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
+  if (fs::is_directory(t, ec)) throwRuntimeError(target_, "is a folder; give the name of a file to write");
   if (!fs::is_directory(dir, ec)) {
     throwRuntimeError(target_, "output folder '" + dir.string() + "' does not exist");
   }
@@ -95,11 +98,13 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
-  std::error_code ec;
-  fs::rename(temp_, target_, ec);
-  if (ec) {
+  // POSIX rename and its errno: std::filesystem::rename's error_code read "Success" for a
+  // target that had become a folder.
+  if (::rename(temp_.c_str(), target_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::error_code ec;
     fs::remove(temp_, ec);
-    throwRuntimeError(target_, "cannot write: " + ec.message());
+    throwRuntimeError(target_, "cannot write: " + why);
   }
   committed_ = true;
 }

@@ -189,6 +189,21 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
   EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI), 1e-6);  // the constant map is whole again
 }
 
+TEST(Cli, ALatLongMapThatIsNot2To1IsReadWithAWarningNamingItsSize) {
+  const auto dir = test::scratchDir();
+  writeLinearImage((dir / "wide.exr").string(), ImageRGB(10, 2, glm::vec3(1.0f)));
+  const CliRun r = run("bake " + (dir / "wide.exr").string() + " --order 0 --format latlong --size 4 -o " +
+                       (dir / "b").string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("wide.exr: warning: 10x2 is not a 2:1 lat-long map"), std::string::npos) << r.output;
+  // A 2:1 map gets none.
+  writeLinearImage((dir / "right.exr").string(), ImageRGB(8, 4, glm::vec3(1.0f)));
+  const CliRun ok = run("bake " + (dir / "right.exr").string() + " --order 0 --format latlong --size 4 -o " +
+                        (dir / "c").string());
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  EXPECT_EQ(ok.output.find("2:1"), std::string::npos) << ok.output;
+}
+
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
   // A long bake (auto order and lights over 4096 reference normals) interrupted once it
   // has started working (its first progress line, so a slow start-up under load cannot
@@ -256,6 +271,8 @@ TEST(Cli, BadRequestsFailClearlyAndWriteNothing) {
       {"occlusion --scene torus --backend magic -o " + (dir / "o.json").string(), 1, "--backend"},
       {"occlusion --mesh " + (dir / "none.obj").string() + " -o " + (dir / "o.json").string(), 2, "none.obj"},
       {"occlusion --scene torus -o " + (dir / "no/such/o.json").string(), 3, "does not exist"},
+      // An output that names a folder says so (it read "cannot write: Success").
+      {"occlusion --scene torus -o " + dir.string(), 3, dir.string() + ": is a folder"},
   };
   for (const BadCase& c : cases) {
     const CliRun r = run(c.args);

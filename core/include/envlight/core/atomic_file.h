@@ -9,7 +9,8 @@ namespace envlight {
 
 class AtomicFile {
  public:
-  // Throws Error(Runtime) naming `target` when its folder does not exist or is not writable.
+  // Throws Error(Runtime) naming `target` when it is a folder, or its folder does not
+  // exist or is not writable.
   explicit AtomicFile(std::string target);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
