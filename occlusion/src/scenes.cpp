@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/core/latlong.h"
 #include "envlight/occlusion/skin.h"
 
 namespace envlight {
@@ -104,8 +105,9 @@ Mesh makeIcosphere(int levels, float radius) {
   for (const glm::vec3& p : ps) {
     m.positions.push_back(p * radius);
     m.normals.push_back(p);
-    // Spherical mapping (paper sec. 2: "spherical mapping" for meshes without UVs).
-    m.uvs.emplace_back(0.5f + std::atan2(p.x, -p.z) / (2.0f * kPi), std::acos(p.y) / kPi);
+    // Spherical mapping (paper sec. 2: "spherical mapping" for meshes without UVs): the
+    // lat-long mapping of core/latlong.h.
+    m.uvs.emplace_back(glm::vec2(latlong::directionToUv(glm::dvec3(p))));
   }
   m.triangles = std::move(tris);
   return m;

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "envlight/core/latlong.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/rotation.h"
@@ -54,15 +55,12 @@ AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::strin
 
 namespace {
 
-// The lat-long image of a lighting model's radiance: pixel centres per docs/conventions.md
-// (u = 0.5 + atan2(x, -z) / 2 pi, v = acos(y) / pi, row 0 = +Y).
+// The lat-long image of a lighting model's radiance, at the pixel centres of core/latlong.h.
 ImageRGB reconstruct(const sh::LightingModel& model, int width, int height) {
   ImageRGB image(width, height);
   for (int y = 0; y < height; ++y) {
-    const double theta = (y + 0.5) / height * std::numbers::pi;
     for (int x = 0; x < width; ++x) {
-      const double phi = ((x + 0.5) / width - 0.5) * 2.0 * std::numbers::pi;
-      const glm::dvec3 d(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+      const glm::dvec3 d = latlong::pixelCentreDirection(x, y, width, height);
       image.at(x, y) = glm::vec3(glm::max(model.radiance(d), glm::dvec3(0.0)));
     }
   }
