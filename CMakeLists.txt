@@ -35,9 +35,9 @@ if(ENVLIGHT_BUILD_PYTHON)
 endif()
 include(Install)
 
-if(ENVLIGHT_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
+# bench/: the `envlight bench` sweep library (always: the CLI registers the command) and,
+# with ENVLIGHT_BUILD_BENCH, the Google Benchmark targets.
+add_subdirectory(bench)
 if(ENVLIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
