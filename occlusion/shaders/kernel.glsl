@@ -17,7 +17,8 @@ float atan2Accurate(float y, float x) {
   bool reduce = q > 0.41421356;             // tan(pi / 8)
   float z = reduce ? (q - 1.0) / (q + 1.0) : q;
   float z2 = z * z;
-  float t = (((8.05374449538e-2 * z2 - 1.38776856032e-1) * z2 + 1.99777106478e-1) * z2 - 3.33329491539e-1) * z2 * z + z;
+  float t = (((8.05374449538e-2 * z2 - 1.38776856032e-1) * z2 + 1.99777106478e-1) * z2 -
+             3.33329491539e-1) * z2 * z + z;
   if (reduce) t += 0.78539816339744831;     // pi / 4
   if (y > ax) t = 0.5 * PI - t;
   return x < 0.0 ? PI - t : t;
@@ -29,7 +30,9 @@ float atan2Accurate(float y, float x) {
 // into per-cent errors of tiny fractions (the probe of gpu_kernel_conformance_test
 // measured 3e-3 in a disk's view direction). From atan2Accurate they follow the CPU to
 // a few ulps.
-float acosAccurate(float x) { return 2.0 * atan2Accurate(sqrt(max(0.0, 1.0 - x)), sqrt(max(0.0, 1.0 + x))); }
+float acosAccurate(float x) {
+  return 2.0 * atan2Accurate(sqrt(max(0.0, 1.0 - x)), sqrt(max(0.0, 1.0 + x)));
+}
 float asinAccurate(float x) {
   float t = atan2Accurate(abs(x), sqrt(max(0.0, (1.0 - x) * (1.0 + x))));
   return x < 0.0 ? -t : t;
@@ -37,7 +40,9 @@ float asinAccurate(float x) {
 
 // kernel.h's capRadius (named so: occlusion.comp.glsl's locals are called capRadius): the
 // angular radius of a cap of solid angle omega, in the half-angle form.
-float capRadiusOf(float omega) { return 2.0 * asinAccurate(sqrt(clamp(omega / (4.0 * PI), 0.0, 1.0))); }
+float capRadiusOf(float omega) {
+  return 2.0 * asinAccurate(sqrt(clamp(omega / (4.0 * PI), 0.0, 1.0)));
+}
 
 // kernel.h's capSolidAngle: 4 pi sin^2(a / 2), accurate for tiny caps.
 float capSolidAngle(float a) {
@@ -159,7 +164,8 @@ vec3 edgeMeanVector(vec3 x, vec3 y) {  // theta_e u_e for unit corners x, y (0 f
 
 vec3 triangleMeanVector(vec3 a, vec3 b, vec3 c) {
   float triple = abs(dot(a, cross(b, c)));
-  if (!(triple > 1e-6 * length(a) * length(b) * length(c))) return vec3(0.0);  // edge-on: no direction
+  // Edge-on: no direction.
+  if (!(triple > 1e-6 * length(a) * length(b) * length(c))) return vec3(0.0);
   vec3 x = normalize(a), y = normalize(b), z = normalize(c);
   vec3 sum = vec3(0.0);
   sum += edgeMeanVector(x, y);
@@ -169,7 +175,8 @@ vec3 triangleMeanVector(vec3 a, vec3 b, vec3 c) {
   return dot(sum, a + b + c) < 0.0 ? -sum : sum;
 }
 
-void pushCorner(vec3 v, inout uint count, inout vec3 p0, inout vec3 p1, inout vec3 p2, inout vec3 p3) {
+void pushCorner(vec3 v, inout uint count, inout vec3 p0, inout vec3 p1, inout vec3 p2,
+                inout vec3 p3) {
   if (count == 0u) p0 = v;
   else if (count == 1u) p1 = v;
   else if (count == 2u) p2 = v;
@@ -177,7 +184,8 @@ void pushCorner(vec3 v, inout uint count, inout vec3 p0, inout vec3 p1, inout ve
   ++count;
 }
 
-void clipEdge(vec3 x, vec3 y, vec3 n, inout uint count, inout vec3 p0, inout vec3 p1, inout vec3 p2, inout vec3 p3) {
+void clipEdge(vec3 x, vec3 y, vec3 n, inout uint count, inout vec3 p0, inout vec3 p1,
+              inout vec3 p2, inout vec3 p3) {
   float hx = dot(x, n), hy = dot(y, n);
   if (hx > 0.0) pushCorner(x, count, p0, p1, p2, p3);
   if ((hx > 0.0) != (hy > 0.0)) pushCorner(x + (hx / (hx - hy)) * (y - x), count, p0, p1, p2, p3);

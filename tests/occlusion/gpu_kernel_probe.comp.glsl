@@ -16,7 +16,8 @@ uniform uint probe;
 void main() {
   uint i = gl_GlobalInvocationID.x;
   if (i >= sampleCount) return;
-  vec4 a = arguments[4u * i], b = arguments[4u * i + 1u], c = arguments[4u * i + 2u], d = arguments[4u * i + 3u];
+  vec4 a = arguments[4u * i], b = arguments[4u * i + 1u];
+  vec4 c = arguments[4u * i + 2u], d = arguments[4u * i + 3u];
   vec4 r = vec4(0.0);
   switch (probe) {
     case 0u: r.x = capIntersection(a.x, a.y, a.z); break;
