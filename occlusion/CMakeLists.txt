@@ -19,9 +19,13 @@ add_library(envlight_occlusion STATIC
   src/skin_import.cpp
   src/scenes.cpp
   src/shading.cpp
-  src/sub_cells.cpp)
+  src/sub_cells.cpp
+  src/sub_directions.cpp
+  src/union_occlusion.cpp)
 add_library(envlight::occlusion ALIAS envlight_occlusion)
 target_include_directories(envlight_occlusion PUBLIC include)
+# union_coverage.glsl is C++ too (union_kernel.h): one source for the CPU and the GPU.
+target_include_directories(envlight_occlusion PRIVATE shaders)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
   PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)

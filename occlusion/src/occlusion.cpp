@@ -11,6 +11,8 @@
 #include "envlight/occlusion/kernel.h"
 #include "envlight/occlusion/near_field.h"
 #include "envlight/occlusion/sub_cells.h"
+#include "tree_traversal.h"
+#include "union_occlusion.h"
 
 namespace envlight {
 
@@ -45,14 +47,16 @@ std::string solidAngleModelName(SolidAngleModel model) {
 }
 
 CoverageKernel parseCoverageKernel(const std::string& name) {
+  if (name == "union") return CoverageKernel::Union;
   if (name == "subcells") return CoverageKernel::SubCells;
   if (name == "cap") return CoverageKernel::Cap;
   if (name == "adaptive") return CoverageKernel::Adaptive;
-  throwUsageError("--kernel", "unknown coverage kernel '" + name + "' (subcells, cap, adaptive)");
+  throwUsageError("--kernel", "unknown coverage kernel '" + name + "' (union, subcells, cap, adaptive)");
 }
 
 std::string coverageKernelName(CoverageKernel kernel) {
   switch (kernel) {
+    case CoverageKernel::Union: return "union";
     case CoverageKernel::SubCells: return "subcells";
     case CoverageKernel::Cap: return "cap";
     case CoverageKernel::Adaptive: return "adaptive";
@@ -113,60 +117,6 @@ const DiskRegions* nearFieldRegions(const DiskSet& disks, const OcclusionOptions
   return regions;
 }
 
-// Visits every occluder a receiver sees at the given LOD: leaves (except `self`) and
-// far, coherent inner nodes; stackless, by skip pointers. Returns the count visited.
-// `weight` (per node, or null for 1) scales each occluder's coverage: Bunnell's second pass.
-// A subtree whose bounding sphere lies wholly below the receiver's tangent plane (normal
-// `n`) is skipped: none of its disks can rise above the plane, which the kernel clips at
-// (kernel.h, step 2), so it would occlude nothing (exactly: their `above` fraction is 0).
-template <typename F>
-std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3& n, std::int32_t self,
-                       const OcclusionOptions& o, const std::vector<float>* weight, F&& occluder) {
-  std::uint64_t visited = 0;
-  std::size_t i = 0;
-  const std::size_t count = tree.nodeCount();
-  while (i < count) {
-    const glm::vec3 v = tree.position[i] - p;
-    const float r = tree.radius[i];
-    if (glm::dot(v, n) < -r) {
-      i = tree.skip[i];
-      continue;
-    }
-    if (tree.isLeaf(i)) {
-      if (tree.disk[i] != self) {
-        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, tree.disk[i]);
-        ++visited;
-      }
-      i = tree.skip[i];
-      continue;
-    }
-    if (tree.coherence[i] >= o.minCoherence && r * r < o.lod * o.lod * glm::dot(v, v)) {
-      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, std::int32_t(-1));
-      ++visited;
-      i = tree.skip[i];
-    } else {
-      ++i;
-    }
-  }
-  return visited;
-}
-
-// `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1. The occluder
-// gets (position, normal, area, weight, disk): disk is the leaf's disk index, -1 for a node.
-template <typename F>
-std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
-                              const OcclusionOptions& o, const std::vector<float>* nodeWeight,
-                              const std::vector<float>* diskWeight, F&& occluder) {
-  if (!o.bruteForce) return traverse(tree, disks.position[receiver], disks.normal[receiver], std::int32_t(receiver), o, nodeWeight,
-                                     occluder);
-  for (std::size_t d = 0; d < disks.size(); ++d) {
-    if (d != receiver) {
-      occluder(disks.position[d], disks.normal[d], disks.area[d], diskWeight ? (*diskWeight)[d] : 1.0f, std::int32_t(d));
-    }
-  }
-  return disks.size() - 1;
-}
-
 // One traversal per receiver; with weights, each occluder's coverage is scaled by its own
 // (Bunnell's second pass).
 OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
@@ -187,7 +137,7 @@ OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const 
       glm::vec3 t, b;
       tangentFrame(normal, t, b);
       acc.reset(n);
-      localVisited += forEachOccluder(disks, tree, r, options, nodeWeight, diskWeight,
+      localVisited += detail::forEachOccluder(disks, tree, r, options, nodeWeight, diskWeight,
                                       [&](const glm::vec3& c, const glm::vec3& m, float a, float w, std::int32_t disk) {
         kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
         if (!view.visible) return;
@@ -262,7 +212,9 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
   const Stopwatch time;
   const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
   OcclusionResult result;
-  if (options.combine != CombineMode::Bunnell) {
+  if (options.kernel == CoverageKernel::Union) {
+    result = detail::unionOcclusion(disks, tree, dirs, options, regions);
+  } else if (options.combine != CombineMode::Bunnell) {
     result = occlusionPass(disks, tree, dirs, options, nullptr, nullptr, regions);
   } else {
     OcclusionOptions first = options;
@@ -289,6 +241,9 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
                                   const std::vector<float>& angularRadii, const OcclusionOptions& options,
                                   const DiskRegions* regionsIn) {
   const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
+  if (options.kernel == CoverageKernel::Union) {
+    return detail::unionConeVisibility(disks, tree, axes, angularRadii, options, regions);
+  }
   std::vector<float> visibility(disks.size(), 1.0f);
   tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
     const glm::vec3 p = disks.position[r], normal = disks.normal[r];
@@ -296,7 +251,7 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
     const float radius = coneQueryRadius(angularRadii[r]), omega = kernel::capSolidAngle(radius);
     Accumulator acc{options.combine, {}, {}};
     acc.reset(1);
-    forEachOccluder(disks, tree, r, options, nullptr, nullptr,
+    detail::forEachOccluder(disks, tree, r, options, nullptr, nullptr,
                     [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
       const kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
       if (view.visible) acc.add(0, kernel::coverage(view, axes[r], radius, omega), facesReceiver(p, c, m));

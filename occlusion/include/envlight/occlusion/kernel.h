@@ -126,6 +126,7 @@ inline float fractionAbovePlane(float h, float reach) {
 struct DiskView {
   glm::vec3 direction{0.0f};
   float capRadius = 0.0f;
+  float omega = 0.0f;  // the cap's solid angle (the union kernel takes it as it is)
   bool visible = false;
 };
 
@@ -155,6 +156,7 @@ inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3
     const float omegaB = 2.0f * kPi * (r2 / (hb * (hb + d))) * std::abs(glm::dot(m, w)) * above;
     if (!(omegaB > 0.0f)) return view;
     view.direction = w;
+    view.omega = omegaB;
     view.capRadius = 2.0f * std::asin(std::sqrt(std::min(1.0f, omegaB / (4.0f * kPi))));
     view.visible = true;
     return view;
@@ -184,6 +186,7 @@ inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3
   }
   if (!(omega > 0.0f)) return view;
   view.direction = dir;
+  view.omega = omega;
   view.capRadius = 2.0f * std::asin(std::sqrt(std::min(1.0f, omega / (4.0f * kPi))));
   view.visible = true;
   return view;

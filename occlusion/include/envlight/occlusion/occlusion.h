@@ -46,6 +46,12 @@ std::string combineModeName(CombineMode mode);
 
 // How much of a hemisphere cell an occluder's cap covers (kernel.h, step 3).
 enum class CoverageKernel {
+  // Sub-directions that saturate (sub_directions.h, union_kernel.h): each cell as ~16
+  // sub-directions that occluders mark, a cap per far occluder spread by the conserving
+  // profile of union_coverage.glsl and the near field's mesh pieces rasterised exactly;
+  // a sub-direction's coverage saturates at 1, so overlapping surfaces count once.
+  // The combine (Sides or SumClamp) applies per sub-direction.
+  Union,
   SubCells,  // the cell as 5 x 5 sub-caps, 25 cap intersections: exact for large occluders, costly
   Cap,       // the cell as ONE cap of its solid angle: one cap intersection per touched cell
   Adaptive,  // Cap for occluders whose cap is no larger than the cell's (most of them: far or
@@ -61,7 +67,7 @@ enum class SolidAngleModel {
 SolidAngleModel parseSolidAngleModel(const std::string& name);
 std::string solidAngleModelName(SolidAngleModel model);
 
-// "subcells" | "cap" | "adaptive"; throws Error(Usage, "--kernel").
+// "union" | "subcells" | "cap" | "adaptive"; throws Error(Usage, "--kernel").
 CoverageKernel parseCoverageKernel(const std::string& name);
 std::string coverageKernelName(CoverageKernel kernel);
 
@@ -79,7 +85,7 @@ struct OcclusionOptions {
   // at the cells' rims under the product's, it is 2-3x more accurate than Adaptive on
   // the torus, shapes and the bunny at 2-3x the cost, and with lod 0.25 on the measured
   // front of all three (docs/results/report.md); Adaptive and Cap serve the cheap end.
-  CoverageKernel kernel = CoverageKernel::SubCells;
+  CoverageKernel kernel = CoverageKernel::Union;
   bool bruteForce = false;  // every disk against every receiver, no tree
   // Disk: measured against Bunnell's form factor on the ray reference (README, "Occlusion").
   SolidAngleModel solidAngle = SolidAngleModel::Disk;
@@ -91,7 +97,7 @@ struct OcclusionOptions {
   // GpuFrameOptions: every command and the viewer) turn it on by default.
   // occlusion.comp.glsl follows near_field.h line for line.
   bool exactNearField = false;
-  float nearFieldRadii = 4.0f;
+  float nearFieldRadii = 6.0f;
 };
 
 struct OcclusionResult {
@@ -101,6 +107,7 @@ struct OcclusionResult {
   // The profile of the kernel's cost, over all receivers (CPU only): cells an occluder
   // touched past the cull, and of those the ones measured on the 25 sub-cells.
   std::uint64_t cellsTouched = 0, subCellCells = 0;
+  std::uint64_t quadsRasterised = 0;  // the union kernel's near-field mesh pieces
   double milliseconds = 0.0;
 };
 

@@ -1,0 +1,34 @@
+// The union kernel's coverage of one sub-direction (docs/design.md, "The union kernel"),
+// in the subset of GLSL that is also C++: occlusion/src/union_kernel.h includes this file
+// with ENVLIGHT_FN = inline and GLM's vec3, dot, min, max and clamp; occlusion.comp.glsl
+// includes it with ENVLIGHT_FN empty. One source for the CPU and the GPU.
+//
+// A sub-direction is a small cell of the hemisphere taken as a cap of its own solid angle:
+// 1 - cos of its angular radius `yb` (= its solid angle / 2 pi) and the sine `sb`. An
+// occluder is a cap of solid angle 2 pi ya (ya = 1 - cos a) and sine sa about a direction
+// whose cosine with the sub-direction's centre is x.
+//
+// The exact coverage (the lens of the two caps over the sub-direction's solid angle) is a
+// plateau of min(1, ya / yb) while one cap holds the other, falling to 0 once they part.
+// It is replaced by a trapezoid in x: 1 at x >= cos(a - b) ... 0 at x <= cos(a + b),
+// scaled by the plateau h chosen so that the integral over the sphere equals the
+// occluder's solid angle exactly (a function of x alone integrates as 2 pi dx):
+//   2 pi h (1 - cos a cos b) = 2 pi (1 - cos a)  =>  h = ya / (1 - cos a cos b),
+// and 1 - cos a cos b = ya + yb - ya yb without cancellation. So the coverage summed over
+// the sub-directions is the occluder's solid angle, whatever its size against theirs, and
+// no transcendental function is evaluated per sub-direction.
+ENVLIGHT_FN float capSubCoverage(float x, float ya, float sa, float yb, float sb) {
+  float oneMinusCc = ya + yb - ya * yb;  // 1 - cos a cos b
+  float width = 2.0f * sa * sb;          // the ramp's width in x: cos(a - b) - cos(a + b)
+  float u = x - 1.0f + oneMinusCc + 0.5f * width;  // x - cos(a + b)
+  // h clamp(u / width, 0, 1), h = ya / (1 - cos a cos b), with one division.
+  return min(1.0f, clamp(ya * u, 0.0f, ya * width) / max(oneMinusCc * width, 1e-30f));
+}
+
+// The sine of the angular radius of a cap of solid angle omega (0 .. 4 pi) by the half
+// angle, sin a = 2 sin(a / 2) cos(a / 2) with sin^2(a / 2) = omega / 4 pi: accurate for the
+// tiny caps of far occluders, where 1 - cos a would cancel.
+ENVLIGHT_FN float capSine(float omega) {
+  float s2 = clamp(omega / 12.566370614359172f, 0.0f, 1.0f);
+  return 2.0f * sqrt(s2 * (1.0f - s2));
+}

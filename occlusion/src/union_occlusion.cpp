@@ -1,0 +1,245 @@
+#include "union_occlusion.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+#include <numbers>
+
+#include "envlight/core/error.h"
+#include "envlight/occlusion/kernel.h"
+#include "envlight/occlusion/sub_directions.h"
+#include "tree_traversal.h"
+#include "union_kernel.h"
+
+namespace envlight::detail {
+
+namespace {
+
+using union_kernel::SampleSpan;
+
+// The samples of one query grouped for the cull: `groups` runs of `per` samples, each run
+// bounded by a cone about groupDir (sub_directions.h's cells, or one light's cone).
+struct SampleGroups {
+  int groups = 0, per = 0;
+  const float *x, *y, *z, *yb, *sb;
+  const glm::vec3* groupDir;
+  const float *cosBound, *sinBound;
+  SampleSpan span(int k) const {
+    const int o = k * per;
+    return {x + o, y + o, z + o, yb + o, sb + o, per};
+  }
+};
+
+// Rows of the rotation into the samples' frame (the tangent frame, or the identity).
+struct Frame {
+  glm::vec3 t{1, 0, 0}, b{0, 1, 0}, n{0, 0, 1};
+  glm::vec3 operator()(const glm::vec3& v) const { return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)}; }
+};
+
+struct Counters {
+  std::uint64_t visited = 0, touched = 0, quads = 0;
+};
+
+// One receiver's accumulators and what it needs to mark them.
+struct Raster {
+  const SampleGroups& g;
+  const Frame& frame;
+  float* front;
+  float* back;
+  bool sides;
+  Counters& count;
+
+  float* side(bool facing) const { return (facing || !sides) ? front : back; }
+
+  void cap(const glm::vec3& dirWorld, float omega, bool facing, float weight) {
+    const glm::vec3 w = frame(dirWorld);
+    const float ya = std::min(2.0f, omega / (2.0f * std::numbers::pi_v<float>));
+    const float sa = union_kernel::capSine(omega), ca = 1.0f - ya;
+    float* acc = side(facing);
+    for (int k = 0; k < g.groups; ++k) {
+      if (!union_kernel::coneTouches(w, ca, sa, g.groupDir[k], g.cosBound[k], g.sinBound[k])) continue;
+      ++count.touched;
+      union_kernel::splatCap(g.span(k), acc + k * g.per, w, ya, sa, weight);
+    }
+  }
+
+  // Corners relative to the receiver (world frame); `n` the receiver's normal.
+  void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, const glm::vec3& n,
+            float weight) {
+    // Wholly below the tangent plane: hidden by the receiver's own surface.
+    if (glm::dot(a, n) <= 0.0f && glm::dot(b, n) <= 0.0f && glm::dot(c, n) <= 0.0f && glm::dot(d, n) <= 0.0f) return;
+    const union_kernel::QuadView q = union_kernel::viewQuad(frame(a), frame(b), frame(c), frame(d));
+    if (!q.visible) return;
+    ++count.quads;
+    float* acc = side(q.facing);
+    for (int k = 0; k < g.groups; ++k) {
+      if (!union_kernel::coneTouches(q.axis, q.cosSpread, q.sinSpread, g.groupDir[k], g.cosBound[k], g.sinBound[k]))
+        continue;
+      union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, weight);
+    }
+  }
+};
+
+// Marks one occluder: the near field's mesh pieces within reach (blended into the cap over
+// the last disk radius, as near_field.h, so the occlusion does not jump under animation),
+// else kernel.h's cap.
+void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const glm::vec3& c, const glm::vec3& m,
+                 float area, std::int32_t disk, const DiskSet& disks, const DiskRegions* regions,
+                 const OcclusionOptions& o) {
+  float capWeight = 1.0f;
+  if (regions && disk >= 0) {
+    const float r = std::sqrt(area / kernel::kPi), dist = glm::length(c - p);
+    if (dist < o.nearFieldRadii * r) {
+      const float t = std::clamp(dist / r - (o.nearFieldRadii - 1.0f), 0.0f, 1.0f);  // 0: pieces, 1: cap
+      const std::size_t d = std::size_t(disk);
+      const glm::vec3 cc = c - p;
+      for (std::uint32_t i = regions->offset[d]; i < regions->offset[d + 1]; ++i) {
+        const glm::vec3 a = disks.position[regions->others[i].x] - p, b = disks.position[regions->others[i].y] - p;
+        raster.quad(cc, 0.5f * (cc + a), (cc + a + b) / 3.0f, 0.5f * (cc + b), n, 1.0f - t);
+      }
+      if (!(t > 0.0f)) return;
+      capWeight = t;
+    }
+  }
+  const kernel::DiskView view = kernel::viewDisk(p, n, c, m, area, o.solidAngle == SolidAngleModel::Bunnell);
+  if (!view.visible) return;
+  raster.cap(view.direction, view.omega, glm::dot(m, p - c) >= 0.0f, capWeight);
+}
+
+bool unionSides(const OcclusionOptions& o) {
+  if (o.combine == CombineMode::Sides) return true;
+  if (o.combine == CombineMode::SumClamp) return false;
+  throwUsageError("--combine", "the union kernel combines per sub-direction: sides or sum (not " +
+                                   combineModeName(o.combine) + ")");
+}
+
+}  // namespace
+
+// Function multiversioning (GCC's target_clones, resolved once at load time): the loops
+// over sub-directions are vectorised for AVX-512 (16 lanes: one cell of 16 sub-directions
+// per instruction), AVX2 and the x86-64 baseline, and run at the widest the CPU has.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define ENVLIGHT_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define ENVLIGHT_VECTOR_CLONES
+#endif
+
+namespace {
+
+struct PassInputs {
+  const DiskSet& disks;
+  const DiskTree& tree;
+  const SubDirections& sub;
+  const OcclusionOptions& options;
+  const DiskRegions* regions;
+  bool sides;
+};
+
+// Receivers [begin, end): their cells' visibilities and AO into `result`.
+ENVLIGHT_VECTOR_CLONES
+void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end, OcclusionResult& result,
+                     Counters& count) {
+  const SubDirections& sub = in.sub;
+  const SampleGroups g{sub.cells, sub.perCell, sub.x.data(), sub.y.data(), sub.z.data(), sub.yb.data(), sub.sb.data(),
+                       sub.cellDir.data(), sub.cosBound.data(), sub.sinBound.data()};
+  const std::size_t n = std::size_t(sub.cells), total = n * std::size_t(sub.perCell);
+  std::vector<float> front(total), back(total);
+  for (std::size_t r = begin; r < end; ++r) {
+    const glm::vec3 p = in.disks.position[r], normal = in.disks.normal[r];
+    Frame frame;
+    tangentFrame(normal, frame.t, frame.b);
+    frame.n = normal;
+    std::fill(front.begin(), front.end(), 0.0f);
+    std::fill(back.begin(), back.end(), 0.0f);
+    Raster raster{g, frame, front.data(), back.data(), in.sides, count};
+    count.visited += forEachOccluder(in.disks, in.tree, r, in.options, nullptr, nullptr,
+                                     [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+      addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
+    });
+    float sum = 0.0f;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t o = k * std::size_t(sub.perCell);
+      const float v = 1.0f - union_kernel::occludedFraction(front.data() + o, back.data() + o, sub.perCell, in.sides);
+      result.visibility[r * n + k] = v;
+      sum += v;
+    }
+    result.ao[r] = sum / float(n);
+  }
+}
+
+}  // namespace
+
+OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
+                               const OcclusionOptions& options, const DiskRegions* regions) {
+  const SubDirections sub = makeSubDirections(dirs);
+  const PassInputs in{disks, tree, sub, options, regions, unionSides(options)};
+  const std::size_t n = std::size_t(dirs.count);
+  OcclusionResult result;
+  result.visibility.assign(disks.size() * n, 1.0f);
+  result.ao.assign(disks.size(), 1.0f);
+  std::atomic<std::uint64_t> visited{0}, touched{0}, quads{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    Counters count;
+    rasterReceivers(in, range.begin(), range.end(), result, count);
+    visited += count.visited;
+    touched += count.touched;
+    quads += count.quads;
+  });
+  result.nodesVisited = visited;
+  result.cellsTouched = touched;
+  result.quadsRasterised = quads;
+  return result;
+}
+
+ConeSamples makeConeSamples(const glm::vec3& axis, float radius) {
+  ConeSamples s;
+  glm::vec3 t, b;
+  tangentFrame(axis, t, b);
+  const float omega = kernel::capSolidAngle(radius), oneMinusCos = omega / (2.0f * kernel::kPi);
+  const float yb = oneMinusCos / float(kConeSamples);
+  for (int j = 0; j < kConeSamples; ++j) {
+    const glm::vec2 u((float(j % 4) + 0.5f) / 4.0f, (float(j / 4) + 0.5f) / 4.0f);
+    const glm::vec2 disk = concentricSquareToDisk(u);
+    const float rho2 = glm::dot(disk, disk), rho = std::sqrt(rho2);
+    // Equal solid angles: 1 - cos(theta) grows with the disk's area, rho^2.
+    const float y = rho2 * oneMinusCos, cosTheta = 1.0f - y, sinTheta = std::sqrt(std::max(0.0f, y * (2.0f - y)));
+    const glm::vec2 dir2 = rho > 0.0f ? disk / rho : glm::vec2(1.0f, 0.0f);
+    const glm::vec3 d = glm::normalize(cosTheta * axis + sinTheta * (dir2.x * t + dir2.y * b));
+    s.x[j] = d.x;
+    s.y[j] = d.y;
+    s.z[j] = d.z;
+    s.yb[j] = yb;
+    s.sb[j] = std::sqrt(std::max(0.0f, yb * (2.0f - yb)));
+  }
+  // The samples' caps lie within the cone's radius plus one sample's.
+  const float bound = std::min(kernel::kPi, radius + std::acos(1.0f - yb) + 1e-3f);
+  s.cosBound = std::cos(bound);
+  s.sinBound = std::sin(bound);
+  return s;
+}
+
+std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
+                                       const std::vector<float>& angularRadii, const OcclusionOptions& options,
+                                       const DiskRegions* regions) {
+  const bool sides = unionSides(options);
+  std::vector<float> visibility(disks.size(), 1.0f);
+  tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
+    const glm::vec3 p = disks.position[r], normal = disks.normal[r];
+    const ConeSamples s = makeConeSamples(axes[r], coneQueryRadius(angularRadii[r]));
+    SampleGroups g{1, kConeSamples, s.x, s.y, s.z, s.yb, s.sb, &axes[r], &s.cosBound, &s.sinBound};
+    float front[kConeSamples] = {}, back[kConeSamples] = {};
+    const Frame identity;
+    Counters count;
+    Raster raster{g, identity, front, back, sides, count};
+    forEachOccluder(disks, tree, r, options, nullptr, nullptr,
+                    [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+      addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
+    });
+    visibility[r] = 1.0f - union_kernel::occludedFraction(front, back, kConeSamples, sides);
+  });
+  return visibility;
+}
+
+}  // namespace envlight::detail

@@ -1,0 +1,213 @@
+// The union kernel (occlusion.h's CoverageKernel::Union; sub_directions.h, union_kernel.h)
+// against closed forms: the conserving cap profile of union_coverage.glsl, one occluder,
+// a closed sphere, and the cases it exists for -- occluders of different surfaces inside
+// one cell (a sphere hidden behind a nearer sphere, a sphere in front of a ceiling), which
+// a per-cell sum counts twice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <glm/geometric.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/occlusion/disk_regions.h"
+#include "envlight/occlusion/disk_tree.h"
+#include "envlight/occlusion/kernel.h"
+#include "envlight/occlusion/occlusion.h"
+#include "envlight/occlusion/scenes.h"
+#include "envlight/occlusion/sub_directions.h"
+#include "union_kernel.h"
+
+namespace envlight {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(UnionKernel, SubDirectionsTileTheHemisphere) {
+  for (int n : {4, 9, 16, 36, 64}) {
+    const SubDirections s = makeSubDirections(makeHemisphereDirections(n));
+    ASSERT_EQ(s.x.size(), std::size_t(n * s.perCell));
+    // Each has the projected solid angle pi / count: their cosines times solid angles sum to pi.
+    double projected = 0.0;
+    for (std::size_t j = 0; j < s.x.size(); ++j) projected += 2.0 * kPi * s.yb[j] * s.z[j];
+    EXPECT_NEAR(projected, kPi, 1e-4) << n;
+    EXPECT_GE(int(s.x.size()), 196) << n;  // about 256 for any cell count
+  }
+}
+
+// Sum over a fine sphere sampling of capSubCoverage times the sample's solid angle: the
+// profile integrates to the occluder's solid angle exactly (2 pi dx per unit of x).
+double integratedCoverage(double ya, double yb) {
+  const float sa = union_kernel::capSine(float(2.0 * kPi * ya)), sb = std::sqrt(float(yb * (2.0 - yb)));
+  const int steps = 200000;
+  double sum = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    const double x = -1.0 + 2.0 * (i + 0.5) / steps;  // cos of the angle to the cap's centre
+    sum += union_kernel::capSubCoverage(float(x), float(ya), sa, float(yb), sb) * (2.0 * kPi * 2.0 / steps);
+  }
+  return sum;
+}
+
+TEST(UnionKernel, CapProfileConservesTheSolidAngle) {
+  // Occluders far smaller, comparable and far larger than a sub-direction; up to a hemisphere.
+  for (double yb : {1e-3, 1e-2}) {
+    for (double ya : {1e-5, 3e-4, 1e-3, 5e-3, 2e-2, 0.1, 0.5, 1.0}) {
+      EXPECT_NEAR(integratedCoverage(ya, yb) / (2.0 * kPi * ya), 1.0, 2e-3) << "ya " << ya << " yb " << yb;
+    }
+  }
+}
+
+TEST(UnionKernel, CapProfileFollowsTheExactLens) {
+  // Against the exact intersection of two caps (kernel.h's capIntersection, the reference
+  // the profile replaces): zero where the caps part, the same integral over the sphere,
+  // and pointwise a trapezoid for the lens's curve -- off by up to half the plateau where
+  // the caps are of equal size (the lens's plateau is a point there), less elsewhere.
+  const float b = 0.08f, yb = 1.0f - std::cos(b), sb = std::sin(b);
+  const float omegaB = float(2.0 * kPi) * yb;
+  for (float a : {0.02f, 0.08f, 0.3f}) {
+    const float ya = 1.0f - std::cos(a), sa = std::sin(a);
+    double exactIntegral = 0.0, fastIntegral = 0.0, worst = 0.0;
+    const float step = 1e-4f;
+    for (float g = 0.5f * step; g < a + b + 0.05f; g += step) {
+      const float exact = kernel::capIntersection(a, b, g) / omegaB;
+      const float fast = union_kernel::capSubCoverage(std::cos(g), ya, sa, yb, sb);
+      if (g >= a + b) {
+        EXPECT_EQ(fast, 0.0f) << a << " " << g;
+      }
+      exactIntegral += exact * 2.0 * kPi * std::sin(g) * step;
+      fastIntegral += fast * 2.0 * kPi * std::sin(g) * step;
+      worst = std::max(worst, double(std::abs(fast - exact)));
+    }
+    EXPECT_NEAR(fastIntegral / exactIntegral, 1.0, 0.01) << "a " << a;
+    EXPECT_LT(worst, a == b ? 0.51 : 0.3) << "a " << a;
+  }
+}
+
+// A receiver at the origin facing +Y (a tiny disk) below `occluders`.
+struct Scene {
+  DiskSet disks;
+  DiskTree tree;
+  DiskRegions regions;
+};
+
+Scene receiverUnder(const Mesh& occluders) {
+  Scene s;
+  Mesh m = occluders;
+  // The receiver: a tiny triangle at the origin, facing +Y, its own disks' region.
+  const std::uint32_t base = std::uint32_t(m.positions.size());
+  m.positions.insert(m.positions.end(), {{0, 0, 0}, {1e-4f, 0, 0}, {0, 0, -1e-4f}});
+  m.triangles.push_back({base, base + 1, base + 2});
+  std::size_t count = 0;
+  const auto weld = weldByPosition(m.positions, &count);
+  s.disks = buildDisks(m.positions, m.triangles, weld, count);
+  s.regions = buildDiskRegions(m.triangles, weld, count);
+  s.tree = buildDiskTree(s.disks, TreeKind::Spatial);
+  return s;
+}
+
+std::size_t receiverIndex(const Scene& s) {
+  for (std::size_t i = 0; i < s.disks.size(); ++i)
+    if (glm::length(s.disks.position[i]) == 0.0f) return i;
+  ADD_FAILURE() << "no receiver";
+  return 0;
+}
+
+float ao(const Scene& s, CoverageKernel kernel, CombineMode combine = CombineMode::Sides, bool nearField = true) {
+  OcclusionOptions o;
+  o.kernel = kernel;
+  o.combine = combine;
+  o.lod = 0.0f;  // every disk: the kernel alone
+  o.exactNearField = nearField;
+  return computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o, &s.regions).ao[receiverIndex(s)];
+}
+
+Mesh sphereAt(float radius, glm::vec3 centre, int levels = 3) {
+  Mesh m = makeIcosphere(levels, radius);
+  for (glm::vec3& p : m.positions) p += centre;
+  return m;
+}
+
+// AO of a sphere of radius R centred d above the receiver: 1 - (R / d)^2.
+float sphereAo(float radius, float d) { return 1.0f - (radius / d) * (radius / d); }
+
+TEST(UnionKernel, ClosedSphereIsCountedOnce) {
+  for (float d : {1.5f, 2.5f, 6.0f}) {
+    const Scene s = receiverUnder(sphereAt(1.0f, {0, d, 0}));
+    EXPECT_NEAR(ao(s, CoverageKernel::Union), sphereAo(1.0f, d), 0.015f) << d;
+    EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::Sides, false), sphereAo(1.0f, d), 0.015f) << d;
+  }
+}
+
+TEST(UnionKernel, SphereHiddenBehindANearerSphereAddsNothing) {
+  // A sphere of radius 0.5 at height 2 (a cap of 14.5 degrees) hides a sphere of radius
+  // 0.6 at height 5 (6.9 degrees) entirely, both inside the zenith cell: the AO is the
+  // near sphere's alone, 1 - (0.5 / 2)^2. A per-cell sum (the sub-cell kernel) adds the
+  // hidden one's cap, (0.6 / 5)^2 = 0.0144, again.
+  Mesh both = sphereAt(0.5f, {0, 2, 0});
+  appendMesh(both, sphereAt(0.6f, {0, 0, 0}), {0, 5, 0});
+  const Scene s = receiverUnder(both);
+  const float expected = sphereAo(0.5f, 2.0f);
+  const float unionAo = ao(s, CoverageKernel::Union), subCells = ao(s, CoverageKernel::SubCells);
+  EXPECT_NEAR(unionAo, expected, 0.004f);
+  EXPECT_NEAR(subCells, expected - 0.0144f, 0.004f);
+}
+
+TEST(UnionKernel, SphereInFrontOfACeilingAddsNothing) {
+  // A square ceiling of half-side 2 at height 1.5 (facing down), and a sphere inside its
+  // silhouette between it and the receiver: the AO is the ceiling's form factor alone,
+  // 1 - 4 F_corner with F_corner the point-to-rectangle form factor of a 2 x 2 corner.
+  Mesh scene = makePlane(24, 4.0f);
+  for (glm::uvec3& t : scene.triangles) std::swap(t.y, t.z);  // face the receiver
+  for (glm::vec3& p : scene.positions) p.y += 1.5f;
+  appendMesh(scene, sphereAt(0.4f, {0, 0, 0}), {0.3f, 0.8f, 0.2f});
+  const Scene s = receiverUnder(scene);
+  const double a = 2.0, h = 1.5, q = std::sqrt(a * a + h * h);
+  const double corner = (1.0 / (2.0 * kPi)) * 2.0 * (a / q) * std::atan(a / q);
+  const float expected = float(1.0 - 4.0 * corner);
+  EXPECT_NEAR(ao(s, CoverageKernel::Union), expected, 0.015f);
+  EXPECT_LT(ao(s, CoverageKernel::SubCells), expected - 0.02f);
+}
+
+TEST(UnionKernel, OneDiskIsExactWhicheverWayItFaces) {
+  // A disk of radius r at height h: AO = h^2 / (h^2 + r^2) (here 0.5), from below and above.
+  for (float facing : {-1.0f, 1.0f}) {
+    Scene s;
+    s.disks.position = {{0, 0, 0}, {0, 1, 0}};
+    s.disks.normal = {{0, 1, 0}, {0, facing, 0}};
+    s.disks.area = {1e-6f, float(kPi)};
+    s.tree = buildDiskTree(s.disks, TreeKind::Spatial);
+    OcclusionOptions o;
+    o.lod = 0.0f;
+    EXPECT_NEAR(computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o).ao[0], 0.5f, 0.02f) << facing;
+  }
+}
+
+TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
+  const Mesh plane = makePlane(20, 2.0f), sphere = makeIcosphere(3, 1.0f);
+  for (const Mesh* m : {&plane, &sphere}) {
+    std::size_t count = 0;
+    const auto weld = weldByPosition(m->positions, &count);
+    const DiskSet disks = buildDisks(m->positions, m->triangles, weld, count);
+    const DiskRegions regions = buildDiskRegions(m->triangles, weld, count);
+    const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
+    OcclusionOptions o;
+    o.exactNearField = true;
+    const OcclusionResult r = computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
+    float worst = 1.0f;
+    for (float v : r.ao) worst = std::min(worst, v);
+    EXPECT_GT(worst, 0.995f) << (m == &plane ? "plane" : "sphere");
+  }
+}
+
+TEST(UnionKernel, OtherCombinesAreUsageErrors) {
+  const Scene s = receiverUnder(sphereAt(1.0f, {0, 2, 0}));
+  EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::SumClamp), sphereAo(1.0f, 2.0f), 0.1f);
+  EXPECT_THROW(ao(s, CoverageKernel::Union, CombineMode::Multiplicative), Error);
+  EXPECT_EQ(parseCoverageKernel("union"), CoverageKernel::Union);
+  EXPECT_EQ(coverageKernelName(CoverageKernel::Union), "union");
+}
+
+}  // namespace
+}  // namespace envlight
