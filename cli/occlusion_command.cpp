@@ -30,12 +30,12 @@ struct OcclusionOptionsCli {
   int frame = 0, dirs = 16, rays = 64, order = 4;
   std::string tree = "auto", combine = combineModeName(OcclusionOptions{}.combine), backend = "cpu", mode = "aniso";
   float lod = OcclusionOptions{}.lod, albedo = 0.8f;
-  std::string kernel = coverageKernelName(OcclusionOptions{}.kernel);  // --kernel
+  std::string kernel = coverageKernelName(MeshShadingOptions{}.occlusion.kernel);  // --kernel
   std::string solidAngle = solidAngleModelName(OcclusionOptions{}.solidAngle);  // --solid-angle
   std::string quality;                  // --quality: auto lod and dirs within this AO error
   // --near-field: off | exact (near_field.h; cpu and gpu)
   std::string nearField = MeshShadingOptions{}.occlusion.exactNearField ? "exact" : "off";
-  float nearRadii = OcclusionOptions{}.nearFieldRadii;
+  float nearRadii = MeshShadingOptions{}.occlusion.nearFieldRadii;
   bool lodOrDirsGiven = false;
 };
 
@@ -237,7 +237,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
   cmd->add_option("--combine", o->combine, "Occluder combination: sides (sum per side, facing and facing away, the larger), sum, multiply, exp, "
                   "bunnell (two passes, Bunnell 2005)")->capture_default_str();
-  cmd->add_option("--kernel", o->kernel, "Cell coverage: subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
+  cmd->add_option("--kernel", o->kernel, "Cell coverage: union (sub-directions that saturate; CPU, the GPU runs subcells), subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
   cmd->add_option("--solid-angle", o->solidAngle,
                   "An occluding disk's solid angle: disk (derived, kernel.h) or bunnell (Bunnell 2005's form factor)")
       ->capture_default_str();

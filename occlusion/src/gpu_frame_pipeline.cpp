@@ -115,7 +115,7 @@ struct GpuFramePipeline::State {
 GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting) {
   GpuFrameOptions g;
   g.directions = shading.directions;
-  g.occlusion = shading.occlusion;
+  g.occlusion = gpuOcclusionOptions(shading.occlusion);
   g.tree = shading.tree;
   g.mode = shading.mode;
   g.albedo = shading.albedo;

@@ -107,6 +107,10 @@ inline unsigned combineCode(CombineMode m) {
 // the second half of the visibility and light-visibility buffers.
 inline std::size_t accumulatorSets(CombineMode m) { return m == CombineMode::Sides ? 2 : 1; }
 inline unsigned kernelCode(CoverageKernel k) {
+  if (k == CoverageKernel::Union) {
+    throwUsageError("--kernel", "the union kernel runs on the CPU only (not yet on the GPU): the GPU pass runs "
+                                "subcells, cap or adaptive (gpuOcclusionOptions)");
+  }
   return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
 }
 

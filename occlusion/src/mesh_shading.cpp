@@ -49,12 +49,16 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   // The exact near field's mesh pieces (near_field.h; the GPU pass measures them too).
   DiskRegions regions;
   if (options.occlusion.exactNearField) regions = buildDiskRegions(mesh.triangles, r.disks.diskOfVertex, r.disks.size());
+  // The GPU pass has no union kernel yet: the Gpu backend runs the sub-cell kernel, its
+  // light queries too, so that both halves of its shading agree.
+  const OcclusionOptions occlusion =
+      options.backend == OcclusionBackend::Gpu ? gpuOcclusionOptions(options.occlusion) : options.occlusion;
   if (options.backend == OcclusionBackend::Gpu) {
     GpuOcclusion pass;
-    r.occlusion = pass.compute(r.disks, tree, r.dirs, options.occlusion, &regions);
+    r.occlusion = pass.compute(r.disks, tree, r.dirs, occlusion, &regions);
     r.gpuMs = pass.lastGpuMilliseconds();
   } else {
-    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, options.occlusion, &regions);
+    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, occlusion, &regions);
   }
   if (!lighting) return;
   for (const sh::Light& l : lighting->lights) {
@@ -65,7 +69,7 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
       axes[i] = glm::vec3(cap.axis);
       radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
     }
-    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, options.occlusion, &regions));
+    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, occlusion, &regions));
   }
 }
 
