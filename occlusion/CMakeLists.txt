@@ -8,6 +8,7 @@ add_library(envlight_occlusion STATIC
   src/disk_regions.cpp
   src/disk_tree.cpp
   src/gpu_occlusion.cpp
+  src/gpu_occlusion_pass.cpp
   src/occlusion.cpp
   src/disks.cpp
   src/ray_reference.cpp
@@ -41,4 +42,5 @@ envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/cull.comp.glsl
   shaders/shade.comp.glsl
   shaders/scatter.comp.glsl
-  shaders/light_cap.glsl)
+  shaders/light_cap.glsl
+  shaders/kernel.glsl)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -114,44 +116,6 @@ inline unsigned kernelCode(CoverageKernel k) {
   return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
 }
 
-// node_ao.comp.glsl over the tree, deepest level first (children before parents), with
-// Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound by the caller.
-inline void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
-  glUseProgram(program);
-  const GLint first = glGetUniformLocation(program, "levelFirst"), count = glGetUniformLocation(program, "levelCount");
-  for (std::size_t l = levels.levels(); l-- > 0;) {
-    const std::uint32_t begin = levels.offset[l], n = levels.offset[l + 1] - begin;
-    glUniform1ui(first, begin);
-    glUniform1ui(count, n);
-    glDispatchCompute((n + 63) / 64, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  }
-}
-
-// Runs the occlusion pass to the end: clears the receivers' cursors (binding 17, GpuCursor) and the
-// stats' `unfinished` count (its second uint), calls `dispatch` (bound and ready), and
-// dispatches again while any receiver stopped at its budget. Each round advances every
-// unfinished receiver by at least one node or one triangle of an exact near-field piece,
-// so there are at most `steps` rounds (the tree's nodes plus the pieces' triangles, each
-// piece measured at most once per receiver); one for most scenes, each a 4-byte read-back.
-template <typename Dispatch>
-void dispatchUntilDone(GLuint program, GLuint cursor, GLuint stats, std::size_t steps, Dispatch&& dispatch,
-                       unsigned workBudget = kOcclusionWorkBudget) {
-  const GLuint zero = 0;
-  glClearNamedBufferData(cursor, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glProgramUniform1ui(program, glGetUniformLocation(program, "workBudget"), GLuint(std::max(workBudget, 1u)));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor);
-  for (std::size_t round = 0;; ++round) {
-    glClearNamedBufferSubData(stats, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    dispatch();
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint unfinished = 0;
-    glGetNamedBufferSubData(stats, sizeof(GLuint), sizeof(GLuint), &unfinished);
-    if (unfinished == 0) return;
-    if (round > steps) throwRuntimeError("OpenGL", "the occlusion traversal made no progress");
-  }
-}
-
 // (Re)specifies a buffer with `data` (at least one element: GL wants a size > 0).
 template <typename T>
 void upload(GLuint buffer, const std::vector<T>& data, GLenum usage = GL_DYNAMIC_DRAW) {
@@ -165,16 +129,32 @@ void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) 
   glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr, usage);
 }
 
-// GLSL has no #include: the shaders that share light_cap.glsl name it on a line of their
-// own, replaced here by its text; #line keeps the driver's line numbers those of the file.
-inline std::string withIncludes(std::string_view code) {
-  std::string s(code);
-  const std::string directive = "#include \"light_cap.glsl\"";
-  const std::size_t at = s.find(directive);
-  if (at == std::string::npos) return s;
-  const auto line = std::count(s.begin(), s.begin() + std::ptrdiff_t(at), '\n') + 1;
-  s.replace(at, directive.size(), std::string(shaders::light_cap) + "\n#line " + std::to_string(line + 1));
-  return s;
+// GLSL has no #include: a shader names a shared file (light_cap.glsl, kernel.glsl) on a
+// line of its own, replaced here by the file's text; each included text counts its lines
+// as source string 1, 2, ... and the file's own lines go on as source 0, so the driver's
+// messages name the right line. `extra`: further files a caller can include (a test's).
+inline std::string withIncludes(std::string_view code,
+                                std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
+  std::vector<std::pair<std::string_view, std::string_view>> files = {{"light_cap.glsl", shaders::light_cap},
+                                                                      {"kernel.glsl", shaders::kernel}};
+  files.insert(files.end(), extra.begin(), extra.end());
+  std::string out;
+  std::size_t line = 1;
+  for (std::size_t begin = 0; begin < code.size(); ++line) {
+    const std::size_t end = std::min(code.find('\n', begin), code.size());
+    const std::string_view text = code.substr(begin, end - begin);
+    begin = end + 1;
+    const auto file = std::find_if(files.begin(), files.end(), [&](const auto& f) {
+      return text == "#include \"" + std::string(f.first) + "\"";
+    });
+    if (file == files.end()) {
+      out.append(text).append("\n");
+      continue;
+    }
+    out += "#line 1 " + std::to_string(file - files.begin() + 1) + "\n";
+    out.append(file->second).append("\n#line " + std::to_string(line + 1) + " 0\n");
+  }
+  return out;
 }
 
 // The std430 layout of light_cap.glsl's Light (80 bytes).
