@@ -237,7 +237,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
   cmd->add_option("--combine", o->combine, "Occluder combination: sides (sum per side, facing and facing away, the larger), sum, multiply, exp, "
                   "bunnell (two passes, Bunnell 2005)")->capture_default_str();
-  cmd->add_option("--kernel", o->kernel, "Cell coverage: union (sub-directions that saturate; CPU, the GPU runs subcells), subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
+  cmd->add_option("--kernel", o->kernel, "Cell coverage: union (sub-directions that saturate), subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
   cmd->add_option("--solid-angle", o->solidAngle,
                   "An occluding disk's solid angle: disk (derived, kernel.h) or bunnell (Bunnell 2005's form factor)")
       ->capture_default_str();

@@ -32,6 +32,8 @@ target_link_libraries(envlight_occlusion
   PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
+  shaders/occlusion_union.comp.glsl
+  shaders/union_coverage.glsl
   shaders/deform.comp.glsl
   shaders/skin.comp.glsl
   shaders/disks.comp.glsl

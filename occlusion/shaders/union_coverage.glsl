@@ -32,3 +32,14 @@ ENVLIGHT_FN float capSine(float omega) {
   float s2 = clamp(omega / 12.566370614359172f, 0.0f, 1.0f);
   return 2.0f * sqrt(s2 * (1.0f - s2));
 }
+
+// The coverage of a sub-direction by a near-field quad (a spherical polygon through its
+// four edge planes), from the least of the sub-direction's signed distances to those
+// planes (dot products with their unit inward normals, ~ the angle inside the edge). A
+// point test, softened over kQuadEdgeWidth so that the CPU and the GPU, whose dot
+// products round differently, never disagree by a whole sub-direction on an edge; the
+// width (0.06 degrees) is far below a sub-direction's (about 4 degrees at 16 cells).
+const float kQuadEdgeWidth = 1e-3f;
+ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
+  return clamp(0.5f + minEdgeDistance / kQuadEdgeWidth, 0.0f, 1.0f);
+}

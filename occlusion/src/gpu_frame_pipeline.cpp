@@ -232,7 +232,7 @@ void GpuFramePipeline::State::uploadLighting(const sh::LightingModel* lighting, 
   upload(lightBuffer, lights.empty() ? std::vector<gpu::GpuLight>(1) : lights, GL_STATIC_DRAW);
   if (resized) {
     const float one = 1.0f;
-    gpu::allocate<float>(lightVisibility, disks * lights.size() * gpu::accumulatorSets(options.occlusion.combine));
+    gpu::allocate<float>(lightVisibility, disks * lights.size() * gpu::lightFloats(options.occlusion));
     glClearNamedBufferData(lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
     occlusion->setLightCount(lights.size());
     setUint(shade, "lightCount", lights.size());
@@ -272,7 +272,7 @@ void GpuFramePipeline::State::uploadLighting(const sh::LightingModel* lighting, 
 GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting) {
   GpuFrameOptions g;
   g.directions = shading.directions;
-  g.occlusion = gpuOcclusionOptions(shading.occlusion);
+  g.occlusion = shading.occlusion;
   g.tree = shading.tree;
   g.mode = shading.mode;
   g.albedo = shading.albedo;

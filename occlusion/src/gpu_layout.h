@@ -23,6 +23,7 @@
 #include "envlight/occlusion/gpu_frame_pipeline.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/sub_cells.h"
+#include "envlight/occlusion/sub_directions.h"
 #include "envlight_occlusion_embedded.h"
 
 namespace envlight::gpu {
@@ -68,6 +69,20 @@ inline CellTables packCells(const HemisphereDirections& dirs) {
   return t;
 }
 
+// The union kernel's tables in the same bindings (occlusion_union.comp.glsl): per
+// sub-direction xyz and yb, its sb; per cell its centre and cos / sin of its bound.
+inline CellTables packSubDirections(const HemisphereDirections& dirs) {
+  const SubDirections s = makeSubDirections(dirs);
+  CellTables t;
+  for (std::size_t q = 0; q < s.x.size(); ++q) t.subCells.push_back(glm::vec4(s.x[q], s.y[q], s.z[q], s.yb[q]));
+  t.subOmega = s.sb;
+  for (std::size_t k = 0; k < std::size_t(dirs.count); ++k) {
+    t.cellBound.push_back(glm::vec4(s.cellDir[k], 0.0f));
+    t.cellCaps.push_back(glm::vec4(0.0f, 0.0f, s.cosBound[k], s.sinBound[k]));
+  }
+  return t;
+}
+
 // occlusion.comp.glsl's Cursor (32 bytes): where a receiver's traversal resumes, and
 // inside an exact near-field piece its partial sums. Zero: not begun.
 struct GpuCursor {
@@ -108,11 +123,21 @@ inline unsigned combineCode(CombineMode m) {
 // The sides combine keeps a second set of accumulators (the occluders facing away) in
 // the second half of the visibility and light-visibility buffers.
 inline std::size_t accumulatorSets(CombineMode m) { return m == CombineMode::Sides ? 2 : 1; }
+// The union kernel (occlusion_union.comp.glsl) keeps, after the results, one accumulator
+// per sub-direction (a light: per cone sample) for each side.
+inline constexpr std::size_t kConeSamples = 16;  // union_occlusion.h's, the shader's
+// Floats per receiver in the visibility buffer (its cells) and per receiver and light in
+// the light-visibility buffer.
+inline std::size_t cellFloats(const OcclusionOptions& o, const HemisphereDirections& dirs) {
+  if (o.kernel != CoverageKernel::Union) return std::size_t(dirs.count) * accumulatorSets(o.combine);
+  const std::size_t q = std::size_t(subDirectionsPerSide(dirs.side));
+  return std::size_t(dirs.count) * (1 + 2 * q * q);
+}
+inline std::size_t lightFloats(const OcclusionOptions& o) {
+  return o.kernel == CoverageKernel::Union ? 1 + 2 * kConeSamples : accumulatorSets(o.combine);
+}
 inline unsigned kernelCode(CoverageKernel k) {
-  if (k == CoverageKernel::Union) {
-    throwUsageError("--kernel", "the union kernel runs on the CPU only (not yet on the GPU): the GPU pass runs "
-                                "subcells, cap or adaptive (gpuOcclusionOptions)");
-  }
+  if (k == CoverageKernel::Union) return 3u;  // its own program, occlusion_union.comp.glsl
   return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
 }
 
@@ -136,7 +161,8 @@ void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) 
 inline std::string withIncludes(std::string_view code,
                                 std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
   std::vector<std::pair<std::string_view, std::string_view>> files = {{"light_cap.glsl", shaders::light_cap},
-                                                                      {"kernel.glsl", shaders::kernel}};
+                                                                      {"kernel.glsl", shaders::kernel},
+                                                                      {"union_coverage.glsl", shaders::union_coverage}};
   files.insert(files.end(), extra.begin(), extra.end());
   std::string out;
   std::size_t line = 1;

@@ -47,6 +47,9 @@ void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
 
 OcclusionPass::OcclusionPass() {
   program_ = gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_comp), "occlusion.comp.glsl"}});
+  unionProgram_ =
+      gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_union_comp), "occlusion_union.comp.glsl"}});
+  active_ = program_;
   nodeAoProgram_ = gl::linkProgram({{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
   // The list's header with no receivers: group counts 0, 1, 1, count 0.
   upload(emptyList_, std::vector<std::uint32_t>{0u, 1u, 1u, 0u}, GL_STATIC_DRAW);
@@ -61,13 +64,19 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   disks_ = disks;
   combine_ = options.combine;
   workBudget_ = workBudget;
-  const CellTables cells = packCells(dirs);
+  const bool unionKernel = options.kernel == CoverageKernel::Union;
+  if (unionKernel && options.combine != CombineMode::Sides && options.combine != CombineMode::SumClamp) {
+    throwUsageError("--combine", "the union kernel combines per sub-direction: sides or sum (not " +
+                                     combineModeName(options.combine) + ")");
+  }
+  active_ = unionKernel ? GLuint(unionProgram_) : GLuint(program_);
+  const CellTables cells = unionKernel ? packSubDirections(dirs) : packCells(dirs);
   upload(subCells_, cells.subCells, GL_STATIC_DRAW);
   upload(subOmega_, cells.subOmega, GL_STATIC_DRAW);
   upload(cellBound_, cells.cellBound, GL_STATIC_DRAW);
   upload(cellCaps_, cells.cellCaps, GL_STATIC_DRAW);
   const float one = 1.0f;
-  allocate<float>(visibility_, disks * n * accumulatorSets(options.combine));
+  allocate<float>(visibility_, disks * cellFloats(options, dirs));
   glClearNamedBufferData(visibility_, GL_R32F, GL_RED, GL_FLOAT, &one);
   allocate<float>(ao_, disks);
   glClearNamedBufferData(ao_, GL_R32F, GL_RED, GL_FLOAT, &one);
@@ -80,27 +89,28 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   upload(levelNodes_, levels_.node, GL_STATIC_DRAW);
   allocate<float>(nodeAo_, tree.nodeCount());
 
-  setUint(program_, "receiverCount", disks);
-  setUint(program_, "nodeCount", tree.nodeCount());
-  setUint(program_, "cellCount", n);
-  setFloat(program_, "lod", options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
-  setFloat(program_, "minCoherence", options.minCoherence);
-  setUint(program_, "combineMode", combineCode(options.combine));
-  setUint(program_, "coverageKernel", kernelCode(options.kernel));
-  setInt(program_, "exactNearField", options.exactNearField ? 1 : 0);
-  setInt(program_, "bunnellSolidAngle", options.solidAngle == SolidAngleModel::Bunnell ? 1 : 0);
-  setFloat(program_, "nearFieldRadii", options.nearFieldRadii);
-  setInt(program_, "weightByAo", 0);
-  setInt(program_, "lightsOnly", 0);
+  setUint(active_, "receiverCount", disks);
+  setUint(active_, "nodeCount", tree.nodeCount());
+  setUint(active_, "cellCount", n);
+  setUint(active_, "perCell", std::size_t(subDirectionsPerSide(dirs.side) * subDirectionsPerSide(dirs.side)));
+  setFloat(active_, "lod", options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
+  setFloat(active_, "minCoherence", options.minCoherence);
+  setUint(active_, "combineMode", combineCode(options.combine));
+  setUint(active_, "coverageKernel", kernelCode(options.kernel));
+  setInt(active_, "exactNearField", options.exactNearField ? 1 : 0);
+  setInt(active_, "bunnellSolidAngle", options.solidAngle == SolidAngleModel::Bunnell ? 1 : 0);
+  setFloat(active_, "nearFieldRadii", options.nearFieldRadii);
+  setInt(active_, "weightByAo", 0);
+  setInt(active_, "lightsOnly", 0);
   setLightCount(lightCount);
-  setUint(program_, "workBudget", std::max(workBudget, 1u));
+  setUint(active_, "workBudget", std::max(workBudget, 1u));
 }
 
-void OcclusionPass::setLightCount(std::size_t lightCount) { setUint(program_, "lightCount", lightCount); }
+void OcclusionPass::setLightCount(std::size_t lightCount) { setUint(active_, "lightCount", lightCount); }
 
 void OcclusionPass::dispatchReceivers(bool useList, std::size_t receivers) {
-  setInt(program_, "useReceiverList", useList ? 1 : 0);
-  glUseProgram(program_);
+  setInt(active_, "useReceiverList", useList ? 1 : 0);
+  glUseProgram(active_);
   if (useList) {
     glDispatchComputeIndirect(0);  // the list bound as GL_DISPATCH_INDIRECT_BUFFER by run
   } else {
@@ -153,28 +163,28 @@ void OcclusionPass::run(const OcclusionInputs& in, bool useList) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, levelNodes_);
     dispatchNodeAo(nodeAoProgram_, levels_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, subCells_);
-    setInt(program_, "weightByAo", 1);
+    setInt(active_, "weightByAo", 1);
     runToEnd(useList, disks_);
-    setInt(program_, "weightByAo", 0);
+    setInt(active_, "weightByAo", 0);
   } else {
     runToEnd(useList, disks_);
   }
   if (useList) glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
-  glUseProgram(program_);
+  glUseProgram(active_);
 }
 
 void OcclusionPass::runLights(const OcclusionInputs& in, bool useList, glm::uvec2 lights) {
   if ((lights.x | lights.y) == 0u) return;
   bind(in, useList);
   // The lights are never weighted by AO: one pass gives what Bunnell's two leave.
-  setInt(program_, "lightsOnly", 1);
-  glProgramUniform2ui(program_, glGetUniformLocation(program_, "lightQuery"), lights.x, lights.y);
+  setInt(active_, "lightsOnly", 1);
+  glProgramUniform2ui(active_, glGetUniformLocation(active_, "lightQuery"), lights.x, lights.y);
   lightsOnly_ = true;
   runToEnd(useList, disks_);
   lightsOnly_ = false;
-  setInt(program_, "lightsOnly", 0);
+  setInt(active_, "lightsOnly", 0);
   if (useList) glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
-  glUseProgram(program_);
+  glUseProgram(active_);
 }
 
 std::uint64_t OcclusionPass::nodesVisited() const { return gl::readBuffer<std::uint32_t>(stats_, 1)[0]; }

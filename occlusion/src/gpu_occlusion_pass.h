@@ -79,6 +79,8 @@ class OcclusionPass {
   void runToEnd(bool useList, std::size_t receivers);
 
   gl::Program program_, nodeAoProgram_;
+  gl::Program unionProgram_;  // occlusion_union.comp.glsl, for CoverageKernel::Union
+  GLuint active_ = 0;         // the program configure chose
   gl::Buffer subCells_, subOmega_, cellBound_, cellCaps_, visibility_, ao_, stats_, cursor_;
   gl::Buffer regions_;      // the exact near field's pieces (gpu_layout.h's packRegions)
   gl::Buffer levelNodes_, nodeAo_;  // Bunnell's second pass: the tree by level, each node's AO

@@ -49,10 +49,7 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   // The exact near field's mesh pieces (near_field.h; the GPU pass measures them too).
   DiskRegions regions;
   if (options.occlusion.exactNearField) regions = buildDiskRegions(mesh.triangles, r.disks.diskOfVertex, r.disks.size());
-  // The GPU pass has no union kernel yet: the Gpu backend runs the sub-cell kernel, its
-  // light queries too, so that both halves of its shading agree.
-  const OcclusionOptions occlusion =
-      options.backend == OcclusionBackend::Gpu ? gpuOcclusionOptions(options.occlusion) : options.occlusion;
+  const OcclusionOptions& occlusion = options.occlusion;
   if (options.backend == OcclusionBackend::Gpu) {
     GpuOcclusion pass;
     r.occlusion = pass.compute(r.disks, tree, r.dirs, occlusion, &regions);

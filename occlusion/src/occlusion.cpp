@@ -230,14 +230,6 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
   return result;
 }
 
-OcclusionOptions gpuOcclusionOptions(OcclusionOptions options) {
-  if (options.kernel == CoverageKernel::Union) {
-    options.kernel = CoverageKernel::SubCells;
-    options.nearFieldRadii = OcclusionOptions{}.nearFieldRadii;
-  }
-  return options;
-}
-
 float coneQueryRadius(float angularRadius) { return std::max(angularRadius, 0.25f * kernel::kPi / 180.0f); }
 
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,

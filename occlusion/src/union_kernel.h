@@ -11,7 +11,7 @@
 //     when its centre lies inside the quad's spherical polygon (four edge planes through
 //     the receiver). Overlapping pieces of different surfaces saturate instead of adding.
 // Loops over sub-directions are branch-free over structure-of-arrays data, so the
-// compiler vectorises them.
+// compiler vectorises them. occlusion/shaders/occlusion_union.comp.glsl is the GPU twin.
 #pragma once
 
 #include <algorithm>
@@ -80,10 +80,11 @@ inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3
   // det(a, b, c) < 0: the receiver is on the side the quad's winding faces (its front).
   q.facing = det < 0.0f;
   const float sign = det < 0.0f ? -1.0f : 1.0f;
-  q.edge[0] = sign * glm::cross(a, b);
-  q.edge[1] = sign * glm::cross(b, c);
-  q.edge[2] = sign * glm::cross(c, d);
-  q.edge[3] = sign * glm::cross(d, a);
+  // Unit normals: quadSubCoverage reads distances to the planes.
+  q.edge[0] = sign * glm::normalize(glm::cross(a, b));
+  q.edge[1] = sign * glm::normalize(glm::cross(b, c));
+  q.edge[2] = sign * glm::normalize(glm::cross(c, d));
+  q.edge[3] = sign * glm::normalize(glm::cross(d, a));
   const vec3 ua = a / la, ub = b / lb, uc = c / lc, ud = d / ld;
   const vec3 sum = ua + ub + uc + ud;
   const float ls = glm::length(sum);
@@ -95,14 +96,14 @@ inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3
   return q;
 }
 
-// acc[j] += weight where sample j lies inside the quad.
+// acc[j] += weight where sample j lies inside the quad (quadSubCoverage's soft edge).
 inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadView& q, float weight) {
   const vec3 e0 = q.edge[0], e1 = q.edge[1], e2 = q.edge[2], e3 = q.edge[3];
   for (int j = 0; j < s.count; ++j) {
     const float x = s.x[j], y = s.y[j], z = s.z[j];
-    const bool inside = (e0.x * x + e0.y * y + e0.z * z >= 0.0f) & (e1.x * x + e1.y * y + e1.z * z >= 0.0f) &
-                        (e2.x * x + e2.y * y + e2.z * z >= 0.0f) & (e3.x * x + e3.y * y + e3.z * z >= 0.0f);
-    acc[j] += inside ? weight : 0.0f;
+    const float d = std::min(std::min(e0.x * x + e0.y * y + e0.z * z, e1.x * x + e1.y * y + e1.z * z),
+                             std::min(e2.x * x + e2.y * y + e2.z * z, e3.x * x + e3.y * y + e3.z * z));
+    acc[j] += weight * quadSubCoverage(d);
   }
 }
 

@@ -21,12 +21,7 @@ enum class OcclusionBackend {
 
 struct MeshShadingOptions {
   int directions = 16;
-  // The union kernel (the mesh is at hand: its regions too, for the near field's pieces):
-  // against Embree it is 2-3x more accurate than the sub-cell kernel on overlapping,
-  // scanned meshes at under half its cost (docs/results.md). Its near field reaches 6
-  // disk radii: 4 misses the spider and the MD2 character (AO p95 0.054 and 0.052).
-  // The Gpu backend runs gpuOcclusionOptions of it.
-  OcclusionOptions occlusion{.kernel = CoverageKernel::Union, .exactNearField = true, .nearFieldRadii = 6.0f};
+  OcclusionOptions occlusion{.exactNearField = true};  // the mesh is at hand: its regions too
   std::string tree = "auto";  // "uv", "spatial" or "auto" (disk_tree.h's chooseTreeKind)
   ShadingMode mode = ShadingMode::Aniso;
   float albedo = 0.8f;

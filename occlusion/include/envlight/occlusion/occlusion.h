@@ -85,9 +85,9 @@ struct OcclusionOptions {
   // at the cells' rims under the product's, it is 2-3x more accurate than Adaptive on
   // the torus, shapes and the bunny at 2-3x the cost, and with lod 0.25 on the measured
   // front of all three (docs/results/report.md); Adaptive and Cap serve the cheap end.
-  // SubCells for bare options, the kernel the GPU pass also runs; MeshShadingOptions (every
-  // command and the viewer) defaults to Union on the CPU (gpuOcclusionOptions).
-  CoverageKernel kernel = CoverageKernel::SubCells;
+  // Union: against Embree it is 2-3x more accurate than the sub-cell kernel on overlapping,
+  // scanned meshes at under half its cost (docs/results.md), CPU and GPU alike.
+  CoverageKernel kernel = CoverageKernel::Union;
   bool bruteForce = false;  // every disk against every receiver, no tree
   // Disk: measured against Bunnell's form factor on the ray reference (README, "Occlusion").
   SolidAngleModel solidAngle = SolidAngleModel::Disk;
@@ -99,7 +99,9 @@ struct OcclusionOptions {
   // GpuFrameOptions: every command and the viewer) turn it on by default.
   // occlusion.comp.glsl follows near_field.h line for line.
   bool exactNearField = false;
-  float nearFieldRadii = 4.0f;
+  // 6 for the union kernel: 4 leaves the spider's and the MD2 character's AO p95 at 0.054
+  // and 0.052 against Embree (docs/results.md); the sub-cell kernel was measured at 4.
+  float nearFieldRadii = 6.0f;
 };
 
 struct OcclusionResult {
@@ -135,11 +137,6 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
 std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
                                   const std::vector<float>& angularRadii, const OcclusionOptions& options,
                                   const DiskRegions* regions = nullptr);
-
-// The options the GPU pass (GpuOcclusion, GpuFramePipeline) runs for `options`: the union
-// kernel is not on the GPU yet, so it runs the sub-cell kernel at its own near-field reach
-// (4 disk radii) in its place; other options pass unchanged.
-OcclusionOptions gpuOcclusionOptions(OcclusionOptions options);
 
 // The cone a light query uses for a cap of `angularRadius`: at least 0.25 degrees (a
 // ray), and its solid angle in the half-angle form that stays accurate for tiny cones
