@@ -24,12 +24,13 @@ add_library(envlight_occlusion STATIC
   src/sub_directions.cpp
   src/union_occlusion.cpp)
 add_library(envlight::occlusion ALIAS envlight_occlusion)
-target_include_directories(envlight_occlusion PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_occlusion PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # union_coverage.glsl is C++ too (union_kernel.h): one source for the CPU and the GPU.
-target_include_directories(envlight_occlusion PRIVATE shaders)
+target_include_directories(envlight_occlusion PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
-  PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)
+  PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
   shaders/occlusion_union.comp.glsl
