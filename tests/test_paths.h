@@ -16,6 +16,10 @@ inline std::string sourcePath(const std::string& relative) {
   return std::string(ENVLIGHT_SOURCE_DIR) + "/" + relative;
 }
 
+// A model of Debian's assimp-testmodels (scripts/install-deps installs it), by its path
+// under /usr/share/assimp/models, e.g. "OBJ/spider.obj".
+inline std::string assimpModel(const std::string& relative) { return "/usr/share/assimp/models/" + relative; }
+
 // A scratch folder unique to the running test, emptied on creation.
 inline std::filesystem::path scratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

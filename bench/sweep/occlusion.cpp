@@ -4,6 +4,7 @@
 // per frame.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "occlusion_scene.h"
@@ -40,6 +41,13 @@ template <class T>
 std::vector<T> withValue(std::vector<T> values, T v) {
   if (std::find(values.begin(), values.end(), v) == values.end()) values.insert(std::upper_bound(values.begin(), values.end(), v), v);
   return values;
+}
+
+// `kernel`, or the sub-cell kernel where `kernel` does not take combine mode `m` (the
+// union kernel combines per sub-direction: sides and sum only).
+CoverageKernel kernelTaking(CoverageKernel kernel, CombineMode m) {
+  if (kernel != CoverageKernel::Union || m == CombineMode::Sides || m == CombineMode::SumClamp) return kernel;
+  return CoverageKernel::SubCells;
 }
 
 // The sweep around the library's defaults (MeshShadingOptions{}, so a changed default is
@@ -98,13 +106,13 @@ std::vector<DiskConfig> diskConfigs(bool quick, bool large, TreeKind primary, bo
     if (m == combine0) continue;
     for (TreeKind t : trees)
       for (int n : axisDirs)
-        for (float lod : lods) cpu(lod, n, t, m, kernel0);
+        for (float lod : lods) cpu(lod, n, t, m, kernelTaking(kernel0, m));
   }
   // The near field the other way, with the default combine and with the product (the
   // combine it was first measured with), along lod.
   for (CombineMode m : withValue<CombineMode>({CombineMode::Multiplicative}, combine0))
     for (int n : axisDirs)
-      for (float lod : lods) cpuNear(lod, n, primary, m, kernel0, !near0);
+      for (float lod : lods) cpuNear(lod, n, primary, m, kernelTaking(kernel0, m), !near0);
   for (int n : quick ? std::vector<int>{dirs0} : withValue<int>({4, 16, 64}, dirs0))
     c.push_back({"disk-brute", 0.0f, n, primary, combine0, kernel0, near0});
   // llvmpipe caps an invocation's loops at 65535 iterations: no GPU below lod 0.1.
@@ -219,6 +227,16 @@ void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs
   };
   for (int frame : {0, 40, 120})
     specs.push_back({"sydney-f" + std::to_string(frame), "sydney", [sydney] { return loadMesh(sydney); }, frame, false});
+  // Scans with thin, overlapping parts, from Debian's assimp-testmodels (scripts/install-deps).
+  const std::pair<const char*, const char*> scans[] = {{"spider", "OBJ/spider.obj"}, {"wuson", "PLY/Wuson.ply"}};
+  for (const auto& [name, path] : scans) {
+    const std::string file = std::string("/usr/share/assimp/models/") + path;
+    if (std::filesystem::exists(file)) {
+      specs.push_back({name, name, [file] { return loadMesh(file); }, 0, false});
+    } else if (settings.wants(name)) {
+      notes.add(std::string(name) + " skipped: " + file + " not found (Debian's assimp-testmodels)");
+    }
+  }
   specs.push_back({"torus-100k", "torus-100k", [] { return benchTorus(100000); }, 0, true});
   auto gpu = std::make_shared<GpuState>();
   gpu->contextOptions = settings.glOptions;

@@ -288,10 +288,14 @@ void main() {
   uint visited = 0u;
   bool suspended = false;
   uint regionNext = 0u;
+  // Every dispatch takes at least one step of the traversal, whatever the budget (the
+  // accumulators' clearing alone can spend a small one), so that each makes progress.
+  bool stepped = false;
   while (true) {
     uint current = nodeCount;
     while (i < nodeCount) {
-      if (++work > workBudget) break;
+      if (++work > workBudget && stepped) break;
+      stepped = true;
       Node node = nodes[i];
       vec3 v = node.positionArea.xyz - p;
       if (dot(v, n) < -node.radius) {

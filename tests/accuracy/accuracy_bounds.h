@@ -26,14 +26,18 @@ struct AccuracyFigure {
 inline constexpr double kMargin = 0.10;       // 10 % of the figure
 inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figures
 
-// Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, sub-cell kernel, sides,
-// exact near field, auto tree): the same figures as the bench's `error` for the default
-// rows of docs/results/results.csv. sydney is meshes/sydney.md2 at frame 0.
+// Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, the union kernel, sides,
+// the near field's mesh pieces within 6 disk radii, auto tree): sydney is
+// meshes/sydney.md2 at frame 0; spider and wuson are Debian's assimp-testmodels
+// (OBJ/spider.obj, PLY/Wuson.ply), scans with thin, overlapping parts. The sub-cell kernel
+// this replaced read 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney).
 inline constexpr AccuracyFigure kFigures[] = {
-    {"torus", 0.00450, 0.01937},   // 1320 receivers
-    {"shapes", 0.01630, 0.04897},  // 1939 receivers
-    {"bunny", 0.00688, 0.02363},   // 1839 receivers
-    {"sydney", 0.03232, 0.09987},  // 342 receivers
+    {"torus", 0.00437, 0.01928},   // 1320 receivers
+    {"shapes", 0.01056, 0.02999},  // 1939 receivers
+    {"bunny", 0.00662, 0.02326},   // 1839 receivers
+    {"sydney", 0.01270, 0.03965},  // 342 receivers
+    {"spider", 0.01518, 0.04626},  // 722 receivers
+    {"wuson", 0.02172, 0.05650},   // 2117 receivers
 };
 
 inline constexpr double boundOf(double measured) {

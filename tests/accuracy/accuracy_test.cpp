@@ -43,6 +43,10 @@ Mesh sceneMesh(const std::string& name, std::vector<glm::vec3>& pose) {
   if (name == "shapes") m = makeShapes();
   if (name == "bunny") m = loadMesh(sourcePath("meshes/bunny.obj"));
   if (name == "sydney") m = loadMesh(sourcePath("meshes/sydney.md2"));
+  // Scans with thin, overlapping parts (the legs, the claws): where summing occluders
+  // per cell over-occluded (docs/design.md, "The union kernel").
+  if (name == "spider") m = loadMesh(assimpModel("OBJ/spider.obj"));
+  if (name == "wuson") m = loadMesh(assimpModel("PLY/Wuson.ply"));
   pose = m.keyframes.empty() ? m.positions : m.keyframes.front();  // sydney: frame 0
   return m;
 }
@@ -80,7 +84,7 @@ TEST_P(AccuracyAgainstEmbree, DefaultTreeAoWithinTheMeasuredBounds) {
   EXPECT_LE(e.p95, boundOf(f.p95Measured)) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree, ::testing::Values("torus", "shapes", "bunny", "sydney"),
+INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree, ::testing::Values("torus", "shapes", "bunny", "sydney", "spider", "wuson"),
                          [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 }  // namespace

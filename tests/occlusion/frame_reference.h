@@ -12,9 +12,17 @@
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/disks.h"
 #include "envlight/occlusion/mesh.h"
+#include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/scenes.h"
 
 namespace envlight::test {
+
+// The kernel a test of combine mode `m` runs: the union kernel (the default) takes the
+// sides and sum combines per sub-direction; the others are the sub-cell kernel's.
+inline CoverageKernel kernelFor(CombineMode m) {
+  return m == CombineMode::Sides || m == CombineMode::SumClamp ? CoverageKernel::Union : CoverageKernel::SubCells;
+}
+
 
 struct CpuFrame {
   std::vector<glm::vec3> positions;

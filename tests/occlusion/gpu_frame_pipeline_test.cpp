@@ -155,6 +155,7 @@ TEST(GpuFramePipeline, OcclusionEqualsTheCpuOnTheStaticScenes) {
     options.occlusion.combine = mesh == &shapes ? CombineMode::SumClamp
                                 : mesh == &bunny ? CombineMode::Sides
                                                  : CombineMode::Multiplicative;
+    options.occlusion.kernel = test::kernelFor(options.occlusion.combine);
     GpuFramePipeline pipeline(*mesh, options);
     expectFrameEqualsCpu(pipeline, *mesh, 0.0, options, true);  // a static pose is the same at every time
   }
@@ -194,6 +195,7 @@ TEST(GpuFramePipeline, ResumingTheTraversalChangesNothing) {
     options.directions = 9;
     options.lighting = &lighting;
     options.occlusion.combine = combine;
+    options.occlusion.kernel = test::kernelFor(combine);
     options.occlusion.exactNearField = nearField;
     GpuFramePipeline whole(scene, options);
     options.occlusionWorkBudget = 40;
@@ -234,6 +236,7 @@ TEST(GpuFramePipeline, ExactNearFieldWithLightsEqualsTheCpu) {
     options.lighting = &lighting;
     options.occlusion.exactNearField = true;
     options.occlusion.combine = combine;
+    options.occlusion.kernel = test::kernelFor(combine);
     GpuFramePipeline pipeline(*mesh, options);
     expectFrameEqualsCpu(pipeline, *mesh, t, options, true);
     const test::CpuFrame cpu = test::cpuFrame(*mesh, t, options.tree);

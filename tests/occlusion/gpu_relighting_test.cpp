@@ -60,6 +60,7 @@ GpuFrameOptions optionsFor(const Case& c, const sh::LightingModel* lighting) {
   GpuFrameOptions options;
   options.directions = 9;
   options.occlusion.combine = c.combine;
+  options.occlusion.kernel = test::kernelFor(c.combine);
   options.lighting = lighting;
   return options;
 }
