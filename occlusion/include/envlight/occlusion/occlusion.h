@@ -101,9 +101,11 @@ struct OcclusionOptions {
   // GpuFrameOptions: every command and the viewer) turn it on by default.
   // occlusion.comp.glsl follows near_field.h line for line.
   bool exactNearField = false;
-  // 6 for the union kernel: 4 leaves the spider's and the MD2 character's AO p95 at 0.054
-  // and 0.052 against Embree (docs/results.md); the sub-cell kernel was measured at 4.
-  float nearFieldRadii = 6.0f;
+  // 8 for the union kernel. Against Embree at 1024 rays (AO MAE / p95): the Wuson scan
+  // 0.0249 / 0.073 at 4, 0.0207 / 0.052 at 6, 0.0195 / 0.040 at 8; the spider 0.0195 /
+  // 0.054, 0.0140 / 0.043, 0.0120 / 0.038; at 8 the frame costs 15 % more than at 6
+  // (docs/results.md). The sub-cell kernel was measured at 4.
+  float nearFieldRadii = 8.0f;
 };
 
 struct OcclusionResult {
