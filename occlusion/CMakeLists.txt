@@ -20,15 +20,21 @@ add_library(envlight_occlusion STATIC
   src/skin_import.cpp
   src/scenes.cpp
   src/shading.cpp
-  src/sub_cells.cpp)
+  src/sub_cells.cpp
+  src/sub_directions.cpp
+  src/union_occlusion.cpp)
 add_library(envlight::occlusion ALIAS envlight_occlusion)
 # Installed headers: cmake/Install.cmake.
 target_include_directories(envlight_occlusion PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# union_coverage.glsl is C++ too (union_kernel.h): one source for the CPU and the GPU.
+target_include_directories(envlight_occlusion PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
   PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
+  shaders/occlusion_union.comp.glsl
+  shaders/union_coverage.glsl
   shaders/deform.comp.glsl
   shaders/skin.comp.glsl
   shaders/disks.comp.glsl
