@@ -4,6 +4,7 @@
 // with other tracers. Every backend's result is a MeshShadingResult, so one writer.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -148,6 +149,11 @@ int runOcclusion(const OcclusionOptionsCli& o) {
     stats["rays"] = result.rays;
   } else {
     stats["nodes_visited"] = result.occlusion.nodesVisited;
+    // Per receiver: what a frame's cost scales with (the union kernel's near-field pieces
+    // count apart; the GPU does not count them).
+    const double receivers = double(std::max<std::size_t>(disks.size(), 1));
+    stats["nodes_visited_per_receiver"] = double(result.occlusion.nodesVisited) / receivers;
+    stats["quads_rasterised_per_receiver"] = double(result.occlusion.quadsRasterised) / receivers;
     stats["tree_depth"] = result.treeDepth;
     stats["tree"] = result.treeKind == TreeKind::Uv ? "uv" : "spatial";
     stats["tree_nodes"] = result.treeNodes;

@@ -25,6 +25,7 @@
 #include "envlight/occlusion/kernel.h"
 #include "envlight/occlusion/near_field.h"
 #include "occlusion/src/gpu_layout.h"
+#include "occlusion/src/union_kernel.h"
 #include "occlusion_tests_embedded.h"
 
 namespace envlight {
@@ -282,6 +283,30 @@ glm::vec3 xyz(const glm::vec4& v) {
   return glm::vec3(v);
 }
 
+// capSubCoverage across its ramp (x from below cos(a + b) to above cos(a - b)) for caps
+// from far smaller than the sub-direction to beyond a hemisphere.
+std::vector<Sample> capSubCoverageGrid() {
+  std::vector<Sample> v;
+  for (float yb : {1e-3f, 1e-2f, 5e-2f}) {
+    const float sb = std::sqrt(yb * (2.0f - yb)), cb = 1.0f - yb;
+    for (float ya : {1e-6f, 1e-4f, 1e-3f, 1e-2f, 0.1f, 0.5f, 1.0f, 1.9f}) {
+      const float sa = union_kernel::capSine(2.0f * kPi * ya), ca = 1.0f - ya;
+      const float lo = ca * cb - sa * sb, hi = ca * cb + sa * sb;
+      for (float t : linspace(-0.2f, 1.2f, 29)) {
+        const float x = std::clamp(lo + t * (hi - lo), -1.0f, 1.0f);
+        v.push_back({{x, ya, sa, yb}, {sb, 0.0f, 0.0f, 0.0f}});
+      }
+    }
+  }
+  return v;
+}
+
+std::vector<Sample> scalarGrid(std::vector<float> xs) {
+  std::vector<Sample> v;
+  for (float x : xs) v.push_back({{x, 0.0f, 0.0f, 0.0f}});
+  return v;
+}
+
 const std::vector<Probe>& probes() {
   static const std::vector<Probe> table = [] {
     const std::vector<glm::vec3> clipNormals = {{0.0f, 0.0f, 1.0f},
@@ -427,6 +452,28 @@ const std::vector<Probe>& probes() {
          {0.0f, 1e-6f},
          atan2Grid(),
          [](const Sample& s) { return scalar(std::atan2(s.a.x, s.a.y)); }},
+        // The union kernel's shared formulas (union_coverage.glsl): one source, so only the
+        // compilers' rounding differs; a coverage is at most 1.
+        {"capSubCoverage",
+         14,
+         1,
+         {1e-5f, 0.0f},
+         capSubCoverageGrid(),
+         [](const Sample& s) {
+           return scalar(union_kernel::capSubCoverage(s.a.x, s.a.y, s.a.z, s.a.w, s.b.x));
+         }},
+        {"quadSubCoverage",
+         15,
+         1,
+         {1e-5f, 0.0f},
+         scalarGrid(linspace(-2e-3f, 2e-3f, 41)),
+         [](const Sample& s) { return scalar(union_kernel::quadSubCoverage(s.a.x)); }},
+        {"capSine",
+         16,
+         1,
+         {0.0f, 1e-6f},
+         scalarGrid({1e-8f, 1e-6f, 1e-4f, 1e-2f, 0.1f, 1.0f, 2.0f * kPi, 3.0f * kPi, 4.0f * kPi}),
+         [](const Sample& s) { return scalar(union_kernel::capSine(s.a.x)); }},
     };
   }();
   return table;

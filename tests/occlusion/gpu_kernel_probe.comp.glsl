@@ -6,6 +6,8 @@
 layout(local_size_x = 64) in;
 
 #include "kernel.glsl"
+#define ENVLIGHT_FN
+#include "union_coverage.glsl"
 
 layout(std430, binding = 0) readonly buffer Arguments { vec4 arguments[]; };  // 4 per sample
 layout(std430, binding = 1) writeonly buffer Results { vec4 results[]; };
@@ -45,6 +47,11 @@ void main() {
     case 11u: r.x = angleBetween(a.xyz, b.xyz); break;
     case 12u: r.x = acosAccurate(a.x); r.y = asinAccurate(a.x); break;
     case 13u: r.x = atan2Accurate(a.x, a.y); break;
+    // union_coverage.glsl: the source the CPU compiles too; this holds the compilers' float
+    // to each other (fused multiply-adds, division).
+    case 14u: r.x = capSubCoverage(a.x, a.y, a.z, a.w, b.x); break;
+    case 15u: r.x = quadSubCoverage(a.x); break;
+    case 16u: r.x = capSine(a.x); break;
   }
   results[i] = r;
 }
