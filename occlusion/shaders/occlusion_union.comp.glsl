@@ -363,13 +363,16 @@ void main() {
   if (!lightsOnly) {
     float sum = 0.0;
     for (uint k = 0u; k < cellCount; ++k) {
-      float occluded = 0.0;
+      float occluded = 0.0, frontSum = 0.0, backSum = 0.0;
       uint o = k * perCell;
       for (uint q = 0u; q < perCell; ++q) {
         float f = visibility[frontBase + o + q], bk = visibility[backBase + o + q];
         occluded += min(1.0, sides ? max(f, bk) : f + bk);
+        frontSum += f;
+        backSum += bk;
       }
-      float v = 1.0 - occluded / float(perCell);
+      float cells = float(perCell);
+      float v = 1.0 - cellOccluded(occluded / cells, sides ? max(frontSum, backSum) / cells : (frontSum + backSum) / cells);
       visibility[r * cellCount + k] = v;
       sum += v;
     }
@@ -377,13 +380,17 @@ void main() {
   }
   for (uint l = 0u; l < lightCount; ++l) {
     if (!queried(l)) continue;
-    float occluded = 0.0;
+    float occluded = 0.0, frontSum = 0.0, backSum = 0.0;
     for (uint q = 0u; q < kConeSamples; ++q) {
       float f = lightVisibility[lightFrontBase + l * kConeSamples + q];
       float bk = lightVisibility[lightBackBase + l * kConeSamples + q];
       occluded += min(1.0, sides ? max(f, bk) : f + bk);
+      frontSum += f;
+      backSum += bk;
     }
-    lightVisibility[r * lightCount + l] = 1.0 - occluded / float(kConeSamples);
+    float samples = float(kConeSamples);
+    lightVisibility[r * lightCount + l] =
+        1.0 - cellOccluded(occluded / samples, sides ? max(frontSum, backSum) / samples : (frontSum + backSum) / samples);
   }
   if (!lightsOnly) atomicAdd(nodesVisited, visited);
 }

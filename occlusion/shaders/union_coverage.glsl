@@ -25,6 +25,23 @@ ENVLIGHT_FN float capSubCoverage(float x, float ya, float sa, float yb, float sb
   return min(1.0f, clamp(ya * u, 0.0f, ya * width) / max(oneMinusCc * width, 1e-30f));
 }
 
+// A cell's occluded fraction from its sub-directions' union `unionMean` (the mean of
+// min(1, per sub-direction)) and the cell's own summed coverage per side, `sumMean` (the
+// larger of the two sides' mean coverage). The pieces of one surface tile it, but their
+// caps tile it only on average: sub-directions a little over and a little under, and the
+// union keeps the shortfalls. Inside a closed surface (an inside-out torus, a room) that
+// leaked 9 % of the sky (AO 0.089 where the rays see 0) through walls the rays see solid.
+// A cell the union finds mostly covered is taken as covered as far as its summed coverage
+// says (the per-cell sum counts overlap twice, but mostly in cells the union finds partly
+// covered, where it is kept): blended in from a union of 0.5 to 1, which brings the
+// inside-out torus to 0.031 and costs the scans 0.001-0.003 of AO MAE (docs/results.md;
+// from 0.75 the torus read 0.048).
+ENVLIGHT_FN float cellOccluded(float unionMean, float sumMean) {
+  float t = clamp((unionMean - 0.5f) / 0.5f, 0.0f, 1.0f);
+  float w = t * t * (3.0f - 2.0f * t);
+  return unionMean + w * max(0.0f, min(1.0f, sumMean) - unionMean);
+}
+
 // The sine of the angular radius of a cap of solid angle omega (0 .. 4 pi) by the half
 // angle, sin a = 2 sin(a / 2) cos(a / 2) with sin^2(a / 2) = omega / 4 pi: accurate for the
 // tiny caps of far occluders, where 1 - cos a would cancel.

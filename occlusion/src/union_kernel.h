@@ -107,12 +107,17 @@ inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadVie
   }
 }
 
-// The occluded fraction of a run of samples: the mean of min(1, max(front, back)) (sides)
-// or of min(1, front + back) (sum: `back` all zero).
+// The occluded fraction of a run of samples: cellOccluded of the mean of min(1, max(front,
+// back)) (sides; sum: min(1, front + back), `back` all zero) and of the larger side's mean.
 inline float occludedFraction(const float* front, const float* back, int count, bool sides) {
-  float sum = 0.0f;
-  for (int j = 0; j < count; ++j) sum += std::min(1.0f, sides ? std::max(front[j], back[j]) : front[j] + back[j]);
-  return sum / float(count);
+  float sum = 0.0f, frontSum = 0.0f, backSum = 0.0f;
+  for (int j = 0; j < count; ++j) {
+    sum += std::min(1.0f, sides ? std::max(front[j], back[j]) : front[j] + back[j]);
+    frontSum += front[j];
+    backSum += back[j];
+  }
+  const float n = float(count);
+  return cellOccluded(sum / n, sides ? std::max(frontSum, backSum) / n : (frontSum + backSum) / n);
 }
 
 }  // namespace envlight::union_kernel
