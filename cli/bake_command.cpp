@@ -21,6 +21,7 @@
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/extract.h"
+#include "envlight/sh/irradiance_reference.h"
 #include "envlight/sh/lights.h"
 #include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/project.h"
@@ -42,6 +43,7 @@ struct BakeOptions {
   std::string format = "cube";
   std::string out;
   int normals = 1024;
+  std::string reference = "fast";
   bool quiet = false;
   bool fixNonFinite = false;
 };
@@ -112,6 +114,7 @@ int runBake(const BakeOptions& o) {
   const double tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
   const sh::WindowKind window = sh::parseWindowKind(o.window);
   const BakeFormat format = parseBakeFormat(o.format);
+  const sh::ReferenceKind referenceKind = sh::parseReferenceKind(o.reference);
   if (o.size < 1 || o.size > 4096) throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
   if (o.normals < 16 || o.normals > 100000) throwUsageError("--normals", "must be 16..100000");
   namespace fs = std::filesystem;
@@ -146,9 +149,16 @@ int runBake(const BakeOptions& o) {
   }
 
   // Ground truth: the image integrated directly, plus each light's exact irradiance.
-  progress("integrating " + std::to_string(o.normals) + " reference irradiances");
+  progress("integrating " + std::to_string(o.normals) + " reference irradiances (" +
+           std::string(sh::referenceKindName(referenceKind)) + ")");
   const std::vector<glm::dvec3> normals = sh::fibonacciSphere(o.normals);
-  std::vector<glm::dvec3> reference = sh::bruteForceIrradiance(env.image, normals);
+  const Stopwatch referenceTime;
+  std::vector<glm::dvec3> reference =
+      sh::referenceIrradiance(referenceKind, env.image, normals, [&](std::size_t done, std::size_t all) {
+        if (!o.quiet && (done == all || referenceTime.milliseconds() > 1000.0))
+          std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "")
+                    << std::flush;
+      });
   for (std::size_t k = 0; k < normals.size(); ++k)
     for (const sh::Light& l : lights) reference[k] += sh::exactIrradiance(l, probe, normals[k]);
 
@@ -257,8 +267,8 @@ int runBake(const BakeOptions& o) {
   std::printf("order %d (%d coefficients; %s), window %s (strength %.4g), %zu analytic lights (%zu extracted)\n",
               l, sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(),
               chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - lights.size());
-  std::printf("irradiance error vs brute force at %d normals: mean %.3f%%, max %.3f%% of the mean irradiance\n",
-              o.normals, 100.0 * chosen.error.meanRelative, 100.0 * chosen.error.maxOfMean);
+  std::printf("irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the mean irradiance\n",
+              std::string(sh::referenceKindName(referenceKind)).c_str(), o.normals, 100.0 * chosen.error.meanRelative, 100.0 * chosen.error.maxOfMean);
   std::printf("minimum reconstructed radiance %.4g (negative = ringing); band energy:", chosen.minimumRadiance);
   for (double e : file.report.bandEnergy) std::printf(" %.3g", e);
   std::printf("\n");
@@ -290,6 +300,9 @@ void addBakeCommand(CLI::App& app, Action& action) {
   cmd->add_option("--size", o->size, "Cubemap face size (lat-long: height)")->capture_default_str();
   cmd->add_option("--format", o->format, "Cubemap layout: cube, faces, cross, latlong")->capture_default_str();
   cmd->add_option("--normals", o->normals, "Normals at which the irradiance error is measured")->capture_default_str();
+  cmd->add_option("--reference", o->reference,
+                  "Reference irradiance of the error report: fast (hierarchical, exact) or brute (per texel)")
+      ->capture_default_str();
   cmd->add_option("-o,--out", o->out, "Output folder (created if missing)")->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--fix-nonfinite", o->fixNonFinite, "Replace NaN/Inf pixels by their neighbours instead of failing");

@@ -5,6 +5,7 @@ add_library(envlight_sh STATIC
   src/coefficients.cpp
   src/extract.cpp
   src/hygiene.cpp
+  src/irradiance_reference.cpp
   src/lights.cpp
   src/lights_json.cpp
   src/quadrature.cpp

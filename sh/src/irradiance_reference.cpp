@@ -1,0 +1,317 @@
+#include "envlight/sh/irradiance_reference.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/core/luminance.h"
+#include "envlight/sh/accuracy.h"
+
+namespace envlight::sh {
+
+namespace {
+
+using std::numbers::pi;
+
+// Budget of the horizon-crossing texels kept unsplit: each may err by up to its luminous
+// flux times twice the sine of its bounding radius; it is split while that exceeds
+// kStraddleBudget * flux / width. About 2 W texels cross a horizon, so the sum of the
+// bounds stays near 4e-5 of the flux, 1.6e-4 of the mean irradiance (flux / 4), and the
+// errors themselves are several times smaller than their bounds.
+constexpr double kStraddleBudget = 2e-5;
+constexpr int kMaxSplitDepth = 8;
+// The finest stored level has blocks of 2^level texels a side: 4 x 4, or 8 x 8 where that
+// would exceed kMaxFineBlocks blocks (memory: 104 bytes a block).
+constexpr int kMinFineLevel = 3;
+constexpr std::size_t kMaxFineBlocks = std::size_t(1) << 20;
+// Normals per progress report.
+constexpr std::size_t kProgressBatch = 64;
+
+// The closed-form direction integral of a cell, as accuracy.cpp's cellVector, in pieces:
+// V = (sin2(theta) dCos(phi), cosSin(theta) dPhi, -sin2(theta) dSin(phi)).
+struct RowFactors {
+  double sin2, cosSin;
+};
+RowFactors rowFactors(double t0, double t1) {
+  return {0.5 * ((t1 - std::sin(t1) * std::cos(t1)) - (t0 - std::sin(t0) * std::cos(t0))),
+          0.5 * (std::sin(t1) * std::sin(t1) - std::sin(t0) * std::sin(t0))};
+}
+struct ColumnFactors {
+  double dCos, dPhi, dSin;
+};
+ColumnFactors columnFactors(double p0, double p1) {
+  return {std::cos(p0) - std::cos(p1), p1 - p0, std::sin(p1) - std::sin(p0)};
+}
+glm::dvec3 cellVector(const RowFactors& r, const ColumnFactors& c) {
+  return {r.sin2 * c.dCos, r.cosSin * c.dPhi, -r.sin2 * c.dSin};
+}
+
+// A cone containing every direction of the cell theta in [t0, t1], phi in [p0, p1]: from
+// the centre, along the meridian then along the latitude circle, so its half-angle is at
+// most (t1 - t0) / 2 + max sin(theta) (p1 - p0) / 2. `sinRadius` >= 1 when the cone is a
+// hemisphere or more (never entirely above or below a horizon).
+struct Cone {
+  glm::dvec3 axis;
+  double sinRadius;
+};
+Cone cellCone(double t0, double t1, double p0, double p1) {
+  const double tc = 0.5 * (t0 + t1), pc = 0.5 * (p0 + p1);
+  const double maxSin = (t0 <= pi / 2 && t1 >= pi / 2) ? 1.0 : std::max(std::sin(t0), std::sin(t1));
+  const double radius = 0.5 * (t1 - t0) + maxSin * 0.5 * (p1 - p0);
+  return {{std::sin(tc) * std::sin(pc), std::cos(tc), -std::sin(tc) * std::cos(pc)},
+          radius >= pi / 2 ? 2.0 : std::sin(radius)};
+}
+
+// Sum of L_c V over a block's texels, c = r, g, b (kept apart from the cones, which every
+// visit reads, while the sums are read only for blocks entirely above the horizon).
+using BlockSum = std::array<glm::dvec3, 3>;
+
+class Pyramid {
+ public:
+  explicit Pyramid(const ImageRGB& map) : map_(map), w_(map.width), h_(map.height) {
+    rows_.resize(std::size_t(h_));
+    rowCone_.resize(std::size_t(h_));
+    rowOmega_.resize(std::size_t(h_));
+    for (int j = 0; j < h_; ++j) {
+      rows_[j] = rowFactors(theta(j), theta(j + 1));
+      const Cone c = cellCone(theta(j), theta(j + 1), -pi / w_, pi / w_);  // about phi = 0
+      rowCone_[j] = {std::sin(0.5 * (theta(j) + theta(j + 1))), c.axis.y, c.sinRadius};
+      rowOmega_[j] = (std::cos(theta(j)) - std::cos(theta(j + 1))) * 2.0 * pi / w_;
+    }
+    cols_.resize(std::size_t(w_));
+    colSin_.resize(std::size_t(w_));
+    colCos_.resize(std::size_t(w_));
+    for (int i = 0; i < w_; ++i) {
+      cols_[i] = columnFactors(phi(i), phi(i + 1));
+      const double pc = 0.5 * (phi(i) + phi(i + 1));
+      colSin_[i] = std::sin(pc);
+      colCos_[i] = std::cos(pc);
+    }
+    double flux = 0.0;
+    for (int j = 0; j < h_; ++j) {
+      double row = 0.0;
+      for (int i = 0; i < w_; ++i) row += double(luminance(map.at(i, j)));
+      flux += row * rowOmega_[j];
+    }
+    straddleBudget_ = kStraddleBudget * flux / w_;
+
+    fine_ = kMinFineLevel;
+    while (blocksAt(fine_) > kMaxFineBlocks) ++fine_;
+    top_ = fine_;
+    while ((w_ >> top_) > 8) ++top_;  // a top level of at most 8 x 4 blocks
+    // The fine blocks' texels contiguous, block by block: the texels of a block the horizon
+    // crosses are read together, and reading them along the image's rows instead made the
+    // walk wait on memory (a cache miss per texel row of every such block).
+    const int side = 1 << fine_;
+    tiles_.assign(blocksAt(fine_) * std::size_t(side * side), glm::vec3(0.0f));
+    for (int j = 0; j < h_; ++j)
+      for (int i = 0; i < w_; ++i)
+        tiles_[tileOffset(i >> fine_, j >> fine_) + std::size_t((j & (side - 1)) * side + (i & (side - 1)))] =
+            map.at(i, j);
+    cones_.resize(std::size_t(top_ + 1));
+    sums_.resize(std::size_t(top_ + 1));
+    buildFine();
+    for (int k = fine_ + 1; k <= top_; ++k) buildCoarse(k);
+  }
+
+  glm::dvec3 irradiance(const glm::dvec3& n) const {
+    glm::dvec3 sum(0.0);
+    struct Item {
+      int level, bi, bj;
+    };
+    thread_local std::vector<Item> stack;
+    stack.clear();
+    for (int bj = 0; bj < rowsAt(top_); ++bj)
+      for (int bi = 0; bi < colsAt(top_); ++bi) stack.push_back({top_, bi, bj});
+    while (!stack.empty()) {
+      const Item it = stack.back();
+      stack.pop_back();
+      const std::size_t at = std::size_t(it.bj) * colsAt(it.level) + it.bi;
+      const Cone& cone = cones_[it.level][at];
+      const double c = glm::dot(n, cone.axis);
+      if (c >= cone.sinRadius) {
+        const BlockSum& b = sums_[it.level][at];
+        sum += glm::dvec3(glm::dot(n, b[0]), glm::dot(n, b[1]), glm::dot(n, b[2]));
+        continue;
+      }
+      if (c <= -cone.sinRadius) continue;
+      if (it.level == fine_) {
+        sum += texels(n, it.bi << fine_, it.bj << fine_);
+        continue;
+      }
+      for (int dj = 0; dj < 2; ++dj)
+        for (int di = 0; di < 2; ++di) {
+          const int ci = 2 * it.bi + di, cj = 2 * it.bj + dj;
+          if (ci < colsAt(it.level - 1) && cj < rowsAt(it.level - 1)) stack.push_back({it.level - 1, ci, cj});
+        }
+    }
+    return sum;
+  }
+
+ private:
+  double theta(int j) const { return pi * j / h_; }
+  double phi(int i) const { return 2.0 * pi * i / w_ - pi; }  // u = 0.5 + phi / (2 pi)
+  int colsAt(int k) const { return (w_ + (1 << k) - 1) >> k; }
+  int rowsAt(int k) const { return (h_ + (1 << k) - 1) >> k; }
+  std::size_t tileOffset(int bi, int bj) const {
+    return (std::size_t(bj) * std::size_t(colsAt(fine_)) + std::size_t(bi)) << (2 * fine_);
+  }
+  std::size_t blocksAt(int k) const { return std::size_t(colsAt(k)) * std::size_t(rowsAt(k)); }
+
+  Cone blockCone(int k, int bi, int bj) const {
+    const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
+    return cellCone(theta(bj << k), theta(j1), phi(bi << k), phi(i1));
+  }
+
+  void buildFine() {
+    const int k = fine_, cols = colsAt(k);
+    cones_[k].resize(blocksAt(k));
+    sums_[k].resize(blocksAt(k));
+    tbb::parallel_for(0, rowsAt(k), [&](int bj) {
+      for (int bi = 0; bi < cols; ++bi) {
+        cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
+        BlockSum& b = sums_[k][std::size_t(bj) * cols + bi];
+        b = {};
+        const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
+        for (int j = bj << k; j < j1; ++j)
+          for (int i = bi << k; i < i1; ++i) {
+            const glm::dvec3 v = cellVector(rows_[j], cols_[i]);
+            const glm::vec3 l = map_.at(i, j);
+            b[0] += double(l.r) * v;
+            b[1] += double(l.g) * v;
+            b[2] += double(l.b) * v;
+          }
+      }
+    });
+  }
+
+  void buildCoarse(int k) {
+    const int cols = colsAt(k), fineCols = colsAt(k - 1), fineRows = rowsAt(k - 1);
+    cones_[k].resize(blocksAt(k));
+    sums_[k].resize(blocksAt(k));
+    for (int bj = 0; bj < rowsAt(k); ++bj)
+      for (int bi = 0; bi < cols; ++bi) {
+        cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
+        BlockSum& b = sums_[k][std::size_t(bj) * cols + bi];
+        b = {};
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const int ci = 2 * bi + di, cj = 2 * bj + dj;
+            if (ci >= fineCols || cj >= fineRows) continue;
+            const BlockSum& c = sums_[k - 1][std::size_t(cj) * fineCols + ci];
+            for (int ch = 0; ch < 3; ++ch) b[ch] += c[ch];
+          }
+      }
+  }
+
+  // The texels of the fine block whose first texel is (i0, j0).
+  glm::dvec3 texels(const glm::dvec3& n, int i0, int j0) const {
+    glm::dvec3 sum(0.0);
+    const int side = 1 << fine_;
+    const int i1 = std::min(w_, i0 + side), j1 = std::min(h_, j0 + side);
+    const glm::vec3* tile = &tiles_[tileOffset(i0 >> fine_, j0 >> fine_)];
+    for (int j = j0; j < j1; ++j) {
+      const glm::vec3* row = tile + std::size_t((j - j0) * side - i0);
+      // The row's cone about phi = 0 turned to each column: axis (s sin pc, y, -s cos pc).
+      const RowCone& rc = rowCone_[j];
+      const double ny = n.y * rc.y, nx = n.x * rc.s, nz = n.z * rc.s;
+      const RowFactors& rf = rows_[j];
+      for (int i = i0; i < i1; ++i) {
+        const double c = nx * colSin_[i] + ny - nz * colCos_[i];
+        if (c <= -rc.sinRadius) continue;
+        const glm::dvec3 l(row[i]);
+        const glm::dvec3 v = cellVector(rf, cols_[i]);
+        if (c >= rc.sinRadius) {
+          sum += l * glm::dot(n, v);
+          continue;
+        }
+        const double lum = luminance(l);
+        sum += l * (lum * rowOmega_[j] * 2.0 * std::min(rc.sinRadius, 1.0) <= straddleBudget_
+                        ? std::max(0.0, glm::dot(n, v))
+                        : straddling(n, theta(j), theta(j + 1), phi(i), phi(i + 1), v, lum, rc.sinRadius, 0));
+      }
+    }
+    return sum;
+  }
+
+  // The integral of max(0, n . w) over a cell the horizon may cross, of luminance `lum`:
+  // max(0, n . V) unless that can err (by up to lum dOmega 2 sin r) beyond the budget, else
+  // the sum over its four quarters.
+  double straddling(const glm::dvec3& n, double t0, double t1, double p0, double p1, const glm::dvec3& v, double lum,
+                    double sinRadius, int depth) const {
+    const double dOmega = (std::cos(t0) - std::cos(t1)) * (p1 - p0);
+    if (depth >= kMaxSplitDepth || lum * dOmega * 2.0 * std::min(sinRadius, 1.0) <= straddleBudget_)
+      return std::max(0.0, glm::dot(n, v));
+    const double tm = 0.5 * (t0 + t1), pm = 0.5 * (p0 + p1);
+    double sum = 0.0;
+    for (const auto& [a0, a1] : {std::pair{t0, tm}, std::pair{tm, t1}}) {
+      const RowFactors r = rowFactors(a0, a1);
+      for (const auto& [b0, b1] : {std::pair{p0, pm}, std::pair{pm, p1}}) {
+        const glm::dvec3 cv = cellVector(r, columnFactors(b0, b1));
+        const Cone cone = cellCone(a0, a1, b0, b1);
+        const double c = glm::dot(n, cone.axis);
+        if (c >= cone.sinRadius) sum += glm::dot(n, cv);
+        else if (c > -cone.sinRadius) sum += straddling(n, a0, a1, b0, b1, cv, lum, cone.sinRadius, depth + 1);
+      }
+    }
+    return sum;
+  }
+
+  const ImageRGB& map_;
+  int w_, h_;
+  std::vector<RowFactors> rows_;
+  struct RowCone {
+    double s, y, sinRadius;  // a row's texel cone about phi = 0: axis (s sin 0, y, -s cos 0)
+  };
+  std::vector<RowCone> rowCone_;
+  std::vector<double> rowOmega_;  // texel solid angle of each row
+  std::vector<ColumnFactors> cols_;
+  std::vector<double> colSin_, colCos_;
+  double straddleBudget_ = 0.0;
+  int fine_ = kMinFineLevel, top_ = kMinFineLevel;
+  std::vector<glm::vec3> tiles_;  // the map's texels, fine block by fine block
+  std::vector<std::vector<Cone>> cones_;     // per level, row-major blocks
+  std::vector<std::vector<BlockSum>> sums_;
+};
+
+}  // namespace
+
+ReferenceKind parseReferenceKind(std::string_view name) {
+  if (name == "fast") return ReferenceKind::Fast;
+  if (name == "brute") return ReferenceKind::BruteForce;
+  throw Error(ErrorKind::Usage, "--reference", "unknown reference '" + std::string(name) + "' (fast or brute)");
+}
+
+std::string_view referenceKindName(ReferenceKind kind) { return kind == ReferenceKind::Fast ? "fast" : "brute"; }
+
+std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map, const std::vector<glm::dvec3>& normals,
+                                               const ReferenceProgress& progress) {
+  if (map.empty()) throw Error(ErrorKind::Usage, "reference irradiance", "empty environment map");
+  const Pyramid pyramid(map);
+  std::vector<glm::dvec3> result(normals.size());
+  for (std::size_t start = 0; start < normals.size(); start += kProgressBatch) {
+    const std::size_t end = std::min(normals.size(), start + kProgressBatch);
+    tbb::parallel_for(start, end, [&](std::size_t k) { result[k] = pyramid.irradiance(normals[k]); });
+    if (progress) progress(end, normals.size());
+  }
+  return result;
+}
+
+std::vector<glm::dvec3> referenceIrradiance(ReferenceKind kind, const ImageRGB& map,
+                                            const std::vector<glm::dvec3>& normals,
+                                            const ReferenceProgress& progress) {
+  if (kind == ReferenceKind::Fast) return hierarchicalIrradiance(map, normals, progress);
+  std::vector<glm::dvec3> result = bruteForceIrradiance(map, normals);
+  if (progress) progress(normals.size(), normals.size());
+  return result;
+}
+
+}  // namespace envlight::sh
