@@ -11,6 +11,7 @@ add_library(envlight_sh STATIC
   src/quadrature.cpp
   src/sh_json.cpp
   src/rotation.cpp
+  src/sphere_minimum.cpp
   src/window.cpp
   src/cubemap_projection.cpp
   src/project.cpp)

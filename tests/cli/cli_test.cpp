@@ -190,13 +190,13 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
 }
 
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
-  // A long bake (auto order and lights over 4096 reference normals) interrupted once it
+  // A long bake (auto order and lights over 4096 brute-force reference normals) interrupted once it
   // has started working (its first progress line, so a slow start-up under load cannot
   // race the signal): exit code 128 + SIGINT, a message, and no folder or temporary left.
   const auto dir = test::scratchDir();
   const std::string err = (dir / "err.txt").string();
   const std::string script = std::string(ENVLIGHT_CLI) + " bake " + test::sourcePath("envmaps/sky.exr") +
-                             " --order auto --extract-lights auto --normals 4096 -o " + (dir / "out").string() +
+                             " --order auto --extract-lights auto --normals 4096 --reference brute -o " + (dir / "out").string() +
                              " 2>" + err + " & pid=$!; for i in $(seq 300); do [ -s " + err +
                              " ] && break; sleep 0.05; done; sleep 0.2; kill -INT $pid; wait $pid; echo $?";
   FILE* pipe = popen(script.c_str(), "r");
