@@ -25,6 +25,7 @@
 #include "envlight/sh/lights.h"
 #include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/project.h"
+#include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 #include "envlight/sh/window.h"
 
@@ -37,7 +38,7 @@ struct BakeOptions {
   std::string lights;
   std::string order = "2";
   std::string tolerance = "1%";
-  std::string window = "none";
+  std::string window = "auto";
   std::string extract = "0";
   int size = 64;
   std::string format = "cube";
@@ -47,49 +48,6 @@ struct BakeOptions {
   bool quiet = false;
   bool fixNonFinite = false;
 };
-
-// The highest order `--order auto` considers: 25 coefficients and more rarely pay.
-constexpr int kAutoMaxOrder = 8;
-// The most lights `--extract-lights auto` tries.
-constexpr int kAutoMaxLights = 4;
-
-
-
-struct Candidate {
-  sh::LightingModel model;
-  sh::IrradianceError error;
-  double windowStrength = 0.0;
-  double minimumRadiance = 0.0;
-};
-
-Candidate evaluate(const sh::ShRgb& full, int order, sh::WindowKind window, const std::vector<sh::Light>& lights,
-                   const glm::dvec3& probe, const std::vector<glm::dvec3>& normals,
-                   const std::vector<glm::dvec3>& reference) {
-  Candidate c;
-  c.model.residual = sh::ShRgb(order);
-  std::copy_n(full.coeffs.begin(), c.model.residual.coeffs.size(), c.model.residual.coeffs.begin());
-  c.model.lights = lights;
-  c.model.probe = probe;
-  if (window == sh::WindowKind::Auto) {
-    const sh::AutoWindowResult w = sh::autoWindow(c.model.residual);
-    c.model.window = w.factors;
-    c.windowStrength = w.strength;
-    c.minimumRadiance = w.minimumAfter;
-  } else {
-    // A named window at its classic width (strength 1: W = L + 1, Sloan 2008).
-    const double strength = window == sh::WindowKind::None ? 0.0 : window == sh::WindowKind::Gaussian ? 0.01 : 1.0;
-    c.model.window = sh::windowFactors(window, order, strength);
-    c.windowStrength = strength;
-    c.minimumRadiance = sh::minimumOverSphere(c.model.windowedResidual());
-  }
-  c.error = sh::irradianceError(c.model, normals, reference);
-  return c;
-}
-
-bool meets(const sh::IrradianceError& e, double tolerance) {
-  // The target shape: mean relative error within P, worst error within 5 P of the mean.
-  return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
-}
 
 int runBake(const BakeOptions& o) {
   const Stopwatch total;
@@ -135,9 +93,8 @@ int runBake(const BakeOptions& o) {
                                " map cannot support order " + std::to_string(order) +
                                "; the highest it supports is " + std::to_string(supported));
   }
-  const int maxOrder = autoOrder ? std::min(kAutoMaxOrder, supported) : order;
   const bool extractAuto = o.extract == "auto";
-  int maxLights = kAutoMaxLights;
+  int maxLights = sh::QualityRequest{}.maxLights;
   if (!extractAuto) {
     try {
       std::size_t used = 0;
@@ -148,82 +105,31 @@ int runBake(const BakeOptions& o) {
     }
   }
 
-  // Ground truth: the image integrated directly, plus each light's exact irradiance.
-  progress("integrating " + std::to_string(o.normals) + " reference irradiances (" +
-           std::string(sh::referenceKindName(referenceKind)) + ")");
-  const std::vector<glm::dvec3> normals = sh::fibonacciSphere(o.normals);
+  sh::QualityRequest request;
+  request.tolerance = tolerance;
+  request.order = autoOrder ? -1 : order;
+  request.lights = extractAuto ? -1 : maxLights;
+  request.window = window;
+  request.normals = o.normals;
+  request.reference = referenceKind;
+  request.given = lights;
+  request.probe = probe;
+  request.cube = env.cube ? &*env.cube : nullptr;
+  sh::QualityProgress report;
+  report.note = progress;
   const Stopwatch referenceTime;
-  std::vector<glm::dvec3> reference =
-      sh::referenceIrradiance(referenceKind, env.image, normals, [&](std::size_t done, std::size_t all) {
-        if (!o.quiet && (done == all || referenceTime.milliseconds() > 1000.0))
-          std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "")
-                    << std::flush;
-      });
-  for (std::size_t k = 0; k < normals.size(); ++k)
-    for (const sh::Light& l : lights) reference[k] += sh::exactIrradiance(l, probe, normals[k]);
-
-  // Extraction levels: level k has the k brightest sources cut out as lights.
-  struct Level {
-    std::vector<sh::Light> lights;  // given + extracted
-    sh::ShRgb full;                 // residual projected at maxOrder
+  report.reference = [&](std::size_t done, std::size_t all) {
+    if (!o.quiet && (done == all || referenceTime.milliseconds() > 1000.0))
+      std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "") << std::flush;
   };
-  std::vector<Level> levels;
-  ImageRGB residual = env.image;
-  std::vector<sh::Light> extracted;
-  double projectMs = 0.0;
-  for (int k = 0; k <= maxLights; ++k) {
-    if (k > 0) {
-      auto source = sh::extractBrightest(residual);
-      if (!source) break;
-      extracted.push_back(source->light);
-      progress("extracted a light " + std::to_string(k) + ": " + std::to_string(source->texels) + " texels, peak " +
-               std::to_string(int(source->peakOverMean)) + "x the mean");
-    }
-    if (!extractAuto && k < maxLights) continue;  // a given count: only its level is baked
-    const Stopwatch projectTime;
-    // Lower orders are truncations of this projection. A cubemap input with nothing cut
-    // out is projected from its own texels (exact solid angles); once sources are cut out
-    // the residual lives on the resampled lat-long map.
-    Level level{lights, k == 0 && env.cube ? sh::projectCubemap(*env.cube, maxOrder)
-                                           : sh::projectLatLong(residual, maxOrder)};
-    projectMs += projectTime.milliseconds();
-    level.lights.insert(level.lights.end(), extracted.begin(), extracted.end());
-    levels.push_back(std::move(level));
-  }
-  if (levels.empty()) {  // a given count larger than the sources found: bake what was found
-    levels.push_back({lights, sh::projectLatLong(residual, maxOrder)});
-    levels.back().lights.insert(levels.back().lights.end(), extracted.begin(), extracted.end());
-  }
-
-  // Choose: the smallest order that meets the tolerance, then the fewest lights; with a
-  // given order, the fewest lights that meet it; if nothing meets it, the most accurate.
-  Candidate chosen;
-  bool found = false, any = false;
-  std::string orderChoice = autoOrder ? "" : "given";
-  for (const Level& level : levels) {
-    const int lo = autoOrder ? 0 : order, hi = autoOrder ? maxOrder : order;
-    for (int l = lo; l <= hi; ++l) {
-      if (found && l >= chosen.model.residual.order) break;  // cannot beat the choice
-      Candidate c = evaluate(level.full, l, window, level.lights, probe, normals, reference);
-      progress("order " + std::to_string(l) + ", " + std::to_string(level.lights.size() - lights.size()) +
-               " extracted lights: mean error " + std::to_string(100.0 * c.error.meanRelative) + "%, max " +
-               std::to_string(100.0 * c.error.maxOfMean) + "% of the mean");
-      if (meets(c.error, tolerance)) {
-        chosen = std::move(c);
-        found = true;
-        break;
-      }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) chosen = std::move(c);
-      any = true;
-    }
-  }
-  if (autoOrder || extractAuto) {
-    orderChoice = found ? "auto: the smallest order, then the fewest extracted lights, whose mean irradiance error "
-                          "is within " + o.tolerance + " and max within 5x that"
-                        : "auto: nothing up to order " + std::to_string(maxOrder) + " and " +
-                              std::to_string(maxLights) + " extracted lights meets " + o.tolerance +
-                              "; the most accurate was kept";
-  }
+  const sh::QualityChoice chosen = sh::chooseQuality(env.image, request, report);
+  const int maxOrder = autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : order;
+  const std::string orderChoice =
+      !autoOrder && !extractAuto ? "given"
+      : chosen.met ? "auto: the smallest order, then the fewest extracted lights, whose mean irradiance error "
+                     "is within " + o.tolerance + " and max within 5x that"
+                   : "auto: nothing up to order " + std::to_string(maxOrder) + " and " + std::to_string(maxLights) +
+                         " extracted lights meets " + o.tolerance + "; the most accurate was kept";
 
   sh::ShFile file;
   file.model = chosen.model;
@@ -279,7 +185,7 @@ int runBake(const BakeOptions& o) {
                 light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI, e.r, e.g,
                 e.b);
   }
-  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", totalMs, maxOrder, projectMs);
+  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", totalMs, maxOrder, chosen.projectMs);
   return 0;
 }
 
@@ -294,7 +200,7 @@ void addBakeCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance, "Irradiance error target of --order auto (mean; max is 5x)")
       ->capture_default_str();
-  cmd->add_option("--window", o->window, "Deringing window: none, hann, lanczos, gauss, auto")->capture_default_str();
+  cmd->add_option("--window", o->window, "Deringing window: auto (the weakest keeping radiance >= -1% of its mean), none, hann, lanczos, gauss")->capture_default_str();
   cmd->add_option("--extract-lights", o->extract, "Bright sources fitted as analytic lights: N, or 'auto'")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Cubemap face size (lat-long: height)")->capture_default_str();

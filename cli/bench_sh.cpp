@@ -1,6 +1,7 @@
 // `envlight bench`, SH group: order 1..8 x window x light extraction on every bundled map,
-// the irradiance error of each model against the brute-force integral of the map
-// (sh::irradianceError, as `envlight bake` measures it) against its bake time.
+// the irradiance error of each model against the exact integral of the map
+// (sh::irradianceError against sh::hierarchicalIrradiance, as `envlight bake` measures it)
+// against its bake time; the windows at the strengths sh::windowFor gives them.
 #include <filesystem>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "envlight/core/data_paths.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/extract.h"
+#include "envlight/sh/irradiance_reference.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/window.h"
 
@@ -25,14 +27,6 @@ struct MapState {
   ImageRGB image;
   std::vector<glm::dvec3> normals, reference;
 };
-
-// The window at the width `envlight bake --window` uses (strength 1: W = L + 1; Gaussian
-// 0.01), or the automatic one.
-std::vector<double> windowFor(sh::WindowKind kind, const sh::ShRgb& residual) {
-  if (kind == sh::WindowKind::Auto) return sh::autoWindow(residual).factors;
-  const double strength = kind == sh::WindowKind::None ? 0.0 : kind == sh::WindowKind::Gaussian ? 0.01 : 1.0;
-  return sh::windowFactors(kind, residual.order, strength);
-}
 
 void measure(const MapState& map, int order, bool extract, int repeats, ResultsTable& table) {
   int runs = 0;
@@ -52,7 +46,7 @@ void measure(const MapState& map, int order, bool extract, int repeats, ResultsT
     sh::LightingModel model;
     model.residual = coeffs;
     model.lights = lights;
-    const double windowMs = fastestMs(repeats, [&] { model.window = windowFor(kind, coeffs); }, runs);
+    const double windowMs = fastestMs(repeats, [&] { model.window = sh::windowFor(kind, coeffs).factors; }, runs);
     const sh::IrradianceError e = sh::irradianceError(model, map.normals, map.reference);
     BenchRow row{.group = "sh", .method = "sh", .scene = map.name,
                  .params = "order=" + std::to_string(order) + ";window=" + std::string(sh::windowKindName(kind)) +
@@ -83,11 +77,11 @@ void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs) {
     auto map = std::make_shared<MapState>();
     map->name = path.stem().string();
     map->path = path.string();
-    jobs.push_back({"sh " + map->name + " brute-force reference at " + std::to_string(normals) + " normals",
+    jobs.push_back({"sh " + map->name + " reference irradiance at " + std::to_string(normals) + " normals",
                     [map, normals](ResultsTable&) {
                       map->image = loadEnvironment(map->path).image;
                       map->normals = sh::fibonacciSphere(normals);
-                      map->reference = sh::bruteForceIrradiance(map->image, map->normals);
+                      map->reference = sh::hierarchicalIrradiance(map->image, map->normals);
                     }});
     for (bool extract : {false, true}) {
       for (int order = 1; order <= 8; ++order) {

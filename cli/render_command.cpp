@@ -16,6 +16,7 @@
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/auto_quality.h"
+#include "envlight/sh/quality.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
@@ -150,11 +151,13 @@ int runRender(const RenderOptions& o) {
     const double tolerance = parseQualityTolerance(o.quality);
     if (autoLighting) {
       ImageRGB clean = background;  // loadEnvironment's cleaned map
-      const ShQualityChoice sh = chooseShQuality(clean, tolerance);
+      sh::QualityRequest request;  // the rule of `envlight bake --order auto --extract-lights auto`
+      request.tolerance = tolerance;
+      const sh::QualityChoice choice = sh::chooseQuality(clean, request);
       std::vector<sh::Light> analytic = lighting.lights;  // from --lights
-      lighting = sh.model;
+      lighting = choice.model;
       lighting.lights.insert(lighting.lights.end(), analytic.begin(), analytic.end());
-      std::cerr << "envlight: quality " << o.quality << ": lighting " << describe(sh) << "\n";
+      std::cerr << "envlight: quality " << o.quality << ": lighting " << sh::describe(choice) << "\n";
     }
     OcclusionQualityOptions qo;
     qo.tree = shading.tree;

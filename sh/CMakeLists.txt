@@ -14,7 +14,8 @@ add_library(envlight_sh STATIC
   src/sphere_minimum.cpp
   src/window.cpp
   src/cubemap_projection.cpp
-  src/project.cpp)
+  src/project.cpp
+  src/quality.cpp)
 add_library(envlight::sh ALIAS envlight_sh)
 target_include_directories(envlight_sh PUBLIC include)
 target_link_libraries(envlight_sh

@@ -10,9 +10,6 @@
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/occlusion.h"
-#include "envlight/sh/basis.h"
-#include "envlight/sh/extract.h"
-#include "envlight/sh/project.h"
 
 namespace envlight {
 
@@ -20,17 +17,6 @@ namespace {
 
 void checkTolerance(double tolerance) {
   if (!(tolerance > 0.0 && tolerance < 1.0)) throwUsageError("--quality", "the tolerance must be between 0 and 100 %");
-}
-
-// `envlight bake`'s rule: mean relative error within P, worst within 5 P of the mean.
-bool meets(const sh::IrradianceError& e, double tolerance) {
-  return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
-}
-
-sh::ShRgb truncated(const sh::ShRgb& full, int order) {
-  sh::ShRgb s(order);
-  std::copy_n(full.coeffs.begin(), s.coeffs.size(), s.coeffs.begin());
-  return s;
 }
 
 // Disks in a fixed random order, so that a prefix is a uniform subsample of receivers and
@@ -78,54 +64,6 @@ double parseQualityTolerance(const std::string& text, const std::string& option)
   } catch (const std::exception&) {
   }
   throwUsageError(option, "'" + text + "' is not a tolerance between 0 and 100% (e.g. 2% or 0.02)");
-}
-
-ShQualityChoice chooseShQuality(const ImageRGB& map, double tolerance, const ShQualityOptions& options) {
-  checkTolerance(tolerance);
-  if (map.empty()) throwUsageError("--env", "empty environment map");
-  if (options.window != sh::WindowKind::None && options.window != sh::WindowKind::Auto)
-    throwUsageError("--window", "auto quality searches with no window or the automatic one");
-  const int maxOrder = std::min(options.maxOrder, sh::maxSupportedOrder(map.width, map.height));
-  const std::vector<glm::dvec3> normals = sh::fibonacciSphere(options.normals);
-  const std::vector<glm::dvec3> reference = sh::bruteForceIrradiance(map, normals);
-
-  ShQualityChoice chosen;
-  bool found = false, any = false;
-  ImageRGB residual = map;
-  std::vector<sh::Light> lights;
-  for (int k = 0; k <= options.maxLights; ++k) {
-    if (k > 0) {
-      auto source = sh::extractBrightest(residual);
-      if (!source) break;  // no further compact source: more levels would repeat this one
-      lights.push_back(source->light);
-    }
-    const sh::ShRgb full = sh::projectLatLong(residual, maxOrder);
-    for (int order = 0; order <= maxOrder; ++order) {
-      if (found && order >= chosen.order) break;  // cannot beat the choice
-      ShQualityChoice c;
-      c.model.residual = truncated(full, order);
-      c.model.lights = lights;
-      if (options.window == sh::WindowKind::Auto) c.model.window = sh::autoWindow(c.model.residual).factors;
-      c.error = sh::irradianceError(c.model, normals, reference);
-      c.order = order;
-      c.extractedLights = k;
-      ++chosen.candidatesTried;
-      const int tried = chosen.candidatesTried;
-      if (meets(c.error, tolerance)) {
-        c.met = true;
-        c.candidatesTried = tried;
-        chosen = std::move(c);
-        found = true;
-        break;
-      }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) {
-        c.candidatesTried = tried;
-        chosen = std::move(c);
-      }
-      any = true;
-    }
-  }
-  return chosen;
 }
 
 namespace {
@@ -276,12 +214,5 @@ std::string describe(const OcclusionQualityChoice& c) {
   return buf;
 }
 
-std::string describe(const ShQualityChoice& c) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "SH order %d (%d coefficients), %d extracted lights: irradiance error %.3f%% mean, %.3f%% max (%s)",
-                c.order, sh::coefficientCount(c.order), c.extractedLights, 100.0 * c.error.meanRelative,
-                100.0 * c.error.maxOfMean, c.met ? "meets the tolerance" : "nothing met it: the most accurate");
-  return buf;
-}
 
 }  // namespace envlight

@@ -128,12 +128,51 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   return result;
 }
 
+namespace {
+
+// A cap's flux F from its facing irradiance E = F (1 + cos a) / 2 (extractBrightest).
+glm::dvec3 capFlux(const Light& l) { return l.color * l.intensity * (2.0 / (1.0 + std::cos(l.angularRadius))); }
+
+}  // namespace
+
+bool sameSource(const Light& a, const Light& b) {
+  const double angle = std::acos(std::clamp(glm::dot(a.direction, b.direction), -1.0, 1.0));
+  return angle < a.angularRadius + b.angularRadius;
+}
+
+void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
+  Light& l = into.light;
+  const glm::dvec3 fa = capFlux(l), fb = capFlux(other.light);
+  const glm::dvec3 d = luminance(fa) * l.direction + luminance(fb) * other.light.direction;
+  if (glm::length(d) > 0.0) l.direction = glm::normalize(d);
+  into.solidAngle += other.solidAngle;
+  into.texels += other.texels;
+  into.peakOverMean = std::max(into.peakOverMean, other.peakOverMean);
+  const double cosA = std::clamp(1.0 - into.solidAngle / (2.0 * std::numbers::pi), -1.0, 1.0);
+  l.angularRadius = std::acos(cosA);
+  l.color = (fa + fb) * (0.5 * (1.0 + cosA));
+  l.intensity = 1.0;
+}
+
+bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const ExtractionOptions& options) {
+  // Each merge cuts texels out of the map, so this ends; the bound is for safety only.
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    auto next = extractBrightest(map, options);
+    if (!next) return false;
+    auto same = std::find_if(lights.begin(), lights.end(),
+                             [&](const ExtractedLight& l) { return sameSource(l.light, next->light); });
+    if (same == lights.end()) {
+      lights.push_back(*next);
+      return true;
+    }
+    mergeSources(*same, *next);
+  }
+  return false;
+}
+
 std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount, const ExtractionOptions& options) {
   std::vector<ExtractedLight> lights;
-  while (int(lights.size()) < maxCount) {
-    auto next = extractBrightest(map, options);
-    if (!next) break;
-    lights.push_back(*next);
+  while (int(lights.size()) < maxCount && extractNextSource(map, lights, options)) {
   }
   return lights;
 }

@@ -132,7 +132,11 @@ ShRgb applyWindow(const ShRgb& sh, const std::vector<double>& factors) {
   return out;
 }
 
-AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family) {
+namespace {
+
+// autoWindow with the level below which a value counts as negative raised to
+// -floorLevel (0: the rounding guard of kNegativeTolerance only).
+AutoWindowResult autoWindowAtLevel(const ShRgb& radiance, WindowKind family, double floorLevel) {
   checkOrder(radiance.order);
   if (family == WindowKind::Auto) family = kAutoWindowFamily;
   if (family == WindowKind::None) {
@@ -152,8 +156,8 @@ AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family) {
     roundingScale = std::max(roundingScale, sum);
   }
   const double level =
-      -std::max(kNegativeTolerance * brightestMean(radiance),
-                kRoundingGuard * std::numeric_limits<double>::epsilon() * roundingScale);
+      -std::max({floorLevel, kNegativeTolerance * brightestMean(radiance),
+                 kRoundingGuard * std::numeric_limits<double>::epsilon() * roundingScale});
   const detail::MinimumSearch search(radiance);
 
   AutoWindowResult result;
@@ -226,6 +230,56 @@ AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family) {
     lo = hi;
   }
   return result;
+}
+
+}  // namespace
+
+AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double floorOfMean) {
+  if (!(floorOfMean >= 0.0 && floorOfMean < 1.0)) {
+    throw Error(ErrorKind::Usage, kOption,
+                "the ringing floor must be in [0, 1) of the mean, got " + std::to_string(floorOfMean));
+  }
+  if (floorOfMean == 0.0) return autoWindowAtLevel(radiance, family, 0.0);
+  // Each channel over its own mean, so that one level, -floorOfMean, is each channel's
+  // floor; a channel whose mean is not positive is left as it is (no window lifts it).
+  ShRgb relative = radiance;
+  const glm::dvec3 mean = radiance.coeffs.empty() ? glm::dvec3(0.0) : radiance.coeffs[0] / std::sqrt(4.0 * kPi);
+  for (glm::dvec3& c : relative.coeffs)
+    for (int ch = 0; ch < 3; ++ch)
+      if (mean[ch] > 0.0) c[ch] /= mean[ch];
+  AutoWindowResult result = autoWindowAtLevel(relative, family, floorOfMean);
+  result.minimumBefore = minimumOverSphere(radiance);
+  result.minimumAfter =
+      result.strength == 0.0 ? result.minimumBefore : minimumOverSphere(applyWindow(radiance, result.factors));
+  return result;
+}
+
+double namedWindowStrength(WindowKind kind) {
+  switch (kind) {
+    case WindowKind::Hann:
+    case WindowKind::Lanczos:
+      return 1.0;
+    case WindowKind::Gaussian:
+      return kNamedGaussianStrength;
+    case WindowKind::None:
+    case WindowKind::Auto:
+      break;
+  }
+  return 0.0;
+}
+
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor) {
+  ModelWindow w;
+  if (kind == WindowKind::Auto) {
+    const AutoWindowResult a = autoWindow(residual, kAutoWindowFamily, ringingFloor);
+    w.factors = a.factors;
+    w.strength = a.strength;
+    w.minimum = a.minimumAfter;
+    return w;
+  }
+  w.strength = namedWindowStrength(kind);
+  w.factors = windowFactors(kind, residual.order, w.strength);
+  return w;
 }
 
 }  // namespace envlight::sh

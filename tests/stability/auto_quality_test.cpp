@@ -99,22 +99,5 @@ TEST(AutoQuality, UpdateIntervalFollowsHowFastTheOcclusionChanges) {
   EXPECT_THROW(chooseUpdateInterval(twisting, 0.0, q), Error);
 }
 
-TEST(AutoQuality, ShOrderAndLightsFollowTheMap) {
-  const ImageRGB constant(64, 32, glm::vec3(0.5f));
-  const ShQualityChoice flat = chooseShQuality(constant, 0.01);
-  EXPECT_TRUE(flat.met);
-  EXPECT_EQ(flat.order, 0);
-  EXPECT_EQ(flat.extractedLights, 0);
-  EXPECT_LT(flat.error.meanRelative, 1e-4);  // float pixels: 2.6e-6 measured
-
-  ImageRGB sun(128, 64, glm::vec3(1.0f));
-  sun.at(30, 12) = glm::vec3(2e5f);
-  const ShQualityChoice lit = chooseShQuality(sun, 0.01);
-  EXPECT_TRUE(lit.met);
-  EXPECT_GE(lit.extractedLights, 1);
-  EXPECT_LE(lit.error.meanRelative, 0.01);
-  EXPECT_LE(lit.error.maxOfMean, 0.05);
-}
-
 }  // namespace
 }  // namespace envlight

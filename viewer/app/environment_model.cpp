@@ -85,11 +85,8 @@ EnvironmentModel buildEnvironment(const ImageRGB& map, const EnvironmentSettings
   }
   model.residual = sh::projectLatLong(residual, model.settings.order);
   const sh::WindowKind kind = sh::parseWindowKind(settings.window);
-  if (kind == sh::WindowKind::Auto) {
-    model.window = sh::autoWindow(model.residual).factors;
-  } else if (kind != sh::WindowKind::None) {
-    model.window = sh::windowFactors(kind, model.settings.order, 1.0);
-  }
+  // The bake's rule for window strengths (sh::windowFor), so the viewer's gauss is the bake's.
+  if (kind != sh::WindowKind::None) model.window = sh::windowFor(kind, model.residual).factors;
   const sh::LightingModel unrotated = lightingFor(model, 0.0f, 1.0f, {});
   if (!reference.normals.empty()) {
     model.accuracy = sh::irradianceError(unrotated, reference.normals, reference.irradiance);

@@ -1,8 +1,6 @@
 // Auto quality: "model no more than a scene needs". Given a tolerance, the cheapest
-// configuration that meets it, measured on the scene at hand:
-//  - lighting: the smallest SH order, then the fewest extracted lights, whose irradiance
-//    error against the brute-force integral of the map is within the tolerance on average
-//    and 5x it at worst (the rule of `envlight bake --order auto --extract-lights auto`);
+// configuration that meets it, measured on the scene at hand (the lighting's, the SH order,
+// lights and window, is sh::chooseQuality, sh/quality.h):
 //  - occlusion: the LOD threshold and direction count whose AO, on a fixed subsample of
 //    receivers, is within the tolerance (mean absolute error) of a reference: the lod-0
 //    tree (every disk) at 64 directions, i.e. what the method converges to; the
@@ -18,32 +16,8 @@
 #include "envlight/core/image.h"
 #include "envlight/occlusion/mesh.h"
 #include "envlight/occlusion/mesh_shading.h"
-#include "envlight/sh/accuracy.h"
-#include "envlight/sh/window.h"
 
 namespace envlight {
-
-// ---- lighting --------------------------------------------------------------------------
-
-struct ShQualityOptions {
-  int maxOrder = 8;      // orders 0..maxOrder (capped by what the map supports)
-  int maxLights = 4;     // extraction levels 0..maxLights
-  int normals = 1024;    // Fibonacci normals of the error measurement
-  sh::WindowKind window = sh::WindowKind::None;  // None or Auto
-};
-
-struct ShQualityChoice {
-  sh::LightingModel model;      // the chosen residual SH (windowed per `model.window`) + extracted lights
-  int order = 0;
-  int extractedLights = 0;
-  sh::IrradianceError error;    // of the choice
-  bool met = false;
-  int candidatesTried = 0;
-};
-
-// `map` must be a finite, non-negative lat-long map (sh::sanitiseEnvironment first).
-// Throws Error(Usage, "--quality") for a tolerance outside (0, 1).
-ShQualityChoice chooseShQuality(const ImageRGB& map, double tolerance, const ShQualityOptions& options = {});
 
 // ---- occlusion -------------------------------------------------------------------------
 
@@ -108,7 +82,6 @@ void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& opti
 
 // One line for a report: "lod 0.35, 16 directions: AO error 0.004 mean (p95 0.012) ...".
 std::string describe(const OcclusionQualityChoice& choice);
-std::string describe(const ShQualityChoice& choice);
 
 // "2%" or "0.02" -> 0.02; Error(Usage, `option`) for anything outside (0, 1).
 double parseQualityTolerance(const std::string& text, const std::string& option = "--quality");

@@ -39,7 +39,22 @@ struct ExtractedLight {
 // no source qualifies. The map must be finite and non-negative.
 std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options = {});
 
-// Up to `maxCount` sources, brightest first.
+// One source found twice: the second extraction's caps overlap the first's (the angle
+// between their directions is below the sum of their angular radii), as when the glow
+// around a softbox's core qualifies again once the core is cut out.
+bool sameSource(const Light& a, const Light& b);
+
+// `into` absorbs `other`, one light for one source: the fluxes add, the direction is their
+// luminous-flux-weighted mean, the solid angles add (a cap of the region both cut out).
+void mergeSources(ExtractedLight& into, const ExtractedLight& other);
+
+// Extracts one more source and adds it to `lights`: merged into an earlier one when
+// sameSource (and extraction goes on, so that each call adds a distinct light), else
+// appended. Returns false when no further distinct source qualifies (merges made on the
+// way stay, in `lights` and in the map).
+bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const ExtractionOptions& options = {});
+
+// Up to `maxCount` distinct sources, brightest first (extractNextSource).
 std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount, const ExtractionOptions& options = {});
 
 }  // namespace envlight::sh

@@ -22,6 +22,7 @@
 // choice of window for spatial smoothing of spherical data", ICASSP).
 #pragma once
 
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -100,6 +101,37 @@ struct AutoWindowResult {
 // only, so a solution exists whenever every channel's mean is positive; otherwise the result is the
 // strongest window tried and minimumAfter stays negative. Throws Error(Usage, "--window") for
 // family None.
-AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family = kAutoWindowFamily);
+//
+// With `floorOfMean` > 0 a value counts as negative only below -floorOfMean times its own
+// channel's mean (each channel is searched over its mean; one whose mean is not positive
+// keeps the rounding level), so the window is the weakest that keeps every channel at or
+// above -floorOfMean of its mean: less blur than full non-negativity for ringing no
+// display or shading would notice. minimumBefore and minimumAfter are then of the
+// radiance itself. Throws Error(Usage, "--window") for a floor outside [0, 1).
+AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family = kAutoWindowFamily,
+                            double floorOfMean = 0.0);
+
+// ---- The one rule for a lighting model's window (bake, bench, render, the viewer) ------
+
+// The ringing a default bake allows: radiance >= -1 % of each channel's mean everywhere.
+inline constexpr double kDefaultRingingFloor = 0.01;
+
+// Strength of a window named on a command line or in the viewer: Hann and Lanczos at
+// Sloan 2008's width, strength 1 (W = L + 1); the Gaussian at lambda = 0.01, which at
+// order 8 (bands 0..8, the auto bake's ceiling) halves band 8 (exp(-0.72)) as Hann at
+// strength 1 does band 4; None and Auto (searched, not named) 0.
+inline constexpr double kNamedGaussianStrength = 0.01;
+double namedWindowStrength(WindowKind kind);
+
+struct ModelWindow {
+  std::vector<double> factors;  // w_0..w_order
+  double strength = 0.0;
+  double minimum = std::numeric_limits<double>::quiet_NaN();  // of the windowed residual; Auto only
+};
+
+// The window of a lighting model's residual: for Auto the weakest Gaussian keeping every
+// channel >= -ringingFloor of its mean (autoWindow); for a named kind its
+// namedWindowStrength; None all ones.
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor = kDefaultRingingFloor);
 
 }  // namespace envlight::sh

@@ -1,0 +1,165 @@
+#include "envlight/sh/quality.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "envlight/core/error.h"
+#include "envlight/core/stopwatch.h"
+#include "envlight/sh/basis.h"
+#include "envlight/sh/cubemap_projection.h"
+#include "envlight/sh/project.h"
+#include "envlight/sh/sphere_minimum.h"
+
+namespace envlight::sh {
+
+namespace {
+
+constexpr int kMaxExtractedLights = 16;
+
+ShRgb truncated(const ShRgb& full, int order) {
+  ShRgb s(order);
+  std::copy_n(full.coeffs.begin(), s.coeffs.size(), s.coeffs.begin());
+  return s;
+}
+
+// One extraction level: k distinct sources cut out, the residual projected at the highest
+// order searched (lower orders are its truncations).
+struct Level {
+  std::vector<ExtractedLight> extracted;
+  ShRgb full;
+};
+
+std::size_t cutTexels(const std::vector<ExtractedLight>& lights) {
+  std::size_t n = 0;
+  for (const ExtractedLight& l : lights) n += l.texels;
+  return n;
+}
+
+std::string percent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f%%", 100.0 * v);
+  return buf;
+}
+
+}  // namespace
+
+bool meetsTolerance(const IrradianceError& e, double tolerance) {
+  return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
+}
+
+QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const QualityProgress& progress) {
+  if (!(r.tolerance > 0.0 && r.tolerance < 1.0))
+    throw Error(ErrorKind::Usage, "--tolerance", "the tolerance must be between 0 and 100 %");
+  if (map.empty()) throw Error(ErrorKind::Usage, "--env", "empty environment map");
+  const int supported = maxSupportedOrder(map.width, map.height);
+  if (r.order > kMaxOrder || r.order > supported) {
+    throw Error(ErrorKind::Usage, "--order",
+                "order " + std::to_string(r.order) + " is above the highest this map supports, " +
+                    std::to_string(supported));
+  }
+  if (r.lights > kMaxExtractedLights || r.maxLights < 0 || r.maxLights > kMaxExtractedLights)
+    throw Error(ErrorKind::Usage, "--extract-lights", "at most 16 extracted lights");
+  if (r.normals < 16 || r.normals > 100000) throw Error(ErrorKind::Usage, "--normals", "must be 16..100000");
+  const auto note = [&](const std::string& s) {
+    if (progress.note) progress.note(s);
+  };
+  const bool autoOrder = r.order < 0, autoLights = r.lights < 0;
+  const int maxOrder = autoOrder ? std::clamp(r.maxOrder, 0, std::min(supported, kMaxOrder)) : r.order;
+  const int maxLights = autoLights ? r.maxLights : r.lights;
+
+  // Ground truth: the image integrated exactly, plus each given light's exact irradiance.
+  note("integrating " + std::to_string(r.normals) + " reference irradiances (" +
+       std::string(referenceKindName(r.reference)) + ")");
+  const std::vector<glm::dvec3> normals = fibonacciSphere(r.normals);
+  std::vector<glm::dvec3> reference = referenceIrradiance(r.reference, map, normals, progress.reference);
+  for (std::size_t k = 0; k < normals.size(); ++k)
+    for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
+
+  // Extraction levels: level k has the k brightest distinct sources cut out as lights.
+  std::vector<Level> levels;
+  ImageRGB residual = map;
+  std::vector<ExtractedLight> extracted;
+  double projectMs = 0.0;
+  for (int k = 0; k <= maxLights; ++k) {
+    if (k > 0) {
+      const std::size_t cutBefore = cutTexels(extracted);
+      if (!extractNextSource(residual, extracted)) {
+        // No further distinct source, but what was found on the way merged into the lights
+        // (the glow of a source already cut): the last level becomes that, its lights whole.
+        if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore) {
+          const Stopwatch projectTime;
+          levels.back() = {extracted, projectLatLong(residual, maxOrder)};
+          projectMs += projectTime.milliseconds();
+        }
+        break;
+      }
+      const ExtractedLight& e = extracted.back();
+      note("extracted light " + std::to_string(k) + ": " + std::to_string(e.texels) + " texels, peak " +
+           std::to_string(int(e.peakOverMean)) + "x the mean");
+    }
+    if (!autoLights && k < maxLights) continue;  // a given count: only its level is baked
+    const Stopwatch projectTime;
+    levels.push_back({extracted, k == 0 && r.cube ? projectCubemap(*r.cube, maxOrder)
+                                                  : projectLatLong(residual, maxOrder)});
+    projectMs += projectTime.milliseconds();
+  }
+  if (levels.empty()) {  // a given count larger than the sources found: bake what was found
+    const Stopwatch projectTime;
+    levels.push_back({extracted, projectLatLong(residual, maxOrder)});
+    projectMs += projectTime.milliseconds();
+  }
+
+  QualityChoice chosen;
+  bool found = false, any = false;
+  int tried = 0;
+  for (const Level& level : levels) {
+    const int lo = autoOrder ? 0 : r.order;
+    for (int l = lo; l <= maxOrder; ++l) {
+      if (found && l >= chosen.order) break;  // cannot beat the choice
+      QualityChoice c;
+      c.order = l;
+      c.extractedLights = int(level.extracted.size());
+      c.extracted = level.extracted;
+      c.model.residual = truncated(level.full, l);
+      c.model.probe = r.probe;
+      c.model.lights = r.given;
+      for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
+      const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor);
+      c.model.window = w.factors;
+      c.windowStrength = w.strength;
+      c.minimumRadiance = w.minimum;
+      c.error = irradianceError(c.model, normals, reference);
+      ++tried;
+      note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) + " extracted lights: mean error " +
+           percent(c.error.meanRelative) + ", max " + percent(c.error.maxOfMean) + " of the mean");
+      if (meetsTolerance(c.error, r.tolerance)) {
+        c.met = true;
+        chosen = std::move(c);
+        found = true;
+        break;
+      }
+      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) chosen = std::move(c);
+      any = true;
+      if (!autoOrder) break;
+    }
+  }
+  if (std::isnan(chosen.minimumRadiance)) chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());
+  chosen.candidatesTried = tried;
+  chosen.projectMs = projectMs;
+  return chosen;
+}
+
+std::string describe(const QualityChoice& c) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "SH order %d (%d coefficients), %d extracted light%s, window strength %.4g: irradiance error %.3f%% "
+                "mean, %.3f%% max (%s)",
+                c.order, coefficientCount(c.order), c.extractedLights, c.extractedLights == 1 ? "" : "s",
+                c.windowStrength, 100.0 * c.error.meanRelative, 100.0 * c.error.maxOfMean,
+                c.met ? "meets the tolerance" : "nothing met it: the most accurate");
+  return buf;
+}
+
+}  // namespace envlight::sh

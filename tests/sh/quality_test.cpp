@@ -1,0 +1,160 @@
+#include "envlight/sh/quality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/core/image_io.h"
+#include "envlight/core/latlong.h"
+#include "envlight/core/luminance.h"
+#include "envlight/sh/hygiene.h"
+#include "envlight/sh/project.h"
+#include "envlight/sh/sphere_minimum.h"
+#include "tests/test_paths.h"
+
+namespace envlight::sh {
+namespace {
+
+using std::numbers::pi;
+
+ImageRGB bundledMap(const std::string& name) {
+  const std::string path = test::sourcePath("envmaps/" + name + ".exr");
+  ImageRGB map = loadImage(path).image;
+  sanitiseEnvironment(map, path);
+  return map;
+}
+
+// Radiance `value` over the cap of angular radius `radius` about `axis` (texel centres).
+void paintCap(ImageRGB& map, const glm::dvec3& axis, double radius, float value, double inner = -1.0) {
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i) {
+      const double c = glm::dot(latlong::pixelCentreDirection(i, j, map.width, map.height), axis);
+      if (c >= std::cos(radius) && (inner < 0.0 || c < std::cos(inner))) map.at(i, j) = glm::vec3(value);
+    }
+}
+
+ImageRGB sunMap() {
+  ImageRGB map(512, 256, glm::vec3(0.5f));
+  paintCap(map, glm::normalize(glm::dvec3(0.3, 0.7, -0.4)), 2.0 * pi / 180.0, 2000.0f);
+  return map;
+}
+
+TEST(Quality, OrderAndLightsFollowTheMap) {
+  const ImageRGB constant(64, 32, glm::vec3(0.5f));
+  const QualityChoice flat = chooseQuality(constant, {});
+  EXPECT_TRUE(flat.met);
+  EXPECT_EQ(flat.order, 0);
+  EXPECT_EQ(flat.extractedLights, 0);
+  EXPECT_LT(flat.error.meanRelative, 1e-4);  // float pixels: 2.6e-6 measured
+
+  ImageRGB sun(128, 64, glm::vec3(1.0f));
+  sun.at(30, 12) = glm::vec3(2e5f);
+  const QualityChoice lit = chooseQuality(sun, {});
+  EXPECT_TRUE(lit.met);
+  EXPECT_GE(lit.extractedLights, 1);
+  EXPECT_LE(lit.error.meanRelative, 0.01);
+  EXPECT_LE(lit.error.maxOfMean, 0.05);
+  EXPECT_TRUE(meetsTolerance(lit.error, 0.01));
+}
+
+// The default choice's windowed residual (what radiance.exr holds) is >= -1 % of each
+// channel's mean everywhere, and its error was measured on that windowed model.
+void expectNoRinging(const ImageRGB& map, const std::string& name) {
+  SCOPED_TRACE(name);
+  QualityRequest request;
+  request.normals = 256;
+  const QualityChoice c = chooseQuality(map, request);
+  const ShRgb windowed = c.model.windowedResidual();
+  const glm::dvec3 mean = windowed.coeffs[0] / std::sqrt(4.0 * pi);
+  const glm::dvec3 minimum = minimumPerChannel(windowed);
+  for (int ch = 0; ch < 3; ++ch) EXPECT_GE(minimum[ch], -0.01 * mean[ch]) << "channel " << ch;
+  EXPECT_NEAR(c.minimumRadiance, std::min({minimum.r, minimum.g, minimum.b}), 1e-9 * mean.g);
+  const IrradianceError again = irradianceError(c.model, fibonacciSphere(256),
+                                                hierarchicalIrradiance(map, fibonacciSphere(256)));
+  EXPECT_DOUBLE_EQ(again.meanRelative, c.error.meanRelative);
+}
+
+TEST(Quality, DefaultChoiceDoesNotRing) {
+  for (const char* name : {"city", "park", "sky", "studio"}) expectNoRinging(bundledMap(name), name);
+  expectNoRinging(sunMap(), "sun");
+}
+
+TEST(Quality, WindowNoneIsTheRawProjection) {
+  const ImageRGB map = bundledMap("studio");
+  QualityRequest request;
+  request.order = 4;
+  request.lights = 0;
+  request.window = WindowKind::None;
+  request.normals = 64;
+  const QualityChoice c = chooseQuality(map, request);
+  EXPECT_EQ(c.order, 4);
+  EXPECT_EQ(c.windowStrength, 0.0);
+  const ShRgb raw = projectLatLong(map, 4), windowed = c.model.windowedResidual();
+  for (std::size_t k = 0; k < raw.coeffs.size(); ++k)  // to the rounding of the parallel sums
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(windowed.coeffs[k][ch], raw.coeffs[k][ch], 1e-12 * std::abs(raw.coeffs[0][ch]));
+  // Studio rings at order 4 unwindowed; the minimum is reported as it is.
+  EXPECT_LT(c.minimumRadiance, 0.0);
+  EXPECT_NEAR(c.minimumRadiance, minimumOverSphere(raw), 1e-9 * std::abs(raw.coeffs[0].g));
+}
+
+TEST(Quality, RefusesAbsurdRequests) {
+  const ImageRGB map(16, 8, glm::vec3(1.0f));
+  QualityRequest r;
+  r.tolerance = 1.5;
+  EXPECT_THROW(chooseQuality(map, r), Error);
+  r = {};
+  r.order = 9;  // a 16 x 8 map supports order 7
+  EXPECT_THROW(chooseQuality(map, r), Error);
+  r = {};
+  r.normals = 3;
+  EXPECT_THROW(chooseQuality(map, r), Error);
+}
+
+TEST(Extraction, OneSourceIsOneLight) {
+  // A softbox: a 1-degree core of radiance 5000 in a glow of 90 out to 3 degrees. The glow
+  // is under 2 % of the peak, so the first extraction cuts the core only; once the core is
+  // gone the glow qualifies by itself, a second light in the same place. It is merged: one
+  // light, carrying the whole source's flux above the background.
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(-0.6, 0.5, 0.3));
+  ImageRGB map(512, 256, glm::vec3(0.5f));
+  paintCap(map, axis, 3.0 * pi / 180.0, 90.0f);
+  paintCap(map, axis, 1.0 * pi / 180.0, 5000.0f);
+  double excess = 0.0;
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i) excess += (map.at(i, j).g - 0.5) * latlong::rowTexelSolidAngle(j, 512, 256);
+  ImageRGB probe = map;
+  ASSERT_TRUE(extractBrightest(probe).has_value());
+  auto second = extractBrightest(probe);
+  ASSERT_TRUE(second.has_value());  // the glow, found again
+  ImageRGB residual = map;
+  const std::vector<ExtractedLight> lights = extractLights(residual, 4);
+  ASSERT_EQ(lights.size(), 1u);
+  EXPECT_GT(glm::dot(lights[0].light.direction, axis), std::cos(0.1 * pi / 180.0));
+  const Light& l = lights[0].light;
+  const double flux = l.color.g * l.intensity * 2.0 / (1.0 + std::cos(l.angularRadius));
+  EXPECT_NEAR(flux, excess, 0.01 * excess);
+
+  // Two suns 30 degrees apart stay two lights.
+  ImageRGB two(512, 256, glm::vec3(0.5f));
+  const glm::dvec3 other = glm::normalize(axis + glm::dvec3(0.0, 0.9, 0.0));
+  ASSERT_LT(glm::dot(axis, other), std::cos(20.0 * pi / 180.0));
+  paintCap(two, axis, 1.0 * pi / 180.0, 5000.0f);
+  paintCap(two, other, 1.0 * pi / 180.0, 4000.0f);
+  EXPECT_EQ(extractLights(two, 4).size(), 2u);
+}
+
+TEST(Extraction, StudioSoftboxesAreExtractedOnce) {
+  ImageRGB map = bundledMap("studio");
+  const std::vector<ExtractedLight> lights = extractLights(map, 4);
+  ASSERT_GE(lights.size(), 2u);
+  for (std::size_t a = 0; a < lights.size(); ++a)
+    for (std::size_t b = a + 1; b < lights.size(); ++b) EXPECT_FALSE(sameSource(lights[a].light, lights[b].light));
+}
+
+}  // namespace
+}  // namespace envlight::sh
