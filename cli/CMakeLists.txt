@@ -5,6 +5,7 @@ add_library(envlight::bench ALIAS envlight_bench)
 target_link_libraries(envlight_bench PUBLIC envlight::core PRIVATE envlight::warnings)
 
 add_executable(envlight
+  bake_batch.cpp
   bake_command.cpp
   bake_outputs.cpp
   bench_command.cpp bench_occlusion.cpp bench_occlusion_scene.cpp bench_scaling.cpp bench_sh.cpp

@@ -1,6 +1,7 @@
-// `envlight bake ENV`: project an environment (and analytic lights) onto SH, choose the
-// order and window, measure the irradiance error against the brute-force integral, and
-// write OUT/sh.json, OUT/radiance.exr and OUT/irradiance.exr.
+// `envlight bake ENV...`: project an environment (and analytic lights) onto SH, choose the
+// order, lights and window (sh/quality.h), measure the irradiance error against the exact
+// integral, and write OUT/sh.json, OUT/radiance.exr and OUT/irradiance.exr; several maps
+// bake in parallel, each into OUT/<file stem>/ (bake_batch.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "bake_batch.h"
 #include "bake_outputs.h"
 #include "commands.h"
 #include "envlight/occlusion/auto_quality.h"
@@ -34,7 +36,7 @@ namespace envlight::cli {
 namespace {
 
 struct BakeOptions {
-  std::string env;
+  std::vector<std::string> envs;
   std::string lights;
   std::string order = "2";
   std::string tolerance = "1%";
@@ -49,98 +51,118 @@ struct BakeOptions {
   bool fixNonFinite = false;
 };
 
-int runBake(const BakeOptions& o) {
-  const Stopwatch total;
-  auto progress = [&](const std::string& what) {
-    if (!o.quiet) std::cerr << "envlight: " << what << "\n";
-  };
-  // Options first: a usage error must not wait for a large map to load.
-  const bool autoOrder = o.order == "auto";
-  int order = 0;
-  if (!autoOrder) {
+// The options, checked once for every map of a bake.
+struct BakeSettings {
+  bool autoOrder = false, extractAuto = false;
+  int order = 0, maxLights = 0;
+  double tolerance = 0.01;
+  sh::WindowKind window = sh::WindowKind::Auto;
+  BakeFormat format = BakeFormat::Cube;
+  sh::ReferenceKind reference = sh::ReferenceKind::Fast;
+  std::vector<sh::Light> lights;  // from --lights
+  glm::dvec3 probe{0.0};
+};
+
+BakeSettings parseSettings(const BakeOptions& o) {
+  BakeSettings s;
+  s.autoOrder = o.order == "auto";
+  if (!s.autoOrder) {
     try {
       std::size_t used = 0;
-      order = std::stoi(o.order, &used);
+      s.order = std::stoi(o.order, &used);
       if (used != o.order.size()) throw std::invalid_argument("");
     } catch (const std::exception&) {
       throwUsageError("--order", "'" + o.order + "' is not an integer or 'auto'");
     }
-    if (order < 0 || order > sh::kMaxOrder) {
-      throwUsageError("--order", std::to_string(order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
+    if (s.order < 0 || s.order > sh::kMaxOrder) {
+      throwUsageError("--order", std::to_string(s.order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
     }
   }
-  const double tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
-  const sh::WindowKind window = sh::parseWindowKind(o.window);
-  const BakeFormat format = parseBakeFormat(o.format);
-  const sh::ReferenceKind referenceKind = sh::parseReferenceKind(o.reference);
+  s.tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
+  s.window = sh::parseWindowKind(o.window);
+  s.format = parseBakeFormat(o.format);
+  s.reference = sh::parseReferenceKind(o.reference);
   if (o.size < 1 || o.size > 4096) throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
   if (o.normals < 16 || o.normals > 100000) throwUsageError("--normals", "must be 16..100000");
+  s.extractAuto = o.extract == "auto";
+  s.maxLights = sh::QualityRequest{}.maxLights;
+  if (!s.extractAuto) {
+    try {
+      std::size_t used = 0;
+      s.maxLights = std::stoi(o.extract, &used);
+      if (used != o.extract.size() || s.maxLights < 0 || s.maxLights > 16) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      throwUsageError("--extract-lights", "'" + o.extract + "' is not 0..16 or 'auto'");
+    }
+  }
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {
     throwUsageError("--out", "'" + o.out + "' exists and is not a folder");
   }
+  if (!o.lights.empty()) s.lights = sh::parseLightsJson(readTextFile(o.lights), o.lights, s.probe);
+  return s;
+}
 
-  EnvironmentInput env = loadEnvironment(o.env, o.fixNonFinite);
-  for (const std::string& note : env.notes) progress("note: " + note);
-  glm::dvec3 probe(0.0);
-  std::vector<sh::Light> lights;
-  if (!o.lights.empty()) lights = sh::parseLightsJson(readTextFile(o.lights), o.lights, probe);
+// Bakes `envPath` into the folder `out` (created if missing, removed again if the bake
+// fails). `report` prints the full report on stdout (a single map); `progress` takes the
+// stderr lines, or is empty.
+BakeSummary bakeMap(const std::string& envPath, const std::string& out, const BakeOptions& o,
+                    const BakeSettings& s, bool report, const std::function<void(const std::string&)>& progress) {
+  const Stopwatch total;
+  const auto note = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
+  EnvironmentInput env = loadEnvironment(envPath, o.fixNonFinite);
+  for (const std::string& n : env.notes) note("note: " + n);
 
   const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
-  if (!autoOrder && order > supported) {
-    throwInputError(o.env, std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
-                               " map cannot support order " + std::to_string(order) +
-                               "; the highest it supports is " + std::to_string(supported));
-  }
-  const bool extractAuto = o.extract == "auto";
-  int maxLights = sh::QualityRequest{}.maxLights;
-  if (!extractAuto) {
-    try {
-      std::size_t used = 0;
-      maxLights = std::stoi(o.extract, &used);
-      if (used != o.extract.size() || maxLights < 0 || maxLights > 16) throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throwUsageError("--extract-lights", "'" + o.extract + "' is not 0..16 or 'auto'");
-    }
+  if (!s.autoOrder && s.order > supported) {
+    throwInputError(envPath, std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
+                                 " map cannot support order " + std::to_string(s.order) +
+                                 "; the highest it supports is " + std::to_string(supported));
   }
 
   sh::QualityRequest request;
-  request.tolerance = tolerance;
-  request.order = autoOrder ? -1 : order;
-  request.lights = extractAuto ? -1 : maxLights;
-  request.window = window;
+  request.tolerance = s.tolerance;
+  request.order = s.autoOrder ? -1 : s.order;
+  request.lights = s.extractAuto ? -1 : s.maxLights;
+  request.window = s.window;
   request.normals = o.normals;
-  request.reference = referenceKind;
-  request.given = lights;
-  request.probe = probe;
+  request.reference = s.reference;
+  request.given = s.lights;
+  request.probe = s.probe;
   request.cube = env.cube ? &*env.cube : nullptr;
-  sh::QualityProgress report;
-  report.note = progress;
+  sh::QualityProgress steps;
+  steps.note = note;
   const Stopwatch referenceTime;
-  report.reference = [&](std::size_t done, std::size_t all) {
-    if (!o.quiet && (done == all || referenceTime.milliseconds() > 1000.0))
-      std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "") << std::flush;
-  };
-  const sh::QualityChoice chosen = sh::chooseQuality(env.image, request, report);
-  const int maxOrder = autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : order;
+  if (report && progress) {  // a batch's maps share stderr: their notes only
+    steps.reference = [&](std::size_t done, std::size_t all) {
+      if (done == all || referenceTime.milliseconds() > 1000.0)
+        std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "")
+                  << std::flush;
+    };
+  }
+  const sh::QualityChoice chosen = sh::chooseQuality(env.image, request, steps);
+  const int maxOrder = s.autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : s.order;
   const std::string orderChoice =
-      !autoOrder && !extractAuto ? "given"
+      !s.autoOrder && !s.extractAuto ? "given"
       : chosen.met ? "auto: the smallest order, then the fewest extracted lights, whose mean irradiance error "
                      "is within " + o.tolerance + " and max within 5x that"
-                   : "auto: nothing up to order " + std::to_string(maxOrder) + " and " + std::to_string(maxLights) +
-                         " extracted lights meets " + o.tolerance + "; the most accurate was kept";
+                   : "auto: nothing up to order " + std::to_string(maxOrder) + " and " +
+                         std::to_string(s.maxLights) + " extracted lights meets " + o.tolerance +
+                         "; the most accurate was kept";
 
   sh::ShFile file;
   file.model = chosen.model;
-  file.sourceFile = o.env;
+  file.sourceFile = envPath;
   file.sourceWidth = env.image.width;
   file.sourceHeight = env.image.height;
   file.clampedNegatives = env.clampedNegatives;
   file.clampedEnergyShare = env.clampedEnergyShare;
   file.report.error = chosen.error;
   file.report.errorNormals = o.normals;
-  file.report.windowName = std::string(sh::windowKindName(window));
+  file.report.windowName = std::string(sh::windowKindName(s.window));
   file.report.windowStrength = chosen.windowStrength;
   file.report.minimumRadiance = chosen.minimumRadiance;
   file.report.orderChoice = orderChoice;
@@ -151,30 +173,46 @@ int runBake(const BakeOptions& o) {
     file.report.bandEnergy.push_back(e);
   }
 
-  progress("writing " + o.out);
-  const bool created = !fs::exists(o.out, ec);
+  note("writing " + out);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throwRuntimeError(out, "exists and is not a folder");
+  const bool created = !fs::exists(out, ec);
   // An interrupt while writing removes the folder this bake created (once emptied).
   std::optional<RemovedOnSignal> createdFolder;
-  if (created) createdFolder.emplace(o.out, RemovedOnSignal::Kind::Folder);
-  fs::create_directory(o.out, ec);
-  if (ec) throwRuntimeError(o.out, "cannot create output folder: " + ec.message());
+  if (created) createdFolder.emplace(out, RemovedOnSignal::Kind::Folder);
+  fs::create_directory(out, ec);
+  if (ec) throwRuntimeError(out, "cannot create output folder: " + ec.message());
   try {
     file.report.timeMs = total.milliseconds();
-    writeBakeOutputs(o.out, file, sh::toShJson(file), format, o.size);
+    writeBakeOutputs(out, file, sh::toShJson(file), s.format, o.size);
   } catch (...) {
-    if (created) fs::remove(o.out, ec);  // leave nothing behind
+    if (created) fs::remove(out, ec);  // leave nothing behind
     throw;
   }
   if (createdFolder) createdFolder->release();
 
-  const double totalMs = total.milliseconds();
-  const int l = file.model.residual.order;
-  std::printf("wrote %s/sh.json and radiance, irradiance maps (%s, %d px)\n", o.out.c_str(), o.format.c_str(), o.size);
+  BakeSummary summary;
+  summary.map = envPath;
+  summary.ok = true;
+  summary.order = file.model.residual.order;
+  summary.lights = int(file.model.lights.size());
+  summary.extracted = chosen.extractedLights;
+  summary.meanError = chosen.error.meanRelative;
+  summary.maxError = chosen.error.maxOfMean;
+  summary.met = chosen.met;
+  summary.ms = total.milliseconds();
+  if (!report) return summary;
+
+  const int l = summary.order;
+  std::printf("wrote %s/sh.json and radiance, irradiance maps (%s, %d px)\n", out.c_str(), o.format.c_str(), o.size);
   std::printf("order %d (%d coefficients; %s), window %s (strength %.4g), %zu analytic lights (%zu extracted)\n",
               l, sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(),
-              chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - lights.size());
-  std::printf("irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the mean irradiance\n",
-              std::string(sh::referenceKindName(referenceKind)).c_str(), o.normals, 100.0 * chosen.error.meanRelative, 100.0 * chosen.error.maxOfMean);
+              chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - s.lights.size());
+  std::printf(
+      "irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the mean irradiance\n",
+      std::string(sh::referenceKindName(s.reference)).c_str(), o.normals, 100.0 * chosen.error.meanRelative,
+      100.0 * chosen.error.maxOfMean);
   std::printf("minimum reconstructed radiance %.4g (negative = ringing); band energy:", chosen.minimumRadiance);
   for (double e : file.report.bandEnergy) std::printf(" %.3g", e);
   std::printf("\n");
@@ -185,8 +223,21 @@ int runBake(const BakeOptions& o) {
                 light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI, e.r, e.g,
                 e.b);
   }
-  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", totalMs, maxOrder, chosen.projectMs);
-  return 0;
+  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", summary.ms, maxOrder, chosen.projectMs);
+  return summary;
+}
+
+int runBake(const BakeOptions& o) {
+  // Options first: a usage error must not wait for a large map to load.
+  const BakeSettings settings = parseSettings(o);
+  if (o.envs.size() == 1) {  // one map: --out is its folder
+    const auto progress = [&](const std::string& what) { std::cerr << "envlight: " << what << "\n"; };
+    bakeMap(o.envs[0], o.out, o, settings, true, o.quiet ? nullptr : std::function<void(const std::string&)>(progress));
+    return 0;
+  }
+  return runBakeBatch(o.envs, o.out, o.quiet, [&](const std::string& env, const std::string& out, const auto& progress) {
+    return bakeMap(env, out, o, settings, false, progress);
+  });
 }
 
 }  // namespace
@@ -194,7 +245,9 @@ int runBake(const BakeOptions& o) {
 void addBakeCommand(CLI::App& app, Action& action) {
   auto o = std::make_shared<BakeOptions>();
   CLI::App* cmd = app.add_subcommand("bake", "Bake an environment (and lights) into SH: OUT/sh.json and cubemaps");
-  cmd->add_option("env", o->env, "Environment map, lat-long (EXR, HDR, ...)")->required();
+  cmd->add_option("env", o->envs,
+                 "Environment map(s), lat-long (EXR, HDR, ...) or cube; several maps bake each into OUT/<file stem>/")
+      ->required();
   cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see README)");
   cmd->add_option("--order", o->order, "Highest SH band L, or 'auto' (smallest within --tolerance)")
       ->capture_default_str();
@@ -209,7 +262,8 @@ void addBakeCommand(CLI::App& app, Action& action) {
   cmd->add_option("--reference", o->reference,
                   "Reference irradiance of the error report: fast (hierarchical, exact) or brute (per texel)")
       ->capture_default_str();
-  cmd->add_option("-o,--out", o->out, "Output folder (created if missing)")->required();
+  cmd->add_option("-o,--out", o->out, "Output folder (created if missing); with several maps, the folder of their folders")
+      ->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--fix-nonfinite", o->fixNonFinite, "Replace NaN/Inf pixels by their neighbours instead of failing");
   cmd->callback([o, &action] { action = [o] { return runBake(*o); }; });

@@ -189,6 +189,45 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
   EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI), 1e-6);  // the constant map is whole again
 }
 
+TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
+  // Two good maps (the furnace, radiance 1, and a constant 2) among a file that is no image
+  // and a map with a NaN pixel: the good ones bake into OUT/<stem>/ with their closed-form
+  // L00 = sqrt(4 pi) L, the bad ones are named, get no folder, and the exit code is 2.
+  const auto dir = test::scratchDir();
+  writeLinearImage((dir / "bright.exr").string(), ImageRGB(16, 8, glm::vec3(2.0f)));
+  ImageRGB nan(16, 8, glm::vec3(1.0f));
+  nan.at(3, 2).g = NAN;
+  writeLinearImage((dir / "holes.exr").string(), nan);
+  {
+    std::ofstream((dir / "broken.exr").string()) << "not an image";
+  }
+  const std::string out = (dir / "out").string();
+  const CliRun r = run("bake " + test::sourcePath("envmaps/furnace.exr") + " " + (dir / "broken.exr").string() + " " +
+                       (dir / "bright.exr").string() + " " + (dir / "holes.exr").string() +
+                       " --order 0 --format latlong --size 4 --normals 64 -o " + out);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_EQ(test::filesIn(out), (std::vector<std::string>{"bright", "furnace"})) << r.output;
+  for (const auto& [stem, radiance] : {std::pair{"furnace", 1.0}, std::pair{"bright", 2.0}}) {
+    EXPECT_EQ(test::filesIn(dir / "out" / stem), (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
+    const sh::ShFile file = sh::readShJson(readText(dir / "out" / stem / "sh.json"), "sh.json");
+    EXPECT_NEAR(file.model.residual.coeffs[0].g, radiance * std::sqrt(4.0 * M_PI), 1e-6) << stem;
+  }
+  // The summary names every map; the failures say which file and what is wrong.
+  EXPECT_NE(r.output.find("map "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failed: " + (dir / "broken.exr").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failed: " + (dir / "holes.exr").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 of 4 maps baked"), std::string::npos) << r.output;
+
+  // Two maps that would share a folder: a usage error before anything is baked.
+  const CliRun same = run("bake " + (dir / "bright.exr").string() + " " + (dir / "out" / "bright" / "radiance.exr").string() +
+                          " " + (dir / "out" / "furnace" / "radiance.exr").string() + " --order 0 -o " +
+                          (dir / "again").string());
+  EXPECT_EQ(same.exitCode, 1) << same.output;
+  EXPECT_NE(same.output.find("same file stem"), std::string::npos) << same.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "again"));
+}
+
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
   // A long bake (auto order and lights over 4096 brute-force reference normals) interrupted once it
   // has started working (its first progress line, so a slow start-up under load cannot
