@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+
 #include "bake_batch.h"
 #include "bake_outputs.h"
 #include "commands.h"
@@ -219,6 +221,14 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   for (const sh::Light& light : file.model.lights) {
     if (light.name != "extracted") continue;
     const glm::dvec3 e = light.color * light.intensity;
+    if (light.type == sh::LightType::Polygon) {
+      std::printf("extracted rect light: direction (%.4f %.4f %.4f), half-extents %.3f x %.3f deg, radiance %.4g %.4g "
+                  "%.4g\n",
+                  light.direction.x, light.direction.y, light.direction.z,
+                  std::atan(glm::length(light.rectAxes[0])) * 180.0 / M_PI,
+                  std::atan(glm::length(light.rectAxes[1])) * 180.0 / M_PI, e.r, e.g, e.b);
+      continue;
+    }
     std::printf("extracted light: direction (%.4f %.4f %.4f), angular radius %.3f deg, irradiance %.4g %.4g %.4g\n",
                 light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI, e.r, e.g,
                 e.b);

@@ -8,6 +8,8 @@
 
 #include "envlight/core/latlong.h"
 #include "envlight/core/luminance.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/polygon_light.h"
 
 namespace envlight::sh {
 
@@ -28,6 +30,59 @@ void forNeighbours(int i, int j, int w, int h, F&& f) {
       f(((ii % w) + w) % w, jj);
     }
   }
+}
+
+struct RegionTexel {
+  glm::dvec3 direction;
+  glm::dvec3 flux;  // the texel's radiance above the background times its solid angle
+};
+
+// A distant rect with the region's second moments (extract.h, ExtractionOptions::shapes):
+// on the tangent plane at the centroid `c` (gnomonic coordinates), a uniform rectangle of
+// half-extent a along a principal axis has variance a^2 / 3 there. `minHalf` (about half a
+// texel) keeps a one-texel-wide region from a degenerate rect.
+std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::dvec3& c, const glm::dvec3& flux,
+                             double minHalf) {
+  const glm::dvec3 helper = std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+  const glm::dvec3 t1 = glm::normalize(glm::cross(helper, c)), t2 = glm::cross(c, t1);
+  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (const RegionTexel& t : texels) {
+    const double cw = glm::dot(t.direction, c);
+    if (cw <= 0.1) return std::nullopt;  // not compact about its centroid
+    const glm::dvec3 g = t.direction / cw;
+    const double x = glm::dot(g, t1), y = glm::dot(g, t2), wt = luminance(t.flux);
+    sw += wt, sx += wt * x, sy += wt * y, sxx += wt * x * x, syy += wt * y * y, sxy += wt * x * y;
+  }
+  if (!(sw > 0.0)) return std::nullopt;
+  const double mx = sx / sw, my = sy / sw;
+  const double cxx = sxx / sw - mx * mx, cyy = syy / sw - my * my, cxy = sxy / sw - mx * my;
+  // Eigenvalues and the first eigenvector of the symmetric 2 x 2 covariance.
+  const double half = 0.5 * (cxx + cyy), root = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  const double l1 = half + root, l2 = std::max(half - root, 0.0);
+  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
+  const glm::dvec3 e1 = std::cos(angle) * t1 + std::sin(angle) * t2, e2 = glm::cross(c, e1);
+  const double a = std::max(std::sqrt(3.0 * l1), minHalf), b = std::max(std::sqrt(3.0 * l2), minHalf);
+  Light rect;
+  rect.positioned = false;
+  setRectCorners(rect, c, a * e1, b * e2);
+  const double omega = polygonSolidAngle(rect.vertices);
+  if (!(omega > 0.0)) return std::nullopt;
+  rect.color = flux / omega;
+  rect.intensity = 1.0;
+  return rect;
+}
+
+// The largest error, over 128 normals, of `light`'s exact irradiance against the region's
+// own (its texels' excess flux, point-sampled).
+double sourceError(const Light& light, const std::vector<RegionTexel>& texels) {
+  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
+  double worst = 0.0;
+  for (const glm::dvec3& n : normals) {
+    double e = 0.0;
+    for (const RegionTexel& t : texels) e += luminance(t.flux) * std::max(0.0, glm::dot(n, t.direction));
+    worst = std::max(worst, std::abs(luminance(exactIrradiance(light, glm::dvec3(0.0), n)) - e));
+  }
+  return worst;
 }
 
 }  // namespace
@@ -101,13 +156,17 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
 
   // Flux above the background and its direction; then cut the region out.
   glm::dvec3 flux(0.0), centroid(0.0);
+  std::vector<RegionTexel> texels;
+  texels.reserve(region.size());
   for (std::size_t p : region) {
     const int i = int(p % w), j = int(p / w);
     const double dOmega = latlong::rowTexelSolidAngle(j, w, h);
     const glm::dvec3 excess = glm::max(glm::dvec3(map.pixels[p]) - background, glm::dvec3(0.0));
     flux += excess * dOmega;
     const double lum = luminance(excess);
-    centroid += lum * dOmega * latlong::pixelCentreDirection(i, j, w, h);
+    const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
+    centroid += lum * dOmega * d;
+    texels.push_back({d, excess * dOmega});
     map.pixels[p] = glm::vec3(background);
   }
   ExtractedLight result;
@@ -125,13 +184,24 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   light.color = flux * (0.5 * (1.0 + cosA));
   light.intensity = 1.0;
   light.name = "extracted";
+  if (options.shapes) {
+    const std::optional<Light> rect = fitRect(texels, light.direction, flux, std::sqrt(solidAngle / region.size()));
+    if (rect && sourceError(*rect, texels) < sourceError(light, texels)) {
+      light = *rect;
+      light.name = "extracted";
+    }
+  }
   return result;
 }
 
 namespace {
 
-// A cap's flux F from its facing irradiance E = F (1 + cos a) / 2 (extractBrightest).
-glm::dvec3 capFlux(const Light& l) { return l.color * l.intensity * (2.0 / (1.0 + std::cos(l.angularRadius))); }
+// A source's flux: a cap's from its facing irradiance E = F (1 + cos a) / 2
+// (extractBrightest), a rect's its radiance times its solid angle.
+glm::dvec3 capFlux(const Light& l) {
+  if (l.type == LightType::Polygon) return l.color * l.intensity * polygonSolidAngle(l.vertices);
+  return l.color * l.intensity * (2.0 / (1.0 + std::cos(l.angularRadius)));
+}
 
 }  // namespace
 
@@ -148,6 +218,11 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
   into.solidAngle += other.solidAngle;
   into.texels += other.texels;
   into.peakOverMean = std::max(into.peakOverMean, other.peakOverMean);
+  if (l.type == LightType::Polygon) {  // a rect keeps its shape and takes the flux
+    l.color = (fa + fb) / polygonSolidAngle(l.vertices);
+    l.intensity = 1.0;
+    return;
+  }
   const double cosA = std::clamp(1.0 - into.solidAngle / (2.0 * std::numbers::pi), -1.0, 1.0);
   l.angularRadius = std::acos(cosA);
   l.color = (fa + fb) * (0.5 * (1.0 + cosA));

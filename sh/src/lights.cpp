@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/sh/basis.h"
+#include "envlight/sh/polygon_light.h"
 
 namespace envlight::sh {
 
@@ -83,7 +84,7 @@ double bandLimitedLobe(const std::vector<double>& zonal, double cosGamma) {
 CapView capAsSeenFrom(const Light& light, const glm::dvec3& probe) {
   CapView view;
   const glm::dvec3 power = light.color * light.intensity;
-  if (light.type == LightType::Hemisphere) return view;  // not a cap; handled by callers
+  if (light.type == LightType::Hemisphere || light.type == LightType::Polygon) return view;  // not caps
   if (!light.positioned) {
     view.visible = true;
     view.axis = glm::normalize(light.direction);
@@ -113,6 +114,11 @@ ShRgb projectLight(const Light& light, const glm::dvec3& probe, int order) {
     addCap(sh, -up, pi / 2.0, light.ground);
     return sh;
   }
+  if (light.type == LightType::Polygon) {
+    const std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
+    if (!p.empty()) addPolygonProjection(sh, p, light.color * light.intensity);
+    return sh;
+  }
   const CapView cap = capAsSeenFrom(light, probe);
   if (!cap.visible) return sh;
   addCap(sh, cap.axis, cap.radius, cap.radius > 0.0 ? capRadiance(cap) : cap.irradiance);
@@ -125,6 +131,10 @@ glm::dvec3 exactIrradiance(const Light& light, const glm::dvec3& probe, const gl
     const double h = glm::dot(n, glm::normalize(light.up));
     return pi * (0.5 * (1.0 + h) * (light.color * light.intensity) + 0.5 * (1.0 - h) * light.ground);
   }
+  if (light.type == LightType::Polygon) {
+    const std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
+    return p.empty() ? glm::dvec3(0.0) : light.color * light.intensity * polygonIrradianceFactor(p, n);
+  }
   const CapView cap = capAsSeenFrom(light, probe);
   if (!cap.visible) return glm::dvec3(0.0);
   const double cosTheta = glm::dot(n, cap.axis);
@@ -135,6 +145,10 @@ glm::dvec3 exactIrradiance(const Light& light, const glm::dvec3& probe, const gl
 glm::dvec3 exactRadiance(const Light& light, const glm::dvec3& probe, const glm::dvec3& d) {
   if (light.type == LightType::Hemisphere) {
     return glm::dot(d, light.up) > 0.0 ? light.color * light.intensity : light.ground;
+  }
+  if (light.type == LightType::Polygon) {
+    const std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
+    return insidePolygon(p, d) ? light.color * light.intensity : glm::dvec3(0.0);
   }
   const CapView cap = capAsSeenFrom(light, probe);
   if (!cap.visible || cap.radius <= 0.0) return glm::dvec3(0.0);
@@ -148,6 +162,7 @@ std::string lightTypeName(LightType type) {
     case LightType::Point: return "point";
     case LightType::Spot: return "spot";
     case LightType::Hemisphere: return "hemisphere";
+    case LightType::Polygon: return "polygon";
   }
   return "?";
 }

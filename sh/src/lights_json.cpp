@@ -12,6 +12,7 @@
 
 #include "envlight/core/error.h"
 #include "envlight/sh/lights.h"
+#include "envlight/sh/polygon_light.h"
 #include "lights_json_internal.h"
 
 namespace envlight::sh {
@@ -108,8 +109,67 @@ Light parseLight(const Json& j, const std::string& at, const Reader& r) {
     if (j.contains("up")) light.up = r.direction(j["up"], at + ".up");
     if (j.contains("ground")) light.ground = r.vec3(j["ground"], at + ".ground", 0.0, kHuge);
     allowed.insert({"up", "ground"});
+  } else if (type == "polygon" || type == "rect") {
+    // Distant: corners (rect: centre) are directions from the probe, a polygon on the sky;
+    // otherwise world positions, lit on one side (polygon_light.h).
+    light.type = LightType::Polygon;
+    if (j.contains("distant")) {
+      if (!j["distant"].is_boolean()) r.fail(at + ".distant", "must be true or false");
+      light.positioned = !j["distant"].get<bool>();
+    } else {
+      light.positioned = true;
+    }
+    allowed.insert("distant");
+    if (type == "rect") {
+      const glm::dvec3 centre = r.vec3(need("center"), at + ".center", -kHuge, kHuge);
+      const Json& axes = need("axes");
+      if (!axes.is_array() || axes.size() != 2) r.fail(at + ".axes", "must be two half-extent vectors [[ux,uy,uz],[vx,vy,vz]]");
+      const glm::dvec3 u = r.vec3(axes[0], at + ".axes[0]", -kHuge, kHuge), v = r.vec3(axes[1], at + ".axes[1]", -kHuge, kHuge);
+      const double lu = glm::length(u), lv = glm::length(v);
+      if (!(lu > 0.0) || !(lv > 0.0)) r.fail(at + ".axes", "must both be non-zero");
+      if (std::abs(glm::dot(u, v)) > 1e-6 * lu * lv) r.fail(at + ".axes", "must be perpendicular");
+      if (!light.positioned && !(glm::length(centre) > 0.0)) r.fail(at + ".center", "must be a non-zero direction");
+      if (!light.positioned && std::abs(glm::dot(centre, u)) + std::abs(glm::dot(centre, v)) > 1e-6 * glm::length(centre) * (lu + lv))
+        r.fail(at + ".axes", "of a distant rect must be perpendicular to its center direction");
+      setRectCorners(light, centre, u, v);
+      allowed.insert({"center", "axes"});
+    } else {
+      const Json& vs = need("vertices");
+      if (!vs.is_array() || vs.size() < 3 || vs.size() > 64) r.fail(at + ".vertices", "must be 3 to 64 corners [x, y, z]");
+      for (std::size_t k = 0; k < vs.size(); ++k)
+        light.vertices.push_back(r.vec3(vs[k], at + ".vertices[" + std::to_string(k) + "]", -kHuge, kHuge));
+      allowed.insert("vertices");
+      // Flat and convex, corners in order: every corner turns the same way about the normal.
+      glm::dvec3 normal(0.0);
+      for (std::size_t k = 0; k < light.vertices.size(); ++k)
+        normal += glm::cross(light.vertices[k], light.vertices[(k + 1) % light.vertices.size()]);
+      double extent = 0.0;
+      for (const glm::dvec3& v : light.vertices) extent = std::max(extent, glm::length(v - light.vertices[0]));
+      if (!(glm::length(normal) > 1e-12 * extent * extent)) r.fail(at + ".vertices", "enclose no area");
+      normal = glm::normalize(normal);
+      const std::size_t n = light.vertices.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const glm::dvec3 &a = light.vertices[k], &b = light.vertices[(k + 1) % n], &c = light.vertices[(k + 2) % n];
+        if (light.positioned && std::abs(glm::dot(normal, b - light.vertices[0])) > 1e-6 * extent)
+          r.fail(at + ".vertices[" + std::to_string((k + 1) % n) + "]", "is off the polygon's plane: it must be flat");
+        if (glm::dot(glm::cross(b - a, c - b), normal) < -1e-9 * extent * extent)
+          r.fail(at + ".vertices", "must be a convex polygon with its corners in order");
+      }
+      if (!light.positioned) {
+        glm::dvec3 centre(0.0);
+        for (const glm::dvec3& v : light.vertices) centre += glm::normalize(v);
+        if (!(glm::length(centre) > 0.0)) r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
+        light.direction = glm::normalize(centre);
+        for (const glm::dvec3& v : light.vertices) {
+          const double c = glm::dot(light.direction, glm::normalize(v));
+          if (!(c > 0.0)) r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
+          light.angularRadius = std::max(light.angularRadius, std::acos(std::min(c, 1.0)));
+        }
+      }
+    }
   } else {
-    r.fail(at + ".type", "unknown light type '" + type + "' (directional, sphere, point, spot, hemisphere)");
+    r.fail(at + ".type",
+           "unknown light type '" + type + "' (directional, sphere, point, spot, hemisphere, polygon, rect)");
   }
   if (j.contains("color")) light.color = r.vec3(j["color"], at + ".color", 0.0, kHuge);
   if (j.contains("intensity")) light.intensity = r.number(j["intensity"], at + ".intensity", 0.0, kHuge);
@@ -249,6 +309,19 @@ nlohmann::json lightToJson(const Light& light) {
       j["up"] = v(light.up);
       j["ground"] = v(light.ground);
       break;
+    case LightType::Polygon:
+      if (!light.positioned) j["distant"] = true;
+      if (light.rect) {
+        j["type"] = "rect";
+        j["center"] = v(light.positioned ? light.position : 0.25 * (light.vertices[0] + light.vertices[1] +
+                                                                     light.vertices[2] + light.vertices[3]));
+        j["axes"] = Json::array({v(light.rectAxes[0]), v(light.rectAxes[1])});
+      } else {
+        Json corners = Json::array();
+        for (const glm::dvec3& c : light.vertices) corners.push_back(v(c));
+        j["vertices"] = corners;
+      }
+      break;
   }
   return j;
 }
@@ -278,7 +351,8 @@ std::vector<Light> parseLightsJson(const std::string& text, const std::string& s
     if (l.positioned && l.type == LightType::Sphere && glm::length(l.position - probe) <= l.radius) {
       r.fail("lights[" + std::to_string(i) + "]", "the probe position is inside the sphere light");
     }
-    if (l.positioned && l.type != LightType::Sphere && glm::length(l.position - probe) == 0.0) {
+    if (l.positioned && l.type != LightType::Sphere && l.type != LightType::Polygon &&
+        glm::length(l.position - probe) == 0.0) {
       r.fail("lights[" + std::to_string(i) + "].position", "is the probe position itself");
     }
   }

@@ -85,7 +85,9 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
   for (int k = 0; k <= maxLights; ++k) {
     if (k > 0) {
       const std::size_t cutBefore = cutTexels(extracted);
-      if (!extractNextSource(residual, extracted)) {
+      ExtractionOptions extraction;
+      extraction.shapes = r.shapedLights;
+      if (!extractNextSource(residual, extracted, extraction)) {
         // No further distinct source, but what was found on the way merged into the lights
         // (the glow of a source already cut): the last level becomes that, its lights whole.
         if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore) {

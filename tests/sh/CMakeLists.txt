@@ -1,1 +1,1 @@
-envlight_test(sh_tests SOURCES basis_test.cpp cubemap_projection_test.cpp extract_test.cpp hygiene_test.cpp lights_test.cpp projection_test.cpp quality_test.cpp reference_test.cpp rotation_test.cpp sh_json_test.cpp window_test.cpp LIBS envlight::sh envlight::core)
+envlight_test(sh_tests SOURCES basis_test.cpp cubemap_projection_test.cpp extract_test.cpp hygiene_test.cpp lights_test.cpp polygon_light_test.cpp projection_test.cpp quality_test.cpp reference_test.cpp rotation_test.cpp sh_json_test.cpp window_test.cpp LIBS envlight::sh envlight::core)

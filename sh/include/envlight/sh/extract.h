@@ -23,10 +23,17 @@ struct ExtractionOptions {
   // Regions larger than this are not compact (a bright sky, a wall): the threshold is
   // doubled, up to half the peak, until the region around the peak is this small.
   double maxSolidAngle = 0.25;  // steradians
+  // Shaped sources: fit each region with a rect too (a distant rect light, polygon_light.h:
+  // centred on the region's flux centroid, its axes and half-extents those of a uniform
+  // rectangle with the same second moments on the tangent plane, its radiance the flux over
+  // its solid angle) and keep whichever of cap and rect reproduces the region's own
+  // irradiance better (the largest error over 128 normals). Off: caps only, for consumers
+  // without polygon lights.
+  bool shapes = false;
 };
 
 struct ExtractedLight {
-  Light light;                 // a distant sphere light
+  Light light;                 // a distant sphere light, or a distant rect (options.shapes)
   double solidAngle = 0.0;     // of the region cut out
   std::size_t texels = 0;
   double peakOverMean = 0.0;

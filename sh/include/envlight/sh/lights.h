@@ -11,6 +11,9 @@
 //   spot               radiant intensity I inside the cone, 0 outside
 //   hemisphere         radiance of the sky (above the plane normal to `up`); `ground`
 //                      is the radiance below
+//   polygon, rect      radiance of a flat convex polygon (polygon_light.h): positioned,
+//                      world-space vertices, lit on the side they wind counter-clockwise
+//                      around; distant, vertices are directions (a polygon on the sky)
 #pragma once
 
 #include <string>
@@ -22,7 +25,7 @@
 
 namespace envlight::sh {
 
-enum class LightType { Directional, Sphere, Point, Spot, Hemisphere };
+enum class LightType { Directional, Sphere, Point, Spot, Hemisphere, Polygon };
 
 struct Light {
   LightType type = LightType::Directional;
@@ -40,10 +43,17 @@ struct Light {
   // Hemisphere.
   glm::dvec3 up{0.0, 1.0, 0.0};
   glm::dvec3 ground{0.0};
+  // Polygon: the corners, in order (world positions when `positioned`, else directions from
+  // the probe); a rect keeps its centre (`position`, or `direction` when distant) and its
+  // two half-extent axes, and is written back as one. Distant polygons also carry in
+  // `direction` / `angularRadius` the cone that bounds them (for sameSource, extract.h).
+  std::vector<glm::dvec3> vertices;
+  bool rect = false;
+  glm::dvec3 rectAxes[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
   std::string name;             // optional, for reports
 };
 
-// What the probe at `probe` sees of a light: a uniform cap of angular radius `radius`
+// What the probe at `probe` sees of a light (not a polygon: polygonAsSeenFrom): a uniform cap of angular radius `radius`
 // around `axis` whose irradiance on a surface facing it is `irradiance` (a delta when
 // radius = 0), or for a hemisphere light its sky/ground radiances. `visible` is false
 // for a spot light pointing away from the probe or a light at the probe itself.

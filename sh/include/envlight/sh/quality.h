@@ -32,6 +32,9 @@ struct QualityRequest {
   int maxOrder = 8;         // capped by what the map supports (maxSupportedOrder)
   int lights = -1;          // a given count of extracted lights, or < 0: the fewest of 0..maxLights
   int maxLights = 4;
+  // Extracted sources may be rects where a rect fits them better than a cap (extract.h,
+  // ExtractionOptions::shapes); off for consumers without polygon lights.
+  bool shapedLights = true;
   WindowKind window = WindowKind::Auto;
   double ringingFloor = kDefaultRingingFloor;  // of WindowKind::Auto
   int normals = 1024;                           // Fibonacci normals of the error measurement
