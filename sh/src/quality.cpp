@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include "envlight/core/error.h"
@@ -128,7 +129,12 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
       c.model.probe = r.probe;
       c.model.lights = r.given;
       for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
-      const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor);
+      // The floor is relative to the whole model's mean radiance: the residual's plus the
+      // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
+      glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+      for (const Light& light : c.model.lights)
+        mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+      const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
       c.model.window = w.factors;
       c.windowStrength = w.strength;
       c.minimumRadiance = w.minimum;

@@ -234,7 +234,7 @@ AutoWindowResult autoWindowAtLevel(const ShRgb& radiance, WindowKind family, dou
 
 }  // namespace
 
-AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double floorOfMean) {
+AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double floorOfMean, const glm::dvec3* meanOf) {
   if (!(floorOfMean >= 0.0 && floorOfMean < 1.0)) {
     throw Error(ErrorKind::Usage, kOption,
                 "the ringing floor must be in [0, 1) of the mean, got " + std::to_string(floorOfMean));
@@ -243,7 +243,9 @@ AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double flo
   // Each channel over its own mean, so that one level, -floorOfMean, is each channel's
   // floor; a channel whose mean is not positive is left as it is (no window lifts it).
   ShRgb relative = radiance;
-  const glm::dvec3 mean = radiance.coeffs.empty() ? glm::dvec3(0.0) : radiance.coeffs[0] / std::sqrt(4.0 * kPi);
+  const glm::dvec3 mean = meanOf                   ? *meanOf
+                          : radiance.coeffs.empty() ? glm::dvec3(0.0)
+                                                    : radiance.coeffs[0] / std::sqrt(4.0 * kPi);
   for (glm::dvec3& c : relative.coeffs)
     for (int ch = 0; ch < 3; ++ch)
       if (mean[ch] > 0.0) c[ch] /= mean[ch];
@@ -268,10 +270,10 @@ double namedWindowStrength(WindowKind kind) {
   return 0.0;
 }
 
-ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor) {
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor, const glm::dvec3* modelMean) {
   ModelWindow w;
   if (kind == WindowKind::Auto) {
-    const AutoWindowResult a = autoWindow(residual, kAutoWindowFamily, ringingFloor);
+    const AutoWindowResult a = autoWindow(residual, kAutoWindowFamily, ringingFloor, modelMean);
     w.factors = a.factors;
     w.strength = a.strength;
     w.minimum = a.minimumAfter;

@@ -13,6 +13,7 @@
 #include "envlight/core/latlong.h"
 #include "envlight/core/luminance.h"
 #include "envlight/sh/hygiene.h"
+#include "envlight/sh/lights.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
 #include "tests/test_paths.h"
@@ -62,15 +63,17 @@ TEST(Quality, OrderAndLightsFollowTheMap) {
   EXPECT_TRUE(meetsTolerance(lit.error, 0.01));
 }
 
-// The default choice's windowed residual (what radiance.exr holds) is >= -1 % of each
-// channel's mean everywhere, and its error was measured on that windowed model.
+// The default choice's windowed residual (what radiance.exr holds) is >= -1 % of the
+// model's mean radiance (residual and lights, per channel) everywhere, and its error was
+// measured on that windowed model.
 void expectNoRinging(const ImageRGB& map, const std::string& name) {
   SCOPED_TRACE(name);
   QualityRequest request;
   request.normals = 256;
   const QualityChoice c = chooseQuality(map, request);
   const ShRgb windowed = c.model.windowedResidual();
-  const glm::dvec3 mean = windowed.coeffs[0] / std::sqrt(4.0 * pi);
+  glm::dvec3 mean = windowed.coeffs[0] / std::sqrt(4.0 * pi);
+  for (const Light& l : c.model.lights) mean += projectLight(l, glm::dvec3(0.0), 0).coeffs[0] / std::sqrt(4.0 * pi);
   const glm::dvec3 minimum = minimumPerChannel(windowed);
   for (int ch = 0; ch < 3; ++ch) EXPECT_GE(minimum[ch], -0.01 * mean[ch]) << "channel " << ch;
   EXPECT_NEAR(c.minimumRadiance, std::min({minimum.r, minimum.g, minimum.b}), 1e-9 * mean.g);

@@ -4,7 +4,8 @@
 //
 // The rule. The window is part of the model: every candidate (order L, k extracted lights)
 // is windowed as the bake will write it (WindowKind::Auto: the weakest Gaussian keeping
-// the radiance >= -ringingFloor of its mean, window.h), and its irradiance error is
+// the residual's radiance >= -ringingFloor of the model's mean radiance, lights included,
+// per channel, window.h), and its irradiance error is
 // measured on that windowed model against the exact integral of the map
 // (irradiance_reference.h) plus the given lights' exact irradiance. A candidate meets the
 // tolerance P when its mean relative error is within P and its worst error within 5 P of

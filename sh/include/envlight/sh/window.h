@@ -107,13 +107,16 @@ struct AutoWindowResult {
 // keeps the rounding level), so the window is the weakest that keeps every channel at or
 // above -floorOfMean of its mean: less blur than full non-negativity for ringing no
 // display or shading would notice. minimumBefore and minimumAfter are then of the
-// radiance itself. Throws Error(Usage, "--window") for a floor outside [0, 1).
+// radiance itself. `meanOf`, if given, replaces each channel's mean as what the floor is
+// relative to (a lighting model's mean radiance, lights included: quality.h). Throws
+// Error(Usage, "--window") for a floor outside [0, 1).
 AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family = kAutoWindowFamily,
-                            double floorOfMean = 0.0);
+                            double floorOfMean = 0.0, const glm::dvec3* meanOf = nullptr);
 
 // ---- The one rule for a lighting model's window (bake, bench, render, the viewer) ------
 
-// The ringing a default bake allows: radiance >= -1 % of each channel's mean everywhere.
+// The ringing a default bake allows: radiance >= -1 % of the model's mean radiance (per
+// channel, the analytic lights included) everywhere.
 inline constexpr double kDefaultRingingFloor = 0.01;
 
 // Strength of a window named on a command line or in the viewer: Hann and Lanczos at
@@ -130,8 +133,9 @@ struct ModelWindow {
 };
 
 // The window of a lighting model's residual: for Auto the weakest Gaussian keeping every
-// channel >= -ringingFloor of its mean (autoWindow); for a named kind its
-// namedWindowStrength; None all ones.
-ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor = kDefaultRingingFloor);
+// channel >= -ringingFloor of its mean (autoWindow; of `modelMean` when given, the whole
+// model's mean radiance); for a named kind its namedWindowStrength; None all ones.
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor = kDefaultRingingFloor,
+                      const glm::dvec3* modelMean = nullptr);
 
 }  // namespace envlight::sh
