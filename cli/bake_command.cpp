@@ -258,7 +258,7 @@ void addBakeCommand(CLI::App& app, Action& action) {
   cmd->add_option("env", o->envs,
                  "Environment map(s), lat-long (EXR, HDR, ...) or cube; several maps bake each into OUT/<file stem>/")
       ->required();
-  cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see README)");
+  cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see docs/cli.md)");
   cmd->add_option("--order", o->order, "Highest SH band L, or 'auto' (smallest within --tolerance)")
       ->capture_default_str();
   cmd->add_option("--tolerance", o->tolerance, "Irradiance error target of --order auto (mean; max is 5x)")

@@ -1,15 +1,15 @@
-// results.csv both ways: the column set the README names, RFC 4180 quoting, and the
+// results.csv both ways: the column set docs/cli.md names, RFC 4180 quoting, and the
 // reader's errors on malformed text.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "cli/bench_results.h"
+#include "bench/sweep/results.h"
 #include "envlight/core/error.h"
 #include "tests/test_paths.h"
 
-namespace envlight::cli {
+namespace envlight::bench {
 namespace {
 
 // Designated initializers: GCC 12's -Wrestrict misfires on assigning a literal to a
@@ -142,4 +142,4 @@ TEST(BenchCsv, TableKeepsTheFileCurrentAfterEveryRow) {
 }
 
 }  // namespace
-}  // namespace envlight::cli
+}  // namespace envlight::bench

@@ -226,6 +226,19 @@ TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
   EXPECT_EQ(same.exitCode, 1) << same.output;
   EXPECT_NE(same.output.find("same file stem"), std::string::npos) << same.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "again"));
+TEST(Cli, ALatLongMapThatIsNot2To1IsReadWithAWarningNamingItsSize) {
+  const auto dir = test::scratchDir();
+  writeLinearImage((dir / "wide.exr").string(), ImageRGB(10, 2, glm::vec3(1.0f)));
+  const CliRun r = run("bake " + (dir / "wide.exr").string() + " --order 0 --format latlong --size 4 -o " +
+                       (dir / "b").string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("wide.exr: warning: 10x2 is not a 2:1 lat-long map"), std::string::npos) << r.output;
+  // A 2:1 map gets none.
+  writeLinearImage((dir / "right.exr").string(), ImageRGB(8, 4, glm::vec3(1.0f)));
+  const CliRun ok = run("bake " + (dir / "right.exr").string() + " --order 0 --format latlong --size 4 -o " +
+                        (dir / "c").string());
+  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  EXPECT_EQ(ok.output.find("2:1"), std::string::npos) << ok.output;
 }
 
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
@@ -295,6 +308,8 @@ TEST(Cli, BadRequestsFailClearlyAndWriteNothing) {
       {"occlusion --scene torus --backend magic -o " + (dir / "o.json").string(), 1, "--backend"},
       {"occlusion --mesh " + (dir / "none.obj").string() + " -o " + (dir / "o.json").string(), 2, "none.obj"},
       {"occlusion --scene torus -o " + (dir / "no/such/o.json").string(), 3, "does not exist"},
+      // An output that names a folder says so (it read "cannot write: Success").
+      {"occlusion --scene torus -o " + dir.string(), 3, dir.string() + ": is a folder"},
   };
   for (const BadCase& c : cases) {
     const CliRun r = run(c.args);
