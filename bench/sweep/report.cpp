@@ -17,7 +17,7 @@ using report::select;
 void shSection(std::string& md, const std::vector<BenchRow>& rows, bool quick) {
   md += "## SH: irradiance error against bake time and coefficients\n\n"
         "Metric: `error` = mean over " + std::string(quick ? "256" : "1024") + " Fibonacci normals of |E - E_ref| / E_ref (Rec.709 luminance), E_ref the "
-        "brute-force integral of the map (`sh::bruteForceIrradiance`), E the model's irradiance (SH plus the "
+        "exact integral of the map (`sh::hierarchicalIrradiance`, within 1e-4 of the brute force), E the model's irradiance (SH plus the "
         "extracted lights, exact) -- `sh::irradianceError`, as `envlight bake` reports it; `error_max` = worst |E - "
         "E_ref| over the mean E_ref. `ms` = extraction + projection + window (the fastest of the repeats), the error measurement not "
         "included. `lights=auto`: every source `sh::extractLights` finds, up to 4. Windows at the widths `envlight "

@@ -226,6 +226,8 @@ TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
   EXPECT_EQ(same.exitCode, 1) << same.output;
   EXPECT_NE(same.output.find("same file stem"), std::string::npos) << same.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "again"));
+}
+
 TEST(Cli, ALatLongMapThatIsNot2To1IsReadWithAWarningNamingItsSize) {
   const auto dir = test::scratchDir();
   writeLinearImage((dir / "wide.exr").string(), ImageRGB(10, 2, glm::vec3(1.0f)));
