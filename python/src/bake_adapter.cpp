@@ -13,46 +13,13 @@
 #include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
+#include "envlight/sh/quality.h"
 
 namespace envlight::python {
 
 namespace {
 
-// cli/bake_command.cpp: kAutoMaxOrder, kAutoMaxLights.
-constexpr int kAutoMaxOrder = 8;
-constexpr int kAutoMaxLights = 4;
-
-struct Candidate {
-  sh::LightingModel model;
-  sh::IrradianceError error;
-  double windowStrength = 0.0;
-  double minimumRadiance = 0.0;
-};
-
-Candidate evaluate(const sh::ShRgb& full, int order, sh::WindowKind window, const std::vector<sh::Light>& lights,
-                   const std::vector<glm::dvec3>& normals, const std::vector<glm::dvec3>& reference) {
-  Candidate c;
-  c.model.residual = sh::ShRgb(order);
-  std::copy_n(full.coeffs.begin(), c.model.residual.coeffs.size(), c.model.residual.coeffs.begin());
-  c.model.lights = lights;
-  if (window == sh::WindowKind::Auto) {
-    const sh::AutoWindowResult w = sh::autoWindow(c.model.residual);
-    c.model.window = w.factors;
-    c.windowStrength = w.strength;
-    c.minimumRadiance = w.minimumAfter;
-  } else {
-    const double strength = window == sh::WindowKind::None ? 0.0 : window == sh::WindowKind::Gaussian ? 0.01 : 1.0;
-    c.model.window = sh::windowFactors(window, order, strength);
-    c.windowStrength = strength;
-    c.minimumRadiance = sh::minimumOverSphere(c.model.windowedResidual());
-  }
-  c.error = sh::irradianceError(c.model, normals, reference);
-  return c;
-}
-
-bool meets(const sh::IrradianceError& e, double tolerance) {
-  return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
-}
+constexpr int kAutoMaxLights = sh::QualityRequest{}.maxLights;
 
 int parseCount(const std::string& text, const std::string& option, int lo, int hi, const std::string& what) {
   try {
@@ -99,46 +66,18 @@ sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& 
                                 " map cannot support order " + std::to_string(order) +
                                 "; the highest it supports is " + std::to_string(supported));
   }
-  const int maxOrder = autoOrder ? std::min(kAutoMaxOrder, supported) : order;
+  const int maxOrder = autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : order;
 
-  const std::vector<glm::dvec3> normals = sh::fibonacciSphere(r.normals);
-  const std::vector<glm::dvec3> reference = sh::bruteForceIrradiance(env.image, normals);
-
-  struct Level {
-    std::vector<sh::Light> lights;
-    sh::ShRgb full;
-  };
-  std::vector<Level> levels;
-  ImageRGB residual = env.image;
-  std::vector<sh::Light> extracted;
-  for (int k = 0; k <= maxLights; ++k) {
-    if (k > 0) {
-      auto found = sh::extractBrightest(residual);
-      if (!found) break;
-      extracted.push_back(found->light);
-    }
-    if (!extractAuto && k < maxLights) continue;
-    levels.push_back({extracted, k == 0 && env.cube ? sh::projectCubemap(*env.cube, maxOrder)
-                                                    : sh::projectLatLong(residual, maxOrder)});
-  }
-  if (levels.empty()) levels.push_back({extracted, sh::projectLatLong(residual, maxOrder)});
-
-  Candidate chosen;
-  bool found = false, any = false;
-  for (const Level& level : levels) {
-    const int lo = autoOrder ? 0 : order, hi = autoOrder ? maxOrder : order;
-    for (int l = lo; l <= hi; ++l) {
-      if (found && l >= chosen.model.residual.order) break;
-      Candidate c = evaluate(level.full, l, window, level.lights, normals, reference);
-      if (meets(c.error, tolerance)) {
-        chosen = std::move(c);
-        found = true;
-        break;
-      }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) chosen = std::move(c);
-      any = true;
-    }
-  }
+  // The one rule of `envlight bake` (sh/quality.h): same choice, same window, same reference.
+  sh::QualityRequest request;
+  request.tolerance = tolerance;
+  request.order = autoOrder ? -1 : order;
+  request.lights = extractAuto ? -1 : maxLights;
+  request.window = window;
+  request.normals = r.normals;
+  request.cube = env.cube ? &*env.cube : nullptr;
+  const sh::QualityChoice chosen = sh::chooseQuality(env.image, request);
+  const bool found = chosen.met;
 
   sh::ShFile file;
   file.model = chosen.model;

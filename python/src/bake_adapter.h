@@ -20,7 +20,7 @@ struct BakeRequest {
   std::string order = "auto";           // an integer 0..kMaxOrder, or "auto"
   std::string extractLights = "auto";   // 0..16, or "auto"
   std::string tolerance = "0.01";       // as --tolerance: "1%" or "0.01"
-  std::string window = "none";          // as --window
+  std::string window = "auto";          // as --window
   int normals = 1024;                   // as --normals
 };
 
@@ -34,7 +34,7 @@ struct CheckedBake {
   int maxLights = 0;
   double tolerance = 0.01;
   std::string toleranceText;
-  sh::WindowKind window = sh::WindowKind::None;
+  sh::WindowKind window = sh::WindowKind::Auto;
   int normals = 1024;
 };
 CheckedBake checkBakeRequest(const BakeRequest& request);

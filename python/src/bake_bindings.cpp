@@ -75,7 +75,7 @@ py::array_t<float> loadEnvironment(const py::object& path, bool fixNonFinite) {
 
 void addBakeFunctions(py::module_& m) {
   m.def("bake", &bake, py::arg("source"), py::arg("order") = "auto", py::arg("extract_lights") = "auto",
-        py::arg("tolerance") = 0.01, py::arg("window") = "none", py::arg("normals") = 1024,
+        py::arg("tolerance") = 0.01, py::arg("window") = "auto", py::arg("normals") = 1024,
         py::arg("fix_nonfinite") = false,
         "Bakes an environment -- a file path (lat-long or cubemap, as `envlight bake` reads it)\n"
         "or an H x W x 3 float32 lat-long array -- into an envlight.sh.Model, as `envlight bake`\n"
