@@ -4,6 +4,7 @@
 // with other tracers. Every backend's result is a MeshShadingResult, so one writer.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -30,12 +31,12 @@ struct OcclusionOptionsCli {
   int frame = 0, dirs = 16, rays = 64, order = 4;
   std::string tree = "auto", combine = combineModeName(OcclusionOptions{}.combine), backend = "cpu", mode = "aniso";
   float lod = OcclusionOptions{}.lod, albedo = 0.8f;
-  std::string kernel = coverageKernelName(OcclusionOptions{}.kernel);  // --kernel
+  std::string kernel = coverageKernelName(MeshShadingOptions{}.occlusion.kernel);  // --kernel
   std::string solidAngle = solidAngleModelName(OcclusionOptions{}.solidAngle);  // --solid-angle
   std::string quality;                  // --quality: auto lod and dirs within this AO error
   // --near-field: off | exact (near_field.h; cpu and gpu)
   std::string nearField = MeshShadingOptions{}.occlusion.exactNearField ? "exact" : "off";
-  float nearRadii = OcclusionOptions{}.nearFieldRadii;
+  float nearRadii = MeshShadingOptions{}.occlusion.nearFieldRadii;
   bool lodOrDirsGiven = false;
 };
 
@@ -148,6 +149,11 @@ int runOcclusion(const OcclusionOptionsCli& o) {
     stats["rays"] = result.rays;
   } else {
     stats["nodes_visited"] = result.occlusion.nodesVisited;
+    // Per receiver: what a frame's cost scales with (the union kernel's near-field pieces
+    // count apart; the GPU does not count them).
+    const double receivers = double(std::max<std::size_t>(disks.size(), 1));
+    stats["nodes_visited_per_receiver"] = double(result.occlusion.nodesVisited) / receivers;
+    stats["quads_rasterised_per_receiver"] = double(result.occlusion.quadsRasterised) / receivers;
     stats["tree_depth"] = result.treeDepth;
     stats["tree"] = result.treeKind == TreeKind::Uv ? "uv" : "spatial";
     stats["tree_nodes"] = result.treeNodes;
@@ -237,7 +243,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--lod", o->lod, "LOD threshold: a node stands for its subtree below radius/distance T (0 = exact)")->capture_default_str();
   cmd->add_option("--combine", o->combine, "Occluder combination: sides (sum per side, facing and facing away, the larger), sum, multiply, exp, "
                   "bunnell (two passes, Bunnell 2005)")->capture_default_str();
-  cmd->add_option("--kernel", o->kernel, "Cell coverage: subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
+  cmd->add_option("--kernel", o->kernel, "Cell coverage: union (sub-directions that saturate), subcells (5x5 sub-caps), cap (one cap per cell), adaptive")->capture_default_str();
   cmd->add_option("--solid-angle", o->solidAngle,
                   "An occluding disk's solid angle: disk (derived, kernel.h) or bunnell (Bunnell 2005's form factor)")
       ->capture_default_str();

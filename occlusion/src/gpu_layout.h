@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <initializer_list>
+#include <utility>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "envlight/occlusion/gpu_frame_pipeline.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/sub_cells.h"
+#include "envlight/occlusion/sub_directions.h"
 #include "envlight_occlusion_embedded.h"
 
 namespace envlight::gpu {
@@ -66,6 +69,20 @@ inline CellTables packCells(const HemisphereDirections& dirs) {
   return t;
 }
 
+// The union kernel's tables in the same bindings (occlusion_union.comp.glsl): per
+// sub-direction xyz and yb, its sb; per cell its centre and cos / sin of its bound.
+inline CellTables packSubDirections(const HemisphereDirections& dirs) {
+  const SubDirections s = makeSubDirections(dirs);
+  CellTables t;
+  for (std::size_t q = 0; q < s.x.size(); ++q) t.subCells.push_back(glm::vec4(s.x[q], s.y[q], s.z[q], s.yb[q]));
+  t.subOmega = s.sb;
+  for (std::size_t k = 0; k < std::size_t(dirs.count); ++k) {
+    t.cellBound.push_back(glm::vec4(s.cellDir[k], 0.0f));
+    t.cellCaps.push_back(glm::vec4(0.0f, 0.0f, s.cosBound[k], s.sinBound[k]));
+  }
+  return t;
+}
+
 // occlusion.comp.glsl's Cursor (32 bytes): where a receiver's traversal resumes, and
 // inside an exact near-field piece its partial sums. Zero: not begun.
 struct GpuCursor {
@@ -106,46 +123,22 @@ inline unsigned combineCode(CombineMode m) {
 // The sides combine keeps a second set of accumulators (the occluders facing away) in
 // the second half of the visibility and light-visibility buffers.
 inline std::size_t accumulatorSets(CombineMode m) { return m == CombineMode::Sides ? 2 : 1; }
+// The union kernel (occlusion_union.comp.glsl) keeps, after the results, one accumulator
+// per sub-direction (a light: per cone sample) for each side.
+inline constexpr std::size_t kConeSamples = 16;  // union_occlusion.h's, the shader's
+// Floats per receiver in the visibility buffer (its cells) and per receiver and light in
+// the light-visibility buffer.
+inline std::size_t cellFloats(const OcclusionOptions& o, const HemisphereDirections& dirs) {
+  if (o.kernel != CoverageKernel::Union) return std::size_t(dirs.count) * accumulatorSets(o.combine);
+  const std::size_t q = std::size_t(subDirectionsPerSide(dirs.side));
+  return std::size_t(dirs.count) * (1 + 2 * q * q);
+}
+inline std::size_t lightFloats(const OcclusionOptions& o) {
+  return o.kernel == CoverageKernel::Union ? 1 + 2 * kConeSamples : accumulatorSets(o.combine);
+}
 inline unsigned kernelCode(CoverageKernel k) {
+  if (k == CoverageKernel::Union) return 3u;  // its own program, occlusion_union.comp.glsl
   return k == CoverageKernel::SubCells ? 0u : k == CoverageKernel::Cap ? 1u : 2u;
-}
-
-// node_ao.comp.glsl over the tree, deepest level first (children before parents), with
-// Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound by the caller.
-inline void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
-  glUseProgram(program);
-  const GLint first = glGetUniformLocation(program, "levelFirst"), count = glGetUniformLocation(program, "levelCount");
-  for (std::size_t l = levels.levels(); l-- > 0;) {
-    const std::uint32_t begin = levels.offset[l], n = levels.offset[l + 1] - begin;
-    glUniform1ui(first, begin);
-    glUniform1ui(count, n);
-    glDispatchCompute((n + 63) / 64, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-  }
-}
-
-// Runs the occlusion pass to the end: clears the receivers' cursors (binding 17, GpuCursor) and the
-// stats' `unfinished` count (its second uint), calls `dispatch` (bound and ready), and
-// dispatches again while any receiver stopped at its budget. Each round advances every
-// unfinished receiver by at least one node or one triangle of an exact near-field piece,
-// so there are at most `steps` rounds (the tree's nodes plus the pieces' triangles, each
-// piece measured at most once per receiver); one for most scenes, each a 4-byte read-back.
-template <typename Dispatch>
-void dispatchUntilDone(GLuint program, GLuint cursor, GLuint stats, std::size_t steps, Dispatch&& dispatch,
-                       unsigned workBudget = kOcclusionWorkBudget) {
-  const GLuint zero = 0;
-  glClearNamedBufferData(cursor, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-  glProgramUniform1ui(program, glGetUniformLocation(program, "workBudget"), GLuint(std::max(workBudget, 1u)));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 17, cursor);
-  for (std::size_t round = 0;; ++round) {
-    glClearNamedBufferSubData(stats, GL_R32UI, sizeof(GLuint), sizeof(GLuint), GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
-    dispatch();
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    GLuint unfinished = 0;
-    glGetNamedBufferSubData(stats, sizeof(GLuint), sizeof(GLuint), &unfinished);
-    if (unfinished == 0) return;
-    if (round > steps) throwRuntimeError("OpenGL", "the occlusion traversal made no progress");
-  }
 }
 
 // (Re)specifies a buffer with `data` (at least one element: GL wants a size > 0).
@@ -161,16 +154,33 @@ void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) 
   glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr, usage);
 }
 
-// GLSL has no #include: the shaders that share light_cap.glsl name it on a line of their
-// own, replaced here by its text; #line keeps the driver's line numbers those of the file.
-inline std::string withIncludes(std::string_view code) {
-  std::string s(code);
-  const std::string directive = "#include \"light_cap.glsl\"";
-  const std::size_t at = s.find(directive);
-  if (at == std::string::npos) return s;
-  const auto line = std::count(s.begin(), s.begin() + std::ptrdiff_t(at), '\n') + 1;
-  s.replace(at, directive.size(), std::string(shaders::light_cap) + "\n#line " + std::to_string(line + 1));
-  return s;
+// GLSL has no #include: a shader names a shared file (light_cap.glsl, kernel.glsl) on a
+// line of its own, replaced here by the file's text; each included text counts its lines
+// as source string 1, 2, ... and the file's own lines go on as source 0, so the driver's
+// messages name the right line. `extra`: further files a caller can include (a test's).
+inline std::string withIncludes(std::string_view code,
+                                std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
+  std::vector<std::pair<std::string_view, std::string_view>> files = {{"light_cap.glsl", shaders::light_cap},
+                                                                      {"kernel.glsl", shaders::kernel},
+                                                                      {"union_coverage.glsl", shaders::union_coverage}};
+  files.insert(files.end(), extra.begin(), extra.end());
+  std::string out;
+  std::size_t line = 1;
+  for (std::size_t begin = 0; begin < code.size(); ++line) {
+    const std::size_t end = std::min(code.find('\n', begin), code.size());
+    const std::string_view text = code.substr(begin, end - begin);
+    begin = end + 1;
+    const auto file = std::find_if(files.begin(), files.end(), [&](const auto& f) {
+      return text == "#include \"" + std::string(f.first) + "\"";
+    });
+    if (file == files.end()) {
+      out.append(text).append("\n");
+      continue;
+    }
+    out += "#line 1 " + std::to_string(file - files.begin() + 1) + "\n";
+    out.append(file->second).append("\n#line " + std::to_string(line + 1) + " 0\n");
+  }
+  return out;
 }
 
 // The std430 layout of light_cap.glsl's Light (80 bytes).
