@@ -15,23 +15,23 @@
 #include "bake_batch.h"
 #include "bake_outputs.h"
 #include "commands.h"
-#include "envlight/occlusion/auto_quality.h"
 #include "environment_input.h"
-#include "text_file.h"
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
-#include "envlight/core/stopwatch.h"
 #include "envlight/core/luminance.h"
+#include "envlight/core/stopwatch.h"
+#include "envlight/occlusion/auto_quality.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
+#include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/irradiance_reference.h"
 #include "envlight/sh/lights.h"
-#include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 #include "envlight/sh/window.h"
+#include "text_file.h"
 
 namespace envlight::cli {
 
@@ -77,14 +77,16 @@ BakeSettings parseSettings(const BakeOptions& o) {
       throwUsageError("--order", "'" + o.order + "' is not an integer or 'auto'");
     }
     if (s.order < 0 || s.order > sh::kMaxOrder) {
-      throwUsageError("--order", std::to_string(s.order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
+      throwUsageError("--order", std::to_string(s.order) + " is out of range 0.." +
+                                     std::to_string(sh::kMaxOrder));
     }
   }
   s.tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
   s.window = sh::parseWindowKind(o.window);
   s.format = parseBakeFormat(o.format);
   s.reference = sh::parseReferenceKind(o.reference);
-  if (o.size < 1 || o.size > 4096) throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
+  if (o.size < 1 || o.size > 4096)
+    throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
   if (o.normals < 16 || o.normals > 100000) throwUsageError("--normals", "must be 16..100000");
   s.extractAuto = o.extract == "auto";
   s.maxLights = sh::QualityRequest{}.maxLights;
@@ -92,7 +94,8 @@ BakeSettings parseSettings(const BakeOptions& o) {
     try {
       std::size_t used = 0;
       s.maxLights = std::stoi(o.extract, &used);
-      if (used != o.extract.size() || s.maxLights < 0 || s.maxLights > 16) throw std::invalid_argument("");
+      if (used != o.extract.size() || s.maxLights < 0 || s.maxLights > 16)
+        throw std::invalid_argument("");
     } catch (const std::exception&) {
       throwUsageError("--extract-lights", "'" + o.extract + "' is not 0..16 or 'auto'");
     }
@@ -110,7 +113,8 @@ BakeSettings parseSettings(const BakeOptions& o) {
 // fails). `report` prints the full report on stdout (a single map); `progress` takes the
 // stderr lines, or is empty.
 BakeSummary bakeMap(const std::string& envPath, const std::string& out, const BakeOptions& o,
-                    const BakeSettings& s, bool report, const std::function<void(const std::string&)>& progress) {
+                    const BakeSettings& s, bool report,
+                    const std::function<void(const std::string&)>& progress) {
   const Stopwatch total;
   const auto note = [&](const std::string& what) {
     if (progress) progress(what);
@@ -120,9 +124,10 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
 
   const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
   if (!s.autoOrder && s.order > supported) {
-    throwInputError(envPath, std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
-                                 " map cannot support order " + std::to_string(s.order) +
-                                 "; the highest it supports is " + std::to_string(supported));
+    throwInputError(envPath, std::to_string(env.image.width) + "x" +
+                                 std::to_string(env.image.height) + " map cannot support order " +
+                                 std::to_string(s.order) + "; the highest it supports is " +
+                                 std::to_string(supported));
   }
 
   sh::QualityRequest request;
@@ -141,16 +146,18 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   if (report && progress) {  // a batch's maps share stderr: their notes only
     steps.reference = [&](std::size_t done, std::size_t all) {
       if (done == all || referenceTime.milliseconds() > 1000.0)
-        std::cerr << "\renvlight: reference irradiance " << done << "/" << all << (done == all ? "\n" : "")
-                  << std::flush;
+        std::cerr << "\renvlight: reference irradiance " << done << "/" << all
+                  << (done == all ? "\n" : "") << std::flush;
     };
   }
   const sh::QualityChoice chosen = sh::chooseQuality(env.image, request, steps);
   const int maxOrder = s.autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : s.order;
   const std::string orderChoice =
       !s.autoOrder && !s.extractAuto ? "given"
-      : chosen.met ? "auto: the smallest order, then the fewest extracted lights, whose mean irradiance error "
-                     "is within " + o.tolerance + " and max within 5x that"
+      : chosen.met ? "auto: the smallest order, then the fewest extracted lights, whose mean "
+                     "irradiance error "
+                     "is within " +
+                         o.tolerance + " and max within 5x that"
                    : "auto: nothing up to order " + std::to_string(maxOrder) + " and " +
                          std::to_string(s.maxLights) + " extracted lights meets " + o.tolerance +
                          "; the most accurate was kept";
@@ -178,7 +185,8 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   note("writing " + out);
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) throwRuntimeError(out, "exists and is not a folder");
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throwRuntimeError(out, "exists and is not a folder");
   const bool created = !fs::exists(out, ec);
   // An interrupt while writing removes the folder this bake created (once emptied).
   std::optional<RemovedOnSignal> createdFolder;
@@ -207,33 +215,43 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   if (!report) return summary;
 
   const int l = summary.order;
-  std::printf("wrote %s/sh.json and radiance, irradiance maps (%s, %d px)\n", out.c_str(), o.format.c_str(), o.size);
-  std::printf("order %d (%d coefficients; %s), window %s (strength %.4g), %zu analytic lights (%zu extracted)\n",
-              l, sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(),
-              chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - s.lights.size());
+  std::printf("wrote %s/sh.json and radiance, irradiance maps (%s, %d px)\n", out.c_str(),
+              o.format.c_str(), o.size);
   std::printf(
-      "irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the mean irradiance\n",
-      std::string(sh::referenceKindName(s.reference)).c_str(), o.normals, 100.0 * chosen.error.meanRelative,
-      100.0 * chosen.error.maxOfMean);
-  std::printf("minimum reconstructed radiance %.4g (negative = ringing); band energy:", chosen.minimumRadiance);
+      "order %d (%d coefficients; %s), window %s (strength %.4g), %zu analytic lights (%zu "
+      "extracted)\n",
+      l, sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(),
+      chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - s.lights.size());
+  std::printf(
+      "irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the "
+      "mean irradiance\n",
+      std::string(sh::referenceKindName(s.reference)).c_str(), o.normals,
+      100.0 * chosen.error.meanRelative, 100.0 * chosen.error.maxOfMean);
+  std::printf("minimum reconstructed radiance %.4g (negative = ringing); band energy:",
+              chosen.minimumRadiance);
   for (double e : file.report.bandEnergy) std::printf(" %.3g", e);
   std::printf("\n");
   for (const sh::Light& light : file.model.lights) {
     if (light.name != "extracted") continue;
     const glm::dvec3 e = light.color * light.intensity;
     if (light.type == sh::LightType::Polygon) {
-      std::printf("extracted rect light: direction (%.4f %.4f %.4f), half-extents %.3f x %.3f deg, radiance %.4g %.4g "
-                  "%.4g\n",
-                  light.direction.x, light.direction.y, light.direction.z,
-                  std::atan(glm::length(light.rectAxes[0])) * 180.0 / M_PI,
-                  std::atan(glm::length(light.rectAxes[1])) * 180.0 / M_PI, e.r, e.g, e.b);
+      std::printf(
+          "extracted rect light: direction (%.4f %.4f %.4f), half-extents %.3f x %.3f deg, "
+          "radiance %.4g %.4g "
+          "%.4g\n",
+          light.direction.x, light.direction.y, light.direction.z,
+          std::atan(glm::length(light.rectAxes[0])) * 180.0 / M_PI,
+          std::atan(glm::length(light.rectAxes[1])) * 180.0 / M_PI, e.r, e.g, e.b);
       continue;
     }
-    std::printf("extracted light: direction (%.4f %.4f %.4f), angular radius %.3f deg, irradiance %.4g %.4g %.4g\n",
-                light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI, e.r, e.g,
-                e.b);
+    std::printf(
+        "extracted light: direction (%.4f %.4f %.4f), angular radius %.3f deg, irradiance %.4g "
+        "%.4g %.4g\n",
+        light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI,
+        e.r, e.g, e.b);
   }
-  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", summary.ms, maxOrder, chosen.projectMs);
+  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", summary.ms, maxOrder,
+              chosen.projectMs);
   return summary;
 }
 
@@ -241,41 +259,58 @@ int runBake(const BakeOptions& o) {
   // Options first: a usage error must not wait for a large map to load.
   const BakeSettings settings = parseSettings(o);
   if (o.envs.size() == 1) {  // one map: --out is its folder
-    const auto progress = [&](const std::string& what) { std::cerr << "envlight: " << what << "\n"; };
-    bakeMap(o.envs[0], o.out, o, settings, true, o.quiet ? nullptr : std::function<void(const std::string&)>(progress));
+    const auto progress = [&](const std::string& what) {
+      std::cerr << "envlight: " << what << "\n";
+    };
+    bakeMap(o.envs[0], o.out, o, settings, true,
+            o.quiet ? nullptr : std::function<void(const std::string&)>(progress));
     return 0;
   }
-  return runBakeBatch(o.envs, o.out, o.quiet, [&](const std::string& env, const std::string& out, const auto& progress) {
-    return bakeMap(env, out, o, settings, false, progress);
-  });
+  return runBakeBatch(o.envs, o.out, o.quiet,
+                      [&](const std::string& env, const std::string& out, const auto& progress) {
+                        return bakeMap(env, out, o, settings, false, progress);
+                      });
 }
 
 }  // namespace
 
 void addBakeCommand(CLI::App& app, Action& action) {
   auto o = std::make_shared<BakeOptions>();
-  CLI::App* cmd = app.add_subcommand("bake", "Bake an environment (and lights) into SH: OUT/sh.json and cubemaps");
+  CLI::App* cmd = app.add_subcommand(
+      "bake", "Bake an environment (and lights) into SH: OUT/sh.json and cubemaps");
   cmd->add_option("env", o->envs,
-                 "Environment map(s), lat-long (EXR, HDR, ...) or cube; several maps bake each into OUT/<file stem>/")
+                  "Environment map(s), lat-long (EXR, HDR, ...) or cube; several maps bake each "
+                  "into OUT/<file stem>/")
       ->required();
   cmd->add_option("--lights", o->lights, "Analytic lights (lights.json, see docs/cli.md)");
   cmd->add_option("--order", o->order, "Highest SH band L, or 'auto' (smallest within --tolerance)")
       ->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance, "Irradiance error target of --order auto (mean; max is 5x)")
+  cmd->add_option("--tolerance", o->tolerance,
+                  "Irradiance error target of --order auto (mean; max is 5x)")
       ->capture_default_str();
-  cmd->add_option("--window", o->window, "Deringing window: auto (the weakest keeping radiance >= -1% of its mean), none, hann, lanczos, gauss")->capture_default_str();
-  cmd->add_option("--extract-lights", o->extract, "Bright sources fitted as analytic lights: N, or 'auto'")
+  cmd->add_option("--window", o->window,
+                  "Deringing window: auto (the weakest keeping radiance >= -1% of its mean), none, "
+                  "hann, lanczos, gauss")
+      ->capture_default_str();
+  cmd->add_option("--extract-lights", o->extract,
+                  "Bright sources fitted as analytic lights: N, or 'auto'")
       ->capture_default_str();
   cmd->add_option("--size", o->size, "Cubemap face size (lat-long: height)")->capture_default_str();
-  cmd->add_option("--format", o->format, "Cubemap layout: cube, faces, cross, latlong")->capture_default_str();
-  cmd->add_option("--normals", o->normals, "Normals at which the irradiance error is measured")->capture_default_str();
-  cmd->add_option("--reference", o->reference,
-                  "Reference irradiance of the error report: fast (hierarchical, exact) or brute (per texel)")
+  cmd->add_option("--format", o->format, "Cubemap layout: cube, faces, cross, latlong")
       ->capture_default_str();
-  cmd->add_option("-o,--out", o->out, "Output folder (created if missing); with several maps, the folder of their folders")
+  cmd->add_option("--normals", o->normals, "Normals at which the irradiance error is measured")
+      ->capture_default_str();
+  cmd->add_option("--reference", o->reference,
+                  "Reference irradiance of the error report: fast (hierarchical, exact) or brute "
+                  "(per texel)")
+      ->capture_default_str();
+  cmd->add_option(
+         "-o,--out", o->out,
+         "Output folder (created if missing); with several maps, the folder of their folders")
       ->required();
   cmd->add_flag("-q,--quiet", o->quiet, "No progress on stderr");
-  cmd->add_flag("--fix-nonfinite", o->fixNonFinite, "Replace NaN/Inf pixels by their neighbours instead of failing");
+  cmd->add_flag("--fix-nonfinite", o->fixNonFinite,
+                "Replace NaN/Inf pixels by their neighbours instead of failing");
   cmd->callback([o, &action] { action = [o] { return runBake(*o); }; });
 }
 

@@ -114,8 +114,8 @@ class Pyramid {
     tiles_.assign(blocksAt(fine_) * std::size_t(side * side), glm::vec3(0.0f));
     for (int j = 0; j < h_; ++j)
       for (int i = 0; i < w_; ++i)
-        tiles_[tileOffset(i >> fine_, j >> fine_) + std::size_t((j & (side - 1)) * side + (i & (side - 1)))] =
-            map.at(i, j);
+        tiles_[tileOffset(i >> fine_, j >> fine_) +
+               std::size_t((j & (side - 1)) * side + (i & (side - 1)))] = map.at(i, j);
     cones_.resize(std::size_t(top_ + 1));
     sums_.resize(std::size_t(top_ + 1));
     buildFine();
@@ -150,7 +150,8 @@ class Pyramid {
       for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
           const int ci = 2 * it.bi + di, cj = 2 * it.bj + dj;
-          if (ci < colsAt(it.level - 1) && cj < rowsAt(it.level - 1)) stack.push_back({it.level - 1, ci, cj});
+          if (ci < colsAt(it.level - 1) && cj < rowsAt(it.level - 1))
+            stack.push_back({it.level - 1, ci, cj});
         }
     }
     return sum;
@@ -236,7 +237,8 @@ class Pyramid {
         const double lum = luminance(l);
         sum += l * (lum * rowOmega_[j] * 2.0 * std::min(rc.sinRadius, 1.0) <= straddleBudget_
                         ? std::max(0.0, glm::dot(n, v))
-                        : straddling(n, theta(j), theta(j + 1), phi(i), phi(i + 1), v, lum, rc.sinRadius, 0));
+                        : straddling(n, theta(j), theta(j + 1), phi(i), phi(i + 1), v, lum,
+                                     rc.sinRadius, 0));
       }
     }
     return sum;
@@ -245,8 +247,8 @@ class Pyramid {
   // The integral of max(0, n . w) over a cell the horizon may cross, of luminance `lum`:
   // max(0, n . V) unless that can err (by up to lum dOmega 2 sin r) beyond the budget, else
   // the sum over its four quarters.
-  double straddling(const glm::dvec3& n, double t0, double t1, double p0, double p1, const glm::dvec3& v, double lum,
-                    double sinRadius, int depth) const {
+  double straddling(const glm::dvec3& n, double t0, double t1, double p0, double p1,
+                    const glm::dvec3& v, double lum, double sinRadius, int depth) const {
     const double dOmega = (std::cos(t0) - std::cos(t1)) * (p1 - p0);
     if (depth >= kMaxSplitDepth || lum * dOmega * 2.0 * std::min(sinRadius, 1.0) <= straddleBudget_)
       return std::max(0.0, glm::dot(n, v));
@@ -258,8 +260,10 @@ class Pyramid {
         const glm::dvec3 cv = cellVector(r, columnFactors(b0, b1));
         const Cone cone = cellCone(a0, a1, b0, b1);
         const double c = glm::dot(n, cone.axis);
-        if (c >= cone.sinRadius) sum += glm::dot(n, cv);
-        else if (c > -cone.sinRadius) sum += straddling(n, a0, a1, b0, b1, cv, lum, cone.sinRadius, depth + 1);
+        if (c >= cone.sinRadius)
+          sum += glm::dot(n, cv);
+        else if (c > -cone.sinRadius)
+          sum += straddling(n, a0, a1, b0, b1, cv, lum, cone.sinRadius, depth + 1);
       }
     }
     return sum;
@@ -277,8 +281,8 @@ class Pyramid {
   std::vector<double> colSin_, colCos_;
   double straddleBudget_ = 0.0;
   int fine_ = kMinFineLevel, top_ = kMinFineLevel;
-  std::vector<glm::vec3> tiles_;  // the map's texels, fine block by fine block
-  std::vector<std::vector<Cone>> cones_;     // per level, row-major blocks
+  std::vector<glm::vec3> tiles_;          // the map's texels, fine block by fine block
+  std::vector<std::vector<Cone>> cones_;  // per level, row-major blocks
   std::vector<std::vector<BlockSum>> sums_;
 };
 
@@ -287,19 +291,24 @@ class Pyramid {
 ReferenceKind parseReferenceKind(std::string_view name) {
   if (name == "fast") return ReferenceKind::Fast;
   if (name == "brute") return ReferenceKind::BruteForce;
-  throw Error(ErrorKind::Usage, "--reference", "unknown reference '" + std::string(name) + "' (fast or brute)");
+  throw Error(ErrorKind::Usage, "--reference",
+              "unknown reference '" + std::string(name) + "' (fast or brute)");
 }
 
-std::string_view referenceKindName(ReferenceKind kind) { return kind == ReferenceKind::Fast ? "fast" : "brute"; }
+std::string_view referenceKindName(ReferenceKind kind) {
+  return kind == ReferenceKind::Fast ? "fast" : "brute";
+}
 
-std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map, const std::vector<glm::dvec3>& normals,
+std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map,
+                                               const std::vector<glm::dvec3>& normals,
                                                const ReferenceProgress& progress) {
   if (map.empty()) throw Error(ErrorKind::Usage, "reference irradiance", "empty environment map");
   const Pyramid pyramid(map);
   std::vector<glm::dvec3> result(normals.size());
   for (std::size_t start = 0; start < normals.size(); start += kProgressBatch) {
     const std::size_t end = std::min(normals.size(), start + kProgressBatch);
-    tbb::parallel_for(start, end, [&](std::size_t k) { result[k] = pyramid.irradiance(normals[k]); });
+    tbb::parallel_for(start, end,
+                      [&](std::size_t k) { result[k] = pyramid.irradiance(normals[k]); });
     if (progress) progress(end, normals.size());
   }
   return result;

@@ -97,7 +97,8 @@ void addPolygonProjection(ShRgb& sh, const std::vector<glm::dvec3>& p, const glm
   };
   for (std::size_t t = 1; t + 1 < p.size(); ++t) {
     const double size = std::max({angle(p[0], p[t]), angle(p[t], p[t + 1]), angle(p[0], p[t + 1])});
-    const int n = std::clamp(int(std::ceil(kSplitPerBandRadian * (sh.order + 1) * size)), 2, kMaxSplit);
+    const int n =
+        std::clamp(int(std::ceil(kSplitPerBandRadian * (sh.order + 1) * size)), 2, kMaxSplit);
     const glm::dvec3 a = p[0], e1 = (p[t] - a) / double(n), e2 = (p[t + 1] - a) / double(n);
     // The fan triangle (a, p_t, p_t+1) cut into n^2 sub-triangles on its plane: upright
     // ones (i, j), (i+1, j), (i, j+1) and inverted ones (i+1, j), (i+1, j+1), (i, j+1).
@@ -105,17 +106,22 @@ void addPolygonProjection(ShRgb& sh, const std::vector<glm::dvec3>& p, const glm
       for (int j = 0; i + j < n; ++j) {
         for (int flip = 0; flip < (i + j + 1 < n ? 2 : 1); ++flip) {
           const glm::dvec3 q0 = a + double(i + flip) * e1 + double(j) * e2;
-          const glm::dvec3 q1 = flip ? a + double(i + 1) * e1 + double(j + 1) * e2 : a + double(i + 1) * e1 + double(j) * e2;
+          const glm::dvec3 q1 = flip ? a + double(i + 1) * e1 + double(j + 1) * e2
+                                     : a + double(i + 1) * e1 + double(j) * e2;
           const glm::dvec3 q2 = a + double(i) * e1 + double(j + 1) * e2;
           const double omega = triangleSolidAngle(q0, q1, q2);
-          evalBasis(sh.order, glm::normalize(glm::normalize(q0) + glm::normalize(q1) + glm::normalize(q2)), y);
-          for (int k = 0; k < coefficientCount(sh.order); ++k) sh.coeffs[k] += radiance * (omega * y[k]);
+          evalBasis(sh.order,
+                    glm::normalize(glm::normalize(q0) + glm::normalize(q1) + glm::normalize(q2)),
+                    y);
+          for (int k = 0; k < coefficientCount(sh.order); ++k)
+            sh.coeffs[k] += radiance * (omega * y[k]);
         }
       }
   }
 }
 
-void setRectCorners(Light& light, const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v) {
+void setRectCorners(Light& light, const glm::dvec3& centre, const glm::dvec3& u,
+                    const glm::dvec3& v) {
   light.type = LightType::Polygon;
   light.rect = true;
   light.rectAxes[0] = u;
@@ -128,7 +134,8 @@ void setRectCorners(Light& light, const glm::dvec3& centre, const glm::dvec3& u,
   light.direction = glm::normalize(centre);
   double radius = 0.0;
   for (const glm::dvec3& c : light.vertices)
-    radius = std::max(radius, std::acos(std::clamp(glm::dot(light.direction, glm::normalize(c)), -1.0, 1.0)));
+    radius = std::max(
+        radius, std::acos(std::clamp(glm::dot(light.direction, glm::normalize(c)), -1.0, 1.0)));
   light.angularRadius = radius;
 }
 

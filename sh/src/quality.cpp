@@ -50,7 +50,8 @@ bool meetsTolerance(const IrradianceError& e, double tolerance) {
   return e.meanRelative <= tolerance && e.maxOfMean <= 5.0 * tolerance;
 }
 
-QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const QualityProgress& progress) {
+QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
+                            const QualityProgress& progress) {
   if (!(r.tolerance > 0.0 && r.tolerance < 1.0))
     throw Error(ErrorKind::Usage, "--tolerance", "the tolerance must be between 0 and 100 %");
   if (map.empty()) throw Error(ErrorKind::Usage, "--env", "empty environment map");
@@ -62,19 +63,22 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
   }
   if (r.lights > kMaxExtractedLights || r.maxLights < 0 || r.maxLights > kMaxExtractedLights)
     throw Error(ErrorKind::Usage, "--extract-lights", "at most 16 extracted lights");
-  if (r.normals < 16 || r.normals > 100000) throw Error(ErrorKind::Usage, "--normals", "must be 16..100000");
+  if (r.normals < 16 || r.normals > 100000)
+    throw Error(ErrorKind::Usage, "--normals", "must be 16..100000");
   const auto note = [&](const std::string& s) {
     if (progress.note) progress.note(s);
   };
   const bool autoOrder = r.order < 0, autoLights = r.lights < 0;
-  const int maxOrder = autoOrder ? std::clamp(r.maxOrder, 0, std::min(supported, kMaxOrder)) : r.order;
+  const int maxOrder =
+      autoOrder ? std::clamp(r.maxOrder, 0, std::min(supported, kMaxOrder)) : r.order;
   const int maxLights = autoLights ? r.maxLights : r.lights;
 
   // Ground truth: the image integrated exactly, plus each given light's exact irradiance.
   note("integrating " + std::to_string(r.normals) + " reference irradiances (" +
        std::string(referenceKindName(r.reference)) + ")");
   const std::vector<glm::dvec3> normals = fibonacciSphere(r.normals);
-  std::vector<glm::dvec3> reference = referenceIrradiance(r.reference, map, normals, progress.reference);
+  std::vector<glm::dvec3> reference =
+      referenceIrradiance(r.reference, map, normals, progress.reference);
   for (std::size_t k = 0; k < normals.size(); ++k)
     for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
 
@@ -99,8 +103,8 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
         break;
       }
       const ExtractedLight& e = extracted.back();
-      note("extracted light " + std::to_string(k) + ": " + std::to_string(e.texels) + " texels, peak " +
-           std::to_string(int(e.peakOverMean)) + "x the mean");
+      note("extracted light " + std::to_string(k) + ": " + std::to_string(e.texels) +
+           " texels, peak " + std::to_string(int(e.peakOverMean)) + "x the mean");
     }
     if (!autoLights && k < maxLights) continue;  // a given count: only its level is baked
     const Stopwatch projectTime;
@@ -140,20 +144,23 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
       c.minimumRadiance = w.minimum;
       c.error = irradianceError(c.model, normals, reference);
       ++tried;
-      note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) + " extracted lights: mean error " +
-           percent(c.error.meanRelative) + ", max " + percent(c.error.maxOfMean) + " of the mean");
+      note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) +
+           " extracted lights: mean error " + percent(c.error.meanRelative) + ", max " +
+           percent(c.error.maxOfMean) + " of the mean");
       if (meetsTolerance(c.error, r.tolerance)) {
         c.met = true;
         chosen = std::move(c);
         found = true;
         break;
       }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative)) chosen = std::move(c);
+      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative))
+        chosen = std::move(c);
       any = true;
       if (!autoOrder) break;
     }
   }
-  if (std::isnan(chosen.minimumRadiance)) chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());
+  if (std::isnan(chosen.minimumRadiance))
+    chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());
   chosen.candidatesTried = tried;
   chosen.projectMs = projectMs;
   return chosen;
@@ -162,10 +169,12 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r, const 
 std::string describe(const QualityChoice& c) {
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "SH order %d (%d coefficients), %d extracted light%s, window strength %.4g: irradiance error %.3f%% "
+                "SH order %d (%d coefficients), %d extracted light%s, window strength %.4g: "
+                "irradiance error %.3f%% "
                 "mean, %.3f%% max (%s)",
-                c.order, coefficientCount(c.order), c.extractedLights, c.extractedLights == 1 ? "" : "s",
-                c.windowStrength, 100.0 * c.error.meanRelative, 100.0 * c.error.maxOfMean,
+                c.order, coefficientCount(c.order), c.extractedLights,
+                c.extractedLights == 1 ? "" : "s", c.windowStrength, 100.0 * c.error.meanRelative,
+                100.0 * c.error.maxOfMean,
                 c.met ? "meets the tolerance" : "nothing met it: the most accurate");
   return buf;
 }

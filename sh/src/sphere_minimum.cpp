@@ -459,8 +459,9 @@ std::array<ChannelMinimum, 3> searchMinima(const SphereSampler& sampler,
 MinimumSearch::MinimumSearch(const ShRgb& sh) : sampler_(std::make_unique<SphereSampler>(sh)) {}
 MinimumSearch::~MinimumSearch() = default;
 
-std::array<ChannelMinimum, 3> MinimumSearch::search(const std::vector<double>& w, const ShRgb& windowed,
-                                                    Goal goal, double level, std::vector<Seed>* seeds) const {
+std::array<ChannelMinimum, 3> MinimumSearch::search(const std::vector<double>& w,
+                                                    const ShRgb& windowed, Goal goal, double level,
+                                                    std::vector<Seed>* seeds) const {
   return searchMinima(*sampler_, w, windowed, goal, level, seeds);
 }
 

@@ -43,8 +43,9 @@ class MinimumSearch {
 
   // Minima of applyWindow(sh, w) over the sphere (sphere_minimum.cpp, searchMinima); end
   // points are appended to `seeds` when given, and the search starts from them.
-  std::array<ChannelMinimum, 3> search(const std::vector<double>& w, const ShRgb& windowed, Goal goal,
-                                       double level = 0.0, std::vector<Seed>* seeds = nullptr) const;
+  std::array<ChannelMinimum, 3> search(const std::vector<double>& w, const ShRgb& windowed,
+                                       Goal goal, double level = 0.0,
+                                       std::vector<Seed>* seeds = nullptr) const;
 
  private:
   std::unique_ptr<SphereSampler> sampler_;

@@ -14,7 +14,6 @@
 #include "envlight/sh/basis.h"
 #include "sphere_minimum_search.h"
 
-
 namespace envlight::sh {
 
 namespace {
@@ -234,16 +233,18 @@ AutoWindowResult autoWindowAtLevel(const ShRgb& radiance, WindowKind family, dou
 
 }  // namespace
 
-AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double floorOfMean, const glm::dvec3* meanOf) {
+AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double floorOfMean,
+                            const glm::dvec3* meanOf) {
   if (!(floorOfMean >= 0.0 && floorOfMean < 1.0)) {
-    throw Error(ErrorKind::Usage, kOption,
-                "the ringing floor must be in [0, 1) of the mean, got " + std::to_string(floorOfMean));
+    throw Error(
+        ErrorKind::Usage, kOption,
+        "the ringing floor must be in [0, 1) of the mean, got " + std::to_string(floorOfMean));
   }
   if (floorOfMean == 0.0) return autoWindowAtLevel(radiance, family, 0.0);
   // Each channel over its own mean, so that one level, -floorOfMean, is each channel's
   // floor; a channel whose mean is not positive is left as it is (no window lifts it).
   ShRgb relative = radiance;
-  const glm::dvec3 mean = meanOf                   ? *meanOf
+  const glm::dvec3 mean = meanOf                    ? *meanOf
                           : radiance.coeffs.empty() ? glm::dvec3(0.0)
                                                     : radiance.coeffs[0] / std::sqrt(4.0 * kPi);
   for (glm::dvec3& c : relative.coeffs)
@@ -251,8 +252,9 @@ AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family, double flo
       if (mean[ch] > 0.0) c[ch] /= mean[ch];
   AutoWindowResult result = autoWindowAtLevel(relative, family, floorOfMean);
   result.minimumBefore = minimumOverSphere(radiance);
-  result.minimumAfter =
-      result.strength == 0.0 ? result.minimumBefore : minimumOverSphere(applyWindow(radiance, result.factors));
+  result.minimumAfter = result.strength == 0.0
+                            ? result.minimumBefore
+                            : minimumOverSphere(applyWindow(radiance, result.factors));
   return result;
 }
 
@@ -270,7 +272,8 @@ double namedWindowStrength(WindowKind kind) {
   return 0.0;
 }
 
-ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor, const glm::dvec3* modelMean) {
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor,
+                      const glm::dvec3* modelMean) {
   ModelWindow w;
   if (kind == WindowKind::Auto) {
     const AutoWindowResult a = autoWindow(residual, kAutoWindowFamily, ringingFloor, modelMean);

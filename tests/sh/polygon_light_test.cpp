@@ -20,7 +20,8 @@ namespace {
 
 using std::numbers::pi;
 
-Light rectLight(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v, double radiance) {
+Light rectLight(const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v,
+                double radiance) {
   Light l;
   l.positioned = true;
   l.color = glm::dvec3(radiance);
@@ -36,7 +37,8 @@ double numericRectIrradiance(const Light& l, const glm::dvec3& n, int m) {
   double e = 0.0;
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < m; ++j) {
-      const glm::dvec3 x = l.position + (2.0 * (i + 0.5) / m - 1.0) * u + (2.0 * (j + 0.5) / m - 1.0) * v;
+      const glm::dvec3 x =
+          l.position + (2.0 * (i + 0.5) / m - 1.0) * u + (2.0 * (j + 0.5) / m - 1.0) * v;
       const double r2 = glm::dot(x, x);
       const glm::dvec3 w = x / std::sqrt(r2);
       const double emit = glm::dot(normal, -w);
@@ -50,12 +52,14 @@ TEST(PolygonLight, RectIrradianceMatchesNumericIntegrationAcrossTheHorizon) {
   // so the horizon cuts through it, edge-on, and facing away.
   const Light l = rectLight({0.3, 1.5, -0.2}, {1.0, 0.0, 0.0}, {0.0, 0.0, 0.5}, 3.0);
   ASSERT_GT(exactIrradiance(l, glm::dvec3(0.0), glm::dvec3(0, 1, 0)).g, 0.1);
-  for (const glm::dvec3& n0 : {glm::dvec3(0, 1, 0), glm::dvec3(0.5, 1, 0.2), glm::dvec3(1, 0.35, 0),
-                               glm::dvec3(-1, 0.1, 0.3), glm::dvec3(0, 0, 1), glm::dvec3(0, -1, 0)}) {
+  for (const glm::dvec3& n0 :
+       {glm::dvec3(0, 1, 0), glm::dvec3(0.5, 1, 0.2), glm::dvec3(1, 0.35, 0),
+        glm::dvec3(-1, 0.1, 0.3), glm::dvec3(0, 0, 1), glm::dvec3(0, -1, 0)}) {
     const glm::dvec3 n = glm::normalize(n0);
     const double exact = exactIrradiance(l, glm::dvec3(0.0), n).g;
     const double numeric = numericRectIrradiance(l, n, 1500);
-    EXPECT_NEAR(exact, numeric, 2e-5 * 3.0 * pi + 1e-4 * numeric) << n.x << " " << n.y << " " << n.z;
+    EXPECT_NEAR(exact, numeric, 2e-5 * 3.0 * pi + 1e-4 * numeric)
+        << n.x << " " << n.y << " " << n.z;
   }
   EXPECT_EQ(exactIrradiance(l, glm::dvec3(0.0), glm::dvec3(0, -1, 0)).g, 0.0);  // below the horizon
   // One-sided: from above its back, nothing.
@@ -87,12 +91,14 @@ ImageRGB poleTriangleMap(double radiance) {
 TEST(PolygonLight, EqualsAConstantRadianceEnvironmentPatch) {
   const Light l = poleTriangle(5.0);
   const ImageRGB map = poleTriangleMap(5.0);
-  EXPECT_NEAR(polygonSolidAngle(l.vertices), pi / 4.0, 1e-12);  // half the lune of width pi / 4: pi / 4
+  EXPECT_NEAR(polygonSolidAngle(l.vertices), pi / 4.0,
+              1e-12);  // half the lune of width pi / 4: pi / 4
   const std::vector<glm::dvec3> normals = fibonacciSphere(300);
   const std::vector<glm::dvec3> reference = hierarchicalIrradiance(map, normals);
   const double facing = 5.0 * pi / 4.0;  // at most L times the solid angle
   for (std::size_t k = 0; k < normals.size(); ++k)
-    EXPECT_NEAR(exactIrradiance(l, glm::dvec3(0.0), normals[k]).g, reference[k].g, 2e-4 * facing) << k;
+    EXPECT_NEAR(exactIrradiance(l, glm::dvec3(0.0), normals[k]).g, reference[k].g, 2e-4 * facing)
+        << k;
   // Its SH projection is the map's (projectLatLong is exact for the piecewise-constant map).
   ShRgb poly = projectLight(l, glm::dvec3(0.0), 8);
   const ShRgb patch = projectLatLong(map, 8);
@@ -106,8 +112,10 @@ TEST(PolygonLight, EqualsAConstantRadianceEnvironmentPatch) {
 
 TEST(PolygonLight, LightsJsonReadsRectsAndPolygonsAndSaysWhatIsWrong) {
   const std::string text = R"({"lights": [
-    {"type": "rect", "center": [0, 2, 0], "axes": [[0.5, 0, 0], [0, 0, -0.25]], "color": [1, 0.9, 0.8], "intensity": 4},
-    {"type": "polygon", "distant": true, "vertices": [[0, 1, 0], [0, 0, -1], [0.7071067811865476, 0, -0.7071067811865476]]}
+    {"type": "rect", "center": [0, 2, 0], "axes": [[0.5, 0, 0], [0, 0, -0.25]],
+     "color": [1, 0.9, 0.8], "intensity": 4},
+    {"type": "polygon", "distant": true,
+     "vertices": [[0, 1, 0], [0, 0, -1], [0.7071067811865476, 0, -0.7071067811865476]]}
   ]})";
   glm::dvec3 probe;
   const std::vector<Light> lights = parseLightsJson(text, "l.json", probe);
@@ -140,11 +148,14 @@ TEST(PolygonLight, LightsJsonReadsRectsAndPolygonsAndSaysWhatIsWrong) {
     }
   };
   fails(R"({"type": "rect", "center": [0, 1, 0]})", "lights[0].axes");
-  fails(R"({"type": "rect", "center": [0, 1, 0], "axes": [[1, 0, 0], [1, 0, 1]]})", "perpendicular");
+  fails(R"({"type": "rect", "center": [0, 1, 0], "axes": [[1, 0, 0], [1, 0, 1]]})",
+        "perpendicular");
   fails(R"({"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0]]})", "3 to 64");
   fails(R"({"type": "polygon", "vertices": [[0, 0, 0], [1, 0, 0], [1, 0, 1], [0, 1, 1]]})", "flat");
-  fails(R"({"type": "polygon", "vertices": [[0, 0, 0], [2, 0, 0], [1, 0, 0.2], [1, 0, 2]]})", "convex");
-  fails(R"({"type": "polygon", "distant": "yes", "vertices": [[0, 1, 0], [1, 0, 0], [0, 0, 1]]})", "true or false");
+  fails(R"({"type": "polygon", "vertices": [[0, 0, 0], [2, 0, 0], [1, 0, 0.2], [1, 0, 2]]})",
+        "convex");
+  fails(R"({"type": "polygon", "distant": "yes", "vertices": [[0, 1, 0], [1, 0, 0], [0, 0, 1]]})",
+        "true or false");
 }
 
 }  // namespace

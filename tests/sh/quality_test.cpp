@@ -31,11 +31,13 @@ ImageRGB bundledMap(const std::string& name) {
 }
 
 // Radiance `value` over the cap of angular radius `radius` about `axis` (texel centres).
-void paintCap(ImageRGB& map, const glm::dvec3& axis, double radius, float value, double inner = -1.0) {
+void paintCap(ImageRGB& map, const glm::dvec3& axis, double radius, float value,
+              double inner = -1.0) {
   for (int j = 0; j < map.height; ++j)
     for (int i = 0; i < map.width; ++i) {
       const double c = glm::dot(latlong::pixelCentreDirection(i, j, map.width, map.height), axis);
-      if (c >= std::cos(radius) && (inner < 0.0 || c < std::cos(inner))) map.at(i, j) = glm::vec3(value);
+      if (c >= std::cos(radius) && (inner < 0.0 || c < std::cos(inner)))
+        map.at(i, j) = glm::vec3(value);
     }
 }
 
@@ -73,7 +75,8 @@ void expectNoRinging(const ImageRGB& map, const std::string& name) {
   const QualityChoice c = chooseQuality(map, request);
   const ShRgb windowed = c.model.windowedResidual();
   glm::dvec3 mean = windowed.coeffs[0] / std::sqrt(4.0 * pi);
-  for (const Light& l : c.model.lights) mean += projectLight(l, glm::dvec3(0.0), 0).coeffs[0] / std::sqrt(4.0 * pi);
+  for (const Light& l : c.model.lights)
+    mean += projectLight(l, glm::dvec3(0.0), 0).coeffs[0] / std::sqrt(4.0 * pi);
   const glm::dvec3 minimum = minimumPerChannel(windowed);
   for (int ch = 0; ch < 3; ++ch) EXPECT_GE(minimum[ch], -0.01 * mean[ch]) << "channel " << ch;
   EXPECT_NEAR(c.minimumRadiance, std::min({minimum.r, minimum.g, minimum.b}), 1e-9 * mean.g);
@@ -83,7 +86,8 @@ void expectNoRinging(const ImageRGB& map, const std::string& name) {
 }
 
 TEST(Quality, DefaultChoiceDoesNotRing) {
-  for (const char* name : {"city", "park", "sky", "studio"}) expectNoRinging(bundledMap(name), name);
+  for (const char* name : {"city", "park", "sky", "studio"})
+    expectNoRinging(bundledMap(name), name);
   expectNoRinging(sunMap(), "sun");
 }
 
@@ -99,7 +103,8 @@ TEST(Quality, WindowNoneIsTheRawProjection) {
   EXPECT_EQ(c.windowStrength, 0.0);
   const ShRgb raw = projectLatLong(map, 4), windowed = c.model.windowedResidual();
   for (std::size_t k = 0; k < raw.coeffs.size(); ++k)  // to the rounding of the parallel sums
-    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(windowed.coeffs[k][ch], raw.coeffs[k][ch], 1e-12 * std::abs(raw.coeffs[0][ch]));
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(windowed.coeffs[k][ch], raw.coeffs[k][ch], 1e-12 * std::abs(raw.coeffs[0][ch]));
   // Studio rings at order 4 unwindowed; the minimum is reported as it is.
   EXPECT_LT(c.minimumRadiance, 0.0);
   EXPECT_NEAR(c.minimumRadiance, minimumOverSphere(raw), 1e-9 * std::abs(raw.coeffs[0].g));
@@ -129,7 +134,8 @@ TEST(Extraction, OneSourceIsOneLight) {
   paintCap(map, axis, 1.0 * pi / 180.0, 5000.0f);
   double excess = 0.0;
   for (int j = 0; j < map.height; ++j)
-    for (int i = 0; i < map.width; ++i) excess += (map.at(i, j).g - 0.5) * latlong::rowTexelSolidAngle(j, 512, 256);
+    for (int i = 0; i < map.width; ++i)
+      excess += (map.at(i, j).g - 0.5) * latlong::rowTexelSolidAngle(j, 512, 256);
   ImageRGB probe = map;
   ASSERT_TRUE(extractBrightest(probe).has_value());
   auto second = extractBrightest(probe);
@@ -156,7 +162,8 @@ TEST(Extraction, StudioSoftboxesAreExtractedOnce) {
   const std::vector<ExtractedLight> lights = extractLights(map, 4);
   ASSERT_GE(lights.size(), 2u);
   for (std::size_t a = 0; a < lights.size(); ++a)
-    for (std::size_t b = a + 1; b < lights.size(); ++b) EXPECT_FALSE(sameSource(lights[a].light, lights[b].light));
+    for (std::size_t b = a + 1; b < lights.size(); ++b)
+      EXPECT_FALSE(sameSource(lights[a].light, lights[b].light));
 }
 
 }  // namespace

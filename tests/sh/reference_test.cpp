@@ -83,13 +83,16 @@ TEST(FastReference, MatchesTheBruteForceUnderASunOnTheHorizon) {
   ImageRGB map(512, 256, glm::vec3(0.5f));
   for (int j = 0; j < 256; ++j)
     for (int i = 0; i < 512; ++i)
-      if (glm::dot(latlong::pixelCentreDirection(i, j, 512, 256), axis) >= std::cos(2.0 * pi / 180.0))
+      if (glm::dot(latlong::pixelCentreDirection(i, j, 512, 256), axis) >=
+          std::cos(2.0 * pi / 180.0))
         map.at(i, j) = glm::vec3(2000.0f);
   std::vector<glm::dvec3> normals = fibonacciSphere(64);
-  const glm::dvec3 t1 = glm::normalize(glm::cross(axis, glm::dvec3(0, 0, 1))), t2 = glm::cross(axis, t1);
+  const glm::dvec3 t1 = glm::normalize(glm::cross(axis, glm::dvec3(0, 0, 1))),
+                   t2 = glm::cross(axis, t1);
   for (int k = 0; k < 64; ++k) {  // normals at 85..95 degrees from the sun
     const double a = 2.0 * pi * k / 64, tilt = (85.0 + 10.0 * (k % 9) / 8.0) * pi / 180.0;
-    normals.push_back(glm::normalize(std::cos(tilt) * axis + std::sin(tilt) * (std::cos(a) * t1 + std::sin(a) * t2)));
+    normals.push_back(glm::normalize(std::cos(tilt) * axis +
+                                     std::sin(tilt) * (std::cos(a) * t1 + std::sin(a) * t2)));
   }
   expectMatchesBruteForce(map, normals, 5e-5);
 }
@@ -97,12 +100,13 @@ TEST(FastReference, MatchesTheBruteForceUnderASunOnTheHorizon) {
 TEST(FastReference, ReportsProgressAndNamesItsKinds) {
   const ImageRGB map(32, 16, glm::vec3(1.0f));
   std::size_t last = 0, calls = 0;
-  const auto e = referenceIrradiance(ReferenceKind::Fast, map, fibonacciSphere(200), [&](std::size_t done, std::size_t all) {
-    EXPECT_EQ(all, 200u);
-    EXPECT_GT(done, last);
-    last = done;
-    ++calls;
-  });
+  const auto e = referenceIrradiance(ReferenceKind::Fast, map, fibonacciSphere(200),
+                                     [&](std::size_t done, std::size_t all) {
+                                       EXPECT_EQ(all, 200u);
+                                       EXPECT_GT(done, last);
+                                       last = done;
+                                       ++calls;
+                                     });
   EXPECT_EQ(last, 200u);
   EXPECT_GE(calls, 2u);
   EXPECT_EQ(parseReferenceKind("brute"), ReferenceKind::BruteForce);

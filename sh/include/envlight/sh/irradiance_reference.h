@@ -42,7 +42,8 @@ using ReferenceProgress = std::function<void(std::size_t, std::size_t)>;
 
 // E(n) at each unit normal, as above. The map must be non-empty, finite and non-negative
 // (sanitiseEnvironment); normals in parallel (oneTBB).
-std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map, const std::vector<glm::dvec3>& normals,
+std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map,
+                                               const std::vector<glm::dvec3>& normals,
                                                const ReferenceProgress& progress = {});
 
 // The reference of `kind`.

@@ -40,6 +40,7 @@ void addPolygonProjection(ShRgb& sh, const std::vector<glm::dvec3>& p, const glm
 
 // A rect's corners c + u + v, c - u + v, c - u - v, c + u - v (counter-clockwise about
 // u x v), and a distant rect's bounding cone (direction, angular radius) in `light`.
-void setRectCorners(Light& light, const glm::dvec3& centre, const glm::dvec3& u, const glm::dvec3& v);
+void setRectCorners(Light& light, const glm::dvec3& centre, const glm::dvec3& u,
+                    const glm::dvec3& v);
 
 }  // namespace envlight::sh

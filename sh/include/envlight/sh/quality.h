@@ -38,7 +38,7 @@ struct QualityRequest {
   bool shapedLights = true;
   WindowKind window = WindowKind::Auto;
   double ringingFloor = kDefaultRingingFloor;  // of WindowKind::Auto
-  int normals = 1024;                           // Fibonacci normals of the error measurement
+  int normals = 1024;                          // Fibonacci normals of the error measurement
   ReferenceKind reference = ReferenceKind::Fast;
   std::vector<Light> given;  // analytic lights added to the model as they are (lights.json)
   glm::dvec3 probe{0.0};
@@ -57,7 +57,7 @@ struct QualityChoice {
   double windowStrength = 0.0;
   double minimumRadiance = 0.0;  // of the windowed residual over the sphere
   int candidatesTried = 0;
-  double projectMs = 0.0;        // time spent in projections
+  double projectMs = 0.0;  // time spent in projections
 };
 
 struct QualityProgress {
@@ -69,7 +69,8 @@ struct QualityProgress {
 // Error(Usage) for a tolerance outside (0, 1) (naming "--tolerance"), an order outside
 // 0..kMaxOrder or above what the map supports ("--order"), a light count outside 0..16
 // ("--extract-lights"), or normals outside 16..100000 ("--normals").
-QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& request, const QualityProgress& progress = {});
+QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& request,
+                            const QualityProgress& progress = {});
 
 // The rule's test: mean within P, worst within 5 P of the mean irradiance.
 bool meetsTolerance(const IrradianceError& error, double tolerance);
