@@ -5,6 +5,7 @@ target_include_directories(envlight_cli_environment PUBLIC "${PROJECT_SOURCE_DIR
 target_link_libraries(envlight_cli_environment PUBLIC envlight::core PRIVATE envlight::sh envlight::warnings)
 
 add_executable(envlight
+  bake_batch.cpp
   bake_command.cpp
   bake_outputs.cpp
   bench_command.cpp

@@ -5,14 +5,18 @@ add_library(envlight_sh STATIC
   src/coefficients.cpp
   src/extract.cpp
   src/hygiene.cpp
+  src/irradiance_reference.cpp
   src/lights.cpp
   src/lights_json.cpp
   src/quadrature.cpp
   src/sh_json.cpp
   src/rotation.cpp
+  src/sphere_minimum.cpp
   src/window.cpp
   src/cubemap_projection.cpp
-  src/project.cpp)
+  src/polygon_light.cpp
+  src/project.cpp
+  src/quality.cpp)
 add_library(envlight::sh ALIAS envlight_sh)
 # Installed headers: cmake/Install.cmake.
 target_include_directories(envlight_sh PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -23,10 +23,17 @@ struct ExtractionOptions {
   // Regions larger than this are not compact (a bright sky, a wall): the threshold is
   // doubled, up to half the peak, until the region around the peak is this small.
   double maxSolidAngle = 0.25;  // steradians
+  // Shaped sources: fit each region with a rect too (a distant rect light, polygon_light.h:
+  // centred on the region's flux centroid, its axes and half-extents those of a uniform
+  // rectangle with the same second moments on the tangent plane, its radiance the flux over
+  // its solid angle) and keep whichever of cap and rect reproduces the region's own
+  // irradiance better (the largest error over 128 normals). Off: caps only, for consumers
+  // without polygon lights.
+  bool shapes = false;
 };
 
 struct ExtractedLight {
-  Light light;                 // a distant sphere light
+  Light light;                 // a distant sphere light, or a distant rect (options.shapes)
   double solidAngle = 0.0;     // of the region cut out
   std::size_t texels = 0;
   double peakOverMean = 0.0;
@@ -39,7 +46,22 @@ struct ExtractedLight {
 // no source qualifies. The map must be finite and non-negative.
 std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options = {});
 
-// Up to `maxCount` sources, brightest first.
+// One source found twice: the second extraction's caps overlap the first's (the angle
+// between their directions is below the sum of their angular radii), as when the glow
+// around a softbox's core qualifies again once the core is cut out.
+bool sameSource(const Light& a, const Light& b);
+
+// `into` absorbs `other`, one light for one source: the fluxes add, the direction is their
+// luminous-flux-weighted mean, the solid angles add (a cap of the region both cut out).
+void mergeSources(ExtractedLight& into, const ExtractedLight& other);
+
+// Extracts one more source and adds it to `lights`: merged into an earlier one when
+// sameSource (and extraction goes on, so that each call adds a distinct light), else
+// appended. Returns false when no further distinct source qualifies (merges made on the
+// way stay, in `lights` and in the map).
+bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const ExtractionOptions& options = {});
+
+// Up to `maxCount` distinct sources, brightest first (extractNextSource).
 std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount, const ExtractionOptions& options = {});
 
 }  // namespace envlight::sh

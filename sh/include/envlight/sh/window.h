@@ -22,12 +22,14 @@
 // choice of window for spatial smoothing of spherical data", ICASSP).
 #pragma once
 
+#include <limits>
 #include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "envlight/sh/coefficients.h"
+#include "envlight/sh/sphere_minimum.h"
 
 namespace envlight::sh {
 
@@ -75,20 +77,6 @@ std::vector<double> windowFactors(WindowKind kind, int order, double strength);
 // factors.size() == order + 1.
 ShRgb applyWindow(const ShRgb& sh, const std::vector<double>& factors);
 
-// The smallest value any of the three channels takes over the whole sphere, and in `where`
-// (if given) the unit direction where it does. Dense product-grid sampling sized to the
-// order (spacing pi / (4 (L + 1)), so every direction is within ~0.55 / (L + 1) of a
-// sample), then damped Newton on the sphere from every sample that could be the nearest
-// one of a minimum lower than the best found: a minimum along one of the grid's lines
-// (which keeps the floor of troughs narrower than the grid) whose local quadratic model,
-// with a safety factor, can reach that low. The value is an exact evaluation at the point
-// found, so it is never below the true minimum by more than rounding; it was checked
-// against 10^6-direction sampling for maps and synthetic suns at orders 1-32.
-double minimumOverSphere(const ShRgb& sh, glm::dvec3* where = nullptr);
-
-// The same per channel: (min r, min g, min b), each over the sphere.
-glm::dvec3 minimumPerChannel(const ShRgb& sh);
-
 struct AutoWindowResult {
   double strength = 0.0;        // of `family`; 0 when nothing needed windowing
   std::vector<double> factors;  // w_0..w_order, all 1 at strength 0
@@ -113,6 +101,41 @@ struct AutoWindowResult {
 // only, so a solution exists whenever every channel's mean is positive; otherwise the result is the
 // strongest window tried and minimumAfter stays negative. Throws Error(Usage, "--window") for
 // family None.
-AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family = kAutoWindowFamily);
+//
+// With `floorOfMean` > 0 a value counts as negative only below -floorOfMean times its own
+// channel's mean (each channel is searched over its mean; one whose mean is not positive
+// keeps the rounding level), so the window is the weakest that keeps every channel at or
+// above -floorOfMean of its mean: less blur than full non-negativity for ringing no
+// display or shading would notice. minimumBefore and minimumAfter are then of the
+// radiance itself. `meanOf`, if given, replaces each channel's mean as what the floor is
+// relative to (a lighting model's mean radiance, lights included: quality.h). Throws
+// Error(Usage, "--window") for a floor outside [0, 1).
+AutoWindowResult autoWindow(const ShRgb& radiance, WindowKind family = kAutoWindowFamily,
+                            double floorOfMean = 0.0, const glm::dvec3* meanOf = nullptr);
+
+// ---- The one rule for a lighting model's window (bake, bench, render, the viewer) ------
+
+// The ringing a default bake allows: radiance >= -1 % of the model's mean radiance (per
+// channel, the analytic lights included) everywhere.
+inline constexpr double kDefaultRingingFloor = 0.01;
+
+// Strength of a window named on a command line or in the viewer: Hann and Lanczos at
+// Sloan 2008's width, strength 1 (W = L + 1); the Gaussian at lambda = 0.01, which at
+// order 8 (bands 0..8, the auto bake's ceiling) halves band 8 (exp(-0.72)) as Hann at
+// strength 1 does band 4; None and Auto (searched, not named) 0.
+inline constexpr double kNamedGaussianStrength = 0.01;
+double namedWindowStrength(WindowKind kind);
+
+struct ModelWindow {
+  std::vector<double> factors;  // w_0..w_order
+  double strength = 0.0;
+  double minimum = std::numeric_limits<double>::quiet_NaN();  // of the windowed residual; Auto only
+};
+
+// The window of a lighting model's residual: for Auto the weakest Gaussian keeping every
+// channel >= -ringingFloor of its mean (autoWindow; of `modelMean` when given, the whole
+// model's mean radiance); for a named kind its namedWindowStrength; None all ones.
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor = kDefaultRingingFloor,
+                      const glm::dvec3* modelMean = nullptr);
 
 }  // namespace envlight::sh
