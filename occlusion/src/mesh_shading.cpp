@@ -56,17 +56,10 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   } else {
     r.occlusion = computeOcclusion(r.disks, tree, r.dirs, options.occlusion, &regions);
   }
+  r.tree = std::make_shared<const DiskTree>(std::move(tree));
+  r.regions = std::make_shared<const DiskRegions>(std::move(regions));
   if (!lighting) return;
-  for (const sh::Light& l : lighting->lights) {
-    std::vector<glm::vec3> axes(r.disks.size());
-    std::vector<float> radii(r.disks.size());
-    for (std::size_t i = 0; i < r.disks.size(); ++i) {
-      const sh::CapView cap = sh::capAsSeenFrom(l, glm::dvec3(r.disks.position[i]));
-      axes[i] = glm::vec3(cap.axis);
-      radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
-    }
-    r.lightVisibility.push_back(coneVisibility(r.disks, tree, axes, radii, options.occlusion, &regions));
-  }
+  for (const sh::Light& l : lighting->lights) r.lightVisibility.push_back(queryLightVisibility(r, l, options.occlusion));
 }
 
 }  // namespace
@@ -92,16 +85,38 @@ MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& posi
   }
   r.occlusionMs = occlusionTime.milliseconds() - r.treeMs;
 
-  if (lighting) {
-    const Stopwatch shadeTime;
-    const ShadingInput input{lighting, options.albedo, options.mode, options.radianceCube};
-    r.diskRadiance = shadeReceivers(input, r.disks.position, r.disks.normal, r.dirs, r.occlusion.visibility,
-                                    r.occlusion.ao, r.lightVisibility);
-    r.vertexRadiance.resize(mesh.vertexCount());
-    for (std::size_t v = 0; v < mesh.vertexCount(); ++v) r.vertexRadiance[v] = r.diskRadiance[r.disks.diskOfVertex[v]];
-    r.shadeMs = shadeTime.milliseconds();
-  }
+  if (lighting) shadeFromVisibility(mesh, *lighting, options, r);
   return r;
+}
+
+std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Light& light,
+                                        const OcclusionOptions& options) {
+  if (!r.tree) throwUsageError("--lights", "light queries need the disk tree (not the reference's rays)");
+  if (light.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+  std::vector<glm::vec3> axes(r.disks.size());
+  std::vector<float> radii(r.disks.size());
+  for (std::size_t i = 0; i < r.disks.size(); ++i) {
+    const sh::CapView cap = sh::capAsSeenFrom(light, glm::dvec3(r.disks.position[i]));
+    axes[i] = glm::vec3(cap.axis);
+    radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
+  }
+  const DiskRegions* regions = options.exactNearField ? r.regions.get() : nullptr;
+  return coneVisibility(r.disks, *r.tree, axes, radii, options, regions);
+}
+
+void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting, const MeshShadingOptions& options,
+                         MeshShadingResult& r) {
+  if (r.lightVisibility.size() != lighting.lights.size()) {
+    throwUsageError("--lights", "the kept visibility has " + std::to_string(r.lightVisibility.size()) +
+                                    " light rows for " + std::to_string(lighting.lights.size()) + " lights");
+  }
+  const Stopwatch shadeTime;
+  const ShadingInput input{&lighting, options.albedo, options.mode, options.radianceCube};
+  r.diskRadiance = shadeReceivers(input, r.disks.position, r.disks.normal, r.dirs, r.occlusion.visibility,
+                                  r.occlusion.ao, r.lightVisibility);
+  r.vertexRadiance.resize(mesh.vertexCount());
+  for (std::size_t v = 0; v < mesh.vertexCount(); ++v) r.vertexRadiance[v] = r.diskRadiance[r.disks.diskOfVertex[v]];
+  r.shadeMs = shadeTime.milliseconds();
 }
 
 }  // namespace envlight

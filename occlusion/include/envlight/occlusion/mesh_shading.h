@@ -3,9 +3,11 @@
 // per mesh vertex. Shared by `envlight occlusion`, `envlight render` and the viewer.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "envlight/occlusion/disk_regions.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/mesh.h"
 #include "envlight/occlusion/occlusion.h"
@@ -44,6 +46,10 @@ struct MeshShadingResult {
   std::size_t rays = 0;  // Reference only
   double treeMs = 0.0, occlusionMs = 0.0, shadeMs = 0.0;
   double gpuMs = 0.0;  // the occlusion pass's GPU time (timer query), Gpu only
+  // Tree backends: the tree and near-field regions the queries ran through, kept so that a
+  // moved light is queried again without rebuilding them (queryLightVisibility).
+  std::shared_ptr<const DiskTree> tree;
+  std::shared_ptr<const DiskRegions> regions;
 };
 
 // `positions` is the pose (the mesh's rest positions or a keyframe); the disks are
@@ -51,5 +57,18 @@ struct MeshShadingResult {
 // (occlusion only). Hemisphere lights are not supported by the cone query: Error(Usage).
 MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& positions,
                             const sh::LightingModel* lighting, const MeshShadingOptions& options);
+
+// Relighting (paper, sec. 3: the n-direction visibility does not depend on the lighting).
+// One light's visibility per disk of `r` (a tree backend's result: r.tree is set), the
+// cone query shadeMesh runs for each light, through the kept tree and regions.
+// Hemisphere lights: Error(Usage).
+std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Light& light,
+                                        const OcclusionOptions& options);
+
+// The shading sum from the kept visibility of `r` under `lighting`: fills r.diskRadiance
+// and r.vertexRadiance (and r.shadeMs). r.lightVisibility must hold one row per light of
+// `lighting`, in order (Error(Usage) otherwise). Equals shadeMesh under the same lighting.
+void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting, const MeshShadingOptions& options,
+                         MeshShadingResult& r);
 
 }  // namespace envlight
