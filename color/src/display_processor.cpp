@@ -5,7 +5,9 @@
 
 namespace envlight::color {
 
-OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const ViewSettings& s) {
+double exposureContrastGamma(float gamma) { return 1.0 / double(gamma); }
+
+OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const ViewSettings& s, bool dynamic) {
   try {
     const OCIO::ConstConfigRcPtr& ocio = config.impl().config;
     auto displayView = OCIO::DisplayViewTransform::Create();
@@ -18,6 +20,22 @@ OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const 
     if (!s.look.empty()) {
       pipeline->setLooksOverrideEnabled(true);
       pipeline->setLooksOverride(s.look.c_str());
+    }
+    if (dynamic) {
+      // OCIO 2.1's dynamic properties: one exposure and one gamma per processor, each
+      // read at apply (CPU) or as a uniform (GPU).
+      auto exposure = OCIO::ExposureContrastTransform::Create();
+      exposure->setStyle(OCIO::EXPOSURE_CONTRAST_LINEAR);
+      exposure->setExposure(s.exposureEv);
+      exposure->makeExposureDynamic();
+      pipeline->setLinearCC(exposure);
+      auto gamma = OCIO::ExposureContrastTransform::Create();
+      gamma->setStyle(OCIO::EXPOSURE_CONTRAST_LINEAR);
+      gamma->setPivot(1.0);
+      gamma->setGamma(exposureContrastGamma(s.gamma));
+      gamma->makeGammaDynamic();
+      pipeline->setDisplayCC(gamma);
+      return pipeline->getProcessor(ocio);
     }
     if (s.exposureEv != 0.0f) {
       auto exposure = OCIO::ExposureContrastTransform::Create();

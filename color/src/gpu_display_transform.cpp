@@ -125,6 +125,11 @@ struct GpuDisplayTransform::State {
   GLint sceneLinearLocation = -1;
   std::vector<Lut> luts;
   std::vector<Uniform> uniforms;
+  // The uniforms' getters read the dynamic properties of this GPU processor's ops: it
+  // lives as long as they do.
+  OCIO::ConstGPUProcessorRcPtr gpuProcessor;
+  OCIO::GpuShaderDescRcPtr desc;
+  OCIO::DynamicPropertyDoubleRcPtr exposure, gamma;
   ~State() {
     if (sampler != 0) glDeleteSamplers(1, &sampler);
   }
@@ -133,13 +138,14 @@ struct GpuDisplayTransform::State {
 GpuDisplayTransform::GpuDisplayTransform(const ColorConfig& config, const ViewSettings& settings)
     : state_(std::make_unique<State>()) {
   state_->settings = config.resolve(settings);
-  const OCIO::ConstProcessorRcPtr processor = makeDisplayProcessor(config, state_->settings);
+  const OCIO::ConstProcessorRcPtr processor = makeDisplayProcessor(config, state_->settings, true);
   OCIO::GpuShaderDescRcPtr desc = OCIO::GpuShaderDesc::CreateShaderDesc();
   desc->setLanguage(OCIO::GPU_LANGUAGE_GLSL_4_0);
   desc->setFunctionName("envlightDisplay");
   desc->setResourcePrefix("ocio_");
   try {
-    processor->getDefaultGPUProcessor()->extractGpuShaderInfo(desc);
+    state_->gpuProcessor = processor->getDefaultGPUProcessor();
+    state_->gpuProcessor->extractGpuShaderInfo(desc);
   } catch (const OCIO::Exception& e) {
     throw Error(ErrorKind::Runtime, config.source(), std::string("OCIO cannot make a GPU shader: ") + e.what());
   }
@@ -154,6 +160,15 @@ GpuDisplayTransform::GpuDisplayTransform(const ColorConfig& config, const ViewSe
     state_->uniforms.push_back({glGetUniformLocation(state_->program, name), data});
   }
   state_->sceneLinearLocation = glGetUniformLocation(state_->program, "sceneLinear");
+  OCIO::DynamicPropertyRcPtr exposure = desc->getDynamicProperty(OCIO::DYNAMIC_PROPERTY_EXPOSURE);
+  OCIO::DynamicPropertyRcPtr gamma = desc->getDynamicProperty(OCIO::DYNAMIC_PROPERTY_GAMMA);
+  state_->exposure = OCIO::DynamicPropertyValue::AsDouble(exposure);
+  state_->gamma = OCIO::DynamicPropertyValue::AsDouble(gamma);
+  state_->desc = desc;
+  // The shader's properties start at the transform's neutral values, not the ones set on
+  // it (OCIO 2.1): set them as a change would.
+  setExposure(state_->settings.exposureEv);
+  setGamma(state_->settings.gamma);
   glCreateSamplers(1, &state_->sampler);
   glSamplerParameteri(state_->sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glSamplerParameteri(state_->sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -166,6 +181,16 @@ GpuDisplayTransform::GpuDisplayTransform(GpuDisplayTransform&&) noexcept = defau
 GpuDisplayTransform& GpuDisplayTransform::operator=(GpuDisplayTransform&&) noexcept = default;
 
 const ViewSettings& GpuDisplayTransform::settings() const { return state_->settings; }
+
+void GpuDisplayTransform::setExposure(float exposureEv) {
+  state_->exposure->setValue(double(exposureEv));
+  state_->settings.exposureEv = exposureEv;
+}
+
+void GpuDisplayTransform::setGamma(float gamma) {
+  state_->gamma->setValue(exposureContrastGamma(gamma));
+  state_->settings.gamma = gamma;
+}
 
 void GpuDisplayTransform::draw(GLuint sceneLinearTexture) const {
   glDisable(GL_DEPTH_TEST);

@@ -2,7 +2,9 @@
 // as identity, ACES compressing highlights) and the GPU path equal to the CPU within 1/255.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/common.hpp>
 
@@ -106,6 +108,45 @@ TEST(GpuDisplayTransform, EqualsTheCpuPathWithin1Over255ForEveryView) {
     }
     EXPECT_LE(worst, 1.0f / 255.0f) << s.view << " look '" << s.look << "'";
     EXPECT_EQ(gpu.settings().display, "sRGB");
+  }
+}
+
+float worstDifference(const ImageRGB& a, const ImageRGB& b) {
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < b.pixels.size(); ++i) {
+    const glm::vec3 d = glm::abs(a.pixels[i] - b.pixels[i]);
+    worst = std::max({worst, d.x, d.y, d.z});
+  }
+  return worst;
+}
+
+// Exposure and gamma through OCIO's dynamic properties (no rebuild) against a processor
+// built afresh with those values fixed, on the CPU and the GPU, for a curve-less view and
+// a tone-mapped one.
+TEST(DisplayTransform, DynamicExposureAndGammaEqualAFreshlyBuiltProcessor) {
+  auto context = gl::createHeadlessContext();
+  const ColorConfig config = ColorConfig::builtin();
+  const ImageRGB in = testImage();
+  for (const std::string view : {"Standard (sRGB)", "ACES 1.0 SDR-video"}) {
+    CpuDisplayTransform cpu(config, {.view = view});
+    GpuDisplayTransform gpu(config, {.view = view});
+    for (const auto& [ev, gamma] : {std::pair{-2.5f, 1.0f}, {1.25f, 2.2f}, {0.0f, 0.6f}, {-6.0f, 1.0f}}) {
+      cpu.setExposure(ev);
+      cpu.setGamma(gamma);
+      gpu.setExposure(ev);
+      gpu.setGamma(gamma);
+      const ViewSettings fixed{.view = view, .exposureEv = ev, .gamma = gamma};
+      const ImageRGB fresh = applyDisplayTransform(config, fixed, in);
+      EXPECT_LE(worstDifference(cpu.apply(in), fresh), 1e-5f) << view << " ev " << ev << " gamma " << gamma;
+      EXPECT_LE(worstDifference(gpu.apply(in), GpuDisplayTransform(config, fixed).apply(in)), 1e-5f)
+          << view << " ev " << ev << " gamma " << gamma;
+      EXPECT_EQ(cpu.settings().exposureEv, ev);
+    }
+    // The property does change the picture (the test would pass on a constant).
+    cpu.setExposure(0.0f);
+    const ImageRGB base = cpu.apply(in);
+    cpu.setExposure(2.0f);
+    EXPECT_GT(worstDifference(cpu.apply(in), base), 0.05f);
   }
 }
 

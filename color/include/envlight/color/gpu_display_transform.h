@@ -19,8 +19,12 @@ class GpuDisplayTransform {
   GpuDisplayTransform(GpuDisplayTransform&&) noexcept;
   GpuDisplayTransform& operator=(GpuDisplayTransform&&) noexcept;
 
-  // The settings it was built for (resolved).
+  // The settings it was built for (resolved), with the current exposure and gamma.
   const ViewSettings& settings() const;
+  // Exposure and gamma are OCIO dynamic properties (uniforms of the shader): a change
+  // needs no new shader.
+  void setExposure(float exposureEv);
+  void setGamma(float gamma);
 
   // Draws a full-screen triangle into the bound framebuffer and viewport, reading the
   // scene-linear texture (RGBA float, sampled at texel centres, no flip).
