@@ -10,6 +10,7 @@ add_library(envlight_occlusion STATIC
   src/gpu_occlusion.cpp
   src/occlusion.cpp
   src/disks.cpp
+  src/ground.cpp
   src/ray_reference.cpp
   src/ray_shading.cpp
   src/mesh.cpp

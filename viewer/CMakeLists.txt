@@ -1,5 +1,6 @@
 # envlight::viewer — rendering and display encoding, usable headless (no window code).
 add_library(envlight_viewer STATIC
+  src/auto_exposure.cpp
   src/camera.cpp
   src/compositor.cpp
   src/display.cpp
@@ -57,15 +58,17 @@ add_library(envlight_view_core STATIC
   app/auto_quality_setting.cpp
   app/environment_model.cpp
   app/orbit_camera.cpp
+  app/relighter.cpp
   app/scene_source.cpp
   app/screenshot.cpp
   app/script.cpp
   app/settings.cpp
-  app/view_state.cpp)
+  app/view_state.cpp
+  app/visibility_worker.cpp)
 target_include_directories(envlight_view_core PUBLIC app)
 target_link_libraries(envlight_view_core
   PUBLIC envlight::viewer
-  PRIVATE nlohmann_json::nlohmann_json envlight::warnings)
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb Threads::Threads envlight::warnings)
 
 # envlight-view — the interactive window (GLFW + Dear ImGui).
 add_executable(envlight-view

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <glm/common.hpp>
 
@@ -317,6 +319,66 @@ TEST(ViewerScript, AMissingMeshIsAnInputError) {
   const ViewerRun r = runViewer(dir, "--no-settings " + (dir / "nothere.obj").string() + " --script " + (dir / "q.txt").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "nothere.obj").string()), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
+// The number after `key ` in a print-stats line.
+long statField(const std::string& line, const std::string& key) {
+  const std::size_t at = line.find(" " + key + " ");
+  return at == std::string::npos ? -1 : std::atol(line.c_str() + at + key.size() + 2);
+}
+
+std::vector<std::string> statLines(const std::string& out) {
+  std::vector<std::string> lines;
+  std::istringstream in(out);
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("stats: ", 0) == 0) lines.push_back(l);
+  }
+  return lines;
+}
+
+// Relighting (issue: a lighting change re-shades, it never re-traces): every lighting-only
+// change leaves occlusion_runs as it was (a moved light is one light query), the display
+// transform is not rebuilt for exposure or gamma, and a geometry change does run.
+TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-relight-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "r.txt") << "mesh shapes\n"
+                                  "wait\n"
+                                  "print-stats\n"
+                                  "extract 0\n"  // no extracted sun: turning the map then moves no light
+                                  "env-rotate 90\n"
+                                  "intensity 2\n"
+                                  "background sh\n"
+                                  "order 2\n"
+                                  "window hann\n"
+                                  "light directional dir=0,1,0 intensity=2\n"
+                                  "light-edit 0 color=1,0.5,0.2\n"
+                                  "light-edit 0 dir=1,1,0\n"
+                                  "albedo 0.5\n"
+                                  "mode ao\n"
+                                  "exposure 1\n"
+                                  "gamma 1.2\n"
+                                  "frames 3\n"
+                                  "wait\n"
+                                  "print-stats\n"
+                                  "lod 0.5\n"
+                                  "wait\n"
+                                  "print-stats\n"
+                                  "quit\n";
+  const ViewerRun r = runViewer(dir, "--no-settings --size 160x120 --script " + (dir / "r.txt").string());
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::vector<std::string> stats = statLines(r.out);
+  ASSERT_EQ(stats.size(), 3u) << r.out;
+  const long before = statField(stats[0], "occlusion_runs"), after = statField(stats[1], "occlusion_runs");
+  EXPECT_GT(before, 0) << stats[0];
+  EXPECT_EQ(after, before) << stats[1];
+  EXPECT_GT(statField(stats[2], "occlusion_runs"), after) << stats[2];  // lod: geometry
+  // The new and the moved light were queried (alone), the recoloured one was not.
+  EXPECT_EQ(statField(stats[1], "light_queries") - statField(stats[0], "light_queries"), 2) << stats[1];
+  EXPECT_EQ(statField(stats[1], "display_builds"), statField(stats[0], "display_builds")) << stats[1];
+  EXPECT_EQ(statField(stats[1], "busy"), 0);
+  EXPECT_NE(stats[1].find(" frame_ms "), std::string::npos);
   fs::remove_all(dir);
 }
 

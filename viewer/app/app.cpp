@@ -109,10 +109,13 @@ void App::printStats() const {
   const FrameStats& s = stats_;
   std::printf("stats: mesh %s vertices %zu triangles %zu mode %s backend \"%s\" fps %.1f frame_ms %.3f shade_ms %.3f "
               "tree_ms %.3f cull_ms %.3f deform_ms %.3f occlusion_ms %.3f light_shade_ms %.3f draw_ms %.3f display_ms %.3f ui_ms %.3f "
-              "receivers %zu nodes_visited %llu size %dx%d\n",
+              "receivers %zu nodes_visited %llu occlusion_runs %llu light_queries %llu busy %d display_builds %zu size %dx%d\n",
               mesh_->name.c_str(), s.vertices, s.triangles, viewModeName(state_.mode).c_str(), s.backend.c_str(),
               s.fps, s.frameMs, s.shadeMs, s.treeMs, s.cullMs, s.deformMs, s.occlusionMs, s.lightShadeMs, s.drawMs, s.presentMs, s.uiMs,
-              s.receivers, static_cast<unsigned long long>(s.nodesVisited), lastWidth_, lastHeight_);
+              s.receivers, static_cast<unsigned long long>(s.nodesVisited),
+              static_cast<unsigned long long>(worker_.occlusionRuns()),
+              static_cast<unsigned long long>(worker_.lightQueries() + relighter_.lightQueries()), worker_.busy() ? 1 : 0, display_.builds(),
+              lastWidth_, lastHeight_);
   std::fflush(stdout);
 }
 
@@ -124,16 +127,20 @@ void App::stepScript() {
       sync();
       switch (action.kind) {
         case ScriptAction::Frames: pendingFrames_ = action.count; break;
-        case ScriptAction::Screenshot: takeScreenshot(action.path); break;
+        case ScriptAction::Screenshot:
+          settle();  // the final picture, not the coarse cut or the last pose's
+          takeScreenshot(action.path);
+          break;
         case ScriptAction::WindowShot:
           // Taken at the end of the second frame: ImGui sizes auto-resizing windows (the
           // overlays) in the frame they appear and draws them from the next.
+          settle();
           windowShotPath_ = action.path;
           windowShotCountdown_ = 2;
           pendingFrames_ = 2;
           break;
         case ScriptAction::Quit: quit_ = true; break;
-        case ScriptAction::Wait: engine_.waitReference(); break;
+        case ScriptAction::Wait: settle(); break;
         case ScriptAction::PrintStats: printStats(); break;
         case ScriptAction::Resize:
           glfwSetWindowSize(context_.window(), action.count, action.height);
@@ -214,6 +221,7 @@ void App::frame() {
     info.envmaps = envmaps_;
     info.env = envModel_ ? &*envModel_ : nullptr;
     info.referenceBusy = engine_.referenceBusy();
+    info.visibilityBusy = worker_.busy();
     info.referenceSeconds = engine_.referenceSeconds();
     info.referenceAllowed = referenceAllowed();
     info.ocio = display_.usesOcio();

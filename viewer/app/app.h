@@ -17,6 +17,7 @@
 #include "glfw_context.h"
 #include "imgui_layer.h"
 #include "relight_engine.h"
+#include "relighter.h"
 #include "script.h"
 #include "ui_panels.h"
 #include "view_state.h"
@@ -40,9 +41,19 @@ class App {
  private:
   // One rendered mode (the main view, or the other side of a comparison) and what its
   // radiance was computed from.
+  // What a CPU layer's radiance was shaded from: the kept visibility (its request number
+  // and stage; 0 before the first arrives) and the lighting.
+  struct ShadeKey {
+    std::uint64_t sequence = 0;
+    bool final = false;
+    std::uint64_t lighting = ~std::uint64_t(0);  // lightingGen_
+    float albedo = -1.0f;
+    bool operator==(const ShadeKey&) const = default;
+  };
   struct Layer {
     ViewMode mode = ViewMode::None;
-    std::uint64_t inputs = ~std::uint64_t(0);  // inputsGen_ of the radiance it shows
+    std::uint64_t inputs = ~std::uint64_t(0);  // the pipeline's or reference's generation of what it shows
+    ShadeKey shaded;                           // CPU layers
     OrbitPose camera;                          // GPU pipeline with culling: the view it culled for
     int width = 0, height = 0;
     bool pipeline = false;
@@ -57,6 +68,16 @@ class App {
   void syncPose();
   void syncQuality();
   void syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView);
+  void syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView);
+  // While autoExposurePending_ (a mesh, map or ground was loaded) and auto exposure is on:
+  // the exposure for this radiance of the main view; `final` ends the wait.
+  void applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final);
+  // Asks the visibility worker for the current geometry (when it has not been asked) and
+  // takes the newest result it published for this mesh.
+  void requestVisibility();
+  // Waits for background work (visibility, reference) and shows its result: scripts'
+  // `wait`, and their screenshots, which must show the final picture.
+  void settle();
   bool referenceAllowed() const;
   std::vector<glm::vec3> poseAt(double frame) const;
   // pose_ at the current frame, posed (and given to the renderers that draw it) if stale.
@@ -89,6 +110,7 @@ class App {
   ViewState built_;  // what the GPU/CPU resources were built from
   ViewState good_;   // the last state that synced without an error (interactive undo)
   bool firstSync_ = true;
+  bool autoExposurePending_ = true;
 
   std::shared_ptr<const Mesh> mesh_;
   Bounds bounds_;
@@ -104,7 +126,12 @@ class App {
   Background uploadedBackground_ = Background::Black;
   std::uint64_t envModelGen_ = 0, lightingEnvGen_ = ~std::uint64_t(0);
   std::uint64_t inputsGen_ = 0;  // bumped by every change that alters shading
-  std::uint64_t staticGen_ = 0;  // the same but for poses: what the GPU pipeline is built from
+  // The parts of inputsGen_: the lighting (re-shades only), the geometry the visibility
+  // is computed from (mesh, pose, the occlusion settings that change it), and all the
+  // options with the mesh but not the pose (what the GPU pipeline is built from).
+  std::uint64_t lightingGen_ = 0, visibilityGen_ = 0, staticGen_ = 0;
+  VisibilityWorker worker_;
+  Relighter relighter_;
   Layer main_, other_;
   AutoQualityKey qualityKey_;          // what the "auto" choice was made for
   OcclusionSettings qualityChoice_;    // its lod and directions

@@ -63,8 +63,8 @@ void App::onKey(int key, int mods) {
       break;
     case GLFW_KEY_LEFT_BRACKET: s.envRotationDegrees = std::remainder(s.envRotationDegrees - 15.0f, 360.0f); break;
     case GLFW_KEY_RIGHT_BRACKET: s.envRotationDegrees = std::remainder(s.envRotationDegrees + 15.0f, 360.0f); break;
-    case GLFW_KEY_MINUS: s.display.exposureEv -= 0.5f; break;
-    case GLFW_KEY_EQUAL: s.display.exposureEv += 0.5f; break;
+    case GLFW_KEY_MINUS: s.display.exposureEv -= 0.5f; s.display.autoExposure = false; break;
+    case GLFW_KEY_EQUAL: s.display.exposureEv += 0.5f; s.display.autoExposure = false; break;
     case GLFW_KEY_B: s.background = Background((int(s.background) + 1) % 3); break;
     case GLFW_KEY_C:
       s.compare = CompareKind((int(s.compare) + 1) % 3);

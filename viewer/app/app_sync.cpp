@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -12,6 +13,8 @@
 #include "app.h"
 #include "envlight/core/error.h"
 #include "envlight/occlusion/animation.h"
+#include "envlight/occlusion/ground.h"
+#include "envlight/viewer/auto_exposure.h"
 #include "orbit_camera.h"
 #include "scene_source.h"
 
@@ -25,16 +28,20 @@ std::vector<glm::vec3> App::poseAt(double frame) const {
 }
 
 void App::syncMesh() {
-  if (!firstSync_ && state_.meshPath == built_.meshPath) return;
+  if (!firstSync_ && state_.meshPath == built_.meshPath && state_.ground == built_.ground) return;
+  const Bounds previousBounds = bounds_;
   try {
     auto mesh = std::make_shared<Mesh>(loadSceneMesh(state_.meshPath));
     validateMesh(*mesh, state_.meshPath);
+    bounds_ = computeBounds(mesh->positions);  // the camera frames the mesh, not its ground
+    if (state_.ground) *mesh = withGround(*mesh);
     mesh_ = std::move(mesh);
   } catch (const Error&) {
     state_.meshPath = built_.meshPath;  // the window keeps the mesh it has
+    state_.ground = built_.ground;
+    bounds_ = previousBounds;
     throw;
   }
-  bounds_ = computeBounds(mesh_->positions);
   for (viewer::SceneRenderer* r : {&primary_, &secondary_}) r->setMesh(mesh_->positions, mesh_->triangles);
   pose_ = mesh_->positions;
   poseFrame_ = mesh_->animated() ? -1.0 : 0.0;
@@ -45,10 +52,13 @@ void App::syncMesh() {
     if (state_.compare == CompareKind::ErrorMap) state_.compare = CompareKind::Off;
   }
   built_.meshPath = state_.meshPath;
+  built_.ground = state_.ground;
+  autoExposurePending_ = true;
   main_ = other_ = Layer{};
   glfwSetWindowTitle(context_.window(), ("envlight-view — " + mesh_->name).c_str());
   ++inputsGen_;
   ++staticGen_;
+  ++visibilityGen_;
 }
 
 void App::syncEnvironment() {
@@ -66,6 +76,7 @@ void App::syncEnvironment() {
     for (const std::string& n : notes) note("note: " + n);
     envMap_ = std::move(map);
     accuracyRef_ = computeAccuracyReference(envMap_, state_.env.path);
+    autoExposurePending_ = true;
   }
   if (newMap || state_.env != built_.env || !envModel_) {
     envModel_ = buildEnvironment(envMap_, state_.env, accuracyRef_);
@@ -95,8 +106,9 @@ void App::syncEnvironment() {
     built_.envIntensity = state_.envIntensity;
     built_.lights = state_.lights;
     lightingEnvGen_ = envModelGen_;
+    // Lighting only: the kept visibility is re-shaded (relighter.h), never re-traced.
     ++inputsGen_;
-  ++staticGen_;
+    ++lightingGen_;
   }
 }
 
@@ -107,6 +119,7 @@ void App::syncPose() {
   if (state_.animationFrame == inputsFrame_) return;
   inputsFrame_ = state_.animationFrame;
   ++inputsGen_;
+  ++visibilityGen_;
 }
 
 const std::vector<glm::vec3>& App::currentPose() {
@@ -151,35 +164,107 @@ void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode
     const viewer::Camera camera = cameraFor(state_.camera, bounds_);
     const glm::mat4 vp = camera.projection(float(lastWidth_) / float(lastHeight_)) * camera.view();
     const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0 ? state_.animationFrame / mesh_->framesPerSecond : 0.0;
-    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, staticGen_ * 4 + unsigned(mode),
+    // Until the pipeline takes new lighting live, a lighting change rebuilds it.
+    const std::uint64_t buildKey = (staticGen_ * 4 + unsigned(mode)) * 1000003u + lightingGen_;
+    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, buildKey,
                                                 seconds, vp, lastWidth_, lastHeight_);
     // The pipeline's pose and radiance, drawn from its buffers with no read-back.
     renderer.useVertexBuffers(out.positionBuffer, out.radianceBuffer, out.vertexCount);
-    layer = {mode, inputsGen_, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    if (autoExposurePending_ && state_.display.autoExposure) {
+      // Its radiance stays on the GPU: exposed for the unshadowed mesh instead.
+      applyAutoExposure(shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo), true);
+    }
+    layer = {mode, inputsGen_, {}, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    return;
+  }
+  if (mode != ViewMode::Reference) {
+    syncCpuLayer(layer, renderer, mode, mainView);
     return;
   }
   if (layer.mode == mode && layer.inputs == inputsGen_ && layer.shown && !layer.pipeline) return;
   const std::vector<glm::vec3>& pose = currentPose();
   if (renderer.drawsExternalPositions()) renderer.setPositions(pose);  // back from the pipeline
-  if (mode != ViewMode::Reference) {
-    const ShadeOutput out = engine_.shade(*mesh_, pose, lighting_, mode, state_.occlusion);
-    renderer.setVertexRadiance(out.vertexRadiance);
-    layer = {mode, inputsGen_, {}, 0, 0, false, true, out.stats};
-    return;
-  }
   // The reference: started in the background; the layer keeps what it showed until the
   // result arrives (a script waits for it: its screenshots must be deterministic).
   engine_.startReference(mesh_, pose, lighting_, state_.occlusion, inputsGen_);
   if (!options_.script.empty() && scriptCursor_ <= options_.script.size()) engine_.waitReference();
   if (const ShadeOutput* out = engine_.reference(inputsGen_)) {
     renderer.setVertexRadiance(out->vertexRadiance);
-    layer = {mode, inputsGen_, {}, 0, 0, false, true, out->stats};
+    layer = {mode, inputsGen_, {}, {}, 0, 0, false, true, out->stats};
   } else if (!layer.shown) {
     // Nothing yet: unshadowed meanwhile, so the mesh is not grey.
-    const ShadeOutput none = engine_.shade(*mesh_, pose, lighting_, ViewMode::None, state_.occlusion);
-    renderer.setVertexRadiance(none.vertexRadiance);
-    layer = {ViewMode::None, ~std::uint64_t(0), {}, 0, 0, false, true, none.stats};
+    renderer.setVertexRadiance(shadeUnshadowed(*mesh_, pose, lighting_, state_.occlusion.albedo));
+    layer = Layer{};
+    layer.shown = true;
   }
+}
+
+void App::requestVisibility() {
+  if (worker_.latestKey() != visibilityGen_) {
+    VisibilityRequest request;
+    request.key = visibilityGen_;
+    request.mesh = mesh_;
+    request.pose = currentPose();
+    request.options = shadingOptionsFor(ViewMode::Aniso, state_.occlusion);
+    request.lights = lighting_.lights;
+    if (state_.occlusion.gpu) {
+      worker_.runHere(std::move(request));  // the GPU occlusion pass needs this thread's context
+    } else {
+      request.coarseLod = coarseLodFor(state_.occlusion.lod);
+      worker_.request(std::move(request));
+    }
+  }
+  std::shared_ptr<const KeptVisibility> kept = worker_.latest();
+  if (kept && kept->mesh == mesh_) relighter_.take(std::move(kept));
+}
+
+void App::applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final) {
+  if (!autoExposurePending_ || !state_.display.autoExposure) return;
+  state_.display.exposureEv = viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance);
+  if (final) autoExposurePending_ = false;
+}
+
+void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
+  // Geometry runs in the background (visibility_worker.h): the layer shows the newest
+  // visibility published for this mesh, re-shaded here whenever it or the lighting changes.
+  const KeptVisibility* kept = relighter_.kept();
+  const bool usable = kept && kept->mesh == mesh_;
+  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_, state_.occlusion.albedo};
+  if (layer.mode == mode && layer.shaded == key && layer.shown && !layer.pipeline) return;
+  if (renderer.drawsExternalPositions()) renderer.setPositions(currentPose());  // back from the pipeline
+  const auto start = std::chrono::steady_clock::now();
+  ShadeStats stats;
+  if (!usable) {
+    // Nothing yet for this mesh: unshadowed meanwhile, so the mesh is not grey (and, on
+    // load, a first exposure for it).
+    const std::vector<glm::vec3> radiance = shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo);
+    if (mainView) applyAutoExposure(radiance, false);
+    renderer.setVertexRadiance(radiance);
+  } else {
+    const ShadingMode shading = mode == ViewMode::None ? ShadingMode::None : mode == ViewMode::Ao ? ShadingMode::Ao : ShadingMode::Aniso;
+    RelightStats relight;
+    const std::vector<glm::vec3> radiance = relighter_.shade(lighting_, shading, state_.occlusion.albedo, &relight);
+    if (mainView) applyAutoExposure(radiance, kept->final);
+    renderer.setVertexRadiance(radiance);
+    stats.treeMs = kept->result.treeMs;
+    stats.occlusionMs = kept->result.occlusionMs;
+    stats.nodesVisited = kept->result.occlusion.nodesVisited;
+    stats.receivers = kept->result.disks.size();
+    stats.treeNodes = kept->result.treeNodes;
+    stats.shadeMs = relight.shadeMs + relight.lightQueryMs;
+  }
+  stats.totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  layer = Layer{};
+  layer.mode = mode;
+  layer.shaded = key;
+  layer.shown = true;
+  layer.stats = stats;
+}
+
+void App::settle() {
+  worker_.wait();
+  engine_.waitReference();
+  sync();
 }
 
 void App::sync() {
@@ -188,6 +273,13 @@ void App::sync() {
   syncPose();
   syncQuality();
   if (state_.occlusion != built_.occlusion) {
+    const OcclusionSettings& a = state_.occlusion;
+    const OcclusionSettings& b = built_.occlusion;
+    // Albedo only re-shades; rays, culling and the pipeline switch leave the kept
+    // visibility as it is.
+    if (a.directions != b.directions || a.lod != b.lod || a.combine != b.combine || a.tree != b.tree || a.gpu != b.gpu) {
+      ++visibilityGen_;
+    }
     built_.occlusion = state_.occlusion;
     ++inputsGen_;
     ++staticGen_;
@@ -200,6 +292,12 @@ void App::sync() {
     }
   }
   if (!state_.occlusion.pipeline) engine_.dropPipeline();
+  const auto cpuLayer = [&](ViewMode m, bool mainView) {
+    return m != ViewMode::Reference && !(mainView && state_.occlusion.pipeline);
+  };
+  if (cpuLayer(state_.mode, true) || (state_.compare == CompareKind::Split && cpuLayer(state_.compareMode, false))) {
+    requestVisibility();
+  }
   syncLayer(main_, primary_, state_.mode, true);
   if (state_.compare == CompareKind::Split) syncLayer(other_, secondary_, state_.compareMode, false);
   if (state_.compare == CompareKind::ErrorMap) syncLayer(other_, secondary_, ViewMode::Reference, false);

@@ -1,6 +1,8 @@
 #include "display_output.h"
 
+#include <algorithm>
 #include <cmath>
+#include <list>
 #include <optional>
 
 #include "envlight/viewer/display.h"
@@ -17,7 +19,17 @@ namespace envlight::view {
 struct DisplayOutput::Impl {
   color::ColorConfig config = color::ColorConfig::fromEnvironment();
   color::ViewSettings settings;
-  std::optional<color::GpuDisplayTransform> gpu;
+  // Built transforms by display/view/look, most recent first: exposure and gamma are
+  // dynamic properties of each (no rebuild), and going back to a view built before
+  // takes the one kept.
+  struct Built {
+    color::ViewSettings names;  // as asked (unresolved), exposure and gamma unused
+    color::ViewSettings resolved;
+    color::GpuDisplayTransform gpu;
+    std::optional<color::CpuDisplayTransform> cpu;  // made for the first PNG
+  };
+  std::list<Built> built;
+  static constexpr std::size_t kKept = 6;
 };
 #else
 struct DisplayOutput::Impl {};
@@ -37,27 +49,40 @@ std::vector<std::string> DisplayOutput::views(const std::string& display) const 
 std::vector<std::string> DisplayOutput::looks() const { return impl_->config.looks(); }
 
 void DisplayOutput::configure(const DisplaySettings& s) {
-  color::ViewSettings wanted{s.display, s.view, s.look, s.exposureEv, s.gamma};
-  if (impl_->gpu && wanted.display == impl_->settings.display && wanted.view == impl_->settings.view &&
-      wanted.look == impl_->settings.look && wanted.exposureEv == impl_->settings.exposureEv &&
-      wanted.gamma == impl_->settings.gamma) {
-    return;
+  const color::ViewSettings wanted{s.display, s.view, s.look, s.exposureEv, s.gamma};
+  auto& built = impl_->built;
+  const auto sameNames = [&](const Impl::Built& b) {
+    return b.names.display == wanted.display && b.names.view == wanted.view && b.names.look == wanted.look;
+  };
+  auto it = std::find_if(built.begin(), built.end(), sameNames);
+  if (it == built.end()) {
+    const color::ViewSettings resolved = impl_->config.resolve(wanted);  // throws on unknown names
+    built.push_front(Impl::Built{wanted, resolved, color::GpuDisplayTransform(impl_->config, resolved), std::nullopt});
+    ++rebuilds_;
+    if (built.size() > Impl::kKept) built.pop_back();
+  } else if (it != built.begin()) {
+    built.splice(built.begin(), built, it);
   }
-  const color::ViewSettings resolved = impl_->config.resolve(wanted);  // throws on unknown names
-  impl_->gpu.emplace(impl_->config, resolved);
+  Impl::Built& b = built.front();
+  if (b.gpu.settings().exposureEv != wanted.exposureEv) b.gpu.setExposure(wanted.exposureEv);
+  if (b.gpu.settings().gamma != wanted.gamma) b.gpu.setGamma(wanted.gamma);
   impl_->settings = wanted;
-  resolved_ = {resolved.display, resolved.view, resolved.look, resolved.exposureEv, resolved.gamma};
+  resolved_ = {b.resolved.display, b.resolved.view, b.resolved.look, wanted.exposureEv, wanted.gamma};
 }
 
 void DisplayOutput::present(GLuint texture, int width, int height, const viewer::Compositor&) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
-  impl_->gpu->draw(texture);
+  impl_->built.front().gpu.draw(texture);
 }
 
 ImageRGB DisplayOutput::encode(const ImageRGB& sceneLinear) const {
-  return color::applyDisplayTransform(impl_->config, impl_->settings, sceneLinear);
+  Impl::Built& b = impl_->built.front();
+  if (!b.cpu) b.cpu.emplace(impl_->config, b.resolved);
+  b.cpu->setExposure(impl_->settings.exposureEv);
+  b.cpu->setGamma(impl_->settings.gamma);
+  return b.cpu->apply(sceneLinear);
 }
 
 #else  // the sRGB fallback

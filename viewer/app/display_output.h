@@ -27,9 +27,13 @@ class DisplayOutput {
   std::vector<std::string> views(const std::string& display) const;
   std::vector<std::string> looks() const;
 
-  // Rebuilds the transform when `settings` changed. Unknown names are Error(Usage)
-  // listing the valid ones; the previous transform stays in use.
+  // Builds the transform when the display, view or look is one not built lately (a few
+  // are kept); exposure and gamma are set on the built one (OCIO dynamic properties, no
+  // rebuild). Unknown names are Error(Usage) listing the valid ones; the previous
+  // transform stays in use.
   void configure(const DisplaySettings& settings);
+  // Transforms built since the window opened (print-stats' display_builds).
+  std::size_t builds() const { return rebuilds_; }
   // What configure resolved (defaults filled in).
   const DisplaySettings& resolved() const { return resolved_; }
 
@@ -42,6 +46,7 @@ class DisplayOutput {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   DisplaySettings resolved_;
+  std::size_t rebuilds_ = 0;
 };
 
 }  // namespace envlight::view

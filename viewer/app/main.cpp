@@ -29,7 +29,11 @@ int run(int argc, char** argv) {
   cli.add_option("mesh", meshPath, "Mesh file, or a builtin scene: torus, shapes, twisting-torus, bending-tube")->capture_default_str();
   cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")->capture_default_str();
   auto* modeOpt = cli.add_option("--mode", mode, "Shading: none, ao, aniso, reference");
-  auto* exposureOpt = cli.add_option("--exposure", exposure, "Exposure in EV")->check(CLI::Range(-64.0f, 64.0f));
+  auto* exposureOpt = cli.add_option("--exposure", exposure,
+                                     "Exposure in EV (default: the lit mesh's log-average luminance at mid-grey)")
+                          ->check(CLI::Range(-64.0f, 64.0f));
+  bool ground = false;
+  cli.add_flag("--ground", ground, "A ground under the mesh that catches its shadows");
   cli.add_option("--size", size, "Window size WxH")->capture_default_str();
   cli.add_option("--script", scriptPath, "Run the commands of FILE (see --help-script)");
   cli.add_option("--screenshot", screenshot, "Render a few frames, save this PNG (and an EXR beside it) and exit");
@@ -62,7 +66,11 @@ int run(int argc, char** argv) {
   state.meshPath = meshPath;
   state.env.path = resolveEnvironmentArgument(envPath);
   if (modeOpt->count()) state.mode = parseViewMode(mode);
-  if (exposureOpt->count()) state.display.exposureEv = exposure;
+  if (exposureOpt->count()) {
+    state.display.exposureEv = exposure;
+    state.display.autoExposure = false;
+  }
+  if (ground) state.ground = true;
 
   if (!scriptPath.empty() && !screenshot.empty()) throwUsageError("--script", "use --script or --screenshot, not both");
   if (!scriptPath.empty()) {

@@ -54,13 +54,6 @@ RelightEngine::~RelightEngine() {
   for (auto& j : abandoned_) j->future.wait();
 }
 
-ShadeOutput RelightEngine::shade(const Mesh& mesh, const std::vector<glm::vec3>& pose,
-                                 const sh::LightingModel& lighting, ViewMode mode,
-                                 const OcclusionSettings& settings) const {
-  if (mode == ViewMode::Reference) throwUsageError("mode", "the reference runs in the background");
-  return run(mesh, pose, lighting, shadingOptionsFor(mode, settings));
-}
-
 ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
                                        const OcclusionSettings& settings, std::uint64_t buildKey, double timeSeconds,
                                        const glm::mat4& viewProjection, int width, int height) {

@@ -1,6 +1,6 @@
-// The per-vertex relighting of the viewer, in one place: shadeMesh on every change of
-// lighting, options or pose (CPU disk tree, or its GPU occlusion pass), synchronously;
-// or the per-frame GPU pipeline (occlusion/gpu_frame_pipeline.h: deform, disks, refit,
+// The viewer's GPU pipeline and reference (the CPU path is visibility_worker.h, geometry
+// in the background, and relighter.h, the shading from kept visibility): the per-frame
+// GPU pipeline (occlusion/gpu_frame_pipeline.h: deform, disks, refit,
 // culling, occlusion, shading as compute passes), run per frame; and the Embree
 // reference, which takes seconds, in a background thread.
 #pragma once
@@ -45,11 +45,6 @@ MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& set
 class RelightEngine {
  public:
   ~RelightEngine();
-
-  // Shades `pose` of `mesh` now (None, Ao, Aniso; CPU or the GPU occlusion pass, which
-  // needs the window's context current). Reference is refused (startReference).
-  ShadeOutput shade(const Mesh& mesh, const std::vector<glm::vec3>& pose, const sh::LightingModel& lighting,
-                    ViewMode mode, const OcclusionSettings& settings) const;
 
   // One frame of the GPU pipeline at `timeSeconds` of the animation, seen by
   // `viewProjection` in a width x height viewport (used when settings.culling). The

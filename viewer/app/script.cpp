@@ -156,8 +156,12 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "env-rotate DEGREES");
     s.envRotationDegrees = float(std::remainder(parseRange(arg(1), "env-rotate", -1e6, 1e6), 360.0));
   } else if (c == "exposure") {
-    expectArgs(l, 1, 1, "exposure EV");
-    s.display.exposureEv = float(parseRange(arg(1), "exposure", -64, 64));
+    expectArgs(l, 1, 1, "exposure EV|auto  (auto: the lit mesh's log-average at mid-grey)");
+    s.display.autoExposure = arg(1) == "auto";
+    if (!s.display.autoExposure) s.display.exposureEv = float(parseRange(arg(1), "exposure", -64, 64));
+  } else if (c == "ground") {
+    expectArgs(l, 1, 1, "ground on|off  (a plane under the mesh that catches its shadows)");
+    s.ground = parseOnOff(arg(1), "ground");
   } else if (c == "gamma") {
     expectArgs(l, 1, 1, "gamma G");
     s.display.gamma = float(parseRange(arg(1), "gamma", 0.1, 10));
@@ -335,15 +339,15 @@ std::vector<ScriptLine> loadScript(const std::string& path, const ViewState& ini
 const std::vector<std::string>& scriptCommandHelp() {
   static const std::vector<std::string> help = {
       "mode none|ao|aniso|reference", "env PATH|NAME", "mesh PATH|torus|shapes|twisting-torus",
-      "env-rotate DEGREES", "exposure EV", "gamma G", "display NAME", "view NAME", "look NAME|none",
+      "env-rotate DEGREES", "exposure EV|auto", "ground on|off", "gamma G", "display NAME", "view NAME", "look NAME|none",
       "intensity X", "background map|sh|black", "order N", "window none|hann|lanczos|gauss|auto", "extract N",
       "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R angle=DEG",
       "light-edit INDEX key=value...", "light-remove INDEX", "light-clear", "dirs N", "lod T", "quality TOL|off",
       "combine sides|multiply|sum|exp|bunnell", "tree auto|uv|spatial", "culling on|off", "pipeline on|off", "backend cpu|gpu", "rays N",
       "albedo A", "camera orbit AZ EL | camera zoom F | camera pan X Y | camera frame | camera reset",
       "split MODE [POSITION]", "error-map [SCALE]", "compare off", "play", "pause", "frame K", "speed S",
-      "ui on|off", "stats on|off", "help on|off", "frames N", "screenshot PATH.png", "window-shot PATH.png", "resize W H", "wait",
-      "print-stats", "quit"};
+      "ui on|off", "stats on|off", "help on|off", "frames N", "screenshot PATH.png (waits for background work)", "window-shot PATH.png",
+      "resize W H", "wait (until background work is done)", "print-stats", "quit"};
   return help;
 }
 

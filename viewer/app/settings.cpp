@@ -119,6 +119,8 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   field<std::string>(j, "look", warnings, path, [&](const std::string& v) { s.display.look = v; });
   field<float>(j, "exposure", warnings, path, [&](float v) { s.display.exposureEv = std::clamp(v, -64.0f, 64.0f); });
   field<float>(j, "gamma", warnings, path, [&](float v) { s.display.gamma = std::clamp(v, 0.1f, 10.0f); });
+  field<bool>(j, "auto_exposure", warnings, path, [&](bool v) { s.display.autoExposure = v; });
+  field<bool>(j, "ground", warnings, path, [&](bool v) { s.ground = v; });
   field<float>(j, "animation_speed", warnings, path, [&](float v) { s.animationSpeed = std::clamp(v, 0.0f, 16.0f); });
   field<float>(j, "error_scale", warnings, path, [&](float v) { s.errorScale = std::clamp(v, 1e-6f, 100.0f); });
   field<bool>(j, "show_ui", warnings, path, [&](bool v) { s.showUi = v; });
@@ -165,6 +167,8 @@ void saveSettings(const std::string& path, const ViewState& s) {
       {"look", s.display.look},
       {"exposure", tidy(s.display.exposureEv)},
       {"gamma", tidy(s.display.gamma)},
+      {"auto_exposure", s.display.autoExposure},
+      {"ground", s.ground},
       {"animation_speed", tidy(s.animationSpeed)},
       {"error_scale", tidy(s.errorScale)},
       {"show_ui", s.showUi},

@@ -205,6 +205,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     comboOf("combine", s.occlusion.combine, combines);
     static const std::vector<std::string> trees = {"auto", "uv", "spatial"};
     comboOf("tree", s.occlusion.tree, trees);
+    ImGui::Checkbox("ground (catches the shadows)", &s.ground);
+    if (info.visibilityBusy) ImGui::TextDisabled("occlusion: computing in the background...");
     ImGui::Checkbox("per-frame GPU pipeline", &s.occlusion.pipeline);
     ImGui::BeginDisabled(!s.occlusion.pipeline);
     ImGui::Checkbox("image-space culling", &s.occlusion.culling);
@@ -240,7 +242,9 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
       comboOf("look", s.display.look, info.looks, "(none)");
       ImGui::TextDisabled("in use: %s / %s", info.resolvedDisplay.display.c_str(), info.resolvedDisplay.view.c_str());
     }
-    ImGui::SliderFloat("exposure", &s.display.exposureEv, -10.0f, 10.0f, "%.2f EV");
+    if (ImGui::SliderFloat("exposure", &s.display.exposureEv, -10.0f, 10.0f, "%.2f EV")) s.display.autoExposure = false;
+    ImGui::SameLine();
+    ImGui::Checkbox("auto##exposure", &s.display.autoExposure);
     ImGui::SliderFloat("gamma", &s.display.gamma, 0.2f, 5.0f, "%.2f");
   }
 

@@ -29,6 +29,7 @@ struct UiInfo {
   std::vector<std::string> envmaps;  // bundled maps
   const EnvironmentModel* env = nullptr;
   bool referenceBusy = false;
+  bool visibilityBusy = false;  // the visibility worker has a job
   double referenceSeconds = 0.0;
   bool referenceAllowed = true;  // static meshes only
   bool ocio = false;

@@ -62,11 +62,16 @@ struct DisplaySettings {
   std::string display, view, look;  // OCIO names; empty = the config's defaults
   float exposureEv = 0.0f;
   float gamma = 1.0f;
+  // On load of a mesh, map or ground: exposureEv is chosen to put the lit mesh's
+  // log-average luminance at mid-grey (envlight/viewer/auto_exposure.h). Off once an
+  // exposure is given (--exposure, the slider, keys, a script's `exposure EV`).
+  bool autoExposure = true;
   bool operator==(const DisplaySettings&) const = default;
 };
 
 struct ViewState {
   std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
+  bool ground = false;   // a shadow-catching ground under the mesh (occlusion/ground.h)
   EnvironmentSettings env;
   float envRotationDegrees = 0.0f;
   float envIntensity = 1.0f;  // scales the whole environment: lighting and background
