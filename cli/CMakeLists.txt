@@ -17,6 +17,7 @@ add_executable(envlight
   occlusion_command.cpp occlusion_gpu.cpp
   render_command.cpp
   render_frames.cpp
+  render_turntable.cpp
   render_output.cpp
   sh_command.cpp)
 target_link_libraries(envlight PRIVATE

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.h"
 #include "environment_input.h"
@@ -16,6 +17,7 @@
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/animation.h"
 #include "envlight/occlusion/auto_quality.h"
+#include "envlight/occlusion/ground.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
@@ -39,10 +41,11 @@ struct RenderOptions {
   std::string camera;
   std::string display, view, look, quality;
   std::string lightingPath = "sh";
+  std::string envRotate;  // A[:B] degrees: a lighting turntable over the frames
   int cubeSize = 32;
   float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = OcclusionOptions{}.lod;
   int dirs = 16, frame = 0, frames = 1, rays = 64;
-  bool stats = false, cull = false, lodGiven = false, dirsGiven = false;
+  bool stats = false, cull = false, lodGiven = false, dirsGiven = false, exposureGiven = false, ground = false;
 };
 
 // --sh takes a bake's output folder or its sh.json.
@@ -124,15 +127,23 @@ int runRender(const RenderOptions& o) {
   if (o.frames > 1 && !isFramePattern(o.out) && !o.stats) {
     throwUsageError("--frames", "needs a sequence name with '#' in --out (e.g. frame.####.png) or --stats");
   }
+  std::optional<EnvRotation> envRotation;
+  if (!o.envRotate.empty()) envRotation = parseEnvRotation(o.envRotate);
   const color::ColorConfig colorConfig = color::ColorConfig::fromEnvironment();
-  const color::ViewSettings view =
+  color::ViewSettings view =
       colorConfig.resolve({.display = o.display, .view = o.view, .look = o.look, .exposureEv = o.exposure,
                            .gamma = o.gamma});
   MeshShadingOptions shading = shadingOptions(o);
 
-  const MeshInput input = loadMeshInput(o.mesh, o.scene, o.frame, bundledPath("meshes/bunny.obj"));
-  const Mesh& mesh = input.mesh;
+  MeshInput input = loadMeshInput(o.mesh, o.scene, o.frame, bundledPath("meshes/bunny.obj"));
+  // The camera frames the mesh, not its ground.
   const viewer::Camera camera = parseCamera(o.camera, computeBounds(input.positions()));
+  const std::size_t meshTriangles = input.mesh.triangleCount();  // withGround appends after them
+  if (o.ground) {
+    input.mesh = withGround(input.mesh);
+    input.pose = poseAtFrame(input.mesh, std::size_t(input.frame));
+  }
+  const Mesh& mesh = input.mesh;
 
   // Lighting: sh.json when given (the environment is then only the background), else the
   // environment baked on the spot.
@@ -141,7 +152,15 @@ int runRender(const RenderOptions& o) {
   const Stopwatch lightTime;
   const std::string shFile = shJsonPath(o.shFile);
   const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
-  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, o.lights, 4, 4}, lighting, notes);
+  // The environment's own lights (extracted, or in sh.json) first, then --lights: a
+  // turntable turns the first kind only.
+  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, "", 4, 4}, lighting, notes);
+  if (envRotation) envRotation->turnedLights = lighting.lights.size();
+  if (!o.lights.empty()) {
+    sh::LightingModel analytic;
+    loadLighting({"", "", o.lights, 4, 4}, analytic, notes);
+    lighting.lights.insert(lighting.lights.end(), analytic.lights.begin(), analytic.lights.end());
+  }
   const ImageRGB background = backgroundImage(o, lighting);
   int shadeEvery = 1;  // the auto quality's update interval for an animation
   if (!o.quality.empty()) {
@@ -153,6 +172,7 @@ int runRender(const RenderOptions& o) {
       const ShQualityChoice sh = chooseShQuality(clean, tolerance);
       std::vector<sh::Light> analytic = lighting.lights;  // from --lights
       lighting = sh.model;
+      if (envRotation) envRotation->turnedLights = lighting.lights.size();
       lighting.lights.insert(lighting.lights.end(), analytic.begin(), analytic.end());
       std::cerr << "envlight: quality " << o.quality << ": lighting " << describe(sh) << "\n";
     }
@@ -191,14 +211,20 @@ int runRender(const RenderOptions& o) {
   renderer.setEnvironment(background);
 
   const std::size_t keyframes = frameCount(mesh);
-  if (shadeEvery > 1 && shading.backend == OcclusionBackend::Gpu) {
+  if (envRotation && shading.backend == OcclusionBackend::Gpu) {
+    // The GPU pipeline is built for one lighting; the turntable re-shades kept visibility
+    // on the CPU (the GPU occlusion pass still computes it).
+    std::cerr << "envlight: note: --env-rotate shades on the CPU from visibility computed once (GPU occlusion pass)\n";
+  }
+  const bool onPipeline = shading.backend == OcclusionBackend::Gpu && !envRotation;
+  if (shadeEvery > 1 && onPipeline) {
     std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies to --backend cpu\n";
     shadeEvery = 1;
   }
-  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats, shadeEvery}, mesh, keyframes, width, height, camera,
-                       colorConfig, view, renderer};
-  const LoopReport report = shading.backend == OcclusionBackend::Gpu ? renderOnGpu(loop, lighting, shading)
-                                                                      : renderOnCpu(loop, lighting, shading);
+  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats, shadeEvery, envRotation, !o.exposureGiven,
+                        meshTriangles},
+                       mesh, keyframes, width, height, camera, colorConfig, view, renderer};
+  const LoopReport report = onPipeline ? renderOnGpu(loop, lighting, shading) : renderOnCpu(loop, lighting, shading);
   if (o.frames == 1) {
     std::printf("wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", o.out.c_str(), width, height,
                 format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
@@ -209,7 +235,7 @@ int runRender(const RenderOptions& o) {
                 o.out.c_str(), input.name.c_str(), mesh.vertexCount());
   }
   std::printf("shading: %s on the %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n",
-              o.mode.c_str(), shading.backend == OcclusionBackend::Gpu ? "GPU" : "CPU", o.dirs, report.disks,
+              o.mode.c_str(), onPipeline ? "GPU" : "CPU", o.dirs, report.disks,
               lighting.lights.size(), o.albedo, report.meanAo);
   if (o.stats) {
     std::printf("stats: %d frame(s) in %.1f ms: %.1f frames/s on %s\n", o.frames, report.loopMs,
@@ -254,7 +280,13 @@ void addRenderCommand(CLI::App& app, Action& action) {
   cmd->add_option("--display", options->display, "OCIO display (default: the config's)");
   cmd->add_option("--view", options->view, "OCIO view, e.g. 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'");
   cmd->add_option("--look", options->look, "OCIO look");
-  cmd->add_option("--exposure", options->exposure, "Exposure in EV (before the view)")->capture_default_str();
+  auto* exposure = cmd->add_option("--exposure", options->exposure,
+                                   "Exposure in EV (before the view); default: the lit mesh's log-average luminance at "
+                                   "mid-grey (0.18)");
+  cmd->add_flag("--ground", options->ground, "A ground under the mesh that catches its shadows (and occludes it)");
+  cmd->add_option("--env-rotate", options->envRotate,
+                  "A or A:B degrees about +Y: the environment turned (with --frames N, from A towards B: frame k at "
+                  "A + (B - A) k / N); a static mesh's occlusion is computed once");
   cmd->add_option("--gamma", options->gamma, "Display gamma (after the view)")->capture_default_str();
   cmd->add_option("--albedo", options->albedo, "Lambertian albedo in [0, 1]")->capture_default_str();
   cmd->add_option("--frame", options->frame, "Keyframe of an animated mesh (the first, with --frames)")
@@ -263,7 +295,8 @@ void addRenderCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--cull", options->cull, "Image-space culling (GPU): occlusion only for the vertices the camera sees");
   cmd->add_flag("--stats", options->stats, "Print per-pass milliseconds, visible vertices and frames per second");
-  cmd->callback([options, &action, dirs, lod] {
+  cmd->callback([options, &action, dirs, lod, exposure] {
+    options->exposureGiven = exposure->count() > 0;
     options->dirsGiven = dirs->count() > 0;
     options->lodGiven = lod->count() > 0;
     action = [options] { return runRender(*options); };

@@ -2,6 +2,8 @@
 // (pose, camera, outputs) and what the loop reports (--stats).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
+#include "render_turntable.h"
 
 namespace envlight::cli {
 
@@ -21,6 +24,11 @@ struct FrameSequence {
   bool cull = false;     // GPU: image-space culling
   bool profile = false;  // GPU: per-pass wall times (glFinish between passes)
   int shadeEvery = 1;    // CPU: re-shade every k-th frame of an animation (auto quality), reuse in between
+  std::optional<EnvRotation> envRotation;  // a lighting turntable (render_turntable.h)
+  // The exposure from the first frame's shading (viewer/auto_exposure.h) instead of
+  // view.exposureEv, for every frame.
+  bool autoExposure = false;
+  std::size_t exposureTriangles = SIZE_MAX;  // the mesh's own (not a ground's)
 };
 
 struct FrameLoop {
@@ -30,10 +38,13 @@ struct FrameLoop {
   int width, height;
   const viewer::Camera& camera;
   const color::ColorConfig& colorConfig;
-  const color::ViewSettings& view;
+  color::ViewSettings& view;  // autoExposure sets its exposureEv
   viewer::SceneRenderer& renderer;
 
   std::size_t key(int f) const;      // the keyframe of frame f
+  int number(int f) const;           // frame f's number in a sequence's names: its keyframe, or first + f
+  // The lighting of frame f (turned for a turntable; the background turned with it).
+  sh::LightingModel lightingAt(int f, const sh::LightingModel& lighting) const;
   double drawAndWrite(int f) const;  // draws frame f, writes it when due; the draw's ms
 };
 
@@ -43,7 +54,9 @@ struct LoopReport {
   std::vector<std::string> statLines;  // for --stats
 };
 
-// shadeMesh per pose (a static mesh once): the CPU tree, or the Embree reference.
+// shadeMesh per pose (a static mesh once, for every frame of a turntable too: the frames
+// re-shade the kept visibility, and re-query only the lights that turned): the CPU tree,
+// or the Embree reference.
 LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading);
 // The per-frame GPU pipeline (deform, disks, refit, cull, occlusion, shade).
 LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading);

@@ -104,6 +104,12 @@ std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Li
   return coneVisibility(r.disks, *r.tree, axes, radii, options, regions);
 }
 
+bool castsSameShadows(const sh::Light& a, const sh::Light& b) {
+  return a.type == b.type && a.direction == b.direction && a.angularRadius == b.angularRadius &&
+         a.positioned == b.positioned && a.position == b.position && a.radius == b.radius &&
+         a.spotAxis == b.spotAxis && a.coneAngle == b.coneAngle && a.up == b.up;
+}
+
 void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting, const MeshShadingOptions& options,
                          MeshShadingResult& r) {
   if (r.lightVisibility.size() != lighting.lights.size()) {

@@ -37,7 +37,9 @@ ImageRGB displayValues(const std::string& png) {
 
 
 
-const std::string kSmall = " --scene torus --size 96x64 --backend cpu";
+// A fixed exposure: these tests compare against transforms at exposure 0 (auto exposure
+// has its own test).
+const std::string kSmall = " --scene torus --size 96x64 --backend cpu --exposure 0";
 
 TEST(RenderCommand, PngIsTheOcioViewOfTheSceneLinearExr) {
   const auto dir = test::scratchDir();
@@ -170,7 +172,7 @@ TEST(RenderCommand, BadViewCameraOrConfigFailClearlyAndWriteNothing) {
   const std::string broken = (dir / "broken.ocio").string();
   std::ofstream(broken) << "ocio_profile_version: 2.1\nroles: [\n";
   for (const Case& c : std::vector<Case>{
-           {"render" + kSmall + " --view Filmic" + out, 1, "valid: 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'"},
+           {"render" + kSmall + " --view Filmic" + out, 1, "valid: 'ACES 1.0 SDR-video', 'Standard (sRGB)', 'Raw'"},
            {"render" + kSmall + " --display P3" + out, 1, "unknown OCIO display 'P3'"},
            {"render" + kSmall + " --look Punchy" + out, 1, "unknown OCIO look"},
            {"render" + kSmall + " --camera 10" + out, 1, "--camera"},
@@ -230,6 +232,59 @@ TEST(RenderCommand, InfoWritesTheOcioConfigForOtherTools) {
   // And $OCIO pointing at it is what `info` then reports.
   const test::CliRun info = runCli("info", false, "OCIO=" + path);
   EXPECT_NE(info.output.find("OCIO config " + path), std::string::npos) << info.output;
+}
+
+// The number after `key` in the command's output ("auto exposure: -2.2 EV").
+double numberAfter(const std::string& output, const std::string& key) {
+  const std::size_t at = output.find(key);
+  return at == std::string::npos ? std::nan("") : std::atof(output.c_str() + at + key.size());
+}
+
+// Auto exposure puts the lit mesh's log-average at mid-grey: the same scene under a map
+// four times as bright is the same picture, two stops darker in EV.
+TEST(RenderCommand, AutoExposureGivesTheSameImageUnderAMapScaledByFour) {
+  const auto dir = test::scratchDir();
+  ImageRGB map = loadImage(test::sourcePath("envmaps/studio.exr")).image;
+  for (glm::vec3& p : map.pixels) p *= 4.0f;
+  const std::string bright = (dir / "studio4.exr").string();
+  writeLinearImage(bright, map);
+  const std::string base = " --scene torus --size 96x64 --backend cpu --stats";
+  const test::CliRun a = runCli("render" + base + " --env " + test::sourcePath("envmaps/studio.exr") + " -o " +
+                                (dir / "a.png").string());
+  const test::CliRun b = runCli("render" + base + " --env " + bright + " -o " + (dir / "b.png").string());
+  ASSERT_EQ(a.exitCode, 0) << a.output;
+  ASSERT_EQ(b.exitCode, 0) << b.output;
+  const double evA = numberAfter(a.output, "auto exposure: "), evB = numberAfter(b.output, "auto exposure: ");
+  EXPECT_NEAR(evB - evA, -2.0, 1e-3) << a.output << b.output;
+  // The same display image, to the 8-bit rounding (and the map's half-float rounding).
+  EXPECT_LE(maxDifference(displayValues((dir / "a.png").string()), displayValues((dir / "b.png").string())), 1.5 / 255.0);
+  // And not blown out: the mesh's key is mid-grey, so the mean is well inside the range.
+  const double mean = meanLuminance(displayValues((dir / "a.png").string()));
+  EXPECT_GT(mean, 0.05);
+  EXPECT_LT(mean, 0.7);
+}
+
+// A lighting turntable: the occlusion of a static mesh once, each frame re-shaded from it
+// (the turned lights queried again), equal to single renders at the frames' angles.
+TEST(RenderCommand, TurntableFramesEqualSingleRendersAtTheSameAngles) {
+  const auto dir = test::scratchDir();
+  const test::CliRun tt = runCli("render" + kSmall + " --env-rotate 0:90 --frames 3 --stats -o " +
+                                 (dir / "tt.#.exr").string());
+  ASSERT_EQ(tt.exitCode, 0) << tt.output;
+  EXPECT_NE(tt.output.find("occlusion: computed once for all 3 frames"), std::string::npos) << tt.output;
+  EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"tt.0.exr", "tt.1.exr", "tt.2.exr"}));
+  for (const auto& [frame, degrees] : {std::pair{0, "0"}, {1, "30"}, {2, "60"}}) {
+    const std::string single = (dir / ("single" + std::to_string(frame) + ".exr")).string();
+    const test::CliRun r = runCli("render" + kSmall + " --env-rotate " + degrees + " -o " + single);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_LE(maxDifference(loadImage((dir / ("tt." + std::to_string(frame) + ".exr")).string()).image,
+                            loadImage(single).image), 1e-4)
+        << "frame " << frame;
+  }
+  // The frames differ: the environment does turn.
+  EXPECT_GT(maxDifference(loadImage((dir / "tt.0.exr").string()).image, loadImage((dir / "tt.2.exr").string()).image),
+            0.01);
+  EXPECT_EQ(runCli("render" + kSmall + " --env-rotate 10:x -o " + (dir / "bad.png").string()).exitCode, 1);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ TEST(ColorConfig, BuiltinHasTheSrgbDisplayAndItsViews) {
   EXPECT_TRUE(contains(views, "ACES 1.0 SDR-video"));
   EXPECT_TRUE(contains(views, "Standard (sRGB)"));
   EXPECT_TRUE(contains(views, "Raw"));
-  EXPECT_EQ(config.defaultView("sRGB"), "Standard (sRGB)");
+  // The default rolls highlights off (a first picture that is not clipped).
+  EXPECT_EQ(config.defaultView("sRGB"), "ACES 1.0 SDR-video");
   EXPECT_TRUE(contains(config.looks(), "ACES 1.3 Reference Gamut Compression"));
 }
 
@@ -31,7 +32,7 @@ TEST(ColorConfig, ResolveFillsDefaultsAndRejectsUnknownNames) {
   const ColorConfig config = ColorConfig::builtin();
   const ViewSettings resolved = config.resolve({});
   EXPECT_EQ(resolved.display, "sRGB");
-  EXPECT_EQ(resolved.view, "Standard (sRGB)");
+  EXPECT_EQ(resolved.view, "ACES 1.0 SDR-video");
   try {
     config.resolve({.display = "sRGB", .view = "Filmic"});
     FAIL() << "an unknown view must be refused";

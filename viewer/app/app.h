@@ -113,7 +113,8 @@ class App {
   bool autoExposurePending_ = true;
 
   std::shared_ptr<const Mesh> mesh_;
-  Bounds bounds_;
+  Bounds bounds_;               // of the mesh without its ground (what the camera frames)
+  std::size_t meshTriangles_ = 0;  // the mesh's own triangles (auto exposure leaves a ground out)
   ImageRGB envMap_;
   AccuracyReference accuracyRef_;
   std::optional<EnvironmentModel> envModel_;

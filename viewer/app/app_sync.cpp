@@ -34,8 +34,10 @@ void App::syncMesh() {
     auto mesh = std::make_shared<Mesh>(loadSceneMesh(state_.meshPath));
     validateMesh(*mesh, state_.meshPath);
     bounds_ = computeBounds(mesh->positions);  // the camera frames the mesh, not its ground
+    const std::size_t ownTriangles = mesh->triangleCount();  // withGround appends after them
     if (state_.ground) *mesh = withGround(*mesh);
     mesh_ = std::move(mesh);
+    meshTriangles_ = ownTriangles;
   } catch (const Error&) {
     state_.meshPath = built_.meshPath;  // the window keeps the mesh it has
     state_.ground = built_.ground;
@@ -220,7 +222,7 @@ void App::requestVisibility() {
 
 void App::applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final) {
   if (!autoExposurePending_ || !state_.display.autoExposure) return;
-  state_.display.exposureEv = viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance);
+  state_.display.exposureEv = viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance, meshTriangles_);
   if (final) autoExposurePending_ = false;
 }
 

@@ -12,12 +12,6 @@ double msSince(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-bool sameLightGeometry(const sh::Light& a, const sh::Light& b) {
-  return a.type == b.type && a.direction == b.direction && a.angularRadius == b.angularRadius &&
-         a.positioned == b.positioned && a.position == b.position && a.radius == b.radius &&
-         a.spotAxis == b.spotAxis && a.coneAngle == b.coneAngle && a.up == b.up;
-}
-
 void Relighter::take(std::shared_ptr<const KeptVisibility> kept) {
   if (kept == kept_) return;
   kept_ = std::move(kept);
@@ -36,7 +30,7 @@ std::vector<glm::vec3> Relighter::shade(const sh::LightingModel& lighting, Shadi
   for (const sh::Light& l : lighting.lights) {
     std::size_t found = rowLights_.size();
     for (std::size_t i = 0; i < rowLights_.size() && found == rowLights_.size(); ++i) {
-      if (sameLightGeometry(rowLights_[i], l) && !working_.lightVisibility[i].empty()) found = i;
+      if (castsSameShadows(rowLights_[i], l) && !working_.lightVisibility[i].empty()) found = i;
     }
     if (found < rowLights_.size()) {
       rows.push_back(std::move(working_.lightVisibility[found]));

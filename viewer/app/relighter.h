@@ -1,7 +1,7 @@
 // The shading half of the viewer's relighting, on the UI thread: the shading sum from a
 // kept visibility (mesh_shading.h's shadeFromVisibility) under the current lighting. A
-// light keeps its visibility while its geometry is unchanged (colour and intensity only
-// re-shade); a moved light (direction, position, size) is queried again, alone.
+// light keeps its visibility while it casts the same shadows (mesh_shading.h's
+// castsSameShadows: colour and intensity only re-shade); a moved light (direction, position, size) is queried again, alone.
 #pragma once
 
 #include <cstdint>
@@ -12,10 +12,6 @@
 #include "visibility_worker.h"
 
 namespace envlight::view {
-
-// Whether two lights cast the same shadows: everything the cone query sees (type,
-// direction, size, position, spot axis and cone), not colour, intensity or name.
-bool sameLightGeometry(const sh::Light& a, const sh::Light& b);
 
 struct RelightStats {
   double shadeMs = 0.0, lightQueryMs = 0.0;

@@ -10,9 +10,10 @@
 namespace envlight::viewer {
 
 double logAverageLuminance(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
-                           const std::vector<glm::vec3>& vertexRadiance) {
+                           const std::vector<glm::vec3>& vertexRadiance, std::size_t triangleCount) {
   std::vector<double> weight(positions.size(), 0.0);
-  for (const glm::uvec3& t : triangles) {
+  for (std::size_t i = 0; i < std::min(triangleCount, triangles.size()); ++i) {
+    const glm::uvec3& t = triangles[i];
     if (t.x >= positions.size() || t.y >= positions.size() || t.z >= positions.size()) continue;
     const double a = 0.5 * double(glm::length(glm::cross(positions[t.y] - positions[t.x], positions[t.z] - positions[t.x])));
     for (int k = 0; k < 3; ++k) weight[t[k]] += a / 3.0;
@@ -22,6 +23,7 @@ double logAverageLuminance(const std::vector<glm::vec3>& positions, const std::v
   for (std::size_t v = 0; v < n; ++v) {
     const double y = luminance(glm::dvec3(vertexRadiance[v]));
     if (!std::isfinite(y)) continue;
+    if (weight[v] == 0.0) continue;
     total += weight[v];
     mean += weight[v] * std::max(y, 0.0);
   }
@@ -30,14 +32,14 @@ double logAverageLuminance(const std::vector<glm::vec3>& positions, const std::v
   double logSum = 0.0;
   for (std::size_t v = 0; v < n; ++v) {
     const double y = luminance(glm::dvec3(vertexRadiance[v]));
-    if (std::isfinite(y)) logSum += weight[v] * std::log(std::max(y, floor));
+    if (std::isfinite(y) && weight[v] > 0.0) logSum += weight[v] * std::log(std::max(y, floor));
   }
   return std::exp(logSum / total);
 }
 
 float autoExposureEv(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
-                     const std::vector<glm::vec3>& vertexRadiance) {
-  const double key = logAverageLuminance(positions, triangles, vertexRadiance);
+                     const std::vector<glm::vec3>& vertexRadiance, std::size_t triangleCount) {
+  const double key = logAverageLuminance(positions, triangles, vertexRadiance, triangleCount);
   return key > 0.0 ? float(std::log2(kMidGrey / key)) : 0.0f;
 }
 

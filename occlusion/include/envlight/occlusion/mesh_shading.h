@@ -65,6 +65,11 @@ MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& posi
 std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Light& light,
                                         const OcclusionOptions& options);
 
+// Whether two lights cast the same shadows: everything the cone query sees (type,
+// direction, size, position, spot axis and cone), not colour, intensity or name. A light
+// that does keeps its visibility row across a lighting change.
+bool castsSameShadows(const sh::Light& a, const sh::Light& b);
+
 // The shading sum from the kept visibility of `r` under `lighting`: fills r.diskRadiance
 // and r.vertexRadiance (and r.shadeMs). r.lightVisibility must hold one row per light of
 // `lighting`, in order (Error(Usage) otherwise). Equals shadeMesh under the same lighting.
