@@ -21,6 +21,7 @@
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
+#include "envlight/viewer/software_gl.h"
 #include "gl_options.h"
 #include "lighting_input.h"
 #include "mesh_input.h"
@@ -201,10 +202,7 @@ int runRender(const RenderOptions& o) {
   if (o.backend == "auto" && o.mode != "reference") {
     // On software GL (llvmpipe) the CPU tree is much faster than the same traversal as a
     // compute shader (README, "Measured"); on a hardware GPU the per-frame GPU pipeline runs.
-    const std::string& renderer = context->info().renderer;
-    const bool software = renderer.find("llvmpipe") != std::string::npos ||
-                          renderer.find("softpipe") != std::string::npos || renderer.find("swrast") != std::string::npos;
-    shading.backend = software ? OcclusionBackend::Cpu : OcclusionBackend::Gpu;
+    shading.backend = viewer::isSoftwareRenderer(context->info().renderer) ? OcclusionBackend::Cpu : OcclusionBackend::Gpu;
   }
   viewer::SceneRenderer renderer;
   renderer.setMesh(input.positions(), mesh.triangles);

@@ -98,7 +98,8 @@ TEST_P(Relight, EqualsAFromScratchShadeUnderTheSameLighting) {
   EXPECT_GT(worstRelative(stale.vertexRadiance, kept.vertexRadiance), 1e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, Relight, ::testing::Values(OcclusionBackend::Cpu, OcclusionBackend::Gpu));
+INSTANTIATE_TEST_SUITE_P(Backends, Relight, ::testing::Values(OcclusionBackend::Cpu, OcclusionBackend::Gpu),
+                         [](const auto& p) { return p.param == OcclusionBackend::Gpu ? "Gpu" : "Cpu"; });
 
 TEST(Relight, AMismatchedLightCountIsAnError) {
   const Mesh mesh = makeTorus(12, 8);

@@ -20,7 +20,8 @@ target_link_libraries(viewer_window_tests PRIVATE envlight::core glm::glm GTest:
                                                   envlight::warnings)
 target_compile_definitions(viewer_window_tests PRIVATE
   ENVLIGHT_VIEW="$<TARGET_FILE:envlight-view>"
-  ENVLIGHT_XVFB_RUN="${XVFB_RUN}")
+  ENVLIGHT_XVFB_RUN="${XVFB_RUN}"
+  ENVLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(viewer_window_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_window_tests envlight-view)
 add_test(NAME viewer.window_script COMMAND viewer_window_tests)

@@ -365,11 +365,14 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
                                   "lod 0.5\n"
                                   "wait\n"
                                   "print-stats\n"
+                                  "ground on\n"
+                                  "wait\n"
+                                  "print-stats\n"
                                   "quit\n";
   const ViewerRun r = runViewer(dir, "--no-settings --size 160x120 --script " + (dir / "r.txt").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::vector<std::string> stats = statLines(r.out);
-  ASSERT_EQ(stats.size(), 3u) << r.out;
+  ASSERT_EQ(stats.size(), 4u) << r.out;
   const long before = statField(stats[0], "occlusion_runs"), after = statField(stats[1], "occlusion_runs");
   EXPECT_GT(before, 0) << stats[0];
   EXPECT_EQ(after, before) << stats[1];
@@ -379,6 +382,33 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
   EXPECT_EQ(statField(stats[1], "display_builds"), statField(stats[0], "display_builds")) << stats[1];
   EXPECT_EQ(statField(stats[1], "busy"), 0);
   EXPECT_NE(stats[1].find(" frame_ms "), std::string::npos);
+  // The ground is geometry: more vertices, and the occlusion runs again.
+  EXPECT_GT(statField(stats[3], "occlusion_runs"), statField(stats[2], "occlusion_runs")) << stats[3];
+  EXPECT_GT(statField(stats[3], "vertices"), statField(stats[2], "vertices")) << stats[3];
+  fs::remove_all(dir);
+}
+
+// Auto exposure (on by default): the same scene under a map four times as bright is the
+// same picture; --exposure turns it off.
+TEST(ViewerRelight, AutoExposureGivesTheSameImageUnderAMapScaledByFour) {
+  const fs::path dir = fs::temp_directory_path() / ("envlight-view-exposure-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  ImageRGB map = envlight::loadImage(std::string(ENVLIGHT_SOURCE_DIR) + "/envmaps/studio.exr").image;
+  for (glm::vec3& p : map.pixels) p *= 4.0f;
+  envlight::writeLinearImage((dir / "studio4.exr").string(), map);
+  const std::string studio = std::string(ENVLIGHT_SOURCE_DIR) + "/envmaps/studio.exr";
+  std::vector<ImageRGB> shots;
+  for (const auto& [env, extra] : {std::pair{studio, ""}, {(dir / "studio4.exr").string(), ""},
+                                   {(dir / "studio4.exr").string(), "--exposure 0"}}) {
+    const fs::path png = dir / ("shot" + std::to_string(shots.size()) + ".png");
+    std::ofstream(dir / "e.txt") << "screenshot " << png.string() << "\nquit\n";
+    const ViewerRun r = runViewer(dir, std::string("--no-settings --size 96x72 ") + extra + " torus " + env +
+                                           " --script " + (dir / "e.txt").string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    shots.push_back(envlight::loadImage(png.string()).image);
+  }
+  EXPECT_LE(envlight::test::maxDifference(shots[0], shots[1]), 1.5 / 255.0);
+  EXPECT_GT(meanLuminance(shots[2]), 1.5 * meanLuminance(shots[1]));  // fixed at 0 EV: brighter
   fs::remove_all(dir);
 }
 

@@ -19,6 +19,7 @@
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
 #include "envlight/occlusion/animation.h"
+#include "envlight/viewer/software_gl.h"
 #include "orbit_camera.h"
 #include "scene_source.h"
 #include "screenshot.h"
@@ -49,6 +50,8 @@ App::App(const AppOptions& options, ViewState initial)
   imgui_ = std::make_unique<ImGuiLayer>(context_.window());
   lastWidth_ = options.width;
   lastHeight_ = options.height;
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  softwareGl_ = viewer::isSoftwareRenderer(renderer ? renderer : "");
 }
 
 App::~App() = default;
@@ -110,7 +113,7 @@ void App::printStats() const {
   std::printf("stats: mesh %s vertices %zu triangles %zu mode %s backend \"%s\" fps %.1f frame_ms %.3f shade_ms %.3f "
               "tree_ms %.3f cull_ms %.3f deform_ms %.3f occlusion_ms %.3f light_shade_ms %.3f draw_ms %.3f display_ms %.3f ui_ms %.3f "
               "receivers %zu nodes_visited %llu occlusion_runs %llu light_queries %llu busy %d display_builds %zu size %dx%d\n",
-              mesh_->name.c_str(), s.vertices, s.triangles, viewModeName(state_.mode).c_str(), s.backend.c_str(),
+              mesh_->name.c_str(), mesh_->vertexCount(), mesh_->triangleCount(), viewModeName(state_.mode).c_str(), s.backend.c_str(),
               s.fps, s.frameMs, s.shadeMs, s.treeMs, s.cullMs, s.deformMs, s.occlusionMs, s.lightShadeMs, s.drawMs, s.presentMs, s.uiMs,
               s.receivers, static_cast<unsigned long long>(s.nodesVisited),
               static_cast<unsigned long long>(worker_.occlusionRuns()),

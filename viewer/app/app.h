@@ -111,6 +111,7 @@ class App {
   ViewState good_;   // the last state that synced without an error (interactive undo)
   bool firstSync_ = true;
   bool autoExposurePending_ = true;
+  bool softwareGl_ = true;  // llvmpipe and kin: the CPU path unless the pipeline is asked for
 
   std::shared_ptr<const Mesh> mesh_;
   Bounds bounds_;               // of the mesh without its ground (what the camera frames)

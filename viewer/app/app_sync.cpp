@@ -270,6 +270,8 @@ void App::settle() {
 }
 
 void App::sync() {
+  // As `render --backend auto`: the per-frame GPU pipeline on a hardware GPU.
+  if (state_.occlusion.pipelineAuto) state_.occlusion.pipeline = !softwareGl_;
   syncMesh();
   syncEnvironment();
   syncPose();

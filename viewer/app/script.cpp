@@ -227,8 +227,9 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "culling on|off");
     s.occlusion.culling = parseOnOff(arg(1), "culling");
   } else if (c == "pipeline") {
-    expectArgs(l, 1, 1, "pipeline on|off  (the per-frame GPU pipeline)");
-    s.occlusion.pipeline = parseOnOff(arg(1), "pipeline");
+    expectArgs(l, 1, 1, "pipeline on|off|auto  (the per-frame GPU pipeline; auto: on a hardware GPU)");
+    s.occlusion.pipelineAuto = arg(1) == "auto";
+    if (!s.occlusion.pipelineAuto) s.occlusion.pipeline = parseOnOff(arg(1), "pipeline");
   } else if (c == "backend") {
     expectArgs(l, 1, 1, "backend cpu|gpu");
     if (arg(1) != "cpu" && arg(1) != "gpu") throwUsageError("backend", "expected cpu or gpu, not '" + arg(1) + "'");
@@ -343,7 +344,7 @@ const std::vector<std::string>& scriptCommandHelp() {
       "intensity X", "background map|sh|black", "order N", "window none|hann|lanczos|gauss|auto", "extract N",
       "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R angle=DEG",
       "light-edit INDEX key=value...", "light-remove INDEX", "light-clear", "dirs N", "lod T", "quality TOL|off",
-      "combine sides|multiply|sum|exp|bunnell", "tree auto|uv|spatial", "culling on|off", "pipeline on|off", "backend cpu|gpu", "rays N",
+      "combine sides|multiply|sum|exp|bunnell", "tree auto|uv|spatial", "culling on|off", "pipeline on|off|auto", "backend cpu|gpu", "rays N",
       "albedo A", "camera orbit AZ EL | camera zoom F | camera pan X Y | camera frame | camera reset",
       "split MODE [POSITION]", "error-map [SCALE]", "compare off", "play", "pause", "frame K", "speed S",
       "ui on|off", "stats on|off", "help on|off", "frames N", "screenshot PATH.png (waits for background work)", "window-shot PATH.png",

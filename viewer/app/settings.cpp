@@ -112,6 +112,7 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   field<bool>(j, "culling", warnings, path, [&](bool v) { s.occlusion.culling = v; });
   field<bool>(j, "gpu", warnings, path, [&](bool v) { s.occlusion.gpu = v; });
   field<bool>(j, "pipeline", warnings, path, [&](bool v) { s.occlusion.pipeline = v; });
+  field<bool>(j, "pipeline_auto", warnings, path, [&](bool v) { s.occlusion.pipelineAuto = v; });
   field<int>(j, "rays", warnings, path, [&](int v) { s.occlusion.rays = std::clamp(v, 1, 4096); });
   field<float>(j, "albedo", warnings, path, [&](float v) { s.occlusion.albedo = std::clamp(v, 0.0f, 1.0f); });
   field<std::string>(j, "display", warnings, path, [&](const std::string& v) { s.display.display = v; });
@@ -160,6 +161,7 @@ void saveSettings(const std::string& path, const ViewState& s) {
       {"culling", s.occlusion.culling},
       {"gpu", s.occlusion.gpu},
       {"pipeline", s.occlusion.pipeline},
+      {"pipeline_auto", s.occlusion.pipelineAuto},
       {"rays", s.occlusion.rays},
       {"albedo", tidy(s.occlusion.albedo)},
       {"display", s.display.display},

@@ -207,7 +207,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     comboOf("tree", s.occlusion.tree, trees);
     ImGui::Checkbox("ground (catches the shadows)", &s.ground);
     if (info.visibilityBusy) ImGui::TextDisabled("occlusion: computing in the background...");
-    ImGui::Checkbox("per-frame GPU pipeline", &s.occlusion.pipeline);
+    if (ImGui::Checkbox("per-frame GPU pipeline", &s.occlusion.pipeline)) s.occlusion.pipelineAuto = false;
     ImGui::BeginDisabled(!s.occlusion.pipeline);
     ImGui::Checkbox("image-space culling", &s.occlusion.culling);
     ImGui::EndDisabled();

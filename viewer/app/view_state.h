@@ -52,6 +52,9 @@ struct OcclusionSettings {
   std::string tree = "auto";         // auto|uv|spatial
   bool gpu = false;       // shadeMesh's occlusion as the OpenGL compute pass instead of the CPU
   bool pipeline = false;  // the per-frame GPU pipeline (gpu_frame_pipeline.h) instead of shadeMesh
+  // The pipeline on a hardware GPU, not on software GL (as `render --backend auto`); off
+  // once the pipeline is switched by hand.
+  bool pipelineAuto = true;
   bool culling = true;    // the pipeline's image-space culling (receivers: visible disks only)
   int rays = 32;        // reference: rays per direction cell
   float albedo = 0.8f;
