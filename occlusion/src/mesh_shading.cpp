@@ -1,5 +1,11 @@
 #include "envlight/occlusion/mesh_shading.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/gpu_occlusion.h"
@@ -102,6 +108,58 @@ std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Li
   }
   const DiskRegions* regions = options.exactNearField ? r.regions.get() : nullptr;
   return coneVisibility(r.disks, *r.tree, axes, radii, options, regions);
+}
+
+namespace {
+
+// The inverse of directions.cpp's concentricSquareToDisk: a point of the unit disk to
+// [0, 1]^2 (each branch undoes one of its two cases, r of either sign).
+glm::vec2 concentricDiskToSquare(glm::vec2 d) {
+  const float rho = std::min(glm::length(d), 1.0f);
+  if (rho == 0.0f) return glm::vec2(0.5f);
+  constexpr float quarterPi = std::numbers::pi_v<float> / 4.0f;
+  float phi = std::atan2(d.y, d.x);  // (-pi, pi]
+  glm::vec2 p;
+  if (phi >= -quarterPi && phi < quarterPi) {  // |x| > |y|, r > 0
+    p.x = rho;
+    p.y = p.x * phi / quarterPi;
+  } else if (phi >= quarterPi && phi < 3.0f * quarterPi) {  // r = y > 0
+    p.y = rho;
+    p.x = p.y * (2.0f * quarterPi - phi) / quarterPi;
+  } else if (phi >= 3.0f * quarterPi || phi < -3.0f * quarterPi) {  // |x| > |y|, r < 0
+    if (phi < 0.0f) phi += 2.0f * std::numbers::pi_v<float>;
+    p.x = -rho;
+    p.y = p.x * (phi - std::numbers::pi_v<float>) / quarterPi;
+  } else {  // r = y < 0
+    p.y = -rho;
+    p.x = p.y * (2.0f * quarterPi - (phi + std::numbers::pi_v<float>)) / quarterPi;
+  }
+  return 0.5f * (p + glm::vec2(1.0f));
+}
+
+}  // namespace
+
+std::vector<float> interpolatedLightVisibility(const MeshShadingResult& r, const sh::Light& light) {
+  const int s = r.dirs.side;
+  std::vector<float> out(r.disks.size(), 1.0f);
+  if (s < 1 || r.occlusion.visibility.size() != r.disks.size() * std::size_t(r.dirs.count)) return out;
+  for (std::size_t i = 0; i < r.disks.size(); ++i) {
+    const glm::vec3 n = r.disks.normal[i];
+    glm::vec3 t, b;
+    tangentFrame(n, t, b);
+    const glm::vec3 w(sh::capAsSeenFrom(light, glm::dvec3(r.disks.position[i])).axis);
+    glm::vec2 disk(glm::dot(w, t), glm::dot(w, b));
+    if (glm::dot(w, n) <= 0.0f && glm::length(disk) > 0.0f) disk = glm::normalize(disk);  // at the horizon
+    const glm::vec2 cell = concentricDiskToSquare(disk) * float(s) - glm::vec2(0.5f);
+    const int x0 = std::clamp(int(std::floor(cell.x)), 0, s - 1), y0 = std::clamp(int(std::floor(cell.y)), 0, s - 1);
+    const int x1 = std::min(x0 + 1, s - 1), y1 = std::min(y0 + 1, s - 1);
+    const float fx = std::clamp(cell.x - float(x0), 0.0f, 1.0f), fy = std::clamp(cell.y - float(y0), 0.0f, 1.0f);
+    const float* v = &r.occlusion.visibility[i * std::size_t(r.dirs.count)];
+    const float top = (1.0f - fx) * v[y0 * s + x0] + fx * v[y0 * s + x1];
+    const float bottom = (1.0f - fx) * v[y1 * s + x0] + fx * v[y1 * s + x1];
+    out[i] = (1.0f - fy) * top + fy * bottom;
+  }
+  return out;
 }
 
 bool castsSameShadows(const sh::Light& a, const sh::Light& b) {

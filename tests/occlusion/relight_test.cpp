@@ -101,6 +101,32 @@ TEST_P(Relight, EqualsAFromScratchShadeUnderTheSameLighting) {
 INSTANTIATE_TEST_SUITE_P(Backends, Relight, ::testing::Values(OcclusionBackend::Cpu, OcclusionBackend::Gpu),
                          [](const auto& p) { return p.param == OcclusionBackend::Gpu ? "Gpu" : "Cpu"; });
 
+// The preview of a moved light: at a cell's own direction the interpolation is that
+// cell's visibility (a plane's receivers all share the normal, so one light direction is
+// the same cell for all of them).
+TEST(Relight, InterpolatedLightVisibilityIsTheCellsAtTheirCentres) {
+  Mesh scene = makePlane(12, 3.0f);
+  appendMesh(scene, makeIcosphere(2, 0.4f), glm::vec3(0.3f, 0.6f, 0.0f));
+  MeshShadingOptions options;
+  options.directions = 16;
+  const MeshShadingResult r = shadeMesh(scene, scene.positions, nullptr, options);
+  const std::size_t planeVertices = 13 * 13;
+  double spread = 0.0;
+  for (int k : {0, 5, 10, 15}) {
+    sh::Light l;
+    l.type = sh::LightType::Directional;
+    l.direction = glm::dvec3(worldDirection(r.dirs, k, glm::vec3(0, 1, 0)));
+    const std::vector<float> v = interpolatedLightVisibility(r, l);
+    for (std::size_t vtx = 0; vtx < planeVertices; ++vtx) {
+      const std::uint32_t d = r.disks.diskOfVertex[vtx];
+      if (std::abs(r.disks.normal[d].y - 1.0f) > 1e-5f) continue;
+      EXPECT_NEAR(v[d], r.occlusion.visibility[d * 16 + std::size_t(k)], 1e-4) << "cell " << k;
+      spread += std::abs(v[d] - 1.0f);
+    }
+  }
+  EXPECT_GT(spread, 0.5);  // some of the plane is in the sphere's shadow
+}
+
 TEST(Relight, AMismatchedLightCountIsAnError) {
   const Mesh mesh = makeTorus(12, 8);
   const sh::LightingModel lighting = baseLighting();

@@ -122,14 +122,23 @@ TEST(Relighter, ColourChangesKeepTheLightsVisibilityAndMovesQueryItAlone) {
   lit.lights.push_back(lamp);  // a new light: one query
   RelightStats stats;
   relighter.shade(lit, ShadingMode::Aniso, 0.8f, &stats);
-  EXPECT_EQ(stats.lightQueries, 1u);
+  EXPECT_EQ(stats.lightsMoved, 1u);  // interpolated now, its exact query in the background
+  EXPECT_FALSE(relighter.exact());
+  relighter.waitExact();
+  EXPECT_TRUE(relighter.exact());
+  EXPECT_EQ(relighter.lightQueries(), 1u);
   lit.lights[1].position = {-1.0, 1.5, 0.0};  // moved: that light alone
   lit.lights[1].intensity = 3.0;
+  relighter.shade(lit, ShadingMode::Ao, 0.6f, &stats);
+  EXPECT_EQ(stats.lightsMoved, 1u);
+  relighter.waitExact();
+  EXPECT_EQ(relighter.lightQueries(), 2u);
   const std::vector<glm::vec3> shown = relighter.shade(lit, ShadingMode::Ao, 0.6f, &stats);
-  EXPECT_EQ(stats.lightQueries, 1u);
+  EXPECT_EQ(stats.lightsMoved, 0u);
   lit.lights[0].intensity = 9.0;  // intensity only: no query
   relighter.shade(lit, ShadingMode::Aniso, 0.6f, &stats);
-  EXPECT_EQ(stats.lightQueries, 0u);
+  EXPECT_EQ(stats.lightsMoved, 0u);
+  EXPECT_EQ(relighter.lightQueries(), 2u);
   EXPECT_EQ(worker.occlusionRuns(), runs);
 
   MeshShadingOptions options;

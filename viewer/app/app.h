@@ -48,6 +48,7 @@ class App {
     bool final = false;
     std::uint64_t lighting = ~std::uint64_t(0);  // lightingGen_
     float albedo = -1.0f;
+    std::uint64_t exact = 0;  // Relighter::exactGeneration: moved lights' exact rows taken in
     bool operator==(const ShadeKey&) const = default;
   };
   struct Layer {

@@ -218,6 +218,7 @@ void App::requestVisibility() {
   }
   std::shared_ptr<const KeptVisibility> kept = worker_.latest();
   if (kept && kept->mesh == mesh_) relighter_.take(std::move(kept));
+  relighter_.poll();  // exact queries of moved lights that arrived
 }
 
 void App::applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final) {
@@ -231,7 +232,8 @@ void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode m
   // visibility published for this mesh, re-shaded here whenever it or the lighting changes.
   const KeptVisibility* kept = relighter_.kept();
   const bool usable = kept && kept->mesh == mesh_;
-  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_, state_.occlusion.albedo};
+  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_, state_.occlusion.albedo,
+                     relighter_.exactGeneration()};
   if (layer.mode == mode && layer.shaded == key && layer.shown && !layer.pipeline) return;
   if (renderer.drawsExternalPositions()) renderer.setPositions(currentPose());  // back from the pipeline
   const auto start = std::chrono::steady_clock::now();
@@ -266,6 +268,8 @@ void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode m
 void App::settle() {
   worker_.wait();
   engine_.waitReference();
+  sync();
+  relighter_.waitExact();  // the moved lights' exact queries (started by that sync)
   sync();
 }
 

@@ -1,6 +1,12 @@
 #include "visibility_worker.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <tbb/task_arena.h>
+
+#include <cerrno>
 
 #include <algorithm>
 #include <chrono>
@@ -50,9 +56,24 @@ void VisibilityWorker::runHere(VisibilityRequest request) {
   execute(Job{std::move(request), sequence}, false);
 }
 
+void lowerThisThreadsPriority() {
+  // Linux nice values are per thread: the window's thread wins a contended core. Best
+  // effort (a failure leaves the thread as it is).
+  errno = 0;
+  const int nice = getpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)));
+  if (errno == 0) setpriority(PRIO_PROCESS, id_t(syscall(SYS_gettid)), std::min(nice + 10, 19));
+}
+
+int backgroundConcurrency() {
+  // One core is left to the window (a frame must not wait for the traversal).
+  return std::max(1, int(std::thread::hardware_concurrency()) - 1);
+}
+
 void VisibilityWorker::loop() {
-  // A low-priority arena: the UI thread's own parallel shading gets the cores first.
-  tbb::task_arena arena(tbb::task_arena::automatic, 1, tbb::task_arena::priority::low);
+  lowerThisThreadsPriority();
+  // Its own arena, low priority and one core short: the UI thread's parallel shading is
+  // never stuck behind the traversal's tasks.
+  tbb::task_arena arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [&] { return stop_ || queued_; });

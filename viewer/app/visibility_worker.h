@@ -48,6 +48,11 @@ struct KeptVisibility {
 // bundled meshes); 0 when `lod` is already that coarse (no coarse stage).
 float coarseLodFor(float lod);
 
+// The background threads' share: a nicer OS priority for the calling thread (Linux nice
+// is per thread), and the cores a background arena may use (all but one).
+void lowerThisThreadsPriority();
+int backgroundConcurrency();
+
 class VisibilityWorker {
  public:
   VisibilityWorker();

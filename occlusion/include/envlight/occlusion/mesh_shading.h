@@ -65,6 +65,13 @@ MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& posi
 std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Light& light,
                                         const OcclusionOptions& options);
 
+// A light's visibility per disk interpolated from the kept n-direction visibility (no
+// query): the cells' values bilinearly interpolated on the concentric grid of
+// directions.h at the light's axis as each receiver sees it (below the horizon: at the
+// horizon). Exact at the cell centres, a preview while a light is dragged, until
+// queryLightVisibility's exact answer replaces it.
+std::vector<float> interpolatedLightVisibility(const MeshShadingResult& r, const sh::Light& light);
+
 // Whether two lights cast the same shadows: everything the cone query sees (type,
 // direction, size, position, spot axis and cone), not colour, intensity or name. A light
 // that does keeps its visibility row across a lighting change.
