@@ -201,7 +201,8 @@ int runRender(const RenderOptions& o) {
   auto context = gl::createHeadlessContext(glOptions());
   if (o.backend == "auto" && o.mode != "reference") {
     // On software GL (llvmpipe) the CPU tree is much faster than the same traversal as a
-    // compute shader (README, "Measured"); on a hardware GPU the per-frame GPU pipeline runs.
+    // compute shader (docs/results.md, "Speed against accuracy"); on a hardware GPU the
+    // per-frame GPU pipeline runs.
     shading.backend = viewer::isSoftwareRenderer(context->info().renderer) ? OcclusionBackend::Cpu : OcclusionBackend::Gpu;
   }
   viewer::SceneRenderer renderer;
