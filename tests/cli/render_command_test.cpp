@@ -284,7 +284,13 @@ TEST(RenderCommand, TurntableFramesEqualSingleRendersAtTheSameAngles) {
   // The frames differ: the environment does turn.
   EXPECT_GT(maxDifference(loadImage((dir / "tt.0.exr").string()).image, loadImage((dir / "tt.2.exr").string()).image),
             0.01);
-  EXPECT_EQ(runCli("render" + kSmall + " --env-rotate 10:x -o " + (dir / "bad.png").string()).exitCode, 1);
+  const test::CliRun bad = runCli("render" + kSmall + " --env-rotate 10:x -o " + (dir / "bad.png").string());
+  EXPECT_EQ(bad.exitCode, 1);
+  EXPECT_NE(bad.output.find("--env-rotate: '10:x' is not A or A:B in degrees"), std::string::npos) << bad.output;
+  const test::CliRun skinned = runCli("render --scene bending-tube --size 16x16 --ground -o " + (dir / "bad.png").string());
+  EXPECT_EQ(skinned.exitCode, 1);
+  EXPECT_NE(skinned.output.find("--ground"), std::string::npos) << skinned.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
 }
 
 }  // namespace
