@@ -12,7 +12,8 @@
 namespace envlight::cli {
 
 double EnvRotation::degreesAt(int f, int count) const {
-  return count <= 1 ? fromDegrees : fromDegrees + (toDegrees - fromDegrees) * double(f) / double(count);
+  return count <= 1 ? fromDegrees
+                    : fromDegrees + (toDegrees - fromDegrees) * double(f) / double(count);
 }
 
 namespace {
@@ -31,11 +32,13 @@ EnvRotation parseEnvRotation(const std::string& text) {
   EnvRotation r;
   const std::size_t colon = text.find(':');
   r.fromDegrees = parseDegrees(text.substr(0, colon), text);
-  r.toDegrees = colon == std::string::npos ? r.fromDegrees : parseDegrees(text.substr(colon + 1), text);
+  r.toDegrees =
+      colon == std::string::npos ? r.fromDegrees : parseDegrees(text.substr(colon + 1), text);
   return r;
 }
 
-sh::LightingModel turnedLighting(const sh::LightingModel& lighting, double degrees, std::size_t turnedLights) {
+sh::LightingModel turnedLighting(const sh::LightingModel& lighting, double degrees,
+                                 std::size_t turnedLights) {
   const double radians = degrees * std::numbers::pi / 180.0;
   sh::LightingModel out = lighting;
   out.residual = sh::rotateAboutY(lighting.residual, radians);

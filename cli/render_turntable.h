@@ -24,6 +24,7 @@ EnvRotation parseEnvRotation(const std::string& text);
 
 // `lighting` turned by `degrees` about +Y: sh::rotateAboutY on the residual, the first
 // `turnedLights` lights' directions (and positions) turned with it.
-sh::LightingModel turnedLighting(const sh::LightingModel& lighting, double degrees, std::size_t turnedLights);
+sh::LightingModel turnedLighting(const sh::LightingModel& lighting, double degrees,
+                                 std::size_t turnedLights);
 
 }  // namespace envlight::cli

@@ -29,8 +29,11 @@ float groundHeight(const Mesh& mesh) {
 }
 
 Mesh withGround(const Mesh& mesh, const GroundOptions& options) {
-  if (mesh.skin) throwUsageError("--ground", "a skinned mesh cannot take a ground yet (keyframed and static meshes can)");
-  if (options.cells < 1 || options.cells > 1024) throwUsageError("--ground", "cells must be 1..1024");
+  if (mesh.skin)
+    throwUsageError("--ground",
+                    "a skinned mesh cannot take a ground yet (keyframed and static meshes can)");
+  if (options.cells < 1 || options.cells > 1024)
+    throwUsageError("--ground", "cells must be 1..1024");
   if (!(options.extent > 0.0f)) throwUsageError("--ground", "the extent must be positive");
   const Bounds b = allPoseBounds(mesh);
   const float half = options.extent * std::max(b.radius(), 1e-6f);
@@ -45,7 +48,8 @@ Mesh withGround(const Mesh& mesh, const GroundOptions& options) {
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       const float u = float(c) / float(options.cells), v = float(r) / float(options.cells);
-      ground.push_back(centre + glm::vec3((2.0f * u - 1.0f) * half, 0.0f, (2.0f * v - 1.0f) * half));
+      ground.push_back(centre +
+                       glm::vec3((2.0f * u - 1.0f) * half, 0.0f, (2.0f * v - 1.0f) * half));
       out.normals.emplace_back(0.0f, 1.0f, 0.0f);
       if (!mesh.uvs.empty()) out.uvs.emplace_back(u + 2.0f, v);
     }

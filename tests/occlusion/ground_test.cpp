@@ -19,7 +19,8 @@ struct GroundAo {
 
 // Mean AO of the ground under the sphere (within 0.3 of its radius of the contact point),
 // of the ground far from it (beyond 1.6 radii), and of the sphere's lowest vertices.
-GroundAo measure(const Mesh& scene, std::size_t sphereVertices, float radius, const MeshShadingResult& r) {
+GroundAo measure(const Mesh& scene, std::size_t sphereVertices, float radius,
+                 const MeshShadingResult& r) {
   GroundAo out;
   int nearCount = 0, farCount = 0, bottomCount = 0;
   for (std::size_t v = 0; v < scene.vertexCount(); ++v) {
@@ -66,7 +67,8 @@ TEST(Ground, CatchesTheMeshsShadowAsTheRaysDo) {
   MeshShadingOptions alone;
   const MeshShadingResult free = shadeMesh(sphere, sphere.positions, nullptr, alone);
   const GroundAo f = measure(sphere, sphere.vertexCount(), radius, free);
-  EXPECT_LT(t.sphereBottom, f.sphereBottom - 0.2) << "with " << t.sphereBottom << " without " << f.sphereBottom;
+  EXPECT_LT(t.sphereBottom, f.sphereBottom - 0.2)
+      << "with " << t.sphereBottom << " without " << f.sphereBottom;
 }
 
 TEST(Ground, LiesUnderEveryKeyframeAndStaysStill) {
@@ -79,7 +81,8 @@ TEST(Ground, LiesUnderEveryKeyframeAndStaysStill) {
   ASSERT_EQ(scene.keyframes.size(), torus.keyframes.size());
   for (const std::vector<glm::vec3>& k : scene.keyframes) {
     ASSERT_EQ(k.size(), scene.vertexCount());
-    for (std::size_t v = torus.vertexCount(); v < k.size(); ++v) EXPECT_EQ(k[v], scene.positions[v]);
+    for (std::size_t v = torus.vertexCount(); v < k.size(); ++v)
+      EXPECT_EQ(k[v], scene.positions[v]);
   }
   EXPECT_EQ(scene.uvs.size(), torus.uvs.empty() ? 0 : scene.vertexCount());
   EXPECT_EQ(scene.normals.size(), scene.vertexCount());

@@ -51,7 +51,8 @@ double worstRelative(const std::vector<glm::vec3>& a, const std::vector<glm::vec
   double worst = 0.0;
   for (std::size_t i = 0; i < b.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
-      worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(std::abs(double(b[i][c])), 1e-3 * mean));
+      worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) /
+                                  std::max(std::abs(double(b[i][c])), 1e-3 * mean));
     }
   }
   return worst;
@@ -98,8 +99,11 @@ TEST_P(Relight, EqualsAFromScratchShadeUnderTheSameLighting) {
   EXPECT_GT(worstRelative(stale.vertexRadiance, kept.vertexRadiance), 1e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, Relight, ::testing::Values(OcclusionBackend::Cpu, OcclusionBackend::Gpu),
-                         [](const auto& p) { return p.param == OcclusionBackend::Gpu ? "Gpu" : "Cpu"; });
+INSTANTIATE_TEST_SUITE_P(Backends, Relight,
+                         ::testing::Values(OcclusionBackend::Cpu, OcclusionBackend::Gpu),
+                         [](const auto& p) {
+                           return p.param == OcclusionBackend::Gpu ? "Gpu" : "Cpu";
+                         });
 
 // The preview of a moved light: at a cell's own direction the interpolation is that
 // cell's visibility (a plane's receivers all share the normal, so one light direction is

@@ -34,13 +34,15 @@ double worstRelative(const std::vector<glm::vec3>& a, const std::vector<glm::vec
   double worst = 0.0;
   for (std::size_t i = 0; i < b.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
-      worst = std::max(worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(std::abs(double(b[i][c])), 1e-4));
+      worst = std::max(
+          worst, std::abs(double(a[i][c]) - b[i][c]) / std::max(std::abs(double(b[i][c])), 1e-4));
     }
   }
   return worst;
 }
 
-VisibilityRequest requestFor(std::uint64_t key, std::shared_ptr<const Mesh> mesh, float lod, int directions) {
+VisibilityRequest requestFor(std::uint64_t key, std::shared_ptr<const Mesh> mesh, float lod,
+                             int directions) {
   VisibilityRequest r;
   r.key = key;
   r.mesh = mesh;
@@ -156,7 +158,9 @@ TEST(Relighter, UnshadowedEqualsModeNone) {
   options.mode = ShadingMode::None;
   options.albedo = 0.7f;
   const MeshShadingResult scratch = shadeMesh(torus, torus.positions, &lit, options);
-  EXPECT_LE(worstRelative(shadeUnshadowed(torus, torus.positions, lit, 0.7f), scratch.vertexRadiance), 1e-5);
+  EXPECT_LE(
+      worstRelative(shadeUnshadowed(torus, torus.positions, lit, 0.7f), scratch.vertexRadiance),
+      1e-5);
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ namespace envlight::view {
 
 namespace {
 double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 }  // namespace
 
@@ -27,8 +28,8 @@ void Relighter::take(std::shared_ptr<const KeptVisibility> kept) {
   rowExact_.assign(rowLights_.size(), true);
 }
 
-std::vector<glm::vec3> Relighter::shade(const sh::LightingModel& lighting, ShadingMode mode, float albedo,
-                                        RelightStats* stats) {
+std::vector<glm::vec3> Relighter::shade(const sh::LightingModel& lighting, ShadingMode mode,
+                                        float albedo, RelightStats* stats) {
   RelightStats s;
   const auto queryStart = std::chrono::steady_clock::now();
   // Rows for the lights asked for: a kept row when its light casts the same shadows,
@@ -80,7 +81,8 @@ void Relighter::startExact() {
     tbb::task_arena arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
     std::vector<std::vector<float>> out;
     arena.execute([&] {
-      for (const sh::Light& l : lights) out.push_back(queryLightVisibility(kept->result, l, kept->options.occlusion));
+      for (const sh::Light& l : lights)
+        out.push_back(queryLightVisibility(kept->result, l, kept->options.occlusion));
     });
     return out;
   });
@@ -88,7 +90,8 @@ void Relighter::startExact() {
 }
 
 bool Relighter::poll() {
-  if (!job_ || job_->rows.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+  if (!job_ || job_->rows.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+    return false;
   Job job = std::move(*job_);
   job_.reset();
   std::vector<std::vector<float>> rows = job.rows.get();  // rethrows a query's error
@@ -126,7 +129,8 @@ std::vector<glm::vec3> shadeUnshadowed(const Mesh& mesh, const std::vector<glm::
   MeshShadingResult r;
   r.dirs = makeHemisphereDirections(1);
   std::size_t diskCount = 0;
-  const std::vector<std::uint32_t> weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &diskCount);
+  const std::vector<std::uint32_t> weld =
+      weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &diskCount);
   r.disks = buildDisks(pose, mesh.triangles, weld, diskCount);
   r.lightVisibility.resize(lighting.lights.size());  // unread by ShadingMode::None
   MeshShadingOptions options;

@@ -20,7 +20,8 @@ namespace envlight::view {
 
 struct RelightStats {
   double shadeMs = 0.0, lightQueryMs = 0.0;  // lightQueryMs: the interpolations
-  std::size_t lightsMoved = 0;  // lights of this call shaded from an interpolation, exact query pending
+  std::size_t lightsMoved =
+      0;  // lights of this call shaded from an interpolation, exact query pending
 };
 
 class Relighter {
@@ -37,8 +38,8 @@ class Relighter {
   // Takes finished exact queries in; true when a row became exact (shade again). Starts
   // the queries still owed.
   bool poll();
-  bool exact() const;      // every row of the last shade is an exact query
-  void waitExact();        // until exact()
+  bool exact() const;  // every row of the last shade is an exact query
+  void waitExact();    // until exact()
   std::uint64_t exactGeneration() const { return exactGeneration_; }  // bumped by poll's takes
   std::uint64_t lightQueries() const { return lightQueries_; }        // exact queries started
 
@@ -51,7 +52,7 @@ class Relighter {
   void startExact();
 
   std::shared_ptr<const KeptVisibility> kept_;
-  MeshShadingResult working_;  // the kept result, its light rows those of the last shade
+  MeshShadingResult working_;         // the kept result, its light rows those of the last shade
   std::vector<sh::Light> rowLights_;  // the light of each row of working_.lightVisibility
   std::vector<bool> rowExact_;
   std::optional<Job> job_;

@@ -109,14 +109,16 @@ void VisibilityWorker::execute(const Job& job, bool coarseFirst) {
     kept->result = shadeMesh(*req.mesh, req.pose, nullptr, options);
     for (const sh::Light& l : req.lights) {
       ++lightQueries_;
-      kept->result.lightVisibility.push_back(queryLightVisibility(kept->result, l, options.occlusion));
+      kept->result.lightVisibility.push_back(
+          queryLightVisibility(kept->result, l, options.occlusion));
     }
     kept->key = req.key;
     kept->sequence = job.sequence;
     kept->final = stage + 1 == cuts.size();
     kept->mesh = req.mesh;
     kept->options = options;
-    kept->milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    kept->milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     kept->lights = req.lights;
     publish(std::move(kept));
   }

@@ -26,9 +26,9 @@ struct VisibilityRequest {
   std::uint64_t key = 0;  // what the caller calls this geometry (a generation count)
   std::shared_ptr<const Mesh> mesh;
   std::vector<glm::vec3> pose;
-  MeshShadingOptions options;      // options.occlusion.lod: the cut asked for
-  std::vector<sh::Light> lights;   // queried with the occlusion, so a swap needs no query
-  float coarseLod = 0.0f;          // > options.occlusion.lod: that cut is published first
+  MeshShadingOptions options;     // options.occlusion.lod: the cut asked for
+  std::vector<sh::Light> lights;  // queried with the occlusion, so a swap needs no query
+  float coarseLod = 0.0f;         // > options.occlusion.lod: that cut is published first
 };
 
 // One published stage: shadeMesh's result without radiance (r.lightVisibility holds a row
@@ -70,8 +70,8 @@ class VisibilityWorker {
   // The newest published stage (null before the first). Rethrows, once, the error of a
   // job that failed (a bad option found by the traversal).
   std::shared_ptr<const KeptVisibility> latest();
-  bool busy() const;  // a job queued or running
-  void wait();        // until no job is queued or running
+  bool busy() const;                               // a job queued or running
+  void wait();                                     // until no job is queued or running
   std::optional<std::uint64_t> latestKey() const;  // the key of the last request
 
   // Occlusion traversals started (each stage of a job counts one), and light queries.

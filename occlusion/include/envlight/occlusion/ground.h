@@ -18,9 +18,10 @@ struct GroundOptions {
 // below it, 1e-4 of the radius, so that no ground vertex welds to a mesh vertex).
 float groundHeight(const Mesh& mesh);
 
-// `mesh` with the ground appended (vertices and triangles after the mesh's own): +Y facing, centred under the mesh's bounds, static in
-// every keyframe. UVs (when the mesh has them) are the grid's, moved off the unit square
-// so they never overlap the mesh's own. Skinned meshes: Error(Usage, "--ground").
+// `mesh` with the ground appended (vertices and triangles after the mesh's own): +Y facing, centred
+// under the mesh's bounds, static in every keyframe. UVs (when the mesh has them) are the grid's,
+// moved off the unit square so they never overlap the mesh's own. Skinned meshes: Error(Usage,
+// "--ground").
 Mesh withGround(const Mesh& mesh, const GroundOptions& options = {});
 
 }  // namespace envlight

@@ -20,12 +20,16 @@ inline constexpr double kMidGrey = 0.18;
 // keeps a black vertex from sending the average to zero. 0 for no lit area. Only the
 // first `triangleCount` triangles count: a ground appended to the mesh (occlusion/ground.h)
 // is left out, so the picture is exposed for the mesh.
-double logAverageLuminance(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
-                           const std::vector<glm::vec3>& vertexRadiance, std::size_t triangleCount = SIZE_MAX);
+double logAverageLuminance(const std::vector<glm::vec3>& positions,
+                           const std::vector<glm::uvec3>& triangles,
+                           const std::vector<glm::vec3>& vertexRadiance,
+                           std::size_t triangleCount = SIZE_MAX);
 
 // log2(kMidGrey / logAverageLuminance), in EV; 0 when there is nothing lit to expose for.
 // Scaling all radiance by s shifts it by -log2(s) exactly, so the picture is the same.
-float autoExposureEv(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
-                     const std::vector<glm::vec3>& vertexRadiance, std::size_t triangleCount = SIZE_MAX);
+float autoExposureEv(const std::vector<glm::vec3>& positions,
+                     const std::vector<glm::uvec3>& triangles,
+                     const std::vector<glm::vec3>& vertexRadiance,
+                     std::size_t triangleCount = SIZE_MAX);
 
 }  // namespace envlight::viewer

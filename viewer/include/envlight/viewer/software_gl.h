@@ -9,7 +9,8 @@
 namespace envlight::viewer {
 
 inline bool isSoftwareRenderer(const std::string& renderer) {
-  return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos ||
+  return renderer.find("llvmpipe") != std::string::npos ||
+         renderer.find("softpipe") != std::string::npos ||
          renderer.find("swrast") != std::string::npos;
 }
 
