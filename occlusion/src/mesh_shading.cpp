@@ -55,12 +55,13 @@ void traverseTree(const Mesh& mesh, const sh::LightingModel* lighting, const Mes
   // The exact near field's mesh pieces (near_field.h; the GPU pass measures them too).
   DiskRegions regions;
   if (options.occlusion.exactNearField) regions = buildDiskRegions(mesh.triangles, r.disks.diskOfVertex, r.disks.size());
+  const OcclusionOptions& occlusion = options.occlusion;
   if (options.backend == OcclusionBackend::Gpu) {
     GpuOcclusion pass;
-    r.occlusion = pass.compute(r.disks, tree, r.dirs, options.occlusion, &regions);
+    r.occlusion = pass.compute(r.disks, tree, r.dirs, occlusion, &regions);
     r.gpuMs = pass.lastGpuMilliseconds();
   } else {
-    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, options.occlusion, &regions);
+    r.occlusion = computeOcclusion(r.disks, tree, r.dirs, occlusion, &regions);
   }
   r.tree = std::make_shared<const DiskTree>(std::move(tree));
   r.regions = std::make_shared<const DiskRegions>(std::move(regions));
@@ -106,8 +107,7 @@ std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Li
     axes[i] = glm::vec3(cap.axis);
     radii[i] = float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
   }
-  const DiskRegions* regions = options.exactNearField ? r.regions.get() : nullptr;
-  return coneVisibility(r.disks, *r.tree, axes, radii, options, regions);
+  return coneVisibility(r.disks, *r.tree, axes, radii, options, r.regions.get());
 }
 
 namespace {
