@@ -192,6 +192,7 @@ int runRender(const RenderOptions& o) {
   // The paper's lighting path: the directions lit from a radiance cube, not the SH.
   Cubemap radianceCube;
   if (o.lightingPath == "cube") {
+    if (envRotation) throwUsageError("--env-rotate", "the radiance cube does not turn yet: use --lighting sh");
     radianceCube = cellRadianceCubemap(lighting, shading.directions, o.cubeSize);
     shading.radianceCube = &radianceCube;
   }
@@ -210,12 +211,7 @@ int runRender(const RenderOptions& o) {
   renderer.setEnvironment(background);
 
   const std::size_t keyframes = frameCount(mesh);
-  if (envRotation && shading.backend == OcclusionBackend::Gpu) {
-    // The GPU pipeline is built for one lighting; the turntable re-shades kept visibility
-    // on the CPU (the GPU occlusion pass still computes it).
-    std::cerr << "envlight: note: --env-rotate shades on the CPU from visibility computed once (GPU occlusion pass)\n";
-  }
-  const bool onPipeline = shading.backend == OcclusionBackend::Gpu && !envRotation;
+  const bool onPipeline = shading.backend == OcclusionBackend::Gpu;
   if (shadeEvery > 1 && onPipeline) {
     std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies to --backend cpu\n";
     shadeEvery = 1;

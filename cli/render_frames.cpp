@@ -135,9 +135,11 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
 // The GPU path: the per-frame pipeline (deform, disks, refit, cull, occlusion, shade as
 // compute passes); the draw reads its pose and radiance buffers directly.
 LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
-  GpuFrameOptions g = frameOptionsFor(shading, &lighting);
+  const sh::LightingModel first = loop.lightingAt(0, lighting);  // turned for a turntable
+  GpuFrameOptions g = frameOptionsFor(shading, &first);
   g.profile = loop.seq.profile;
   GpuFramePipeline pipeline(loop.mesh, g);
+  int relitFrames = 0;
   const float aspect = float(loop.width) / float(loop.height);
   const glm::mat4 viewProjection = loop.camera.projection(aspect) * loop.camera.view();
   const double fps = loop.mesh.framesPerSecond > 0.0 ? loop.mesh.framesPerSecond : 30.0;
@@ -148,7 +150,18 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   const Stopwatch frames;
   for (int f = 0; f < loop.seq.count; ++f) {
     const Stopwatch frameTime;
-    pipeline.runFrame(double(loop.key(f)) / fps, viewProjection, loop.width, loop.height, loop.seq.cull);
+    if (f > 0 && loop.seq.envRotation) {
+      // A turntable relights the live pipeline (its visibility kept; the lights that
+      // turned re-query); a static mesh needs no new frame.
+      const sh::LightingModel lit = loop.lightingAt(f, lighting);
+      pipeline.setLighting(&lit, nullptr);
+      ++relitFrames;
+    }
+    if (f == 0 || loop.mesh.animated() || !loop.seq.envRotation) {
+      pipeline.runFrame(double(loop.key(f)) / fps, viewProjection, loop.width, loop.height, loop.seq.cull);
+    } else {
+      pipeline.reshade();
+    }
     pipelineMs += frameTime.milliseconds();
     const GpuFrameTimings& t = pipeline.timings();
     for (auto [sum, add] : {std::pair{&wall, &t.wall}, std::pair{&gpu, &t.gpu}}) {
@@ -188,6 +201,12 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
                                     "occlusion %.3f, shade %.3f%s",
                                     gpu.deform / n, gpu.disks / n, gpu.refit / n, gpu.cull / n, gpu.occlusion / n,
                                     gpu.shade / n, timerNote));
+  if (loop.seq.envRotation) {
+    report.statLines.push_back(formatLine("occlusion: %s; %d frames relit on the live pipeline (setLighting, reshade), "
+                                          "%llu light-only cone dispatches",
+                                          loop.mesh.animated() ? "every frame (animated)" : "computed once for all frames",
+                                          relitFrames, (unsigned long long)pipeline.lightQueryDispatches()));
+  }
   report.statLines.push_back(formatLine("visible vertices (receivers): %zu of %zu disks%s; nodes visited %llu", receivers,
                                     pipeline.diskCount(), loop.seq.cull ? " (image-space culling)" : " (no culling)",
                                     (unsigned long long)pipeline.nodesVisited()));

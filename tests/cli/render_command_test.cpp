@@ -281,6 +281,17 @@ TEST(RenderCommand, TurntableFramesEqualSingleRendersAtTheSameAngles) {
                             loadImage(single).image), 1e-4)
         << "frame " << frame;
   }
+  // The GPU pipeline's turntable (relit live: setLighting, reshade) draws the same frames
+  // as the CPU's, as its single frames do (GpuPipelineBuffersDrawTheCpuImage).
+  const test::CliRun gpu = runCli("render --scene torus --size 96x64 --backend gpu --exposure 0 --env-rotate 0:90 "
+                                  "--frames 3 --stats -o " + (dir / "gpu.#.exr").string());
+  ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
+  EXPECT_NE(gpu.output.find("computed once for all frames; 2 frames relit"), std::string::npos) << gpu.output;
+  for (int frame = 0; frame < 3; ++frame) {
+    const ImageRGB cpu = loadImage((dir / ("tt." + std::to_string(frame) + ".exr")).string()).image;
+    const ImageRGB onGpu = loadImage((dir / ("gpu." + std::to_string(frame) + ".exr")).string()).image;
+    EXPECT_LE(relativeMaxDifference(onGpu, cpu), 3e-3) << "frame " << frame;
+  }
   // The frames differ: the environment does turn.
   EXPECT_GT(maxDifference(loadImage((dir / "tt.0.exr").string()).image, loadImage((dir / "tt.2.exr").string()).image),
             0.01);

@@ -368,11 +368,22 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
                                   "ground on\n"
                                   "wait\n"
                                   "print-stats\n"
+                                  "pipeline on\n"
+                                  "culling off\n"
+                                  "frames 2\n"
+                                  "print-stats\n"
+                                  "env-rotate 135\n"
+                                  "intensity 0.7\n"
+                                  "albedo 0.7\n"
+                                  "light-edit 0 color=0.2,1,0.2\n"
+                                  "mode aniso\n"
+                                  "frames 2\n"
+                                  "print-stats\n"
                                   "quit\n";
   const ViewerRun r = runViewer(dir, "--no-settings --size 160x120 --script " + (dir / "r.txt").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::vector<std::string> stats = statLines(r.out);
-  ASSERT_EQ(stats.size(), 4u) << r.out;
+  ASSERT_EQ(stats.size(), 6u) << r.out;
   const long before = statField(stats[0], "occlusion_runs"), after = statField(stats[1], "occlusion_runs");
   EXPECT_GT(before, 0) << stats[0];
   EXPECT_EQ(after, before) << stats[1];
@@ -385,6 +396,9 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
   // The ground is geometry: more vertices, and the occlusion runs again.
   EXPECT_GT(statField(stats[3], "occlusion_runs"), statField(stats[2], "occlusion_runs")) << stats[3];
   EXPECT_GT(statField(stats[3], "vertices"), statField(stats[2], "vertices")) << stats[3];
+  // The GPU pipeline relights live (setLighting, reshade): its occlusion passes stay.
+  EXPECT_GT(statField(stats[4], "occlusion_runs"), statField(stats[3], "occlusion_runs")) << stats[4];
+  EXPECT_EQ(statField(stats[5], "occlusion_runs"), statField(stats[4], "occlusion_runs")) << stats[5];
   fs::remove_all(dir);
 }
 

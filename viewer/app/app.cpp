@@ -116,7 +116,7 @@ void App::printStats() const {
               mesh_->name.c_str(), mesh_->vertexCount(), mesh_->triangleCount(), viewModeName(state_.mode).c_str(), s.backend.c_str(),
               s.fps, s.frameMs, s.shadeMs, s.treeMs, s.cullMs, s.deformMs, s.occlusionMs, s.lightShadeMs, s.drawMs, s.presentMs, s.uiMs,
               s.receivers, static_cast<unsigned long long>(s.nodesVisited),
-              static_cast<unsigned long long>(worker_.occlusionRuns()),
+              static_cast<unsigned long long>(worker_.occlusionRuns() + engine_.pipelineOcclusionRuns()),
               static_cast<unsigned long long>(worker_.lightQueries() + relighter_.lightQueries()), worker_.busy() ? 1 : 0, display_.builds(),
               lastWidth_, lastHeight_);
   std::fflush(stdout);

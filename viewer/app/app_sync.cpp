@@ -158,25 +158,30 @@ void App::syncQuality() {
 void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
   const bool pipeline = mainView && state_.occlusion.pipeline && mode != ViewMode::Reference;
   if (pipeline) {
-    // The per-frame GPU pipeline: again whenever the pose, lighting or options change,
-    // and, when it culls, whenever the view does.
+    // The per-frame GPU pipeline: a frame whenever the pose or options change, and, when
+    // it culls, whenever the view does; a lighting, mode or albedo change re-shades the
+    // live pipeline (setLighting, setShading, reshade: the visibility is kept).
     const bool viewChanged = state_.occlusion.culling && (!(layer.camera == state_.camera) ||
                                                           layer.width != lastWidth_ || layer.height != lastHeight_);
-    if (layer.pipeline && layer.mode == mode && layer.inputs == inputsGen_ && layer.shown && !viewChanged) return;
+    // Ao and aniso switch on the live pipeline (setShading); none is built apart.
+    const std::uint64_t buildKey = staticGen_ * 2 + (mode == ViewMode::None ? 1u : 0u);
+    const ShadeKey lit{buildKey, true, lightingGen_, state_.occlusion.albedo, 0};  // sequence: the build
+    const bool sameMode = layer.mode == mode || (layer.mode != ViewMode::None && mode != ViewMode::None);
+    const bool sameFrame = layer.pipeline && sameMode && layer.inputs == visibilityGen_ && layer.shown &&
+                           !viewChanged && layer.shaded.sequence == buildKey;
+    if (sameFrame && layer.mode == mode && layer.shaded == lit) return;
     const viewer::Camera camera = cameraFor(state_.camera, bounds_);
     const glm::mat4 vp = camera.projection(float(lastWidth_) / float(lastHeight_)) * camera.view();
     const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0 ? state_.animationFrame / mesh_->framesPerSecond : 0.0;
-    // Until the pipeline takes new lighting live, a lighting change rebuilds it.
-    const std::uint64_t buildKey = (staticGen_ * 4 + unsigned(mode)) * 1000003u + lightingGen_;
-    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, buildKey,
-                                                seconds, vp, lastWidth_, lastHeight_);
+    const PipelineRequest request{buildKey, lightingGen_, !sameFrame, seconds, vp, lastWidth_, lastHeight_};
+    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, request);
     // The pipeline's pose and radiance, drawn from its buffers with no read-back.
     renderer.useVertexBuffers(out.positionBuffer, out.radianceBuffer, out.vertexCount);
     if (autoExposurePending_ && state_.display.autoExposure) {
       // Its radiance stays on the GPU: exposed for the unshadowed mesh instead.
       applyAutoExposure(shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo), true);
     }
-    layer = {mode, inputsGen_, {}, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    layer = {mode, visibilityGen_, lit, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
     return;
   }
   if (mode != ViewMode::Reference) {
@@ -288,9 +293,12 @@ void App::sync() {
     if (a.directions != b.directions || a.lod != b.lod || a.combine != b.combine || a.tree != b.tree || a.gpu != b.gpu) {
       ++visibilityGen_;
     }
+    // The GPU pipeline is built for all of them but albedo (setShading on the live one).
+    OcclusionSettings withoutAlbedo = a;
+    withoutAlbedo.albedo = b.albedo;
+    if (withoutAlbedo != b) ++staticGen_;
     built_.occlusion = state_.occlusion;
     ++inputsGen_;
-    ++staticGen_;
   }
   if (!referenceAllowed()) {
     if (state_.mode == ViewMode::Reference) throwUsageError("mode", "reference: static meshes only");

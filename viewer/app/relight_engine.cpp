@@ -54,20 +54,51 @@ RelightEngine::~RelightEngine() {
   for (auto& j : abandoned_) j->future.wait();
 }
 
+namespace {
+// The pipeline's full occlusion dispatches: all of occlusion.comp.glsl's but the
+// light-only cone queries (a moved light's, counted apart).
+std::uint64_t fullPasses(const GpuFramePipeline& p) { return p.occlusionDispatches() - p.lightQueryDispatches(); }
+}  // namespace
+
+void RelightEngine::dropPipeline() {
+  if (pipeline_) pastPipelineRuns_ += fullPasses(*pipeline_);
+  pipeline_.reset();
+}
+
+std::uint64_t RelightEngine::pipelineOcclusionRuns() const {
+  return pastPipelineRuns_ + (pipeline_ ? fullPasses(*pipeline_) : 0);
+}
+
 ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
-                                       const OcclusionSettings& settings, std::uint64_t buildKey, double timeSeconds,
-                                       const glm::mat4& viewProjection, int width, int height) {
+                                       const OcclusionSettings& settings, const PipelineRequest& request) {
   if (mode == ViewMode::Reference) throwUsageError("mode", "the reference does not run in the GPU pipeline");
   const auto start = std::chrono::steady_clock::now();
-  if (!pipeline_ || pipelineKey_ != buildKey) {
-    pipeline_.reset();
-    const MeshShadingOptions o = shadingOptionsFor(mode, settings);
+  bool frame = request.frame;
+  const MeshShadingOptions o = shadingOptionsFor(mode, settings);
+  if (!pipeline_ || pipelineKey_ != request.buildKey) {
+    dropPipeline();
     GpuFrameOptions options = frameOptionsFor(o, &lighting);
     options.profile = true;  // per-pass wall times for the stats (llvmpipe's timer queries read ~0)
     pipeline_ = std::make_unique<GpuFramePipeline>(mesh, options);
-    pipelineKey_ = buildKey;
+    // Given through setLighting too, so that the first change compares against it.
+    pipeline_->setLighting(&lighting, nullptr);
+    pipelineKey_ = request.buildKey;
+    lightingKey_ = request.lightingKey;
+    albedo_ = settings.albedo;
+    frame = true;
+  } else if (lightingKey_ != request.lightingKey || albedo_ != settings.albedo || mode_ != mode) {
+    // Relighting the live pipeline: its cells' visibility is kept, moved lights re-query.
+    pipeline_->setLighting(&lighting, nullptr);
+    pipeline_->setShading(o.mode, settings.albedo);
+    lightingKey_ = request.lightingKey;
+    albedo_ = settings.albedo;
   }
-  pipeline_->runFrame(timeSeconds, viewProjection, width, height, settings.culling);
+  mode_ = mode;
+  if (frame) {
+    pipeline_->runFrame(request.timeSeconds, request.viewProjection, request.width, request.height, settings.culling);
+  } else {
+    pipeline_->reshade();
+  }
   ShadeOutput out;
   out.positionBuffer = pipeline_->positionBuffer();
   out.radianceBuffer = pipeline_->radianceBuffer();

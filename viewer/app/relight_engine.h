@@ -39,6 +39,18 @@ struct ShadeOutput {
   std::size_t vertexCount = 0;
 };
 
+// What a GPU pipeline frame is asked for: the pipeline is rebuilt when `buildKey`
+// changes (mesh, options), given new lighting (setLighting, setShading) when
+// `lightingKey` or the albedo does, and runs a frame (runFrame) when `frame`, else only
+// re-shades (reshade).
+struct PipelineRequest {
+  std::uint64_t buildKey = 0, lightingKey = 0;
+  bool frame = true;
+  double timeSeconds = 0.0;  // of the animation
+  glm::mat4 viewProjection{1.0f};
+  int width = 1, height = 1;  // the viewport (culling)
+};
+
 // The shadeMesh options of a view mode and the occlusion settings.
 MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& settings);
 
@@ -46,15 +58,13 @@ class RelightEngine {
  public:
   ~RelightEngine();
 
-  // One frame of the GPU pipeline at `timeSeconds` of the animation, seen by
-  // `viewProjection` in a width x height viewport (used when settings.culling). The
-  // pipeline is rebuilt (topology and tree on the CPU) when `buildKey` changes: a new
-  // mesh, lighting or options, not a new pose. The radiance is read back for the
-  // renderer (one copy per frame; the pipeline's own buffers are vec4).
+  // The GPU pipeline for `request` (see PipelineRequest). Its radiance stays in its own
+  // buffers (drawn as they are).
   ShadeOutput runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
-                          const OcclusionSettings& settings, std::uint64_t buildKey, double timeSeconds,
-                          const glm::mat4& viewProjection, int width, int height);
-  void dropPipeline() { pipeline_.reset(); }
+                          const OcclusionSettings& settings, const PipelineRequest& request);
+  // Full occlusion passes the pipelines ran since the window opened (print-stats).
+  std::uint64_t pipelineOcclusionRuns() const;
+  void dropPipeline();
 
   // Starts the Embree reference for these inputs in the background, unless the one
   // running or finished was started with the same `key`. A new key abandons the
@@ -77,7 +87,10 @@ class RelightEngine {
   void collect();
   std::unique_ptr<Job> job_;
   std::unique_ptr<GpuFramePipeline> pipeline_;
-  std::uint64_t pipelineKey_ = ~std::uint64_t(0);
+  std::uint64_t pipelineKey_ = ~std::uint64_t(0), lightingKey_ = ~std::uint64_t(0);
+  float albedo_ = -1.0f;
+  ViewMode mode_ = ViewMode::None;
+  std::uint64_t pastPipelineRuns_ = 0;  // of the pipelines dropped
   std::vector<std::unique_ptr<Job>> abandoned_;  // still running; joined before exit
 };
 
