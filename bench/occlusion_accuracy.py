@@ -27,6 +27,9 @@ SCENES = [
     ("sydney frame 0", ["--mesh", "meshes/sydney.md2", "--frame", "0"]),
     ("sydney frame 40", ["--mesh", "meshes/sydney.md2", "--frame", "40"]),
     ("sydney frame 120", ["--mesh", "meshes/sydney.md2", "--frame", "120"]),
+    # Scans with thin, overlapping parts, from Debian's assimp-testmodels.
+    ("spider", ["--mesh", "/usr/share/assimp/models/OBJ/spider.obj"]),
+    ("wuson", ["--mesh", "/usr/share/assimp/models/PLY/Wuson.ply"]),
 ]
 
 

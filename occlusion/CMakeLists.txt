@@ -11,6 +11,7 @@ add_library(envlight_occlusion STATIC
   src/gpu_occlusion_pass.cpp
   src/occlusion.cpp
   src/disks.cpp
+  src/ground.cpp
   src/ray_reference.cpp
   src/ray_shading.cpp
   src/mesh.cpp

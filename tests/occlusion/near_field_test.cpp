@@ -107,11 +107,15 @@ TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   // small margin: a kernel that closes the gap lowers it. (Multiplicative adds its own
   // under-occlusion of a cell tiled by many pieces, (1 - 1/m)^m -> 1/e.)
   constexpr float kAoTolerance = 0.08f;
+  // The union kernel's measured error here, 0.0000, plus the same small margin.
+  constexpr float kUnionAoTolerance = 0.01f;
   const float a = 1.0f, h = 0.1f;
   const Ceiling c = makeCeiling(8, a, h);
   const DiskTree tree = buildDiskTree(c.disks, TreeKind::Spatial, {});
   const HemisphereDirections dirs = makeHemisphereDirections(16);
   OcclusionOptions exact;
+  exact.kernel = CoverageKernel::SubCells;  // near_field.h's view; the union kernel's below
+  exact.nearFieldRadii = 4.0f;
   exact.bruteForce = true;
   exact.combine = CombineMode::SumClamp;
   exact.exactNearField = true;
@@ -120,9 +124,17 @@ TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   const float expected = float(1.0 - squareFormFactor(a, h));
   const float near = computeOcclusion(c.disks, tree, dirs, exact, &c.regions).ao[c.receiver];
   const float plain = computeOcclusion(c.disks, tree, dirs, disksOnly).ao[c.receiver];
-  std::printf("ceiling: AO exact %.5f, near field %.5f, disks only %.5f\n", expected, near, plain);
+  // The union kernel rasterises the same pieces instead of taking each as one cap: the
+  // slivers near the horizon cover the sub-directions they cross.
+  OcclusionOptions unionExact = exact;
+  unionExact.kernel = CoverageKernel::Union;
+  unionExact.nearFieldRadii = OcclusionOptions{}.nearFieldRadii;
+  const float rasterised = computeOcclusion(c.disks, tree, dirs, unionExact, &c.regions).ao[c.receiver];
+  std::printf("ceiling: AO exact %.5f, near field %.5f, disks only %.5f, union kernel %.5f\n", expected, near, plain,
+              rasterised);
   EXPECT_NEAR(near, expected, kAoTolerance);
   EXPECT_LT(std::abs(near - expected), 0.6f * std::abs(plain - expected));
+  EXPECT_NEAR(rasterised, expected, kUnionAoTolerance);
   // Far from the ceiling (every occluder beyond the near-field reach) nothing changes.
   const Ceiling far = makeCeiling(8, a, 1.0f);
   const DiskTree farTree = buildDiskTree(far.disks, TreeKind::Spatial, {});

@@ -116,9 +116,12 @@ TEST(Occlusion, BunnellWeightsEachOccluderByItsOwnAo) {
   const Mesh shapes = makeShapes();
   const DiskSet disks = buildDisks(shapes.positions, shapes.triangles);
   const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
+  // The sub-cell kernel's: the union kernel takes no Bunnell pass.
   OcclusionOptions sum;
+  sum.kernel = CoverageKernel::SubCells;
   sum.combine = CombineMode::SumClamp;
   OcclusionOptions bunnell;
+  bunnell.kernel = CoverageKernel::SubCells;
   bunnell.combine = CombineMode::Bunnell;
   const HemisphereDirections dirs = makeHemisphereDirections(9);
   const OcclusionResult a = computeOcclusion(disks, tree, dirs, sum), b = computeOcclusion(disks, tree, dirs, bunnell);

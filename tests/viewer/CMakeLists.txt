@@ -1,5 +1,5 @@
 envlight_test(viewer_tests SOURCES render_test.cpp LIBS envlight::viewer)
-envlight_test(viewer_app_tests SOURCES app_test.cpp LIBS envlight_view_core)
+envlight_test(viewer_app_tests SOURCES app_test.cpp relight_test.cpp LIBS envlight_view_core)
 
 # The window path: a real GLFW window under Xvfb (llvmpipe). Both tests start Xvfb, so
 # they hold the "xvfb" lock: xvfb-run -a picks a free display, but racing servers can
@@ -20,7 +20,8 @@ target_link_libraries(viewer_window_tests PRIVATE envlight::core glm::glm GTest:
                                                   envlight::warnings)
 target_compile_definitions(viewer_window_tests PRIVATE
   ENVLIGHT_VIEW="$<TARGET_FILE:envlight-view>"
-  ENVLIGHT_XVFB_RUN="${XVFB_RUN}")
+  ENVLIGHT_XVFB_RUN="${XVFB_RUN}"
+  ENVLIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(viewer_window_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_window_tests envlight-view)
 add_test(NAME viewer.window_script COMMAND viewer_window_tests)

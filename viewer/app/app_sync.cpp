@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/common.hpp>
@@ -12,6 +13,8 @@
 #include "app.h"
 #include "envlight/core/error.h"
 #include "envlight/occlusion/animation.h"
+#include "envlight/occlusion/ground.h"
+#include "envlight/viewer/auto_exposure.h"
 #include "orbit_camera.h"
 #include "scene_source.h"
 
@@ -25,16 +28,22 @@ std::vector<glm::vec3> App::poseAt(double frame) const {
 }
 
 void App::syncMesh() {
-  if (!firstSync_ && state_.meshPath == built_.meshPath) return;
+  if (!firstSync_ && state_.meshPath == built_.meshPath && state_.ground == built_.ground) return;
+  const Bounds previousBounds = bounds_;
   try {
     auto mesh = std::make_shared<Mesh>(loadSceneMesh(state_.meshPath));
     validateMesh(*mesh, state_.meshPath);
+    bounds_ = computeBounds(mesh->positions);  // the camera frames the mesh, not its ground
+    const std::size_t ownTriangles = mesh->triangleCount();  // withGround appends after them
+    if (state_.ground) *mesh = withGround(*mesh);
     mesh_ = std::move(mesh);
+    meshTriangles_ = ownTriangles;
   } catch (const Error&) {
     state_.meshPath = built_.meshPath;  // the window keeps the mesh it has
+    state_.ground = built_.ground;
+    bounds_ = previousBounds;
     throw;
   }
-  bounds_ = computeBounds(mesh_->positions);
   for (viewer::SceneRenderer* r : {&primary_, &secondary_}) r->setMesh(mesh_->positions, mesh_->triangles);
   pose_ = mesh_->positions;
   poseFrame_ = mesh_->animated() ? -1.0 : 0.0;
@@ -45,10 +54,13 @@ void App::syncMesh() {
     if (state_.compare == CompareKind::ErrorMap) state_.compare = CompareKind::Off;
   }
   built_.meshPath = state_.meshPath;
+  built_.ground = state_.ground;
+  autoExposurePending_ = true;
   main_ = other_ = Layer{};
   glfwSetWindowTitle(context_.window(), ("envlight-view — " + mesh_->name).c_str());
   ++inputsGen_;
   ++staticGen_;
+  ++visibilityGen_;
 }
 
 void App::syncEnvironment() {
@@ -66,6 +78,7 @@ void App::syncEnvironment() {
     for (const std::string& n : notes) note("note: " + n);
     envMap_ = std::move(map);
     accuracyRef_ = computeAccuracyReference(envMap_, state_.env.path);
+    autoExposurePending_ = true;
   }
   if (newMap || state_.env != built_.env || !envModel_) {
     envModel_ = buildEnvironment(envMap_, state_.env, accuracyRef_);
@@ -95,8 +108,9 @@ void App::syncEnvironment() {
     built_.envIntensity = state_.envIntensity;
     built_.lights = state_.lights;
     lightingEnvGen_ = envModelGen_;
+    // Lighting only: the kept visibility is re-shaded (relighter.h), never re-traced.
     ++inputsGen_;
-  ++staticGen_;
+    ++lightingGen_;
   }
 }
 
@@ -107,6 +121,7 @@ void App::syncPose() {
   if (state_.animationFrame == inputsFrame_) return;
   inputsFrame_ = state_.animationFrame;
   ++inputsGen_;
+  ++visibilityGen_;
 }
 
 const std::vector<glm::vec3>& App::currentPose() {
@@ -143,54 +158,147 @@ void App::syncQuality() {
 void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
   const bool pipeline = mainView && state_.occlusion.pipeline && mode != ViewMode::Reference;
   if (pipeline) {
-    // The per-frame GPU pipeline: again whenever the pose, lighting or options change,
-    // and, when it culls, whenever the view does.
+    // The per-frame GPU pipeline: a frame whenever the pose or options change, and, when
+    // it culls, whenever the view does; a lighting, mode or albedo change re-shades the
+    // live pipeline (setLighting, setShading, reshade: the visibility is kept).
     const bool viewChanged = state_.occlusion.culling && (!(layer.camera == state_.camera) ||
                                                           layer.width != lastWidth_ || layer.height != lastHeight_);
-    if (layer.pipeline && layer.mode == mode && layer.inputs == inputsGen_ && layer.shown && !viewChanged) return;
+    // Ao and aniso switch on the live pipeline (setShading); none is built apart.
+    const std::uint64_t buildKey = staticGen_ * 2 + (mode == ViewMode::None ? 1u : 0u);
+    const ShadeKey lit{buildKey, true, lightingGen_, state_.occlusion.albedo, 0};  // sequence: the build
+    const bool sameMode = layer.mode == mode || (layer.mode != ViewMode::None && mode != ViewMode::None);
+    const bool sameFrame = layer.pipeline && sameMode && layer.inputs == visibilityGen_ && layer.shown &&
+                           !viewChanged && layer.shaded.sequence == buildKey;
+    if (sameFrame && layer.mode == mode && layer.shaded == lit) return;
     const viewer::Camera camera = cameraFor(state_.camera, bounds_);
     const glm::mat4 vp = camera.projection(float(lastWidth_) / float(lastHeight_)) * camera.view();
     const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0 ? state_.animationFrame / mesh_->framesPerSecond : 0.0;
-    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, staticGen_ * 4 + unsigned(mode),
-                                                seconds, vp, lastWidth_, lastHeight_);
+    const PipelineRequest request{buildKey, lightingGen_, !sameFrame, seconds, vp, lastWidth_, lastHeight_};
+    const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, request);
     // The pipeline's pose and radiance, drawn from its buffers with no read-back.
     renderer.useVertexBuffers(out.positionBuffer, out.radianceBuffer, out.vertexCount);
-    layer = {mode, inputsGen_, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    if (autoExposurePending_ && state_.display.autoExposure) {
+      // Its radiance stays on the GPU: exposed for the unshadowed mesh instead.
+      applyAutoExposure(shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo), true);
+    }
+    layer = {mode, visibilityGen_, lit, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    return;
+  }
+  if (mode != ViewMode::Reference) {
+    syncCpuLayer(layer, renderer, mode, mainView);
     return;
   }
   if (layer.mode == mode && layer.inputs == inputsGen_ && layer.shown && !layer.pipeline) return;
   const std::vector<glm::vec3>& pose = currentPose();
   if (renderer.drawsExternalPositions()) renderer.setPositions(pose);  // back from the pipeline
-  if (mode != ViewMode::Reference) {
-    const ShadeOutput out = engine_.shade(*mesh_, pose, lighting_, mode, state_.occlusion);
-    renderer.setVertexRadiance(out.vertexRadiance);
-    layer = {mode, inputsGen_, {}, 0, 0, false, true, out.stats};
-    return;
-  }
   // The reference: started in the background; the layer keeps what it showed until the
   // result arrives (a script waits for it: its screenshots must be deterministic).
   engine_.startReference(mesh_, pose, lighting_, state_.occlusion, inputsGen_);
   if (!options_.script.empty() && scriptCursor_ <= options_.script.size()) engine_.waitReference();
   if (const ShadeOutput* out = engine_.reference(inputsGen_)) {
     renderer.setVertexRadiance(out->vertexRadiance);
-    layer = {mode, inputsGen_, {}, 0, 0, false, true, out->stats};
+    layer = {mode, inputsGen_, {}, {}, 0, 0, false, true, out->stats};
   } else if (!layer.shown) {
     // Nothing yet: unshadowed meanwhile, so the mesh is not grey.
-    const ShadeOutput none = engine_.shade(*mesh_, pose, lighting_, ViewMode::None, state_.occlusion);
-    renderer.setVertexRadiance(none.vertexRadiance);
-    layer = {ViewMode::None, ~std::uint64_t(0), {}, 0, 0, false, true, none.stats};
+    renderer.setVertexRadiance(shadeUnshadowed(*mesh_, pose, lighting_, state_.occlusion.albedo));
+    layer = Layer{};
+    layer.shown = true;
   }
 }
 
+void App::requestVisibility() {
+  if (worker_.latestKey() != visibilityGen_) {
+    VisibilityRequest request;
+    request.key = visibilityGen_;
+    request.mesh = mesh_;
+    request.pose = currentPose();
+    request.options = shadingOptionsFor(ViewMode::Aniso, state_.occlusion);
+    request.lights = lighting_.lights;
+    if (state_.occlusion.gpu) {
+      worker_.runHere(std::move(request));  // the GPU occlusion pass needs this thread's context
+    } else {
+      request.coarseLod = coarseLodFor(state_.occlusion.lod);
+      worker_.request(std::move(request));
+    }
+  }
+  std::shared_ptr<const KeptVisibility> kept = worker_.latest();
+  if (kept && kept->mesh == mesh_) relighter_.take(std::move(kept));
+  relighter_.poll();  // exact queries of moved lights that arrived
+}
+
+void App::applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final) {
+  if (!autoExposurePending_ || !state_.display.autoExposure) return;
+  state_.display.exposureEv = viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance, meshTriangles_);
+  if (final) autoExposurePending_ = false;
+}
+
+void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
+  // Geometry runs in the background (visibility_worker.h): the layer shows the newest
+  // visibility published for this mesh, re-shaded here whenever it or the lighting changes.
+  const KeptVisibility* kept = relighter_.kept();
+  const bool usable = kept && kept->mesh == mesh_;
+  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_, state_.occlusion.albedo,
+                     relighter_.exactGeneration()};
+  if (layer.mode == mode && layer.shaded == key && layer.shown && !layer.pipeline) return;
+  if (renderer.drawsExternalPositions()) renderer.setPositions(currentPose());  // back from the pipeline
+  const auto start = std::chrono::steady_clock::now();
+  ShadeStats stats;
+  if (!usable) {
+    // Nothing yet for this mesh: unshadowed meanwhile, so the mesh is not grey (and, on
+    // load, a first exposure for it).
+    const std::vector<glm::vec3> radiance = shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo);
+    if (mainView) applyAutoExposure(radiance, false);
+    renderer.setVertexRadiance(radiance);
+  } else {
+    const ShadingMode shading = mode == ViewMode::None ? ShadingMode::None : mode == ViewMode::Ao ? ShadingMode::Ao : ShadingMode::Aniso;
+    RelightStats relight;
+    const std::vector<glm::vec3> radiance = relighter_.shade(lighting_, shading, state_.occlusion.albedo, &relight);
+    if (mainView) applyAutoExposure(radiance, kept->final);
+    renderer.setVertexRadiance(radiance);
+    stats.treeMs = kept->result.treeMs;
+    stats.occlusionMs = kept->result.occlusionMs;
+    stats.nodesVisited = kept->result.occlusion.nodesVisited;
+    stats.receivers = kept->result.disks.size();
+    stats.treeNodes = kept->result.treeNodes;
+    stats.shadeMs = relight.shadeMs + relight.lightQueryMs;
+  }
+  stats.totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  layer = Layer{};
+  layer.mode = mode;
+  layer.shaded = key;
+  layer.shown = true;
+  layer.stats = stats;
+}
+
+void App::settle() {
+  worker_.wait();
+  engine_.waitReference();
+  sync();
+  relighter_.waitExact();  // the moved lights' exact queries (started by that sync)
+  sync();
+}
+
 void App::sync() {
+  // As `render --backend auto`: the per-frame GPU pipeline on a hardware GPU.
+  if (state_.occlusion.pipelineAuto) state_.occlusion.pipeline = !softwareGl_;
   syncMesh();
   syncEnvironment();
   syncPose();
   syncQuality();
   if (state_.occlusion != built_.occlusion) {
+    const OcclusionSettings& a = state_.occlusion;
+    const OcclusionSettings& b = built_.occlusion;
+    // Albedo only re-shades; rays, culling and the pipeline switch leave the kept
+    // visibility as it is.
+    if (a.directions != b.directions || a.lod != b.lod || a.combine != b.combine || a.tree != b.tree || a.gpu != b.gpu) {
+      ++visibilityGen_;
+    }
+    // The GPU pipeline is built for all of them but albedo (setShading on the live one).
+    OcclusionSettings withoutAlbedo = a;
+    withoutAlbedo.albedo = b.albedo;
+    if (withoutAlbedo != b) ++staticGen_;
     built_.occlusion = state_.occlusion;
     ++inputsGen_;
-    ++staticGen_;
   }
   if (!referenceAllowed()) {
     if (state_.mode == ViewMode::Reference) throwUsageError("mode", "reference: static meshes only");
@@ -200,6 +308,12 @@ void App::sync() {
     }
   }
   if (!state_.occlusion.pipeline) engine_.dropPipeline();
+  const auto cpuLayer = [&](ViewMode m, bool mainView) {
+    return m != ViewMode::Reference && !(mainView && state_.occlusion.pipeline);
+  };
+  if (cpuLayer(state_.mode, true) || (state_.compare == CompareKind::Split && cpuLayer(state_.compareMode, false))) {
+    requestVisibility();
+  }
   syncLayer(main_, primary_, state_.mode, true);
   if (state_.compare == CompareKind::Split) syncLayer(other_, secondary_, state_.compareMode, false);
   if (state_.compare == CompareKind::ErrorMap) syncLayer(other_, secondary_, ViewMode::Reference, false);

@@ -1,6 +1,6 @@
-// The per-vertex relighting of the viewer, in one place: shadeMesh on every change of
-// lighting, options or pose (CPU disk tree, or its GPU occlusion pass), synchronously;
-// or the per-frame GPU pipeline (occlusion/gpu_frame_pipeline.h: deform, disks, refit,
+// The viewer's GPU pipeline and reference (the CPU path is visibility_worker.h, geometry
+// in the background, and relighter.h, the shading from kept visibility): the per-frame
+// GPU pipeline (occlusion/gpu_frame_pipeline.h: deform, disks, refit,
 // culling, occlusion, shading as compute passes), run per frame; and the Embree
 // reference, which takes seconds, in a background thread.
 #pragma once
@@ -39,6 +39,18 @@ struct ShadeOutput {
   std::size_t vertexCount = 0;
 };
 
+// What a GPU pipeline frame is asked for: the pipeline is rebuilt when `buildKey`
+// changes (mesh, options), given new lighting (setLighting, setShading) when
+// `lightingKey` or the albedo does, and runs a frame (runFrame) when `frame`, else only
+// re-shades (reshade).
+struct PipelineRequest {
+  std::uint64_t buildKey = 0, lightingKey = 0;
+  bool frame = true;
+  double timeSeconds = 0.0;  // of the animation
+  glm::mat4 viewProjection{1.0f};
+  int width = 1, height = 1;  // the viewport (culling)
+};
+
 // The shadeMesh options of a view mode and the occlusion settings.
 MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& settings);
 
@@ -46,20 +58,13 @@ class RelightEngine {
  public:
   ~RelightEngine();
 
-  // Shades `pose` of `mesh` now (None, Ao, Aniso; CPU or the GPU occlusion pass, which
-  // needs the window's context current). Reference is refused (startReference).
-  ShadeOutput shade(const Mesh& mesh, const std::vector<glm::vec3>& pose, const sh::LightingModel& lighting,
-                    ViewMode mode, const OcclusionSettings& settings) const;
-
-  // One frame of the GPU pipeline at `timeSeconds` of the animation, seen by
-  // `viewProjection` in a width x height viewport (used when settings.culling). The
-  // pipeline is rebuilt (topology and tree on the CPU) when `buildKey` changes: a new
-  // mesh, lighting or options, not a new pose. The radiance is read back for the
-  // renderer (one copy per frame; the pipeline's own buffers are vec4).
+  // The GPU pipeline for `request` (see PipelineRequest). Its radiance stays in its own
+  // buffers (drawn as they are).
   ShadeOutput runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
-                          const OcclusionSettings& settings, std::uint64_t buildKey, double timeSeconds,
-                          const glm::mat4& viewProjection, int width, int height);
-  void dropPipeline() { pipeline_.reset(); }
+                          const OcclusionSettings& settings, const PipelineRequest& request);
+  // Full occlusion passes the pipelines ran since the window opened (print-stats).
+  std::uint64_t pipelineOcclusionRuns() const;
+  void dropPipeline();
 
   // Starts the Embree reference for these inputs in the background, unless the one
   // running or finished was started with the same `key`. A new key abandons the
@@ -82,7 +87,10 @@ class RelightEngine {
   void collect();
   std::unique_ptr<Job> job_;
   std::unique_ptr<GpuFramePipeline> pipeline_;
-  std::uint64_t pipelineKey_ = ~std::uint64_t(0);
+  std::uint64_t pipelineKey_ = ~std::uint64_t(0), lightingKey_ = ~std::uint64_t(0);
+  float albedo_ = -1.0f;
+  ViewMode mode_ = ViewMode::None;
+  std::uint64_t pastPipelineRuns_ = 0;  // of the pipelines dropped
   std::vector<std::unique_ptr<Job>> abandoned_;  // still running; joined before exit
 };
 

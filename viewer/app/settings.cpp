@@ -112,6 +112,7 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   field<bool>(j, "culling", warnings, path, [&](bool v) { s.occlusion.culling = v; });
   field<bool>(j, "gpu", warnings, path, [&](bool v) { s.occlusion.gpu = v; });
   field<bool>(j, "pipeline", warnings, path, [&](bool v) { s.occlusion.pipeline = v; });
+  field<bool>(j, "pipeline_auto", warnings, path, [&](bool v) { s.occlusion.pipelineAuto = v; });
   field<int>(j, "rays", warnings, path, [&](int v) { s.occlusion.rays = std::clamp(v, 1, 4096); });
   field<float>(j, "albedo", warnings, path, [&](float v) { s.occlusion.albedo = std::clamp(v, 0.0f, 1.0f); });
   field<std::string>(j, "display", warnings, path, [&](const std::string& v) { s.display.display = v; });
@@ -119,6 +120,8 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   field<std::string>(j, "look", warnings, path, [&](const std::string& v) { s.display.look = v; });
   field<float>(j, "exposure", warnings, path, [&](float v) { s.display.exposureEv = std::clamp(v, -64.0f, 64.0f); });
   field<float>(j, "gamma", warnings, path, [&](float v) { s.display.gamma = std::clamp(v, 0.1f, 10.0f); });
+  field<bool>(j, "auto_exposure", warnings, path, [&](bool v) { s.display.autoExposure = v; });
+  field<bool>(j, "ground", warnings, path, [&](bool v) { s.ground = v; });
   field<float>(j, "animation_speed", warnings, path, [&](float v) { s.animationSpeed = std::clamp(v, 0.0f, 16.0f); });
   field<float>(j, "error_scale", warnings, path, [&](float v) { s.errorScale = std::clamp(v, 1e-6f, 100.0f); });
   field<bool>(j, "show_ui", warnings, path, [&](bool v) { s.showUi = v; });
@@ -158,6 +161,7 @@ void saveSettings(const std::string& path, const ViewState& s) {
       {"culling", s.occlusion.culling},
       {"gpu", s.occlusion.gpu},
       {"pipeline", s.occlusion.pipeline},
+      {"pipeline_auto", s.occlusion.pipelineAuto},
       {"rays", s.occlusion.rays},
       {"albedo", tidy(s.occlusion.albedo)},
       {"display", s.display.display},
@@ -165,6 +169,8 @@ void saveSettings(const std::string& path, const ViewState& s) {
       {"look", s.display.look},
       {"exposure", tidy(s.display.exposureEv)},
       {"gamma", tidy(s.display.gamma)},
+      {"auto_exposure", s.display.autoExposure},
+      {"ground", s.ground},
       {"animation_speed", tidy(s.animationSpeed)},
       {"error_scale", tidy(s.errorScale)},
       {"show_ui", s.showUi},

@@ -52,6 +52,9 @@ struct OcclusionSettings {
   std::string tree = "auto";         // auto|uv|spatial
   bool gpu = false;       // shadeMesh's occlusion as the OpenGL compute pass instead of the CPU
   bool pipeline = false;  // the per-frame GPU pipeline (gpu_frame_pipeline.h) instead of shadeMesh
+  // The pipeline on a hardware GPU, not on software GL (as `render --backend auto`); off
+  // once the pipeline is switched by hand.
+  bool pipelineAuto = true;
   bool culling = true;    // the pipeline's image-space culling (receivers: visible disks only)
   int rays = 32;        // reference: rays per direction cell
   float albedo = 0.8f;
@@ -62,11 +65,16 @@ struct DisplaySettings {
   std::string display, view, look;  // OCIO names; empty = the config's defaults
   float exposureEv = 0.0f;
   float gamma = 1.0f;
+  // On load of a mesh, map or ground: exposureEv is chosen to put the lit mesh's
+  // log-average luminance at mid-grey (envlight/viewer/auto_exposure.h). Off once an
+  // exposure is given (--exposure, the slider, keys, a script's `exposure EV`).
+  bool autoExposure = true;
   bool operator==(const DisplaySettings&) const = default;
 };
 
 struct ViewState {
   std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
+  bool ground = false;   // a shadow-catching ground under the mesh (occlusion/ground.h)
   EnvironmentSettings env;
   float envRotationDegrees = 0.0f;
   float envIntensity = 1.0f;  // scales the whole environment: lighting and background
