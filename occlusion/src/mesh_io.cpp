@@ -173,17 +173,20 @@ bool startsWith(const std::string& path, const std::string& magic) {
 // assimp's PLY reader trusts the header's element counts (a declared 10^11 vertices
 // makes it loop for many minutes) and loops forever on some headers without elements,
 // so the header is checked first: it must end with an exact `end_header` line and
-// declare vertex and face elements, and, as every element takes at least one byte, no
-// count may exceed the file's size.
+// declare vertex and face elements, each once, and, as every element takes at least one
+// byte, no count may exceed the file's size. A second vertex or face element makes
+// assimp 5.2's reader write past the buffer it sized by the first (found by fuzz_mesh:
+// the overrun, in uninstrumented code, surfaced later as an ASan bad-free in another
+// object's delete, at process exit or in ~Importer; valgrind shows the write).
 void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  bool vertices = false, faces = false;
+  int vertexLine = 0, faceLine = 0;
   for (int lineNo = 1; lineNo <= 1000 && std::getline(in, line); ++lineNo) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line == "end_header") {
-      if (!vertices || !faces) {
-        throwInputError(path, std::string("PLY header declares no ") + (vertices ? "face" : "vertex") + " element");
+      if (!vertexLine || !faceLine) {
+        throwInputError(path, std::string("PLY header declares no ") + (vertexLine ? "face" : "vertex") + " element");
       }
       return;
     }
@@ -197,8 +200,14 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
       throwInputError(path, "PLY header line " + std::to_string(lineNo) + " declares '" + count + "' " + name +
                                 " elements, more than the file's " + std::to_string(fileSize) + " bytes can hold");
     }
-    vertices = vertices || name == "vertex";
-    faces = faces || name == "face";
+    for (auto [element, first] : {std::pair{"vertex", &vertexLine}, std::pair{"face", &faceLine}}) {
+      if (name != element) continue;
+      if (*first) {
+        throwInputError(path, "PLY header declares the " + name + " element twice (lines " + std::to_string(*first) +
+                                  " and " + std::to_string(lineNo) + ")");
+      }
+      *first = lineNo;
+    }
   }
   throwInputError(path, "PLY header has no end_header line within 1000 lines");
 }

@@ -82,6 +82,9 @@ const std::vector<BadInput> kCases = {
     // A PLY whose faces make assimp 5.2 abort in triangulation (found by fuzz_mesh).
     {"PlyThatAbortedAssimp", kOccMesh + "{c}/triangulate_assert.ply", 2, {"triangulate_assert.ply: "}},
     {"TruncatedBinaryPly", kOccMesh + "{c}/truncated.ply", 2, {"truncated.ply: "}},
+    // A second vertex element makes assimp 5.2 write past its buffer (found by fuzz_mesh).
+    {"PlyWithTwoVertexElements", kOccMesh + "{c}/duplicate_vertex_element.ply", 2,
+     {"duplicate_vertex_element.ply: ", "vertex element twice (lines 3 and 7)"}},
     {"MeshIsAFolder", kOccMesh + "{c}", 2, {"corpus: ", "is a folder"}},
     {"MeshAndScene", "occlusion --scene torus --mesh {c}/faceless.obj -o {o}/o.json", 1, {"--mesh", "--scene"}},
 
