@@ -12,6 +12,7 @@ endif()
 option(ENVLIGHT_WERROR "Treat warnings as errors (CI)" OFF)
 option(ENVLIGHT_BUILD_TESTS "Build the test suite" ON)
 option(ENVLIGHT_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(ENVLIGHT_BUILD_PYTHON "Build the Python module envlight (pybind11, docs/python.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
@@ -29,6 +30,10 @@ add_subdirectory(color)
 add_subdirectory(occlusion)
 add_subdirectory(viewer)
 add_subdirectory(cli)
+if(ENVLIGHT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(Install)
 
 # bench/: the `envlight bench` sweep library (always: the CLI registers the command) and,
 # with ENVLIGHT_BUILD_BENCH, the Google Benchmark targets.

@@ -8,6 +8,7 @@ add_library(envlight_occlusion STATIC
   src/disk_regions.cpp
   src/disk_tree.cpp
   src/gpu_occlusion.cpp
+  src/gpu_occlusion_pass.cpp
   src/occlusion.cpp
   src/disks.cpp
   src/ray_reference.cpp
@@ -19,14 +20,21 @@ add_library(envlight_occlusion STATIC
   src/skin_import.cpp
   src/scenes.cpp
   src/shading.cpp
-  src/sub_cells.cpp)
+  src/sub_cells.cpp
+  src/sub_directions.cpp
+  src/union_occlusion.cpp)
 add_library(envlight::occlusion ALIAS envlight_occlusion)
-target_include_directories(envlight_occlusion PUBLIC include)
+# Installed headers: cmake/Install.cmake.
+target_include_directories(envlight_occlusion PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# union_coverage.glsl is C++ too (union_kernel.h): one source for the CPU and the GPU.
+target_include_directories(envlight_occlusion PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
-  PRIVATE assimp::assimp embree TBB::tbb envlight::warnings)
+  PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
+  shaders/occlusion_union.comp.glsl
+  shaders/union_coverage.glsl
   shaders/deform.comp.glsl
   shaders/skin.comp.glsl
   shaders/disks.comp.glsl
@@ -37,4 +45,5 @@ envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/cull.comp.glsl
   shaders/shade.comp.glsl
   shaders/scatter.comp.glsl
-  shaders/light_cap.glsl)
+  shaders/light_cap.glsl
+  shaders/kernel.glsl)
