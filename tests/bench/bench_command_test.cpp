@@ -53,12 +53,12 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
     if (row.method == "embree") continue;
     EXPECT_EQ(row.method.rfind("disk", 0), 0u) << row.method;
     const std::string kernel = paramValue(row, "kernel");
-    EXPECT_TRUE(kernel == "adaptive" || kernel == "subcells" || kernel == "cap") << row.params;
+    EXPECT_TRUE(kernel == "union" || kernel == "adaptive" || kernel == "subcells" || kernel == "cap") << row.params;
     DiskDefaults withKernel = d;
     withKernel.kernel = kernel;
     if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, autoTree)) kernelsAtDefaults.insert(kernel);
   }
-  EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells"}));
+  EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells", "union"}));
   EXPECT_TRUE(methods.count("disk-cpu") && methods.count("disk-brute") && methods.count("embree"));
 
   // The fronts the charts draw, written by the bench itself.
