@@ -27,17 +27,18 @@ inline constexpr double kMargin = 0.10;       // 10 % of the figure
 inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figures
 
 // Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, the union kernel, sides,
-// the near field's mesh pieces within 8 disk radii, auto tree): sydney is
+// the near field's mesh pieces within 8 disk radii, cellOccluded's blend from 0.5,
+// auto tree): sydney is
 // meshes/sydney.md2 at frame 0; spider and wuson are Debian's assimp-testmodels
 // (OBJ/spider.obj, PLY/Wuson.ply), scans with thin, overlapping parts. The sub-cell kernel
 // this replaced read 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney).
 inline constexpr AccuracyFigure kFigures[] = {
-    {"torus", 0.00431, 0.01875},   // 1320 receivers
-    {"shapes", 0.00965, 0.02646},  // 1939 receivers
-    {"bunny", 0.00681, 0.02342},   // 1839 receivers
-    {"sydney", 0.01096, 0.03263},  // 342 receivers
-    {"spider", 0.01334, 0.04210},  // 722 receivers
-    {"wuson", 0.02062, 0.04688},   // 2117 receivers
+    {"torus", 0.00452, 0.01974},   // 1320 receivers
+    {"shapes", 0.01026, 0.02967},  // 1939 receivers
+    {"bunny", 0.00709, 0.02371},   // 1839 receivers
+    {"sydney", 0.01296, 0.04062},  // 342 receivers
+    {"spider", 0.01579, 0.05211},  // 722 receivers
+    {"wuson", 0.02236, 0.05259},   // 2117 receivers
 };
 
 inline constexpr double boundOf(double measured) {

@@ -107,7 +107,8 @@ TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   // small margin: a kernel that closes the gap lowers it. (Multiplicative adds its own
   // under-occlusion of a cell tiled by many pieces, (1 - 1/m)^m -> 1/e.)
   constexpr float kAoTolerance = 0.08f;
-  // The union kernel's measured error here, 0.0000, plus the same small margin.
+  // The union kernel's measured error here, 0.0081 (it finds the ceiling closed: AO 0),
+  // plus a small margin.
   constexpr float kUnionAoTolerance = 0.01f;
   const float a = 1.0f, h = 0.1f;
   const Ceiling c = makeCeiling(8, a, h);
