@@ -112,6 +112,30 @@ vec3 coneSample(uint j, vec3 axis, float oneMinusCos, vec3 t, vec3 b) {
   return normalize(cosTheta * axis + sinTheta * (dir2.x * t + dir2.y * b));
 }
 
+// The cells a cone (unit axis u in the tangent frame, cos / sin of its radius) can reach,
+// as a mask of up to 64 bits, and the next of them in ascending order (the CPU's order).
+uvec2 touchedCells(vec3 u, float ca, float sa) {
+  uvec2 touched = uvec2(0u);
+  for (uint k = 0u; k < cellCount; ++k) {
+    if (coneTouches(u, ca, sa, cellDirBound[k].xyz, cellCap[k].z, cellCap[k].w)) {
+      if (k < 32u) touched.x |= 1u << k;
+      else touched.y |= 1u << (k - 32u);
+    }
+  }
+  return touched;
+}
+
+uint nextCell(inout uvec2 touched) {
+  if (touched.x != 0u) {
+    uint k = uint(findLSB(touched.x));
+    touched.x &= touched.x - 1u;
+    return k;
+  }
+  uint k = 32u + uint(findLSB(touched.y));
+  touched.y &= touched.y - 1u;
+  return k;
+}
+
 // The receiver, its frame and where its accumulators are.
 vec3 p, n, tFrame, bFrame;
 uint frontBase, backBase;          // cell accumulators: + k * perCell + q
@@ -133,23 +157,10 @@ void addCap(vec3 dirWorld, float omega, bool facing, float weight, inout uint wo
   bool back = sides && !facing;
   if (!lightsOnly) {
     vec3 w = vec3(dot(dirWorld, tFrame), dot(dirWorld, bFrame), dot(dirWorld, n));
-    uvec2 touched = uvec2(0u);
-    for (uint k = 0u; k < cellCount; ++k) {
-      if (coneTouches(w, ca, sa, cellDirBound[k].xyz, cellCap[k].z, cellCap[k].w)) {
-        if (k < 32u) touched.x |= 1u << k;
-        else touched.y |= 1u << (k - 32u);
-      }
-    }
+    uvec2 touched = touchedCells(w, ca, sa);
     work += cellCount + 1u;
     while ((touched.x | touched.y) != 0u) {
-      uint k;
-      if (touched.x != 0u) {
-        k = uint(findLSB(touched.x));
-        touched.x &= touched.x - 1u;
-      } else {
-        k = 32u + uint(findLSB(touched.y));
-        touched.y &= touched.y - 1u;
-      }
+      uint k = nextCell(touched);
       uint base = (back ? backBase : frontBase) + k * perCell;
       for (uint q = 0u; q < perCell; ++q) {
         vec4 s = subCell[k * perCell + q];
@@ -202,23 +213,10 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, inout uint work) {
     vec3 axisL = vec3(dot(axis, tFrame), dot(axis, bFrame), dot(axis, n));
     vec3 f0 = vec3(dot(e0, tFrame), dot(e0, bFrame), dot(e0, n)), f1 = vec3(dot(e1, tFrame), dot(e1, bFrame), dot(e1, n));
     vec3 f2 = vec3(dot(e2, tFrame), dot(e2, bFrame), dot(e2, n)), f3 = vec3(dot(e3, tFrame), dot(e3, bFrame), dot(e3, n));
-    uvec2 touched = uvec2(0u);
-    for (uint k = 0u; k < cellCount; ++k) {
-      if (coneTouches(axisL, cs, ss, cellDirBound[k].xyz, cellCap[k].z, cellCap[k].w)) {
-        if (k < 32u) touched.x |= 1u << k;
-        else touched.y |= 1u << (k - 32u);
-      }
-    }
+    uvec2 touched = touchedCells(axisL, cs, ss);
     work += cellCount + 1u;
     while ((touched.x | touched.y) != 0u) {
-      uint k;
-      if (touched.x != 0u) {
-        k = uint(findLSB(touched.x));
-        touched.x &= touched.x - 1u;
-      } else {
-        k = 32u + uint(findLSB(touched.y));
-        touched.y &= touched.y - 1u;
-      }
+      uint k = nextCell(touched);
       uint base = (back ? backBase : frontBase) + k * perCell;
       for (uint q = 0u; q < perCell; ++q) {
         vec3 s = subCell[k * perCell + q].xyz;

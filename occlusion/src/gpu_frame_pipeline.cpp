@@ -78,15 +78,9 @@ bool sameCone(gpu::GpuLight a, gpu::GpuLight b) {
 
 unsigned modeCode(ShadingMode m) { return m == ShadingMode::None ? 0u : m == ShadingMode::Ao ? 1u : 2u; }
 
-void setUint(GLuint program, const char* name, std::size_t v) {
-  glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
-}
-void setFloat(GLuint program, const char* name, float v) {
-  glProgramUniform1f(program, glGetUniformLocation(program, name), v);
-}
-void setInt(GLuint program, const char* name, int v) {
-  glProgramUniform1i(program, glGetUniformLocation(program, name), v);
-}
+using gpu::setFloat;
+using gpu::setInt;
+using gpu::setUint;
 
 std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   std::vector<glm::vec4> out(v.size());

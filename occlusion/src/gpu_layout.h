@@ -115,6 +115,17 @@ inline void checkNearField(const OcclusionOptions& options, const DiskRegions* r
   if (!(options.nearFieldRadii >= 1.0f)) throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
 }
 
+// A program's uniform by name (glProgramUniform: no program binding needed).
+inline void setUint(GLuint program, const char* name, std::size_t v) {
+  glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
+}
+inline void setFloat(GLuint program, const char* name, float v) {
+  glProgramUniform1f(program, glGetUniformLocation(program, name), v);
+}
+inline void setInt(GLuint program, const char* name, int v) {
+  glProgramUniform1i(program, glGetUniformLocation(program, name), v);
+}
+
 // occlusion.comp.glsl's uniforms for the enums.
 inline unsigned combineCode(CombineMode m) {
   // Bunnell runs as two sum passes, the second weighted (weightByAo).

@@ -9,6 +9,7 @@
 #include "envlight/occlusion/sub_cells.h"
 #include "envlight_occlusion_embedded.h"
 #include "gpu_layout.h"
+#include "union_occlusion.h"
 
 namespace envlight::gpu {
 
@@ -21,15 +22,6 @@ GLuint groups(std::size_t n) {
   return GLuint((n + kGroup - 1) / kGroup);
 }
 
-void setUint(GLuint program, const char* name, std::size_t v) {
-  glProgramUniform1ui(program, glGetUniformLocation(program, name), GLuint(v));
-}
-void setFloat(GLuint program, const char* name, float v) {
-  glProgramUniform1f(program, glGetUniformLocation(program, name), v);
-}
-void setInt(GLuint program, const char* name, int v) {
-  glProgramUniform1i(program, glGetUniformLocation(program, name), v);
-}
 
 // node_ao.comp.glsl over the tree, deepest level first (children before parents), with
 // Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound.
@@ -68,10 +60,7 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   combine_ = options.combine;
   workBudget_ = workBudget;
   const bool unionKernel = options.kernel == CoverageKernel::Union;
-  if (unionKernel && options.combine != CombineMode::Sides && options.combine != CombineMode::SumClamp) {
-    throwUsageError("--combine", "the union kernel combines per sub-direction: sides or sum (not " +
-                                     combineModeName(options.combine) + ")");
-  }
+  if (unionKernel) detail::unionSides(options);  // the CPU's check: sides or sum
   active_ = unionKernel ? GLuint(unionProgram_) : GLuint(program_);
   const CellTables cells = unionKernel ? packSubDirections(dirs) : packCells(dirs);
   upload(subCells_, cells.subCells, GL_STATIC_DRAW);

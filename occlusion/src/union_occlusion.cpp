@@ -108,14 +108,14 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
   raster.cap(view.direction, view.omega, glm::dot(m, p - c) >= 0.0f, capWeight);
 }
 
+}  // namespace
+
 bool unionSides(const OcclusionOptions& o) {
   if (o.combine == CombineMode::Sides) return true;
   if (o.combine == CombineMode::SumClamp) return false;
   throwUsageError("--combine", "the union kernel combines per sub-direction: sides or sum (not " +
                                    combineModeName(o.combine) + ")");
 }
-
-}  // namespace
 
 // Function multiversioning (GCC's target_clones, resolved once at load time): the loops
 // over sub-directions are vectorised for AVX-512 (16 lanes: one cell of 16 sub-directions

@@ -19,6 +19,10 @@ namespace envlight::detail {
 OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
                                const OcclusionOptions& options, const DiskRegions* regions);
 
+// Whether the union kernel keeps two accumulators (Sides) or one (SumClamp); any other
+// combine is Error(Usage, "--combine"). The CPU passes and the GPU host both ask here.
+bool unionSides(const OcclusionOptions& options);
+
 std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
                                        const std::vector<float>& angularRadii, const OcclusionOptions& options,
                                        const DiskRegions* regions);
