@@ -22,7 +22,9 @@ Mesh torusOf(int vertices) {
 // profile of the cost: occluders per receiver, cells each touches, and the share of
 // those cells measured on 25 sub-cells.
 CoverageKernel kernelArg(std::int64_t k) {
-  return k == 0 ? CoverageKernel::SubCells : k == 1 ? CoverageKernel::Cap : CoverageKernel::Adaptive;
+  return k == 0   ? CoverageKernel::SubCells
+         : k == 1 ? CoverageKernel::Cap
+                  : CoverageKernel::Adaptive;
 }
 
 void run(benchmark::State& state, bool brute) {
@@ -42,18 +44,27 @@ void run(benchmark::State& state, bool brute) {
   state.SetLabel(coverageKernelName(options.kernel));
   state.counters["vertices"] = double(disks.size());
   state.counters["occluders/rcv"] = double(last.nodesVisited) / double(disks.size());
-  state.counters["cells/occluder"] = double(last.cellsTouched) / double(std::max<std::uint64_t>(last.nodesVisited, 1));
-  state.counters["subcell_share"] = double(last.subCellCells) / double(std::max<std::uint64_t>(last.cellsTouched, 1));
+  state.counters["cells/occluder"] =
+      double(last.cellsTouched) / double(std::max<std::uint64_t>(last.nodesVisited, 1));
+  state.counters["subcell_share"] =
+      double(last.subCellCells) / double(std::max<std::uint64_t>(last.cellsTouched, 1));
 }
 
-void BM_OcclusionTree(benchmark::State& state) { run(state, false); }
-void BM_OcclusionBrute(benchmark::State& state) { run(state, true); }
+void BM_OcclusionTree(benchmark::State& state) {
+  run(state, false);
+}
+void BM_OcclusionBrute(benchmark::State& state) {
+  run(state, true);
+}
 
 BENCHMARK(BM_OcclusionTree)
     ->ArgsProduct({{1000, 10000, 100000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_OcclusionBrute)->ArgsProduct({{1000, 10000}, {0, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OcclusionBrute)
+    ->ArgsProduct({{1000, 10000}, {0, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
@@ -105,7 +116,8 @@ Mesh withWall(Mesh scene) {
   const Bounds b = computeBounds(scene.keyframes.empty() ? scene.positions : scene.keyframes[0]);
   const float r = b.radius();
   Mesh wall = makePlane(8, 2.0f * r);
-  for (glm::vec3& p : wall.positions) p = glm::vec3(p.x, -p.z, p.y) + glm::vec3(b.centre().x - r, b.centre().y, b.max.z + 0.5f * r);
+  for (glm::vec3& p : wall.positions)
+    p = glm::vec3(p.x, -p.z, p.y) + glm::vec3(b.centre().x - r, b.centre().y, b.max.z + 0.5f * r);
   for (glm::vec3& n : wall.normals) n = glm::vec3(n.x, -n.z, n.y);
   // appendMesh does not merge keyframes: extend each with the static wall.
   std::vector<std::vector<glm::vec3>> frames = std::move(scene.keyframes);
@@ -121,7 +133,8 @@ glm::mat4 cameraFor(const Mesh& mesh) {
   const Bounds b = computeBounds(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0]);
   const float r = b.radius();
   return glm::perspective(glm::radians(45.0f), 16.0f / 9.0f, 0.05f * r, 20.0f * r) *
-         glm::lookAt(b.centre() + glm::vec3(0.0f, 0.0f, 3.0f * r), b.centre(), glm::vec3(0.0f, 1.0f, 0.0f));
+         glm::lookAt(b.centre() + glm::vec3(0.0f, 0.0f, 3.0f * r), b.centre(),
+                     glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
 sh::LightingModel benchSky() {
@@ -158,10 +171,12 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geom
   }
   const double n = double(std::max<benchmark::IterationCount>(state.iterations(), 1));
   state.SetLabel(coverageKernelName(options.occlusion.kernel) + ", " + gl.renderer);
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["vertices"] = double(pipeline.vertexCount());
   state.counters["receivers"] = double(receivers);
-  state.counters["occluders/rcv"] = double(pipeline.nodesVisited()) / double(std::max<std::size_t>(receivers, 1));
+  state.counters["occluders/rcv"] =
+      double(pipeline.nodesVisited()) / double(std::max<std::size_t>(receivers, 1));
   if (options.profile) {
     state.counters["deform_ms"] = sum.deform / n, state.counters["disks_ms"] = sum.disks / n;
     state.counters["refit_ms"] = sum.refit / n, state.counters["cull_ms"] = sum.cull / n;
@@ -169,9 +184,12 @@ void runPipeline(benchmark::State& state, const Mesh& mesh, bool cull, bool geom
   }
   // The passes' GL timer queries: a GPU's own figures (llvmpipe answers ~0, its work
   // running at the next synchronisation: the wall times above are its figures).
-  state.counters["gpu_deform_ms"] = gpuSum.deform / n, state.counters["gpu_disks_ms"] = gpuSum.disks / n;
-  state.counters["gpu_refit_ms"] = gpuSum.refit / n, state.counters["gpu_cull_ms"] = gpuSum.cull / n;
-  state.counters["gpu_occl_ms"] = gpuSum.occlusion / n, state.counters["gpu_shade_ms"] = gpuSum.shade / n;
+  state.counters["gpu_deform_ms"] = gpuSum.deform / n,
+  state.counters["gpu_disks_ms"] = gpuSum.disks / n;
+  state.counters["gpu_refit_ms"] = gpuSum.refit / n,
+  state.counters["gpu_cull_ms"] = gpuSum.cull / n;
+  state.counters["gpu_occl_ms"] = gpuSum.occlusion / n,
+  state.counters["gpu_shade_ms"] = gpuSum.shade / n;
 }
 
 const Mesh& sceneNamed(const std::string& name) {
@@ -179,14 +197,22 @@ const Mesh& sceneNamed(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   Mesh m;
-  if (name == "torus") m = makeTorus();
-  else if (name == "shapes") m = makeShapes();
-  else if (name == "twisting-torus") m = makeTwistingTorus();
-  else if (name == "sydney") m = loadMesh(bundledPath("meshes/sydney.md2"));
-  else if (name == "10k") m = twistingTorusOf(10000);
-  else if (name == "100k") m = twistingTorusOf(100000);
-  else if (name == "1M") m = twistingTorusOf(1000000);
-  else if (name == "10k+wall") m = withWall(twistingTorusOf(10000));
+  if (name == "torus")
+    m = makeTorus();
+  else if (name == "shapes")
+    m = makeShapes();
+  else if (name == "twisting-torus")
+    m = makeTwistingTorus();
+  else if (name == "sydney")
+    m = loadMesh(bundledPath("meshes/sydney.md2"));
+  else if (name == "10k")
+    m = twistingTorusOf(10000);
+  else if (name == "100k")
+    m = twistingTorusOf(100000);
+  else if (name == "1M")
+    m = twistingTorusOf(1000000);
+  else if (name == "10k+wall")
+    m = withWall(twistingTorusOf(10000));
   return cache.emplace(name, std::move(m)).first->second;
 }
 
@@ -194,9 +220,14 @@ const Mesh& sceneNamed(const std::string& name) {
 // time is the same either way, as the work runs at the first synchronisation). Run with
 // --benchmark_min_time=0.01: a frame on llvmpipe takes seconds. Arg 1: the kernel, as for
 // BM_OcclusionTree.
-#define ENVLIGHT_FRAME_BENCH(label, scene, cull)                                                     \
-  void BM_Frame_##label(benchmark::State& state) { runPipeline(state, sceneNamed(scene), cull); } \
-  BENCHMARK(BM_Frame_##label)->ArgsProduct({{1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()
+#define ENVLIGHT_FRAME_BENCH(label, scene, cull)   \
+  void BM_Frame_##label(benchmark::State& state) { \
+    runPipeline(state, sceneNamed(scene), cull);   \
+  }                                                \
+  BENCHMARK(BM_Frame_##label)                      \
+      ->ArgsProduct({{1}, {0, 1, 2}})              \
+      ->Unit(benchmark::kMillisecond)              \
+      ->UseRealTime()
 
 ENVLIGHT_FRAME_BENCH(Torus, "torus", false);
 ENVLIGHT_FRAME_BENCH(TwistingTorus, "twisting-torus", false);
@@ -206,7 +237,9 @@ ENVLIGHT_FRAME_BENCH(Sydney_Cull, "sydney", true);
 ENVLIGHT_FRAME_BENCH(Torus10k, "10k", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_NoCull, "10k+wall", false);
 ENVLIGHT_FRAME_BENCH(Torus10kWall_Cull, "10k+wall", true);
-void BM_Frame_Torus100k(benchmark::State& state) { runPipeline(state, sceneNamed("100k"), false); }
+void BM_Frame_Torus100k(benchmark::State& state) {
+  runPipeline(state, sceneNamed("100k"), false);
+}
 // The per-frame geometry passes alone (deform, disks, refit) of a deforming torus of 10k
 // to 1M vertices: their scaling, where a full frame at 1M (its occlusion pass) would take
 // hours on llvmpipe. Arg 0 = 1 (profiled), arg 1 unused (the kernel).
@@ -214,14 +247,22 @@ void BM_FrameGeometry(benchmark::State& state) {
   const char* names[] = {"10k", "100k", "1M"};
   runPipeline(state, sceneNamed(names[state.range(2)]), false, true);
 }
-BENCHMARK(BM_FrameGeometry)->ArgsProduct({{1}, {2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Frame_Torus100k)->ArgsProduct({{1}, {0, 1, 2}})->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_FrameGeometry)
+    ->ArgsProduct({{1}, {2}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Frame_Torus100k)
+    ->ArgsProduct({{1}, {0, 1, 2}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 // A whole frame of a deforming torus of arg 2 vertices (scripts/gpu-bench: 1M on a GPU,
 // fewer with --quick on llvmpipe, where 1M would take hours). Args 0, 1 as BM_Frame_*.
 void BM_Frame_Deforming(benchmark::State& state) {
   static std::map<std::int64_t, Mesh> meshes;
   auto it = meshes.find(state.range(2));
-  if (it == meshes.end()) it = meshes.emplace(state.range(2), twistingTorusOf(int(state.range(2)))).first;
+  if (it == meshes.end())
+    it = meshes.emplace(state.range(2), twistingTorusOf(int(state.range(2)))).first;
   runPipeline(state, it->second, false);
 }
 BENCHMARK(BM_Frame_Deforming)

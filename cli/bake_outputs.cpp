@@ -60,8 +60,8 @@ BakeFormat parseBakeFormat(const std::string& name) {
   throwUsageError("--format", "unknown format '" + name + "' (cube, faces, cross, latlong)");
 }
 
-void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std::string& json, BakeFormat format,
-                      int size) {
+void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std::string& json,
+                      BakeFormat format, int size) {
   const sh::ShRgb radiance = file.model.windowedResidual();
   const sh::ShRgb irradiance = sh::irradianceFromRadiance(radiance);
   const DirectionalFunction radianceAt = [&](const glm::dvec3& d) { return radiance.eval(d); };
@@ -72,7 +72,8 @@ void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std:
   };
   const std::filesystem::path base(dir);
   WrittenFiles written;
-  for (const auto& [name, f] : {std::pair{"radiance", radianceAt}, std::pair{"irradiance", irradianceAt}}) {
+  for (const auto& [name, f] :
+       {std::pair{"radiance", radianceAt}, std::pair{"irradiance", irradianceAt}}) {
     const std::string path = (base / (std::string(name) + ".exr")).string();
     switch (format) {
       case BakeFormat::LatLong:

@@ -20,7 +20,7 @@ BakeFormat parseBakeFormat(const std::string& name);
 // sh.json, to be added exactly); irradiance is the whole model's: SH irradiance plus the
 // lights' exact irradiance. `size` is the face size (lat-long: its height). Either every
 // file is written or none is left.
-void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std::string& json, BakeFormat format,
-                      int size);
+void writeBakeOutputs(const std::string& dir, const sh::ShFile& file, const std::string& json,
+                      BakeFormat format, int size);
 
 }  // namespace envlight::cli

@@ -21,7 +21,8 @@ ImageRGB cubeToLatLong(const Cubemap& cube, const std::string& path, const char*
                        std::vector<std::string>& notes) {
   const int h = 2 * cube.size;
   notes.push_back(path + ": read as a " + layout + " cubemap of " + std::to_string(cube.size) +
-                  " px faces, resampled to a " + std::to_string(2 * h) + "x" + std::to_string(h) + " lat-long map");
+                  " px faces, resampled to a " + std::to_string(2 * h) + "x" + std::to_string(h) +
+                  " lat-long map");
   return latLongFromCubemap(cube, 2 * h, h);
 }
 
@@ -40,7 +41,7 @@ EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
     result.notes = std::move(loaded.warnings);
     const int w = loaded.image.width, h = loaded.image.height;
     if (w * 6 == h || w * 3 == h * 4 || w * 4 == h * 3) {
-      const CubeLayout layout = w * 6 == h ? CubeLayout::Stacked
+      const CubeLayout layout = w * 6 == h       ? CubeLayout::Stacked
                                 : w * 3 == h * 4 ? CubeLayout::HorizontalCross
                                                  : CubeLayout::VerticalCross;
       result.cube = splitCubemapImage(loaded.image, layout, path);
@@ -50,9 +51,10 @@ EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
       // mapping (u over 360 degrees, v over 180), so its texels are not square: likely a
       // crop or a wrong file, worth a warning, not an error.
       if (w != 2 * h)
-        result.notes.push_back(path + ": warning: " + std::to_string(w) + "x" + std::to_string(h) +
-                               " is not a 2:1 lat-long map; read as one all the same (360 degrees over its " +
-                               std::to_string(w) + " columns, 180 over its " + std::to_string(h) + " rows)");
+        result.notes.push_back(
+            path + ": warning: " + std::to_string(w) + "x" + std::to_string(h) +
+            " is not a 2:1 lat-long map; read as one all the same (360 degrees over its " +
+            std::to_string(w) + " columns, 180 over its " + std::to_string(h) + " rows)");
       result.image = std::move(loaded.image);
     }
   }
@@ -79,7 +81,8 @@ EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
   report.clampedEnergyShare = negativeEnergy / std::max(totalEnergy, 1e-300);
   result.clampedNegatives = report.clampedNegatives;
   result.clampedEnergyShare = report.clampedEnergyShare;
-  if (const std::string d = sh::describe(report); !d.empty()) result.notes.push_back(path + ": " + d);
+  if (const std::string d = sh::describe(report); !d.empty())
+    result.notes.push_back(path + ": " + d);
   return result;
 }
 
@@ -100,8 +103,9 @@ void parseSize(const std::string& text, const std::string& option, int& width, i
   if (pixels > kMaxImagePixels) {
     char need[32];
     std::snprintf(need, sizeof need, "%.1f", double(pixels) * 16.0 / double(1 << 30));
-    throwUsageError(option, "'" + text + "' is " + std::to_string(pixels) + " pixels, needing about " + need +
-                                " GiB; the limit is " + std::to_string(kMaxImagePixels) + " (16384x8192)");
+    throwUsageError(option, "'" + text + "' is " + std::to_string(pixels) +
+                                " pixels, needing about " + need + " GiB; the limit is " +
+                                std::to_string(kMaxImagePixels) + " (16384x8192)");
   }
 }
 

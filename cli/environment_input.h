@@ -13,8 +13,8 @@
 namespace envlight::cli {
 
 struct EnvironmentInput {
-  ImageRGB image;                // lat-long (a cubemap input resampled to 4N x 2N)
-  std::optional<Cubemap> cube;   // the cubemap itself, cleaned, when the input was one
+  ImageRGB image;                  // lat-long (a cubemap input resampled to 4N x 2N)
+  std::optional<Cubemap> cube;     // the cubemap itself, cleaned, when the input was one
   std::vector<std::string> notes;  // warnings to show the user
   std::size_t clampedNegatives = 0;
   double clampedEnergyShare = 0.0;  // |negative energy| / |all energy|

@@ -14,9 +14,12 @@ enum ExitCode : int {
 
 inline int exitCodeFor(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::Usage: return kUsage;
-    case ErrorKind::Input: return kInput;
-    case ErrorKind::Runtime: return kRuntime;
+    case ErrorKind::Usage:
+      return kUsage;
+    case ErrorKind::Input:
+      return kInput;
+    case ErrorKind::Runtime:
+      return kRuntime;
   }
   return kRuntime;
 }

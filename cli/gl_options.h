@@ -9,7 +9,9 @@ namespace envlight::cli {
 
 inline gl::ContextOptions glOptions() {
   gl::ContextOptions options;
-  options.debugSink = [](const std::string& message) { std::cerr << "envlight: " << message << "\n"; };
+  options.debugSink = [](const std::string& message) {
+    std::cerr << "envlight: " << message << "\n";
+  };
   return options;
 }
 

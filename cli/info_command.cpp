@@ -8,19 +8,21 @@
 #include <iostream>
 
 #include "commands.h"
-#include "gl_options.h"
 #include "envlight/color/color_config.h"
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/version.h"
 #include "envlight/gl/context.h"
+#include "gl_options.h"
 
 namespace envlight::cli {
 
 void addInfoCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("info", "Print the OpenGL context, library versions, threads and OCIO config");
+  CLI::App* cmd = app.add_subcommand(
+      "info", "Print the OpenGL context, library versions, threads and OCIO config");
   auto writeConfig = std::make_shared<std::string>();
-  cmd->add_option("--write-ocio-config", *writeConfig,
-                  "Write the OCIO config in use (envlight's own, or $OCIO's) to this file, for other tools");
+  cmd->add_option(
+      "--write-ocio-config", *writeConfig,
+      "Write the OCIO config in use (envlight's own, or $OCIO's) to this file, for other tools");
   cmd->callback([&action, writeConfig] {
     action = [writeConfig] {
       const color::ColorConfig colorConfig = color::ColorConfig::fromEnvironment();
@@ -46,7 +48,8 @@ void addInfoCommand(CLI::App& app, Action& action) {
       // The context last: when it cannot be made, the versions above are still useful.
       auto context = gl::createHeadlessContext(glOptions());
       const gl::ContextInfo& info = context->info();
-      std::cout << "OpenGL " << info.major << "." << info.minor << " core (" << info.backend << ")\n"
+      std::cout << "OpenGL " << info.major << "." << info.minor << " core (" << info.backend
+                << ")\n"
                 << "  vendor   " << info.vendor << "\n"
                 << "  renderer " << info.renderer << "\n"
                 << "  version  " << info.version << "\n"

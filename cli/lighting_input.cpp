@@ -5,16 +5,18 @@
 #include <sstream>
 
 #include "environment_input.h"
-#include "text_file.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sh_json.h"
+#include "text_file.h"
 
 namespace envlight::cli {
 
-bool loadLighting(const LightingRequest& request, sh::LightingModel& model, std::vector<std::string>& notes) {
-  if (!request.env.empty() && !request.shFile.empty()) throwUsageError("--env", "give --env or --sh, not both");
+bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
+                  std::vector<std::string>& notes) {
+  if (!request.env.empty() && !request.shFile.empty())
+    throwUsageError("--env", "give --env or --sh, not both");
   bool lit = false;
   if (!request.shFile.empty()) {
     model = sh::readShJson(readTextFile(request.shFile), request.shFile).model;
@@ -25,14 +27,16 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model, std:
     const auto extracted = sh::extractLights(env.image, request.extractLights);
     for (const sh::ExtractedLight& l : extracted) model.lights.push_back(l.light);
     if (!extracted.empty()) {
-      notes.push_back(request.env + ": " + std::to_string(extracted.size()) + " bright sources extracted as lights");
+      notes.push_back(request.env + ": " + std::to_string(extracted.size()) +
+                      " bright sources extracted as lights");
     }
     // A map too small for the order is projected at the highest order it supports, and
     // the user is told (bake, where the order is the product, makes this an error).
     const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
     if (request.order > supported) {
-      notes.push_back(request.env + ": a " + std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
-                      " map supports SH order " + std::to_string(supported) + " at most; projected at order " +
+      notes.push_back(request.env + ": a " + std::to_string(env.image.width) + "x" +
+                      std::to_string(env.image.height) + " map supports SH order " +
+                      std::to_string(supported) + " at most; projected at order " +
                       std::to_string(supported) + ", not " + std::to_string(request.order));
     }
     model.residual = sh::projectLatLong(env.image, std::min(request.order, supported));
@@ -43,13 +47,15 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model, std:
   const auto refusePolygons = [](const std::vector<sh::Light>& lights, const std::string& file) {
     for (const sh::Light& l : lights)
       if (l.type == sh::LightType::Polygon)
-        throwUsageError(file, std::string(l.rect ? "rect" : "polygon") +
-                                  " lights are not supported by occlusion and render yet (sh eval reads them)");
+        throwUsageError(
+            file, std::string(l.rect ? "rect" : "polygon") +
+                      " lights are not supported by occlusion and render yet (sh eval reads them)");
   };
   refusePolygons(model.lights, request.shFile);
   if (!request.lights.empty()) {
     glm::dvec3 probe;
-    const std::vector<sh::Light> given = sh::parseLightsJson(readTextFile(request.lights), request.lights, probe);
+    const std::vector<sh::Light> given =
+        sh::parseLightsJson(readTextFile(request.lights), request.lights, probe);
     refusePolygons(given, request.lights);
     for (const sh::Light& l : given) model.lights.push_back(l);
     if (!lit) model.residual = sh::ShRgb(0);

@@ -18,6 +18,7 @@ struct LightingRequest {
 
 // Returns false (and leaves `model` empty) when the request names no lighting at all.
 // Notes for the user (clamped pixels, extracted lights) are appended to `notes`.
-bool loadLighting(const LightingRequest& request, sh::LightingModel& model, std::vector<std::string>& notes);
+bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
+                  std::vector<std::string>& notes);
 
 }  // namespace envlight::cli

@@ -2,11 +2,11 @@
 // exit codes. Every message goes to stderr as `envlight: error: <file>: <what>`.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <csignal>
 #include <cstring>
 #include <ctime>
 #include <iostream>
-#include <unistd.h>
 
 #include "envlight/core/atomic_file.h"
 
@@ -33,10 +33,12 @@ extern "C" void onInterrupt(int signal) {
   envlight::removeTemporaryFilesForSignal();
   timespec now{};
   ::clock_gettime(CLOCK_MONOTONIC, &now);
-  const long tenths = long(now.tv_sec - g_start.tv_sec) * 10 + (now.tv_nsec - g_start.tv_nsec) / 100000000L;
+  const long tenths =
+      long(now.tv_sec - g_start.tv_sec) * 10 + (now.tv_nsec - g_start.tv_nsec) / 100000000L;
   char digits[24];
   int n = 0;
-  for (long t = tenths < 0 ? 0 : tenths; n == 0 || t > 0 || n < 2; t /= 10) digits[n++] = char('0' + t % 10);
+  for (long t = tenths < 0 ? 0 : tenths; n == 0 || t > 0 || n < 2; t /= 10)
+    digits[n++] = char('0' + t % 10);
   char message[160];
   std::size_t len = 0;
   append(message, sizeof message, len, "envlight: ");
@@ -71,7 +73,8 @@ int main(int argc, char** argv) {
   // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead,
   // at the top level and one below (`sh eval`).
   const CLI::App* level = &app;
-  for (int arg = 1; arg < argc && argv[arg][0] != '-' && !level->get_subcommands({}).empty(); ++arg) {
+  for (int arg = 1; arg < argc && argv[arg][0] != '-' && !level->get_subcommands({}).empty();
+       ++arg) {
     std::string valid;
     const CLI::App* next = nullptr;
     for (const CLI::App* sub : level->get_subcommands({})) {
@@ -79,7 +82,8 @@ int main(int argc, char** argv) {
       if (sub->get_name() == argv[arg]) next = sub;
     }
     if (!next) {
-      std::cerr << "envlight: error: unknown subcommand '" << argv[arg] << "' (valid: " << valid << ")\n";
+      std::cerr << "envlight: error: unknown subcommand '" << argv[arg] << "' (valid: " << valid
+                << ")\n";
       return kUsage;
     }
     level = next;
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
   try {
     return action();
   } catch (const envlight::Error& e) {
-    std::cerr << "envlight: error: " << (e.subject().empty() ? "" : e.subject() + ": ") << e.what() << "\n";
+    std::cerr << "envlight: error: " << (e.subject().empty() ? "" : e.subject() + ": ") << e.what()
+              << "\n";
     return exitCodeFor(e.kind());
   } catch (const std::bad_alloc&) {
     std::cerr << "envlight: error: out of memory\n";

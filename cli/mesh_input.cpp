@@ -12,7 +12,8 @@ namespace envlight::cli {
 MeshInput loadMeshInput(const std::string& meshPath, const std::string& scene, int frame,
                         const std::string& defaultMesh) {
   MeshInput input;
-  if (!scene.empty() && !meshPath.empty()) throwUsageError("--mesh", "give --mesh FILE or --scene NAME, not both");
+  if (!scene.empty() && !meshPath.empty())
+    throwUsageError("--mesh", "give --mesh FILE or --scene NAME, not both");
   if (!scene.empty()) {
     input.mesh = makeBuiltinScene(scene);
     input.name = "scene " + scene;

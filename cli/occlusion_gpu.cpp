@@ -30,7 +30,8 @@ namespace {
 
 // The pass sums each receiver's AO from its cells in order, in float, as its very last
 // loop; the same sum here differs only where that loop did not run to the end.
-std::size_t countTruncated(const std::vector<float>& visibility, const std::vector<float>& ao, std::size_t cells) {
+std::size_t countTruncated(const std::vector<float>& visibility, const std::vector<float>& ao,
+                           std::size_t cells) {
   std::size_t count = 0;
   for (std::size_t r = 0; r < ao.size(); ++r) {
     float sum = 0.0f;
@@ -42,7 +43,8 @@ std::size_t countTruncated(const std::vector<float>& visibility, const std::vect
 
 }  // namespace
 
-GpuOcclusionFrame runGpuOcclusionFrame(const Mesh& mesh, int keyframe, const sh::LightingModel* lighting,
+GpuOcclusionFrame runGpuOcclusionFrame(const Mesh& mesh, int keyframe,
+                                       const sh::LightingModel* lighting,
                                        const MeshShadingOptions& options) {
   // The pipeline takes its pose from a time; an animated mesh without a keyframe rate
   // would stay at its rest pose, so such a mesh is played at one keyframe per second.
@@ -71,7 +73,8 @@ GpuOcclusionFrame runGpuOcclusionFrame(const Mesh& mesh, int keyframe, const sh:
   // The disks pass skips zero-area triangles without counting them: count them in the
   // pipeline's own pose by buildDisks' criterion, for the same stat as the CPU backend.
   r.disks.degenerateTriangles =
-      buildDisks(pipeline.readPositions(), m.triangles, r.disks.diskOfVertex, r.disks.size()).degenerateTriangles;
+      buildDisks(pipeline.readPositions(), m.triangles, r.disks.diskOfVertex, r.disks.size())
+          .degenerateTriangles;
   r.occlusion.visibility = pipeline.readVisibility();
   r.occlusion.ao = pipeline.readAo();
   r.occlusion.nodesVisited = pipeline.nodesVisited();
@@ -84,7 +87,8 @@ GpuOcclusionFrame runGpuOcclusionFrame(const Mesh& mesh, int keyframe, const sh:
   r.treeDepth = pipeline.treeDepth();
   r.treeNodes = pipeline.nodeCount();
   f.readBackMs = readTime.milliseconds();
-  f.truncatedReceivers = countTruncated(r.occlusion.visibility, r.occlusion.ao, std::size_t(r.dirs.count));
+  f.truncatedReceivers =
+      countTruncated(r.occlusion.visibility, r.occlusion.ao, std::size_t(r.dirs.count));
 
   const GpuPassTimes& wall = f.timings.wall;
   const GpuPassTimes& timer = f.timings.gpu;
@@ -98,34 +102,39 @@ GpuOcclusionFrame runGpuOcclusionFrame(const Mesh& mesh, int keyframe, const sh:
 std::vector<std::string> gpuFrameMessages(const GpuOcclusionFrame& frame) {
   std::vector<std::string> lines;
   if (frame.truncatedReceivers > 0) {
-    lines.push_back("warning: " + std::to_string(frame.truncatedReceivers) + " of " + std::to_string(frame.receivers) +
-                    " receivers ran past the GL driver's loop limit (llvmpipe stops an invocation's loops after "
-                    "65535 iterations): their values are truncated; --backend cpu, a larger --lod or another --tree "
+    lines.push_back("warning: " + std::to_string(frame.truncatedReceivers) + " of " +
+                    std::to_string(frame.receivers) +
+                    " receivers ran past the GL driver's loop limit (llvmpipe stops an "
+                    "invocation's loops after "
+                    "65535 iterations): their values are truncated; --backend cpu, a larger --lod "
+                    "or another --tree "
                     "may avoid it");
   }
   return lines;
 }
 
-void addGpuFrameStats(const GpuOcclusionFrame& frame, const MeshShadingResult& result, const std::string& renderer,
-                      nlohmann::json& stats) {
+void addGpuFrameStats(const GpuOcclusionFrame& frame, const MeshShadingResult& result,
+                      const std::string& renderer, nlohmann::json& stats) {
   const GpuPassTimes& t = frame.timings.gpu;
   stats["pipeline"] = "frame";
   stats["receivers"] = frame.receivers;  // every disk: no camera, no culling
   stats["truncated_receivers"] = frame.truncatedReceivers;
   stats["gpu"] = renderer;
   stats["gpu_ms"] = result.gpuMs;  // the passes' timer queries: ~0 on llvmpipe, see timing_ms
-  stats["gpu_timer_ms"] = {{"deform", t.deform}, {"disks", t.disks}, {"refit", t.refit},
-                           {"occlusion", t.occlusion}, {"shade", t.shade}};
+  stats["gpu_timer_ms"] = {{"deform", t.deform},
+                           {"disks", t.disks},
+                           {"refit", t.refit},
+                           {"occlusion", t.occlusion},
+                           {"shade", t.shade}};
 }
 
-nlohmann::json gpuFrameTimings(const GpuOcclusionFrame& frame, double totalMs, double loadMs, double contextMs) {
+nlohmann::json gpuFrameTimings(const GpuOcclusionFrame& frame, double totalMs, double loadMs,
+                               double contextMs) {
   const GpuFrameTimings& t = frame.timings;
-  return {{"total", totalMs},           {"load", loadMs},
-          {"context", contextMs},       {"setup", frame.setupMs},
-          {"frame", t.frameMs},         {"deform", t.wall.deform},
-          {"disks", t.wall.disks},      {"refit", t.wall.refit},
-          {"occlusion", t.wall.occlusion}, {"shade", t.wall.shade},
-          {"shading", t.wall.shade},    {"read_back", frame.readBackMs}};
+  return {{"total", totalMs},       {"load", loadMs},          {"context", contextMs},
+          {"setup", frame.setupMs}, {"frame", t.frameMs},      {"deform", t.wall.deform},
+          {"disks", t.wall.disks},  {"refit", t.wall.refit},   {"occlusion", t.wall.occlusion},
+          {"shade", t.wall.shade},  {"shading", t.wall.shade}, {"read_back", frame.readBackMs}};
 }
 
 }  // namespace envlight::cli

@@ -47,13 +47,15 @@ struct RenderOptions {
   int cubeSize = 32;
   float exposure = 0.0f, gamma = 1.0f, albedo = 0.8f, lod = OcclusionOptions{}.lod;
   int dirs = 16, frame = 0, frames = 1, rays = 64;
-  bool stats = false, cull = false, lodGiven = false, dirsGiven = false, exposureGiven = false, ground = false;
+  bool stats = false, cull = false, lodGiven = false, dirsGiven = false, exposureGiven = false,
+       ground = false;
 };
 
 // --sh takes a bake's output folder or its sh.json.
 std::string shJsonPath(const std::string& sh) {
   std::error_code ec;
-  if (!sh.empty() && std::filesystem::is_directory(sh, ec)) return (std::filesystem::path(sh) / "sh.json").string();
+  if (!sh.empty() && std::filesystem::is_directory(sh, ec))
+    return (std::filesystem::path(sh) / "sh.json").string();
   return sh;
 }
 
@@ -74,10 +76,13 @@ viewer::Camera parseCamera(const std::string& text, const Bounds& bounds) {
     if (comma == text.size()) break;
     start = comma + 1;
   }
-  if (v.size() < 2) throwUsageError("--camera", "'" + text + "' is not AZIMUTH,ELEVATION[,FOV] in degrees");
+  if (v.size() < 2)
+    throwUsageError("--camera", "'" + text + "' is not AZIMUTH,ELEVATION[,FOV] in degrees");
   if (v.size() == 2) v.push_back(40.0f);
-  if (std::abs(v[1]) > 89.9f) throwUsageError("--camera", "elevation must be within +-89.9 degrees");
-  if (!(v[2] >= 1.0f && v[2] <= 170.0f)) throwUsageError("--camera", "field of view must be 1..170 degrees");
+  if (std::abs(v[1]) > 89.9f)
+    throwUsageError("--camera", "elevation must be within +-89.9 degrees");
+  if (!(v[2] >= 1.0f && v[2] <= 170.0f))
+    throwUsageError("--camera", "field of view must be 1..170 degrees");
   return viewer::Camera::framing(bounds, v[0], v[1], v[2]);
 }
 
@@ -87,7 +92,8 @@ ImageRGB backgroundImage(const RenderOptions& o, const sh::LightingModel& lighti
   ImageRGB image(256, 128);
   for (int j = 0; j < 128; ++j) {
     for (int i = 0; i < 256; ++i) {
-      image.at(i, j) = glm::vec3(glm::max(lighting.radiance(latlong::pixelCentreDirection(i, j, 256, 128)), glm::dvec3(0.0)));
+      image.at(i, j) = glm::vec3(glm::max(
+          lighting.radiance(latlong::pixelCentreDirection(i, j, 256, 128)), glm::dvec3(0.0)));
     }
   }
   return image;
@@ -100,10 +106,14 @@ MeshShadingOptions shadingOptions(const RenderOptions& o) {
   MeshShadingOptions s;
   const bool reference = o.mode == "reference";
   s.mode = reference ? ShadingMode::Aniso : parseShadingMode(o.mode);
-  if (reference) s.backend = OcclusionBackend::Reference;
-  else if (o.backend == "gpu") s.backend = OcclusionBackend::Gpu;
-  else if (o.backend == "cpu" || o.backend == "auto") s.backend = OcclusionBackend::Cpu;  // auto: decided with the context
-  else throwUsageError("--backend", "unknown backend '" + o.backend + "' (auto, gpu, cpu)");
+  if (reference)
+    s.backend = OcclusionBackend::Reference;
+  else if (o.backend == "gpu")
+    s.backend = OcclusionBackend::Gpu;
+  else if (o.backend == "cpu" || o.backend == "auto")
+    s.backend = OcclusionBackend::Cpu;  // auto: decided with the context
+  else
+    throwUsageError("--backend", "unknown backend '" + o.backend + "' (auto, gpu, cpu)");
   s.directions = o.dirs;
   s.albedo = o.albedo;
   s.occlusion.lod = o.lod;
@@ -116,7 +126,6 @@ MeshShadingOptions shadingOptions(const RenderOptions& o) {
   return s;
 }
 
-
 int runRender(const RenderOptions& o) {
   const Stopwatch total;
   int width = 0, height = 0;
@@ -127,14 +136,17 @@ int runRender(const RenderOptions& o) {
   }
   if (o.frames < 1 || o.frames > 100000) throwUsageError("--frames", "must be 1..100000");
   if (o.frames > 1 && !isFramePattern(o.out) && !o.stats) {
-    throwUsageError("--frames", "needs a sequence name with '#' in --out (e.g. frame.####.png) or --stats");
+    throwUsageError("--frames",
+                    "needs a sequence name with '#' in --out (e.g. frame.####.png) or --stats");
   }
   std::optional<EnvRotation> envRotation;
   if (!o.envRotate.empty()) envRotation = parseEnvRotation(o.envRotate);
   const color::ColorConfig colorConfig = color::ColorConfig::fromEnvironment();
-  color::ViewSettings view =
-      colorConfig.resolve({.display = o.display, .view = o.view, .look = o.look, .exposureEv = o.exposure,
-                           .gamma = o.gamma});
+  color::ViewSettings view = colorConfig.resolve({.display = o.display,
+                                                  .view = o.view,
+                                                  .look = o.look,
+                                                  .exposureEv = o.exposure,
+                                                  .gamma = o.gamma});
   MeshShadingOptions shading = shadingOptions(o);
 
   MeshInput input = loadMeshInput(o.mesh, o.scene, o.frame, bundledPath("meshes/bunny.obj"));
@@ -179,7 +191,8 @@ int runRender(const RenderOptions& o) {
       lighting = choice.model;
       if (envRotation) envRotation->turnedLights = lighting.lights.size();
       lighting.lights.insert(lighting.lights.end(), analytic.begin(), analytic.end());
-      std::cerr << "envlight: quality " << o.quality << ": lighting " << sh::describe(choice) << "\n";
+      std::cerr << "envlight: quality " << o.quality << ": lighting " << sh::describe(choice)
+                << "\n";
     }
     OcclusionQualityOptions qo;
     qo.tree = shading.tree;
@@ -196,7 +209,8 @@ int runRender(const RenderOptions& o) {
   // The paper's lighting path: the directions lit from a radiance cube, not the SH.
   Cubemap radianceCube;
   if (o.lightingPath == "cube") {
-    if (envRotation) throwUsageError("--env-rotate", "the radiance cube does not turn yet: use --lighting sh");
+    if (envRotation)
+      throwUsageError("--env-rotate", "the radiance cube does not turn yet: use --lighting sh");
     radianceCube = cellRadianceCubemap(lighting, shading.directions, o.cubeSize);
     shading.radianceCube = &radianceCube;
   }
@@ -208,7 +222,8 @@ int runRender(const RenderOptions& o) {
     // On software GL (llvmpipe) the CPU tree is much faster than the same traversal as a
     // compute shader (docs/results.md, "Speed against accuracy"); on a hardware GPU the
     // per-frame GPU pipeline runs.
-    shading.backend = viewer::isSoftwareRenderer(context->info().renderer) ? OcclusionBackend::Cpu : OcclusionBackend::Gpu;
+    shading.backend = viewer::isSoftwareRenderer(context->info().renderer) ? OcclusionBackend::Cpu
+                                                                           : OcclusionBackend::Gpu;
   }
   viewer::SceneRenderer renderer;
   renderer.setMesh(input.positions(), mesh.triangles);
@@ -217,28 +232,43 @@ int runRender(const RenderOptions& o) {
   const std::size_t keyframes = frameCount(mesh);
   const bool onPipeline = shading.backend == OcclusionBackend::Gpu;
   if (shadeEvery > 1 && onPipeline) {
-    std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies to --backend cpu\n";
+    std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies "
+                 "to --backend cpu\n";
     shadeEvery = 1;
   }
-  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats, shadeEvery, envRotation, !o.exposureGiven,
-                        meshTriangles},
-                       mesh, keyframes, width, height, camera, colorConfig, view, renderer};
-  const LoopReport report = onPipeline ? renderOnGpu(loop, lighting, shading) : renderOnCpu(loop, lighting, shading);
+  const FrameLoop loop{{o.frame, o.frames, o.out, o.exr, o.cull, o.stats, shadeEvery, envRotation,
+                        !o.exposureGiven, meshTriangles},
+                       mesh,
+                       keyframes,
+                       width,
+                       height,
+                       camera,
+                       colorConfig,
+                       view,
+                       renderer};
+  const LoopReport report =
+      onPipeline ? renderOnGpu(loop, lighting, shading) : renderOnCpu(loop, lighting, shading);
   if (o.frames == 1) {
-    std::printf("wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", o.out.c_str(), width, height,
-                format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
-                input.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
+    std::printf(
+        "wrote %s (%dx%d, %s) from %s (%zu vertices, %zu triangles)\n", o.out.c_str(), width,
+        height,
+        format == RenderFormat::Png ? (view.display + " / " + view.view).c_str() : "scene-linear",
+        input.name.c_str(), mesh.vertexCount(), mesh.triangleCount());
     if (!o.exr.empty()) std::printf("wrote %s (scene-linear, half float)\n", o.exr.c_str());
   } else {
-    std::printf("wrote %s%s from %s (%zu vertices)\n", isFramePattern(o.out) ? "the sequence " : "the last frame to ",
-                o.out.c_str(), input.name.c_str(), mesh.vertexCount());
+    std::printf("wrote %s%s from %s (%zu vertices)\n",
+                isFramePattern(o.out) ? "the sequence " : "the last frame to ", o.out.c_str(),
+                input.name.c_str(), mesh.vertexCount());
   }
-  std::printf("shading: %s on the %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO %.3f\n",
-              o.mode.c_str(), onPipeline ? "GPU" : "CPU", o.dirs, report.disks,
-              lighting.lights.size(), o.albedo, report.meanAo);
+  std::printf(
+      "shading: %s on the %s, %d directions, %zu disks, %zu analytic lights, albedo %.2f; mean AO "
+      "%.3f\n",
+      o.mode.c_str(), onPipeline ? "GPU" : "CPU", o.dirs, report.disks, lighting.lights.size(),
+      o.albedo, report.meanAo);
   if (o.stats) {
     std::printf("stats: %d frame(s) in %.1f ms: %.1f frames/s on %s\n", o.frames, report.loopMs,
-                1000.0 * o.frames / std::max(report.loopMs, 1e-9), context->info().renderer.c_str());
+                1000.0 * o.frames / std::max(report.loopMs, 1e-9),
+                context->info().renderer.c_str());
     for (const std::string& line : report.statLines) std::printf("  %s\n", line.c_str());
   }
   std::printf("time: %.1f ms total (lighting %.1f ms)\n", total.milliseconds(), lightMs);
@@ -249,51 +279,79 @@ int runRender(const RenderOptions& o) {
 
 void addRenderCommand(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a mesh with anisotropic occlusion, headless, to PNG or EXR");
-  auto* mesh = cmd->add_option("--mesh", options->mesh, "Mesh file (OBJ, PLY, glTF, FBX, MD2); default: bundled bunny");
-  auto* scene = cmd->add_option("--scene", options->scene, "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a mesh with anisotropic occlusion, headless, to PNG or EXR");
+  auto* mesh = cmd->add_option("--mesh", options->mesh,
+                               "Mesh file (OBJ, PLY, glTF, FBX, MD2); default: bundled bunny");
+  auto* scene =
+      cmd->add_option("--scene", options->scene,
+                      "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
   mesh->excludes(scene);
-  cmd->add_option("--env", options->env, "Environment map: the lighting (baked on the spot) and the background")
+  cmd->add_option("--env", options->env,
+                  "Environment map: the lighting (baked on the spot) and the background")
       ->capture_default_str();
-  cmd->add_option("--sh", options->shFile, "A bake's output folder or its sh.json: the lighting (--env is then only "
-                                           "the background)");
+  cmd->add_option("--sh", options->shFile,
+                  "A bake's output folder or its sh.json: the lighting (--env is then only "
+                  "the background)");
   cmd->add_option("--lights", options->lights, "Analytic lights (lights.json)");
-  cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso, reference (Embree rays)")->capture_default_str();
+  cmd->add_option("--mode", options->mode, "Shading: none, ao, aniso, reference (Embree rays)")
+      ->capture_default_str();
   cmd->add_option("--backend", options->backend,
-                  "Disk-tree occlusion on: gpu (the per-frame compute pipeline), cpu, or auto (cpu on software GL)")->capture_default_str();
-  auto* dirs = cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")->capture_default_str();
-  auto* lod = cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")->capture_default_str();
+                  "Disk-tree occlusion on: gpu (the per-frame compute pipeline), cpu, or auto (cpu "
+                  "on software GL)")
+      ->capture_default_str();
+  auto* dirs = cmd->add_option("--dirs", options->dirs, "Hemisphere directions (a square: 4..64)")
+                   ->capture_default_str();
+  auto* lod = cmd->add_option("--lod", options->lod, "LOD threshold of the disk tree (0 = exact)")
+                  ->capture_default_str();
   cmd->add_option("--quality", options->quality,
-                  "Tolerance (e.g. 2%): the cheapest SH order, lights, LOD and directions that meet it, reported");
+                  "Tolerance (e.g. 2%): the cheapest SH order, lights, LOD and directions that "
+                  "meet it, reported");
   cmd->add_option("--lighting", options->lightingPath,
-                  "Light the aniso directions from: sh (the coefficients) or cube (a cell-prefiltered radiance "
-                  "cubemap, the paper's way)")->capture_default_str();
-  cmd->add_option("--cube-size", options->cubeSize, "Face size of the --lighting cube, in texels")->capture_default_str();
+                  "Light the aniso directions from: sh (the coefficients) or cube (a "
+                  "cell-prefiltered radiance "
+                  "cubemap, the paper's way)")
+      ->capture_default_str();
+  cmd->add_option("--cube-size", options->cubeSize, "Face size of the --lighting cube, in texels")
+      ->capture_default_str();
   cmd->add_option("--rays", options->rays, "Rays per direction cell and light for --mode reference")
       ->capture_default_str();
-  cmd->add_option("-o,--out", options->out, "Output: .png (display-referred through OCIO) or .exr (scene-linear); "
-                                            "'#'s number a sequence")->capture_default_str();
+  cmd->add_option("-o,--out", options->out,
+                  "Output: .png (display-referred through OCIO) or .exr (scene-linear); "
+                  "'#'s number a sequence")
+      ->capture_default_str();
   cmd->add_option("--exr", options->exr, "Also write the scene-linear image as EXR");
   cmd->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  cmd->add_option("--camera", options->camera, "AZIMUTH,ELEVATION[,FOV] in degrees, framing the mesh (default 30,20,40)");
+  cmd->add_option("--camera", options->camera,
+                  "AZIMUTH,ELEVATION[,FOV] in degrees, framing the mesh (default 30,20,40)");
   cmd->add_option("--display", options->display, "OCIO display (default: the config's)");
-  cmd->add_option("--view", options->view, "OCIO view, e.g. 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'");
+  cmd->add_option("--view", options->view,
+                  "OCIO view, e.g. 'Standard (sRGB)', 'ACES 1.0 SDR-video', 'Raw'");
   cmd->add_option("--look", options->look, "OCIO look");
-  auto* exposure = cmd->add_option("--exposure", options->exposure,
-                                   "Exposure in EV (before the view); default: the lit mesh's log-average luminance at "
-                                   "mid-grey (0.18)");
-  cmd->add_flag("--ground", options->ground, "A ground under the mesh that catches its shadows (and occludes it)");
+  auto* exposure = cmd->add_option(
+      "--exposure", options->exposure,
+      "Exposure in EV (before the view); default: the lit mesh's log-average luminance at "
+      "mid-grey (0.18)");
+  cmd->add_flag("--ground", options->ground,
+                "A ground under the mesh that catches its shadows (and occludes it)");
   cmd->add_option("--env-rotate", options->envRotate,
-                  "A or A:B degrees about +Y: the environment turned (with --frames N, from A towards B: frame k at "
+                  "A or A:B degrees about +Y: the environment turned (with --frames N, from A "
+                  "towards B: frame k at "
                   "A + (B - A) k / N); a static mesh's occlusion is computed once");
-  cmd->add_option("--gamma", options->gamma, "Display gamma (after the view)")->capture_default_str();
-  cmd->add_option("--albedo", options->albedo, "Lambertian albedo in [0, 1]")->capture_default_str();
-  cmd->add_option("--frame", options->frame, "Keyframe of an animated mesh (the first, with --frames)")
+  cmd->add_option("--gamma", options->gamma, "Display gamma (after the view)")
       ->capture_default_str();
-  cmd->add_option("--frames", options->frames, "Render this many frames (an animated mesh's keyframes in turn)")
+  cmd->add_option("--albedo", options->albedo, "Lambertian albedo in [0, 1]")
       ->capture_default_str();
-  cmd->add_flag("--cull", options->cull, "Image-space culling (GPU): occlusion only for the vertices the camera sees");
-  cmd->add_flag("--stats", options->stats, "Print per-pass milliseconds, visible vertices and frames per second");
+  cmd->add_option("--frame", options->frame,
+                  "Keyframe of an animated mesh (the first, with --frames)")
+      ->capture_default_str();
+  cmd->add_option("--frames", options->frames,
+                  "Render this many frames (an animated mesh's keyframes in turn)")
+      ->capture_default_str();
+  cmd->add_flag("--cull", options->cull,
+                "Image-space culling (GPU): occlusion only for the vertices the camera sees");
+  cmd->add_flag("--stats", options->stats,
+                "Print per-pass milliseconds, visible vertices and frames per second");
   cmd->callback([options, &action, dirs, lod, exposure] {
     options->exposureGiven = exposure->count() > 0;
     options->dirsGiven = dirs->count() > 0;

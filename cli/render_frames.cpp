@@ -23,7 +23,9 @@ std::size_t FrameLoop::key(int f) const {
   return (std::size_t(seq.first) + std::size_t(f)) % keyframes;
 }
 
-int FrameLoop::number(int f) const { return keyframes > 1 ? int(key(f)) : seq.first + f; }
+int FrameLoop::number(int f) const {
+  return keyframes > 1 ? int(key(f)) : seq.first + f;
+}
 
 sh::LightingModel FrameLoop::lightingAt(int f, const sh::LightingModel& lighting) const {
   if (!seq.envRotation) return lighting;
@@ -38,7 +40,9 @@ double FrameLoop::drawAndWrite(int f) const {
   const double ms = drawTime.milliseconds();
   if (seq.count == 1 || isFramePattern(seq.out) || f == seq.count - 1) {
     writeRender(seq.count > 1 ? framePath(seq.out, number(f)) : seq.out, linear, colorConfig, view);
-    if (!seq.exr.empty()) writeRender(seq.count > 1 ? framePath(seq.exr, number(f)) : seq.exr, linear, colorConfig, view);
+    if (!seq.exr.empty())
+      writeRender(seq.count > 1 ? framePath(seq.exr, number(f)) : seq.exr, linear, colorConfig,
+                  view);
   }
   return ms;
 }
@@ -51,7 +55,6 @@ double meanOf(const std::vector<float>& v) {
   return v.empty() ? 1.0 : s / double(v.size());
 }
 
-
 std::string formatLine(const char* fmt, auto... args) {
   char line[512];
   std::snprintf(line, sizeof line, fmt, args...);
@@ -63,7 +66,8 @@ std::string formatLine(const char* fmt, auto... args) {
 // The CPU path (and the Embree reference): shadeMesh per pose; a static mesh once. The
 // frames of a turntable re-shade the kept visibility (shadeFromVisibility) and re-query
 // only the lights that turned; the reference has no tree to query, so it traces again.
-LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
+LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
+                       const MeshShadingOptions& shading) {
   LoopReport report;
   MeshShadingResult shaded;
   std::vector<sh::Light> rowLights;  // the light of each row of shaded.lightVisibility
@@ -73,11 +77,13 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   const bool reference = shading.backend == OcclusionBackend::Reference;
   const Stopwatch frames;
   for (int f = 0; f < loop.seq.count; ++f) {
-    const std::vector<glm::vec3> pose = poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(f) : 0);
+    const std::vector<glm::vec3> pose =
+        poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(f) : 0);
     const sh::LightingModel lit = loop.lightingAt(f, lighting);
     // Every frame of an animation moves the mesh; its shading is redone every
     // `shadeEvery` frames (the auto quality's update interval) and reused in between.
-    const bool moved = f == 0 || (loop.mesh.animated() && f % std::max(loop.seq.shadeEvery, 1) == 0);
+    const bool moved =
+        f == 0 || (loop.mesh.animated() && f % std::max(loop.seq.shadeEvery, 1) == 0);
     const Stopwatch shadeTime;
     if (moved || (reference && loop.seq.envRotation)) {
       shaded = shadeMesh(loop.mesh, pose, &lit, shading);
@@ -101,8 +107,8 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
     }
     shadeMs += shadeTime.milliseconds();
     if (f == 0 && loop.seq.autoExposure) {
-      loop.view.exposureEv =
-          viewer::autoExposureEv(pose, loop.mesh.triangles, shaded.vertexRadiance, loop.seq.exposureTriangles);
+      loop.view.exposureEv = viewer::autoExposureEv(
+          pose, loop.mesh.triangles, shaded.vertexRadiance, loop.seq.exposureTriangles);
     }
     drawMs += loop.drawAndWrite(f);
   }
@@ -110,31 +116,36 @@ LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   report.disks = shaded.disks.size();
   report.meanAo = meanOf(shaded.occlusion.ao);
   const double n = double(loop.seq.count);
-  report.statLines.push_back(formatLine("per shaded frame: %.2f ms (tree %.2f, occlusion %.2f, shading %.2f) on the CPU",
-                                    shadeMs / double(shadedFrames + relitFrames), shaded.treeMs, shaded.occlusionMs,
-                                    shaded.shadeMs));
+  report.statLines.push_back(
+      formatLine("per shaded frame: %.2f ms (tree %.2f, occlusion %.2f, shading %.2f) on the CPU",
+                 shadeMs / double(shadedFrames + relitFrames), shaded.treeMs, shaded.occlusionMs,
+                 shaded.shadeMs));
   report.statLines.push_back(formatLine("per frame: draw + read-back %.2f ms", drawMs / n));
   if (loop.mesh.animated()) {
-    report.statLines.push_back(formatLine("shaded %d of %d frames (every %d)", shadedFrames, loop.seq.count,
-                                          std::max(loop.seq.shadeEvery, 1)));
+    report.statLines.push_back(formatLine("shaded %d of %d frames (every %d)", shadedFrames,
+                                          loop.seq.count, std::max(loop.seq.shadeEvery, 1)));
   }
   if (loop.seq.envRotation) {
     report.statLines.push_back(
-        shadedFrames == 1 ? formatLine("occlusion: computed once for all %d frames (static mesh); %d frames re-shaded "
-                                       "from it, %zu light queries for the lights that turned",
-                                       loop.seq.count, relitFrames, lightQueries)
-                          : formatLine("occlusion: computed for %d of %d frames; %d re-shaded, %zu light queries",
-                                       shadedFrames, loop.seq.count, relitFrames, lightQueries));
+        shadedFrames == 1
+            ? formatLine(
+                  "occlusion: computed once for all %d frames (static mesh); %d frames re-shaded "
+                  "from it, %zu light queries for the lights that turned",
+                  loop.seq.count, relitFrames, lightQueries)
+            : formatLine("occlusion: computed for %d of %d frames; %d re-shaded, %zu light queries",
+                         shadedFrames, loop.seq.count, relitFrames, lightQueries));
   }
-  if (loop.seq.autoExposure) report.statLines.push_back(formatLine("auto exposure: %.3f EV", loop.view.exposureEv));
-  report.statLines.push_back(formatLine("receivers: %zu of %zu (the CPU path does not cull)", shaded.disks.size(),
-                                    shaded.disks.size()));
+  if (loop.seq.autoExposure)
+    report.statLines.push_back(formatLine("auto exposure: %.3f EV", loop.view.exposureEv));
+  report.statLines.push_back(formatLine("receivers: %zu of %zu (the CPU path does not cull)",
+                                        shaded.disks.size(), shaded.disks.size()));
   return report;
 }
 
 // The GPU path: the per-frame pipeline (deform, disks, refit, cull, occlusion, shade as
 // compute passes); the draw reads its pose and radiance buffers directly.
-LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading) {
+LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
+                       const MeshShadingOptions& shading) {
   const sh::LightingModel first = loop.lightingAt(0, lighting);  // turned for a turntable
   GpuFrameOptions g = frameOptionsFor(shading, &first);
   g.profile = loop.seq.profile;
@@ -158,7 +169,8 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
       ++relitFrames;
     }
     if (f == 0 || loop.mesh.animated() || !loop.seq.envRotation) {
-      pipeline.runFrame(double(loop.key(f)) / fps, viewProjection, loop.width, loop.height, loop.seq.cull);
+      pipeline.runFrame(double(loop.key(f)) / fps, viewProjection, loop.width, loop.height,
+                        loop.seq.cull);
     } else {
       pipeline.reshade();
     }
@@ -170,15 +182,17 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
     }
     receivers = pipeline.receiverCount();
     // The pipeline's own buffers, drawn as they are: no read-back per frame.
-    loop.renderer.useVertexBuffers(pipeline.positionBuffer(), pipeline.radianceBuffer(), pipeline.vertexCount());
+    loop.renderer.useVertexBuffers(pipeline.positionBuffer(), pipeline.radianceBuffer(),
+                                   pipeline.vertexCount());
     if (f == 0 && loop.seq.autoExposure) {
       // The first frame's radiance, read back once for the exposure (vec4 per vertex).
       std::vector<glm::vec4> rgba(pipeline.vertexCount());
-      glGetNamedBufferSubData(pipeline.radianceBuffer(), 0, GLsizeiptr(rgba.size() * sizeof(glm::vec4)), rgba.data());
+      glGetNamedBufferSubData(pipeline.radianceBuffer(), 0,
+                              GLsizeiptr(rgba.size() * sizeof(glm::vec4)), rgba.data());
       std::vector<glm::vec3> radiance(rgba.begin(), rgba.end());
       loop.view.exposureEv =
-          viewer::autoExposureEv(poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(0) : 0), loop.mesh.triangles,
-                                 radiance, loop.seq.exposureTriangles);
+          viewer::autoExposureEv(poseAtFrame(loop.mesh, loop.mesh.animated() ? loop.key(0) : 0),
+                                 loop.mesh.triangles, radiance, loop.seq.exposureTriangles);
     }
     drawMs += loop.drawAndWrite(f);
     if (f == loop.seq.count - 1) meanAo = meanOf(pipeline.readAo());
@@ -187,29 +201,37 @@ LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
   report.disks = pipeline.diskCount();
   report.meanAo = meanAo;
   const double n = double(loop.seq.count);
-  report.statLines.push_back(formatLine("per frame: pipeline %.2f ms, draw + read-back %.2f ms", pipelineMs / n, drawMs / n));
-  report.statLines.push_back(formatLine("passes, wall ms with glFinish: deform %.2f, disks %.2f, refit %.2f, cull %.2f, "
-                                    "occlusion %.2f, shade %.2f",
-                                    wall.deform / n, wall.disks / n, wall.refit / n, wall.cull / n, wall.occlusion / n,
-                                    wall.shade / n));
+  report.statLines.push_back(formatLine("per frame: pipeline %.2f ms, draw + read-back %.2f ms",
+                                        pipelineMs / n, drawMs / n));
+  report.statLines.push_back(
+      formatLine("passes, wall ms with glFinish: deform %.2f, disks %.2f, refit %.2f, cull %.2f, "
+                 "occlusion %.2f, shade %.2f",
+                 wall.deform / n, wall.disks / n, wall.refit / n, wall.cull / n, wall.occlusion / n,
+                 wall.shade / n));
   // Some drivers (llvmpipe) implement timer queries that read about 0: say so when these
   // do, not on every driver.
   const double gpuTotal = gpu.deform + gpu.disks + gpu.refit + gpu.cull + gpu.occlusion + gpu.shade;
-  const double wallTotal = wall.deform + wall.disks + wall.refit + wall.cull + wall.occlusion + wall.shade;
-  const char* timerNote = gpuTotal < 1e-3 * wallTotal ? " (this driver's timer queries read ~0: see the wall times)" : "";
-  report.statLines.push_back(formatLine("passes, GPU timer ms: deform %.3f, disks %.3f, refit %.3f, cull %.3f, "
-                                    "occlusion %.3f, shade %.3f%s",
-                                    gpu.deform / n, gpu.disks / n, gpu.refit / n, gpu.cull / n, gpu.occlusion / n,
-                                    gpu.shade / n, timerNote));
+  const double wallTotal =
+      wall.deform + wall.disks + wall.refit + wall.cull + wall.occlusion + wall.shade;
+  const char* timerNote = gpuTotal < 1e-3 * wallTotal
+                              ? " (this driver's timer queries read ~0: see the wall times)"
+                              : "";
+  report.statLines.push_back(
+      formatLine("passes, GPU timer ms: deform %.3f, disks %.3f, refit %.3f, cull %.3f, "
+                 "occlusion %.3f, shade %.3f%s",
+                 gpu.deform / n, gpu.disks / n, gpu.refit / n, gpu.cull / n, gpu.occlusion / n,
+                 gpu.shade / n, timerNote));
   if (loop.seq.envRotation) {
-    report.statLines.push_back(formatLine("occlusion: %s; %d frames relit on the live pipeline (setLighting, reshade), "
-                                          "%llu light-only cone dispatches",
-                                          loop.mesh.animated() ? "every frame (animated)" : "computed once for all frames",
-                                          relitFrames, (unsigned long long)pipeline.lightQueryDispatches()));
+    report.statLines.push_back(
+        formatLine("occlusion: %s; %d frames relit on the live pipeline (setLighting, reshade), "
+                   "%llu light-only cone dispatches",
+                   loop.mesh.animated() ? "every frame (animated)" : "computed once for all frames",
+                   relitFrames, (unsigned long long)pipeline.lightQueryDispatches()));
   }
-  report.statLines.push_back(formatLine("visible vertices (receivers): %zu of %zu disks%s; nodes visited %llu", receivers,
-                                    pipeline.diskCount(), loop.seq.cull ? " (image-space culling)" : " (no culling)",
-                                    (unsigned long long)pipeline.nodesVisited()));
+  report.statLines.push_back(
+      formatLine("visible vertices (receivers): %zu of %zu disks%s; nodes visited %llu", receivers,
+                 pipeline.diskCount(), loop.seq.cull ? " (image-space culling)" : " (no culling)",
+                 (unsigned long long)pipeline.nodesVisited()));
   return report;
 }
 

@@ -23,7 +23,8 @@ struct FrameSequence {
   std::string out, exr;
   bool cull = false;     // GPU: image-space culling
   bool profile = false;  // GPU: per-pass wall times (glFinish between passes)
-  int shadeEvery = 1;    // CPU: re-shade every k-th frame of an animation (auto quality), reuse in between
+  int shadeEvery =
+      1;  // CPU: re-shade every k-th frame of an animation (auto quality), reuse in between
   std::optional<EnvRotation> envRotation;  // a lighting turntable (render_turntable.h)
   // The exposure from the first frame's shading (viewer/auto_exposure.h) instead of
   // view.exposureEv, for every frame.
@@ -41,8 +42,8 @@ struct FrameLoop {
   color::ViewSettings& view;  // autoExposure sets its exposureEv
   viewer::SceneRenderer& renderer;
 
-  std::size_t key(int f) const;      // the keyframe of frame f
-  int number(int f) const;           // frame f's number in a sequence's names: its keyframe, or first + f
+  std::size_t key(int f) const;  // the keyframe of frame f
+  int number(int f) const;  // frame f's number in a sequence's names: its keyframe, or first + f
   // The lighting of frame f (turned for a turntable; the background turned with it).
   sh::LightingModel lightingAt(int f, const sh::LightingModel& lighting) const;
   double drawAndWrite(int f) const;  // draws frame f, writes it when due; the draw's ms
@@ -57,8 +58,10 @@ struct LoopReport {
 // shadeMesh per pose (a static mesh once, for every frame of a turntable too: the frames
 // re-shade the kept visibility, and re-query only the lights that turned): the CPU tree,
 // or the Embree reference.
-LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading);
+LoopReport renderOnCpu(const FrameLoop& loop, const sh::LightingModel& lighting,
+                       const MeshShadingOptions& shading);
 // The per-frame GPU pipeline (deform, disks, refit, cull, occlusion, shade).
-LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting, const MeshShadingOptions& shading);
+LoopReport renderOnGpu(const FrameLoop& loop, const sh::LightingModel& lighting,
+                       const MeshShadingOptions& shading);
 
 }  // namespace envlight::cli

@@ -14,7 +14,9 @@ RenderFormat renderFormatFor(const std::string& path) {
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".png") return RenderFormat::Png;
   if (ext == ".exr") return RenderFormat::Exr;
-  throwUsageError("--out", "'" + path + "' must end in .png (display-referred, through OCIO) or .exr (scene-linear)");
+  throwUsageError(
+      "--out",
+      "'" + path + "' must end in .png (display-referred, through OCIO) or .exr (scene-linear)");
 }
 
 bool isFramePattern(const std::string& pattern) {

@@ -11,12 +11,12 @@
 
 #include "commands.h"
 #include "environment_input.h"
-#include "text_file.h"
 #include "envlight/core/error.h"
 #include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/lights.h"
 #include "envlight/sh/sh_json.h"
+#include "text_file.h"
 
 namespace envlight::cli {
 
@@ -31,8 +31,6 @@ struct EvalOptions {
   bool irradiance = false;
 };
 
-
-
 // One unit direction per non-blank line; '#' starts a comment.
 std::vector<glm::dvec3> parseDirections(const std::string& text, const std::string& source) {
   std::vector<glm::dvec3> dirs;
@@ -45,11 +43,13 @@ std::vector<glm::dvec3> parseDirections(const std::string& text, const std::stri
     std::string extra;
     if (!(fields >> std::ws).good() || fields.peek() == EOF) continue;  // blank
     if (!(fields >> d.x >> d.y >> d.z) || (fields >> extra)) {
-      throwInputError(source, "line " + std::to_string(lineNo) + ": expected three numbers 'x y z'");
+      throwInputError(source,
+                      "line " + std::to_string(lineNo) + ": expected three numbers 'x y z'");
     }
     const double len = glm::length(d);
     if (!std::isfinite(len) || len < 1e-12) {
-      throwInputError(source, "line " + std::to_string(lineNo) + ": not a finite, non-zero direction");
+      throwInputError(source,
+                      "line " + std::to_string(lineNo) + ": not a finite, non-zero direction");
     }
     dirs.push_back(d / len);
   }
@@ -62,8 +62,10 @@ int runEval(const EvalOptions& o) {
   if (!fromFile && !fromImage) {
     throwUsageError("sh eval", "give either SH_JSON, or --exact --env ENV");
   }
-  if (!o.exact && !o.lights.empty()) throwUsageError("--lights", "only with --exact (sh.json holds its own lights)");
-  const std::vector<glm::dvec3> dirs = parseDirections(readTextFile(o.dirs), o.dirs == "-" ? "stdin" : o.dirs);
+  if (!o.exact && !o.lights.empty())
+    throwUsageError("--lights", "only with --exact (sh.json holds its own lights)");
+  const std::vector<glm::dvec3> dirs =
+      parseDirections(readTextFile(o.dirs), o.dirs == "-" ? "stdin" : o.dirs);
   std::vector<glm::dvec3> values(dirs.size());
   if (o.exact) {
     EnvironmentInput env = loadEnvironment(o.env);
@@ -83,7 +85,8 @@ int runEval(const EvalOptions& o) {
     }
     for (std::size_t k = 0; k < dirs.size(); ++k) {
       for (const sh::Light& l : lights) {
-        values[k] += o.irradiance ? sh::exactIrradiance(l, probe, dirs[k]) : sh::exactRadiance(l, probe, dirs[k]);
+        values[k] += o.irradiance ? sh::exactIrradiance(l, probe, dirs[k])
+                                  : sh::exactRadiance(l, probe, dirs[k]);
       }
     }
   } else {
@@ -103,13 +106,16 @@ void addShCommand(CLI::App& app, Action& action) {
   sh->require_subcommand(1);
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = sh->add_subcommand(
-      "eval", "Evaluate sh.json (or, with --exact, the image itself) at directions: one 'r g b' line each");
+      "eval",
+      "Evaluate sh.json (or, with --exact, the image itself) at directions: one 'r g b' line each");
   eval->add_option("sh_json", o->shFile, "A baked sh.json");
   eval->add_option("--env", o->env, "With --exact: the environment map to integrate directly");
   eval->add_option("--lights", o->lights, "With --exact: analytic lights to add exactly");
-  eval->add_option("--dirs", o->dirs, "File of directions, one 'x y z' per line ('-': stdin)")->required();
+  eval->add_option("--dirs", o->dirs, "File of directions, one 'x y z' per line ('-': stdin)")
+      ->required();
   eval->add_flag("--exact", o->exact, "Brute force: integrate the image, no SH");
-  eval->add_flag("--irradiance", o->irradiance, "Irradiance on a surface with that normal, not radiance");
+  eval->add_flag("--irradiance", o->irradiance,
+                 "Irradiance on a surface with that normal, not radiance");
   eval->callback([o, &action] { action = [o] { return runEval(*o); }; });
 }
 

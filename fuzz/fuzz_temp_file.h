@@ -13,12 +13,15 @@
 
 namespace envlight::fuzz {
 
-inline std::string writeFuzzFile(const std::uint8_t* data, std::size_t size, const std::string& extension) {
-  static const std::filesystem::path dir =
-      std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : std::filesystem::temp_directory_path();
-  const std::string path = (dir / ("envlight-fuzz-" + std::to_string(::getpid()) + extension)).string();
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                 static_cast<std::streamsize>(size));
+inline std::string writeFuzzFile(const std::uint8_t* data, std::size_t size,
+                                 const std::string& extension) {
+  static const std::filesystem::path dir = std::filesystem::is_directory("/dev/shm")
+                                               ? "/dev/shm"
+                                               : std::filesystem::temp_directory_path();
+  const std::string path =
+      (dir / ("envlight-fuzz-" + std::to_string(::getpid()) + extension)).string();
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -15,8 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     glm::dvec3 probe;
     const auto lights = envlight::sh::parseLightsJson(text, "fuzz.json", probe);
     for (const envlight::sh::Light& l : lights) {
-      const double fields[] = {l.intensity, l.radius, l.angularRadius, l.coneAngle, l.color.r, l.position.x,
-                               l.direction.y, probe.z};
+      const double fields[] = {l.intensity, l.radius,     l.angularRadius, l.coneAngle,
+                               l.color.r,   l.position.x, l.direction.y,   probe.z};
       for (double f : fields) {
         if (!std::isfinite(f)) std::abort();  // the parser promised finite values
       }

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const envlight::sh::ShFile file = envlight::sh::readShJson(text, "fuzz.json");
     const glm::dvec3 up(0.0, 1.0, 0.0);
     const glm::dvec3 radiance = file.model.radiance(up);
-    if (!std::isfinite(radiance.r) || !std::isfinite(radiance.g) || !std::isfinite(radiance.b)) std::abort();
+    if (!std::isfinite(radiance.r) || !std::isfinite(radiance.g) || !std::isfinite(radiance.b))
+      std::abort();
   } catch (const envlight::Error& e) {
     if (e.kind() != envlight::ErrorKind::Input) std::abort();
   }

@@ -18,7 +18,9 @@ inline std::string sourcePath(const std::string& relative) {
 
 // A model of Debian's assimp-testmodels (scripts/install-deps installs it), by its path
 // under /usr/share/assimp/models, e.g. "OBJ/spider.obj".
-inline std::string assimpModel(const std::string& relative) { return "/usr/share/assimp/models/" + relative; }
+inline std::string assimpModel(const std::string& relative) {
+  return "/usr/share/assimp/models/" + relative;
+}
 
 // A scratch folder unique to the running test, emptied on creation.
 inline std::filesystem::path scratchDir() {
@@ -33,7 +35,8 @@ inline std::filesystem::path scratchDir() {
 // Names of the files in `dir` (to check nothing half-written or temporary is left).
 inline std::vector<std::string> filesIn(const std::filesystem::path& dir) {
   std::vector<std::string> names;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }

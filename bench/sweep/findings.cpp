@@ -28,7 +28,8 @@ std::string defaultTree(const std::vector<BenchRow>& rows, const std::vector<std
   return "spatial";
 }
 
-SceneFindings findings(const std::vector<BenchRow>& rows, const std::string& scene, const DiskDefaults& defaults) {
+SceneFindings findings(const std::vector<BenchRow>& rows, const std::string& scene,
+                       const DiskDefaults& defaults) {
   SceneFindings s;
   s.cpu = select(rows, "occlusion", scene, "disk-cpu");
   s.unmeasured = s.cpu.size() - measuredRows(rows, s.cpu, kYardstick).size();

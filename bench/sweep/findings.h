@@ -14,7 +14,8 @@
 namespace envlight::bench {
 
 inline constexpr std::size_t kNoRow = std::size_t(-1);
-inline constexpr ErrorColumn kYardstick = &BenchRow::errorRef1024;  // one reference for every method
+inline constexpr ErrorColumn kYardstick =
+    &BenchRow::errorRef1024;  // one reference for every method
 
 struct SceneFindings {
   std::vector<std::size_t> cpu, front;  // the disk-cpu rows and their front (by ms)
@@ -31,6 +32,7 @@ struct SceneFindings {
 std::string defaultTree(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& cpu,
                         const std::vector<std::size_t>& brute);
 
-SceneFindings findings(const std::vector<BenchRow>& rows, const std::string& scene, const DiskDefaults& defaults);
+SceneFindings findings(const std::vector<BenchRow>& rows, const std::string& scene,
+                       const DiskDefaults& defaults);
 
 }  // namespace envlight::bench

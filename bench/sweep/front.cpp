@@ -5,7 +5,8 @@
 
 namespace envlight::bench {
 
-std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
+std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows,
+                                      const std::vector<std::size_t>& candidates,
                                       ErrorColumn error) {
   std::vector<std::size_t> valid;
   for (std::size_t i : candidates)
@@ -13,7 +14,8 @@ std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows, const s
   return valid;
 }
 
-std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
+std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows,
+                                     const std::vector<std::size_t>& candidates,
                                      ErrorColumn error) {
   std::vector<std::size_t> valid = measuredRows(rows, candidates, error);
   // Of rows equal in ms and error the first in row order comes first and is the one
@@ -35,7 +37,8 @@ std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows, const st
   return front;
 }
 
-std::size_t kneeOfFront(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& front, ErrorColumn error) {
+std::size_t kneeOfFront(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& front,
+                        ErrorColumn error) {
   if (front.empty()) return std::size_t(-1);
   auto lx = [&](std::size_t i) { return std::log10(std::max(rows[i].ms, 1e-6)); };
   auto ly = [&](std::size_t i) { return std::log10(std::max(rows[i].*error, 1e-6)); };
@@ -53,7 +56,8 @@ std::size_t kneeOfFront(const std::vector<BenchRow>& rows, const std::vector<std
   return knee;
 }
 
-std::size_t dominatingFrontRow(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& front, std::size_t row,
+std::size_t dominatingFrontRow(const std::vector<BenchRow>& rows,
+                               const std::vector<std::size_t>& front, std::size_t row,
                                ErrorColumn error) {
   if (std::find(front.begin(), front.end(), row) != front.end()) return std::size_t(-1);
   if (!std::isfinite(rows[row].ms) || !std::isfinite(rows[row].*error)) return std::size_t(-1);
@@ -70,20 +74,24 @@ std::string nearFieldOf(const BenchRow& row) {
 bool isDefaultRow(const BenchRow& row, const DiskDefaults& defaults, const std::string& tree) {
   const std::string lod = paramValue(row, "lod");
   return !lod.empty() && std::abs(std::atof(lod.c_str()) - defaults.lod) <= 1e-6 &&
-         paramValue(row, "dirs") == std::to_string(defaults.dirs) && paramValue(row, "kernel") == defaults.kernel &&
+         paramValue(row, "dirs") == std::to_string(defaults.dirs) &&
+         paramValue(row, "kernel") == defaults.kernel &&
          paramValue(row, "combine") == defaults.combine && paramValue(row, "tree") == tree &&
          nearFieldOf(row) == defaults.nearField;
 }
 
-std::vector<SpeedMatch> treeAgainstEmbree(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& tree,
-                                          const std::vector<std::size_t>& embree, ErrorColumn error) {
+std::vector<SpeedMatch> treeAgainstEmbree(const std::vector<BenchRow>& rows,
+                                          const std::vector<std::size_t>& tree,
+                                          const std::vector<std::size_t>& embree,
+                                          ErrorColumn error) {
   const std::vector<std::size_t> trees = measuredRows(rows, tree, error);
   std::vector<SpeedMatch> matches;
   for (std::size_t e : measuredRows(rows, embree, error)) {
     SpeedMatch m;
     m.embree = e;
     for (std::size_t t : trees)
-      if (rows[t].*error <= rows[e].*error && (!m.tree || rows[t].ms < rows[*m.tree].ms)) m.tree = t;
+      if (rows[t].*error <= rows[e].*error && (!m.tree || rows[t].ms < rows[*m.tree].ms))
+        m.tree = t;
     if (m.tree) m.speedup = rows[e].ms / rows[*m.tree].ms;
     matches.push_back(m);
   }

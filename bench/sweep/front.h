@@ -18,14 +18,16 @@ using ErrorColumn = double BenchRow::*;
 
 // Rows of `candidates` that have a finite ms and a finite `error` (the others cannot be
 // placed on a chart or a front; the report counts them).
-std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
+std::vector<std::size_t> measuredRows(const std::vector<BenchRow>& rows,
+                                      const std::vector<std::size_t>& candidates,
                                       ErrorColumn error);
 
 // The Pareto front of the measured candidates, lower ms and lower error better, sorted
 // by ms: a row is on it when no other row has ms <= and error <= with one of them <.
 // Of rows equal in both, only the first in row order (one point, one row), whatever
 // the order of `candidates`.
-std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& candidates,
+std::vector<std::size_t> paretoFront(const std::vector<BenchRow>& rows,
+                                     const std::vector<std::size_t>& candidates,
                                      ErrorColumn error = &BenchRow::error);
 
 // The knee of a front (sorted by ms, as paretoFront returns it): the point closest to
@@ -38,7 +40,8 @@ std::size_t kneeOfFront(const std::vector<BenchRow>& rows, const std::vector<std
 
 // When `row` is not on `front`: the cheapest front row at least as cheap and at least as
 // accurate (the one that beats it); npos when none (the row is on the front, or unmeasured).
-std::size_t dominatingFrontRow(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& front, std::size_t row,
+std::size_t dominatingFrontRow(const std::vector<BenchRow>& rows,
+                               const std::vector<std::size_t>& front, std::size_t row,
                                ErrorColumn error = &BenchRow::error);
 
 // The library's defaults as a disk row's params name them.
@@ -62,8 +65,10 @@ struct SpeedMatch {
   std::optional<std::size_t> tree;  // none: no tree configuration is that accurate
   double speedup = kNoValue;        // embree ms / tree ms; NaN without a tree
 };
-std::vector<SpeedMatch> treeAgainstEmbree(const std::vector<BenchRow>& rows, const std::vector<std::size_t>& tree,
-                                          const std::vector<std::size_t>& embree, ErrorColumn error);
+std::vector<SpeedMatch> treeAgainstEmbree(const std::vector<BenchRow>& rows,
+                                          const std::vector<std::size_t>& tree,
+                                          const std::vector<std::size_t>& embree,
+                                          ErrorColumn error);
 // The match of the largest speed-up (none when no Embree row has a tree match).
 std::optional<SpeedMatch> bestSpeedup(const std::vector<SpeedMatch>& matches);
 

@@ -11,12 +11,14 @@ namespace envlight::bench {
 void prepareScene(OcclusionScene& scene, const Mesh& mesh, const std::vector<glm::vec3>& pose) {
   scene.mesh = mesh;
   scene.pose = pose;
-  scene.weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &scene.diskCount);
+  scene.weld =
+      weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &scene.diskCount);
   scene.disks = buildDisks(pose, mesh.triangles, scene.weld, scene.diskCount);
   scene.uvs = diskUvs(scene.disks, mesh.uvs);
   scene.regions = buildDiskRegions(mesh.triangles, scene.weld, scene.diskCount);
   scene.trees[TreeKind::Spatial] = buildDiskTree(scene.disks, TreeKind::Spatial);
-  if (usableUvs(scene.uvs, scene.disks.size())) scene.trees[TreeKind::Uv] = buildDiskTree(scene.disks, TreeKind::Uv, scene.uvs);
+  if (usableUvs(scene.uvs, scene.disks.size()))
+    scene.trees[TreeKind::Uv] = buildDiskTree(scene.disks, TreeKind::Uv, scene.uvs);
 }
 
 namespace {
@@ -28,14 +30,15 @@ DiskTree refitted(const OcclusionScene& scene, TreeKind kind, DiskSet& disks) {
 }
 }  // namespace
 
-std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs, const OcclusionOptions& options) {
+std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs,
+                             const OcclusionOptions& options) {
   DiskSet disks;
   const DiskTree tree = refitted(scene, kind, disks);
   return computeOcclusion(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions).ao;
 }
 
-std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind, int dirs,
-                                const OcclusionOptions& options) {
+std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind,
+                                int dirs, const OcclusionOptions& options) {
   DiskSet disks;
   const DiskTree tree = refitted(scene, kind, disks);
   return pass.compute(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions).ao;
@@ -47,21 +50,28 @@ std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, s
   RayReferenceOptions options;
   options.raysPerCell = raysPerVertex / cells;
   options.seed = seed;
-  return traceVisibility(rays, scene.disks.position, scene.disks.normal, makeHemisphereDirections(cells), options).ao;
+  return traceVisibility(rays, scene.disks.position, scene.disks.normal,
+                         makeHemisphereDirections(cells), options)
+      .ao;
 }
 
-std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine, CoverageKernel kernel, bool nearField) {
+std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine,
+                       CoverageKernel kernel, bool nearField) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", double(lod));
-  return "lod=" + std::string(buf) + ";dirs=" + std::to_string(dirs) + ";tree=" +
-         (tree == TreeKind::Uv ? "uv" : "spatial") + ";combine=" + combineModeName(combine) +
-         ";kernel=" + coverageKernelName(kernel) + ";near=" + (nearField ? "exact" : "off");
+  return "lod=" + std::string(buf) + ";dirs=" + std::to_string(dirs) +
+         ";tree=" + (tree == TreeKind::Uv ? "uv" : "spatial") +
+         ";combine=" + combineModeName(combine) + ";kernel=" + coverageKernelName(kernel) +
+         ";near=" + (nearField ? "exact" : "off");
 }
 
 DiskDefaults libraryDefaults() {
   const MeshShadingOptions d;
-  return {.lod = double(d.occlusion.lod), .dirs = d.directions, .kernel = coverageKernelName(d.occlusion.kernel),
-          .combine = combineModeName(d.occlusion.combine), .nearField = d.occlusion.exactNearField ? "exact" : "off"};
+  return {.lod = double(d.occlusion.lod),
+          .dirs = d.directions,
+          .kernel = coverageKernelName(d.occlusion.kernel),
+          .combine = combineModeName(d.occlusion.combine),
+          .nearField = d.occlusion.exactNearField ? "exact" : "off"};
 }
 
 AoError aoError(const std::vector<float>& ao, const std::vector<float>& reference) {

@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "front.h"
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/gpu_occlusion.h"
 #include "envlight/occlusion/mesh.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/ray_reference.h"
+#include "front.h"
 
 namespace envlight::bench {
 
@@ -36,11 +36,12 @@ struct OcclusionScene {
 void prepareScene(OcclusionScene& scene, const Mesh& mesh, const std::vector<glm::vec3>& pose);
 
 // One frame of the disk tree on the CPU: disks of the pose, refit, traversal. AO per disk.
-std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs, const OcclusionOptions& options);
+std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs,
+                             const OcclusionOptions& options);
 
 // The same through the GPU pass (its program compiled once, outside the timing).
-std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind, int dirs,
-                                const OcclusionOptions& options);
+std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind,
+                                int dirs, const OcclusionOptions& options);
 
 // One frame of Embree: the scene build and `raysPerVertex` rays per receiver
 // (min(R, 16) cells of R / cells rays). AO per disk.
@@ -48,7 +49,8 @@ std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, s
 
 // A disk row's params: "lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=exact"
 // (isDefaultRow reads them back).
-std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine, CoverageKernel kernel, bool nearField);
+std::string diskParams(float lod, int dirs, TreeKind tree, CombineMode combine,
+                       CoverageKernel kernel, bool nearField);
 
 // The library's defaults as report.md judges them: MeshShadingOptions{} (what shadeMesh,
 // `envlight occlusion` and the viewer start from).

@@ -10,26 +10,26 @@
 #include <string>
 #include <vector>
 
-#include "results.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/gl/context.h"
+#include "results.h"
 
 namespace envlight::bench {
 
 struct BenchSettings {
   bool quick = false;
-  int repeats = 3;                  // timing repeats (the fastest counts); heavy configurations fewer
+  int repeats = 3;  // timing repeats (the fastest counts); heavy configurations fewer
   std::vector<std::string> scenes;  // empty: every scene and map; else names to keep
   std::string outDir;
-  gl::ContextOptions glOptions;     // for the GPU rows' context (the caller's debug sink)
+  gl::ContextOptions glOptions;  // for the GPU rows' context (the caller's debug sink)
   bool wants(const std::string& name) const {
     return scenes.empty() || std::find(scenes.begin(), scenes.end(), name) != scenes.end();
   }
 };
 
 struct BenchJob {
-  std::string label;                          // for progress: "occlusion torus lod=0.5;dirs=16"
-  std::function<void(ResultsTable&)> run;     // measures and adds its rows
+  std::string label;                       // for progress: "occlusion torus lod=0.5;dirs=16"
+  std::function<void(ResultsTable&)> run;  // measures and adds its rows
 };
 
 // The fastest wall time of `f` over up to `repeats` runs; stops repeating once one run
@@ -63,7 +63,8 @@ struct BenchNotes {
 };
 
 void addShJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs);
-void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes);
+void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs,
+                      BenchNotes& notes);
 void addScalingJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs, BenchNotes& notes);
 
 }  // namespace envlight::bench

@@ -19,7 +19,7 @@ struct BenchRunInfo {
   std::size_t jobsDone = 0, jobsTotal = 0;
   bool interrupted = false;
   double seconds = 0.0;
-  std::string charts;  // what happened to the charts
+  std::string charts;              // what happened to the charts
   std::string loadStart, loadEnd;  // 1-minute load average (/proc/loadavg) before and after
   // The library's defaults (the caller reads them from MeshShadingOptions{}, never a copy):
   // report.md says whether they sit on each scene's disk-cpu front.
@@ -27,9 +27,10 @@ struct BenchRunInfo {
 };
 
 // The occlusion section alone (report_occlusion.cpp), appended to `md`.
-void occlusionSection(std::string& md, const std::vector<BenchRow>& rows, const DiskDefaults& defaults);
+void occlusionSection(std::string& md, const std::vector<BenchRow>& rows,
+                      const DiskDefaults& defaults);
 
-std::string benchReport(const BenchRunInfo& info, const BenchSettings& settings, const std::vector<BenchRow>& rows,
-                        const BenchNotes& notes);
+std::string benchReport(const BenchRunInfo& info, const BenchSettings& settings,
+                        const std::vector<BenchRow>& rows, const BenchNotes& notes);
 
 }  // namespace envlight::bench

@@ -22,7 +22,8 @@ inline std::string f(double v, const char* format = "%.4g") {
 
 // Rows of `group` (and `scene` unless empty) whose method starts with `methodPrefix`.
 inline std::vector<std::size_t> select(const std::vector<BenchRow>& rows, const std::string& group,
-                                       const std::string& scene, const std::string& methodPrefix = "") {
+                                       const std::string& scene,
+                                       const std::string& methodPrefix = "") {
   std::vector<std::size_t> s;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].group == group && (scene.empty() || rows[i].scene == scene) &&
@@ -33,10 +34,12 @@ inline std::vector<std::size_t> select(const std::vector<BenchRow>& rows, const 
 }
 
 // Scene (or map) names of a group in row order.
-inline std::vector<std::string> scenesOf(const std::vector<BenchRow>& rows, const std::string& group) {
+inline std::vector<std::string> scenesOf(const std::vector<BenchRow>& rows,
+                                         const std::string& group) {
   std::vector<std::string> names;
   for (const BenchRow& r : rows)
-    if (r.group == group && std::find(names.begin(), names.end(), r.scene) == names.end()) names.push_back(r.scene);
+    if (r.group == group && std::find(names.begin(), names.end(), r.scene) == names.end())
+      names.push_back(r.scene);
   return names;
 }
 

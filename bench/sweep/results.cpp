@@ -27,7 +27,9 @@ std::string csvField(const std::string& s) {
 
 namespace {
 
-std::string integer(long long v) { return v < 0 ? "" : std::to_string(v); }
+std::string integer(long long v) {
+  return v < 0 ? "" : std::to_string(v);
+}
 
 // The records of a csv text, each a list of fields (RFC 4180: a quoted field may hold
 // commas, doubled quotes and newlines; \r\n ends a record as \n does).
@@ -62,11 +64,14 @@ std::vector<std::vector<std::string>> records(const std::string& text, const std
       out.push_back(std::move(record));
       record.clear();
     } else {
-      if (quotedField) throwInputError(source, "text after a closing quote in record " + std::to_string(out.size() + 1));
+      if (quotedField)
+        throwInputError(source,
+                        "text after a closing quote in record " + std::to_string(out.size() + 1));
       field += c;
     }
   }
-  if (inQuotes) throwInputError(source, "unterminated quote in record " + std::to_string(out.size() + 1));
+  if (inQuotes)
+    throwInputError(source, "unterminated quote in record " + std::to_string(out.size() + 1));
   if (!field.empty() || quotedField || !record.empty()) {  // a last record without its newline
     endField();
     out.push_back(std::move(record));
@@ -78,7 +83,8 @@ double toNumber(const std::string& s, const std::string& source, const std::stri
   if (s.empty()) return kNoValue;
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) throwInputError(source, "column " + column + ": not a number: '" + s + "'");
+  if (end != s.c_str() + s.size())
+    throwInputError(source, "column " + column + ": not a number: '" + s + "'");
   return v;
 }
 
@@ -100,9 +106,9 @@ std::string paramValue(const BenchRow& row, const std::string& key) {
 }
 
 const std::vector<std::string>& resultsColumns() {
-  static const std::vector<std::string> columns = {"group",  "method",   "scene",  "params", "ms",
-                                                   "error",  "error_p95", "error_max", "error_ref1024",
-                                                   "vertices", "rays",   "coeffs", "lights", "repeats"};
+  static const std::vector<std::string> columns = {
+      "group",     "method",        "scene",    "params", "ms",     "error",  "error_p95",
+      "error_max", "error_ref1024", "vertices", "rays",   "coeffs", "lights", "repeats"};
   return columns;
 }
 
@@ -111,10 +117,11 @@ std::string resultsCsv(const std::vector<BenchRow>& rows) {
   for (const std::string& c : resultsColumns()) csv += (csv.empty() ? "" : ",") + c;
   csv += "\n";
   for (const BenchRow& r : rows) {
-    csv += csvField(r.group) + "," + csvField(r.method) + "," + csvField(r.scene) + "," + csvField(r.params) + "," +
-           csvNumber(r.ms) + "," + csvNumber(r.error) + "," + csvNumber(r.errorP95) + "," + csvNumber(r.errorMax) + "," +
-           csvNumber(r.errorRef1024) + "," + integer(r.vertices) + "," + integer(r.rays) + "," + integer(r.coeffs) +
-           "," + integer(r.lights) + "," + std::to_string(r.repeats) + "\n";
+    csv += csvField(r.group) + "," + csvField(r.method) + "," + csvField(r.scene) + "," +
+           csvField(r.params) + "," + csvNumber(r.ms) + "," + csvNumber(r.error) + "," +
+           csvNumber(r.errorP95) + "," + csvNumber(r.errorMax) + "," + csvNumber(r.errorRef1024) +
+           "," + integer(r.vertices) + "," + integer(r.rays) + "," + integer(r.coeffs) + "," +
+           integer(r.lights) + "," + std::to_string(r.repeats) + "\n";
   }
   return csv;
 }
@@ -131,9 +138,13 @@ std::vector<BenchRow> parseResultsCsv(const std::string& text, const std::string
     const std::vector<std::string>& rec = recs[n];
     if (rec.size() == 1 && rec[0].empty()) continue;  // a blank line
     if (rec.size() != recs[0].size())
-      throwInputError(source, "record " + std::to_string(n + 1) + " has " + std::to_string(rec.size()) +
-                                  " fields, the header " + std::to_string(recs[0].size()));
-    auto get = [&](const char* name) { const auto it = col.find(name); return it == col.end() ? std::string() : rec[it->second]; };
+      throwInputError(source, "record " + std::to_string(n + 1) + " has " +
+                                  std::to_string(rec.size()) + " fields, the header " +
+                                  std::to_string(recs[0].size()));
+    auto get = [&](const char* name) {
+      const auto it = col.find(name);
+      return it == col.end() ? std::string() : rec[it->second];
+    };
     auto real = [&](const char* name) { return toNumber(get(name), source, name); };
     auto whole = [&](const char* name) { return toInteger(get(name), source, name); };
     BenchRow r;
@@ -161,6 +172,8 @@ void ResultsTable::add(const BenchRow& row) {
   flush();
 }
 
-void ResultsTable::flush() const { writeTextFileAtomically(path_, resultsCsv(rows_)); }
+void ResultsTable::flush() const {
+  writeTextFileAtomically(path_, resultsCsv(rows_));
+}
 
 }  // namespace envlight::bench

@@ -13,19 +13,20 @@ namespace envlight::bench {
 inline constexpr double kNoValue = std::nan("");
 
 struct BenchRow {
-  std::string group;   // sh | occlusion | scaling
-  std::string method;  // sh, disk-cpu, disk-gpu, disk-brute, embree
-  std::string scene;   // map or scene name
-  std::string params;  // "key=value;key=value"
-  double ms = kNoValue;         // the fastest of the repeats (plan.h, fastestMs)
-  double error = kNoValue;      // the group's metric (report.md says which)
-  double errorP95 = kNoValue;   // occlusion: 95th percentile of the per-vertex error
-  double errorMax = kNoValue;   // sh: worst error over the mean irradiance
-  double errorRef1024 = kNoValue;  // occlusion: mean abs AO error against Embree at 1024 rays, seed 2
-  long long vertices = -1;      // occlusion, scaling: receivers (welded vertices)
-  long long rays = -1;          // embree: rays per vertex
-  int coeffs = -1;              // sh: (L + 1)^2
-  int lights = -1;              // sh: extracted lights
+  std::string group;           // sh | occlusion | scaling
+  std::string method;          // sh, disk-cpu, disk-gpu, disk-brute, embree
+  std::string scene;           // map or scene name
+  std::string params;          // "key=value;key=value"
+  double ms = kNoValue;        // the fastest of the repeats (plan.h, fastestMs)
+  double error = kNoValue;     // the group's metric (report.md says which)
+  double errorP95 = kNoValue;  // occlusion: 95th percentile of the per-vertex error
+  double errorMax = kNoValue;  // sh: worst error over the mean irradiance
+  double errorRef1024 =
+      kNoValue;             // occlusion: mean abs AO error against Embree at 1024 rays, seed 2
+  long long vertices = -1;  // occlusion, scaling: receivers (welded vertices)
+  long long rays = -1;      // embree: rays per vertex
+  int coeffs = -1;          // sh: (L + 1)^2
+  int lights = -1;          // sh: extracted lights
   int repeats = 0;
 };
 

@@ -55,8 +55,8 @@ std::string chartScript() {
   std::error_code ec;
   const fs::path source = bundledPath("bench/bench_charts.py");
   if (fs::exists(source, ec)) return source.string();
-  const fs::path installed =
-      fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() / "share/envlight/bench_charts.py";
+  const fs::path installed = fs::read_symlink("/proc/self/exe", ec).parent_path().parent_path() /
+                             "share/envlight/bench_charts.py";
   if (!ec && fs::exists(installed, ec)) return installed.string();
   return {};
 }
@@ -66,12 +66,17 @@ std::string chartScript() {
 std::string makeCharts(const std::string& outDir) {
   const std::string python = "/usr/bin/python3";
   const std::string script = chartScript();
-  if (script.empty()) return "skipped: bench/bench_charts.py was not found (set ENVLIGHT_DATA to the source tree)";
-  if (::access(python.c_str(), X_OK) != 0) return "skipped: " + python + " is missing (apt-get install python3-matplotlib)";
+  if (script.empty())
+    return "skipped: bench/bench_charts.py was not found (set ENVLIGHT_DATA to the source tree)";
+  if (::access(python.c_str(), X_OK) != 0)
+    return "skipped: " + python + " is missing (apt-get install python3-matplotlib)";
   if (std::system((python + " -c 'import matplotlib' 2>/dev/null").c_str()) != 0)
     return "skipped: " + python + " has no matplotlib (apt-get install python3-matplotlib)";
-  const int rc = std::system((python + " " + shellQuoted(script) + " " + shellQuoted(outDir) + " >&2").c_str());
-  if (rc != 0) return "skipped: " + script + " failed (exit " + std::to_string(rc) + "); results.csv and report.md are complete";
+  const int rc = std::system(
+      (python + " " + shellQuoted(script) + " " + shellQuoted(outDir) + " >&2").c_str());
+  if (rc != 0)
+    return "skipped: " + script + " failed (exit " + std::to_string(rc) +
+           "); results.csv and report.md are complete";
   std::vector<std::string> pngs;
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -80,10 +85,14 @@ std::string makeCharts(const std::string& outDir) {
   std::sort(pngs.begin(), pngs.end());
   std::string list;
   for (const std::string& p : pngs) list += (list.empty() ? "`" : ", `") + p + "`";
-  return list + " by `bench/bench_charts.py` from `fronts.csv` (sh: irradiance error vs bake ms and vs coefficients; "
-                "occlusion: AO error vs ms per frame, disk tree and Embree, the disk-cpu front's knee and the defaults "
-                "marked, and Embree's front at 1/5 of its ms: a tree point left of that line would be >= 5x faster at "
-                "equal or lower error; scaling: log-log ms vs vertices); Pareto fronts drawn as lines.";
+  return list +
+         " by `bench/bench_charts.py` from `fronts.csv` (sh: irradiance error vs bake ms and vs "
+         "coefficients; "
+         "occlusion: AO error vs ms per frame, disk tree and Embree, the disk-cpu front's knee and "
+         "the defaults "
+         "marked, and Embree's front at 1/5 of its ms: a tree point left of that line would be >= "
+         "5x faster at "
+         "equal or lower error; scaling: log-log ms vs vertices); Pareto fronts drawn as lines.";
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -110,9 +119,10 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   settings.scenes = splitList(o.scenes);
   settings.outDir = o.outDir;
   settings.glOptions = o.glOptions;
-  const std::vector<std::string> known = {"sh", "occlusion", "scaling", "city", "furnace", "park", "sky", "studio",
-                                          "torus", "shapes", "bunny", "sydney", "sydney-f0", "sydney-f40",
-                                          "sydney-f120", "torus-100k"};
+  const std::vector<std::string> known = {"sh",        "occlusion",  "scaling",     "city",
+                                          "furnace",   "park",       "sky",         "studio",
+                                          "torus",     "shapes",     "bunny",       "sydney",
+                                          "sydney-f0", "sydney-f40", "sydney-f120", "torus-100k"};
   for (const std::string& s : settings.scenes) {
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       std::string list;
@@ -122,14 +132,16 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   }
   // A group name keeps the whole group: expand it to the scene names the sweeps match.
   auto keepGroup = [&](const std::string& group, std::initializer_list<const char*> names) {
-    if (std::find(settings.scenes.begin(), settings.scenes.end(), group) == settings.scenes.end()) return;
+    if (std::find(settings.scenes.begin(), settings.scenes.end(), group) == settings.scenes.end())
+      return;
     for (const char* n : names) settings.scenes.push_back(n);
   };
   keepGroup("sh", {"city", "furnace", "park", "sky", "studio"});
   keepGroup("occlusion", {"torus", "shapes", "bunny", "sydney", "torus-100k"});
   std::error_code ec;
   fs::create_directories(o.outDir, ec);
-  if (ec || !fs::is_directory(o.outDir, ec)) throwRuntimeError(o.outDir, "cannot create the output folder");
+  if (ec || !fs::is_directory(o.outDir, ec))
+    throwRuntimeError(o.outDir, "cannot create the output folder");
 
   BenchNotes notes;
   std::vector<BenchJob> jobs;
@@ -159,8 +171,8 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   }
   BenchRunInfo info;
   info.command = "envlight bench" + std::string(o.quick ? " --quick" : "") +
-                 (o.scenes.empty() ? "" : " --scenes " + o.scenes) + " --repeats " + std::to_string(settings.repeats) +
-                 " --out " + o.outDir;
+                 (o.scenes.empty() ? "" : " --scenes " + o.scenes) + " --repeats " +
+                 std::to_string(settings.repeats) + " --out " + o.outDir;
   info.cpuModel = cpuModel();
   info.cores = std::thread::hardware_concurrency();
   info.jobsDone = done;
@@ -177,7 +189,8 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   summary.reportPath = (fs::path(o.outDir) / "report.md").string();
   writeTextFileAtomically(summary.frontsPath, frontsCsv(table.rows(), info.defaults));
   info.charts = "(being drawn)";
-  writeTextFileAtomically(summary.reportPath, benchReport(info, settings, table.rows(), notes));  // kept if charting fails
+  writeTextFileAtomically(summary.reportPath, benchReport(info, settings, table.rows(),
+                                                          notes));  // kept if charting fails
   info.charts = makeCharts(o.outDir);
   writeTextFileAtomically(summary.reportPath, benchReport(info, settings, table.rows(), notes));
   summary.rows = table.rows().size();

@@ -23,7 +23,9 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
-std::string_view builtinConfigText() { return embedded::envlight_ocio; }
+std::string_view builtinConfigText() {
+  return embedded::envlight_ocio;
+}
 
 ColorConfig ColorConfig::builtin() {
   auto impl = std::make_shared<Impl>();
@@ -42,7 +44,8 @@ ColorConfig ColorConfig::builtin() {
 
 ColorConfig ColorConfig::fromFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such OCIO config file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throwInputError(path, "no such OCIO config file");
   auto impl = std::make_shared<Impl>();
   try {
     OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
@@ -61,11 +64,14 @@ ColorConfig ColorConfig::fromEnvironment() {
   return builtin();
 }
 
-const std::string& ColorConfig::source() const { return impl_->source; }
+const std::string& ColorConfig::source() const {
+  return impl_->source;
+}
 
 std::vector<std::string> ColorConfig::displays() const {
   std::vector<std::string> out;
-  for (int i = 0; i < impl_->config->getNumDisplays(); ++i) out.emplace_back(impl_->config->getDisplay(i));
+  for (int i = 0; i < impl_->config->getNumDisplays(); ++i)
+    out.emplace_back(impl_->config->getDisplay(i));
   return out;
 }
 
@@ -79,11 +85,14 @@ std::vector<std::string> ColorConfig::views(const std::string& display) const {
 
 std::vector<std::string> ColorConfig::looks() const {
   std::vector<std::string> out;
-  for (int i = 0; i < impl_->config->getNumLooks(); ++i) out.emplace_back(impl_->config->getLookNameByIndex(i));
+  for (int i = 0; i < impl_->config->getNumLooks(); ++i)
+    out.emplace_back(impl_->config->getLookNameByIndex(i));
   return out;
 }
 
-std::string ColorConfig::defaultDisplay() const { return impl_->config->getDefaultDisplay(); }
+std::string ColorConfig::defaultDisplay() const {
+  return impl_->config->getDefaultDisplay();
+}
 
 std::string ColorConfig::defaultView(const std::string& display) const {
   return impl_->config->getDefaultView(display.c_str());
@@ -93,23 +102,25 @@ ViewSettings ColorConfig::resolve(ViewSettings s) const {
   const std::vector<std::string> allDisplays = displays();
   if (s.display.empty()) s.display = defaultDisplay();
   if (std::find(allDisplays.begin(), allDisplays.end(), s.display) == allDisplays.end()) {
-    throwUsageError("--display", "unknown OCIO display '" + s.display + "' in " + source() + " (valid: " +
-                                     joined(allDisplays) + ")");
+    throwUsageError("--display", "unknown OCIO display '" + s.display + "' in " + source() +
+                                     " (valid: " + joined(allDisplays) + ")");
   }
   const std::vector<std::string> displayViews = views(s.display);
   if (s.view.empty()) s.view = defaultView(s.display);
   if (std::find(displayViews.begin(), displayViews.end(), s.view) == displayViews.end()) {
-    throwUsageError("--view", "unknown OCIO view '" + s.view + "' for display '" + s.display + "' in " + source() +
-                                  " (valid: " + joined(displayViews) + ")");
+    throwUsageError("--view", "unknown OCIO view '" + s.view + "' for display '" + s.display +
+                                  "' in " + source() + " (valid: " + joined(displayViews) + ")");
   }
   const std::vector<std::string> allLooks = looks();
   if (!s.look.empty() && std::find(allLooks.begin(), allLooks.end(), s.look) == allLooks.end()) {
-    throwUsageError("--look", "unknown OCIO look '" + s.look + "' in " + source() + " (valid: " + joined(allLooks) + ")");
+    throwUsageError("--look", "unknown OCIO look '" + s.look + "' in " + source() +
+                                  " (valid: " + joined(allLooks) + ")");
   }
   if (!std::isfinite(s.exposureEv) || std::abs(s.exposureEv) > 64.0f) {
     throwUsageError("--exposure", "must be a finite EV in [-64, 64]");
   }
-  if (!(s.gamma >= 0.01f && s.gamma <= 100.0f)) throwUsageError("--gamma", "must be in [0.01, 100]");
+  if (!(s.gamma >= 0.01f && s.gamma <= 100.0f))
+    throwUsageError("--gamma", "must be in [0.01, 100]");
   return s;
 }
 

@@ -5,9 +5,12 @@
 
 namespace envlight::color {
 
-double exposureContrastGamma(float gamma) { return 1.0 / double(gamma); }
+double exposureContrastGamma(float gamma) {
+  return 1.0 / double(gamma);
+}
 
-OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const ViewSettings& s, bool dynamic) {
+OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const ViewSettings& s,
+                                               bool dynamic) {
   try {
     const OCIO::ConstConfigRcPtr& ocio = config.impl().config;
     auto displayView = OCIO::DisplayViewTransform::Create();
@@ -53,8 +56,9 @@ OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const 
     }
     return pipeline->getProcessor(ocio);
   } catch (const OCIO::Exception& e) {
-    throw Error(ErrorKind::Input, config.source(),
-                "cannot build the display transform '" + s.display + "' / '" + s.view + "': " + e.what());
+    throw Error(
+        ErrorKind::Input, config.source(),
+        "cannot build the display transform '" + s.display + "' / '" + s.view + "': " + e.what());
   }
 }
 

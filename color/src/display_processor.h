@@ -11,8 +11,8 @@ namespace envlight::color {
 // dynamic properties (an ExposureContrastTransform each, made dynamic), so the CPU and GPU
 // processors made from it change them without a rebuild (setDynamicExposure/Gamma);
 // otherwise they are fixed (and left out when neutral).
-OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config, const ViewSettings& settings,
-                                               bool dynamic = false);
+OCIO::ConstProcessorRcPtr makeDisplayProcessor(const ColorConfig& config,
+                                               const ViewSettings& settings, bool dynamic = false);
 
 // The display gamma as the gamma of an ExposureContrastTransform pivoted at white:
 // out = in^(1/gamma), as the fixed ExponentTransform applies it.

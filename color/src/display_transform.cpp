@@ -9,7 +9,8 @@
 
 namespace envlight::color {
 
-ImageRGB applyDisplayTransform(const ColorConfig& config, const ViewSettings& settings, const ImageRGB& sceneLinear) {
+ImageRGB applyDisplayTransform(const ColorConfig& config, const ViewSettings& settings,
+                               const ImageRGB& sceneLinear) {
   const ViewSettings resolved = config.resolve(settings);
   const OCIO::ConstCPUProcessorRcPtr cpu =
       makeDisplayProcessor(config, resolved)->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
@@ -31,8 +32,10 @@ struct CpuDisplayTransform::State {
 CpuDisplayTransform::CpuDisplayTransform(const ColorConfig& config, const ViewSettings& settings)
     : state_(std::make_unique<State>()) {
   state_->settings = config.resolve(settings);
-  state_->cpu = makeDisplayProcessor(config, state_->settings, true)->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
-  OCIO::DynamicPropertyRcPtr exposure = state_->cpu->getDynamicProperty(OCIO::DYNAMIC_PROPERTY_EXPOSURE);
+  state_->cpu = makeDisplayProcessor(config, state_->settings, true)
+                    ->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
+  OCIO::DynamicPropertyRcPtr exposure =
+      state_->cpu->getDynamicProperty(OCIO::DYNAMIC_PROPERTY_EXPOSURE);
   OCIO::DynamicPropertyRcPtr gamma = state_->cpu->getDynamicProperty(OCIO::DYNAMIC_PROPERTY_GAMMA);
   state_->exposure = OCIO::DynamicPropertyValue::AsDouble(exposure);
   state_->gamma = OCIO::DynamicPropertyValue::AsDouble(gamma);
@@ -44,7 +47,9 @@ CpuDisplayTransform::~CpuDisplayTransform() = default;
 CpuDisplayTransform::CpuDisplayTransform(CpuDisplayTransform&&) noexcept = default;
 CpuDisplayTransform& CpuDisplayTransform::operator=(CpuDisplayTransform&&) noexcept = default;
 
-const ViewSettings& CpuDisplayTransform::settings() const { return state_->settings; }
+const ViewSettings& CpuDisplayTransform::settings() const {
+  return state_->settings;
+}
 
 void CpuDisplayTransform::setExposure(float exposureEv) {
   state_->exposure->setValue(double(exposureEv));

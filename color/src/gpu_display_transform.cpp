@@ -44,7 +44,8 @@ Lut make3dLut(const OCIO::GpuShaderDescRcPtr& desc, unsigned index) {
   desc->get3DTextureValues(index, values);
   Lut lut{gl::Texture(GL_TEXTURE_3D), GL_TEXTURE_3D, samplerName};
   glTextureStorage3D(lut.texture, 1, GL_RGB32F, GLsizei(edge), GLsizei(edge), GLsizei(edge));
-  glTextureSubImage3D(lut.texture, 0, 0, 0, 0, GLsizei(edge), GLsizei(edge), GLsizei(edge), GL_RGB, GL_FLOAT, values);
+  glTextureSubImage3D(lut.texture, 0, 0, 0, 0, GLsizei(edge), GLsizei(edge), GLsizei(edge), GL_RGB,
+                      GL_FLOAT, values);
   const GLint filter = filterFor(interpolation);
   glTextureParameteri(lut.texture, GL_TEXTURE_MIN_FILTER, filter);
   glTextureParameteri(lut.texture, GL_TEXTURE_MAG_FILTER, filter);
@@ -71,7 +72,8 @@ Lut make1dLut(const OCIO::GpuShaderDescRcPtr& desc, unsigned index) {
   Lut lut{gl::Texture(target), target, samplerName};
   if (target == GL_TEXTURE_2D) {
     glTextureStorage2D(lut.texture, 1, internal, GLsizei(width), GLsizei(height));
-    glTextureSubImage2D(lut.texture, 0, 0, 0, GLsizei(width), GLsizei(height), format, GL_FLOAT, values);
+    glTextureSubImage2D(lut.texture, 0, 0, 0, GLsizei(width), GLsizei(height), format, GL_FLOAT,
+                        values);
   } else {
     glTextureStorage1D(lut.texture, 1, internal, GLsizei(width));
     glTextureSubImage1D(lut.texture, 0, 0, GLsizei(width), format, GL_FLOAT, values);
@@ -87,20 +89,27 @@ Lut make1dLut(const OCIO::GpuShaderDescRcPtr& desc, unsigned index) {
 void setUniform(const Uniform& u) {
   using OCIO::GpuShaderDesc;
   switch (u.data.m_type) {
-    case OCIO::UNIFORM_DOUBLE: glUniform1f(u.location, float(u.data.m_getDouble())); break;
-    case OCIO::UNIFORM_BOOL: glUniform1i(u.location, u.data.m_getBool() ? 1 : 0); break;
+    case OCIO::UNIFORM_DOUBLE:
+      glUniform1f(u.location, float(u.data.m_getDouble()));
+      break;
+    case OCIO::UNIFORM_BOOL:
+      glUniform1i(u.location, u.data.m_getBool() ? 1 : 0);
+      break;
     case OCIO::UNIFORM_FLOAT3: {
       const OCIO::Float3& v = u.data.m_getFloat3();
       glUniform3f(u.location, v[0], v[1], v[2]);
       break;
     }
     case OCIO::UNIFORM_VECTOR_FLOAT:
-      glUniform1fv(u.location, GLsizei(u.data.m_vectorFloat.m_getSize()), u.data.m_vectorFloat.m_getVector());
+      glUniform1fv(u.location, GLsizei(u.data.m_vectorFloat.m_getSize()),
+                   u.data.m_vectorFloat.m_getVector());
       break;
     case OCIO::UNIFORM_VECTOR_INT:
-      glUniform1iv(u.location, GLsizei(u.data.m_vectorInt.m_getSize()), u.data.m_vectorInt.m_getVector());
+      glUniform1iv(u.location, GLsizei(u.data.m_vectorInt.m_getSize()),
+                   u.data.m_vectorInt.m_getVector());
       break;
-    default: break;
+    default:
+      break;
   }
 }
 
@@ -147,12 +156,16 @@ GpuDisplayTransform::GpuDisplayTransform(const ColorConfig& config, const ViewSe
     state_->gpuProcessor = processor->getDefaultGPUProcessor();
     state_->gpuProcessor->extractGpuShaderInfo(desc);
   } catch (const OCIO::Exception& e) {
-    throw Error(ErrorKind::Runtime, config.source(), std::string("OCIO cannot make a GPU shader: ") + e.what());
+    throw Error(ErrorKind::Runtime, config.source(),
+                std::string("OCIO cannot make a GPU shader: ") + e.what());
   }
-  const std::string fragment = std::string("#version 450 core\n") + desc->getShaderText() + kFragmentMain;
-  state_->program = gl::linkProgram({{GL_VERTEX_SHADER, embedded::display_vert, "color/display.vert.glsl"},
-                                     {GL_FRAGMENT_SHADER, fragment, "OCIO display (" + state_->settings.view + ")"}});
-  for (unsigned i = 0; i < desc->getNum3DTextures(); ++i) state_->luts.push_back(make3dLut(desc, i));
+  const std::string fragment =
+      std::string("#version 450 core\n") + desc->getShaderText() + kFragmentMain;
+  state_->program = gl::linkProgram(
+      {{GL_VERTEX_SHADER, embedded::display_vert, "color/display.vert.glsl"},
+       {GL_FRAGMENT_SHADER, fragment, "OCIO display (" + state_->settings.view + ")"}});
+  for (unsigned i = 0; i < desc->getNum3DTextures(); ++i)
+    state_->luts.push_back(make3dLut(desc, i));
   for (unsigned i = 0; i < desc->getNumTextures(); ++i) state_->luts.push_back(make1dLut(desc, i));
   for (unsigned i = 0; i < desc->getNumUniforms(); ++i) {
     OCIO::GpuShaderDesc::UniformData data;
@@ -180,7 +193,9 @@ GpuDisplayTransform::~GpuDisplayTransform() = default;
 GpuDisplayTransform::GpuDisplayTransform(GpuDisplayTransform&&) noexcept = default;
 GpuDisplayTransform& GpuDisplayTransform::operator=(GpuDisplayTransform&&) noexcept = default;
 
-const ViewSettings& GpuDisplayTransform::settings() const { return state_->settings; }
+const ViewSettings& GpuDisplayTransform::settings() const {
+  return state_->settings;
+}
 
 void GpuDisplayTransform::setExposure(float exposureEv) {
   state_->exposure->setValue(double(exposureEv));
@@ -203,7 +218,8 @@ void GpuDisplayTransform::draw(GLuint sceneLinearTexture) const {
   for (std::size_t i = 0; i < state_->luts.size(); ++i) {
     const GLuint unit = GLuint(i + 1);
     glBindTextureUnit(unit, state_->luts[i].texture);
-    glUniform1i(glGetUniformLocation(state_->program, state_->luts[i].sampler.c_str()), GLint(unit));
+    glUniform1i(glGetUniformLocation(state_->program, state_->luts[i].sampler.c_str()),
+                GLint(unit));
   }
   for (const Uniform& u : state_->uniforms) setUniform(u);
   glBindVertexArray(state_->vao);
@@ -228,7 +244,8 @@ ImageRGB GpuDisplayTransform::apply(const ImageRGB& sceneLinear) const {
   gl::Framebuffer framebuffer;
   glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, target, 0);
   if (glCheckNamedFramebufferStatus(framebuffer, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw Error(ErrorKind::Runtime, "OpenGL", "the display transform's RGBA32F target is not renderable");
+    throw Error(ErrorKind::Runtime, "OpenGL",
+                "the display transform's RGBA32F target is not renderable");
   }
   GLint previousFramebuffer = 0;
   GLint previousViewport[4] = {};
@@ -241,7 +258,8 @@ ImageRGB GpuDisplayTransform::apply(const ImageRGB& sceneLinear) const {
   glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
 
   std::vector<glm::vec4> rgba(std::size_t(w) * h);
-  glGetTextureImage(target, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)), rgba.data());
+  glGetTextureImage(target, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)),
+                    rgba.data());
   ImageRGB out(w, h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) out.at(x, y) = glm::vec3(rgba[std::size_t(h - 1 - y) * w + x]);

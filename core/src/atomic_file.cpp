@@ -58,7 +58,9 @@ void removeTemporaryFilesForSignal() noexcept {
 RemovedOnSignal::RemovedOnSignal(const std::string& path, Kind kind)
     : slot_(claimSlot(path, kind == Kind::Folder)) {}
 
-RemovedOnSignal::~RemovedOnSignal() { releaseSlot(slot_); }
+RemovedOnSignal::~RemovedOnSignal() {
+  releaseSlot(slot_);
+}
 
 void RemovedOnSignal::release() {
   releaseSlot(slot_);
@@ -70,7 +72,8 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   fs::path dir = t.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (fs::is_directory(t, ec)) throwRuntimeError(target_, "is a folder; give the name of a file to write");
+  if (fs::is_directory(t, ec))
+    throwRuntimeError(target_, "is a folder; give the name of a file to write");
   if (!fs::is_directory(dir, ec)) {
     throwRuntimeError(target_, "output folder '" + dir.string() + "' does not exist");
   }

@@ -198,7 +198,8 @@ Cubemap cubemapFromFunction(const std::function<glm::dvec3(const glm::dvec3&)>& 
   Cubemap cube(size);
   for (CubeFace face : kCubeFaces)
     for (int j = 0; j < size; ++j)
-      for (int i = 0; i < size; ++i) cube.face(face).at(i, j) = glm::vec3(f(cube::texelCentreDirection(face, i, j, size)));
+      for (int i = 0; i < size; ++i)
+        cube.face(face).at(i, j) = glm::vec3(f(cube::texelCentreDirection(face, i, j, size)));
   return cube;
 }
 

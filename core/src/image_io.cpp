@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -45,8 +45,9 @@ void writeWithOiio(const std::string& path, int width, int height, OIIO::TypeDes
   const double gib = double(width) * double(height) * sizeof(glm::vec3) / double(1 << 30);
   char need[32];
   std::snprintf(need, sizeof need, "%.1f", gib);
-  throwInputError(path, "image is " + std::to_string(width) + "x" + std::to_string(height) + ", needing " + need +
-                            " GiB; the limit is " + std::to_string(kMaxImagePixels) + " pixels (16384x8192)");
+  throwInputError(path, "image is " + std::to_string(width) + "x" + std::to_string(height) +
+                            ", needing " + need + " GiB; the limit is " +
+                            std::to_string(kMaxImagePixels) + " pixels (16384x8192)");
 }
 
 // OpenEXR 3.1 allocates (and clears) whatever size a header attribute declares before
@@ -58,7 +59,8 @@ void checkExrHeader(const std::string& path, std::uintmax_t fileSize) {
   std::ifstream in(path, std::ios::binary);
   unsigned char head[8];
   if (!in.read(reinterpret_cast<char*>(head), sizeof head)) return;
-  if (head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 || head[3] != 0x01) return;  // not OpenEXR
+  if (head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 || head[3] != 0x01)
+    return;                                      // not OpenEXR
   const bool multipart = (head[5] & 0x10) != 0;  // version flag bit 12
   auto readName = [&](std::string& s) {
     s.clear();
@@ -76,20 +78,24 @@ void checkExrHeader(const std::string& path, std::uintmax_t fileSize) {
       if (name.empty()) break;  // the end of this header
       unsigned char bytes[4];
       if (!readName(type) || !in.read(reinterpret_cast<char*>(bytes), 4)) return;
-      const std::int64_t size = std::int32_t(std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 |
-                                             std::uint32_t(bytes[2]) << 16 | std::uint32_t(bytes[3]) << 24);
+      const std::int64_t size =
+          std::int32_t(std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 |
+                       std::uint32_t(bytes[2]) << 16 | std::uint32_t(bytes[3]) << 24);
       const std::int64_t left = std::int64_t(fileSize) - std::int64_t(in.tellg());
       if (size < 0 || size > left) {
-        throwInputError(path, "OpenEXR header attribute '" + name + "' declares " + std::to_string(size) +
-                                  " bytes, more than the file's " + std::to_string(fileSize) + " bytes hold");
+        throwInputError(path, "OpenEXR header attribute '" + name + "' declares " +
+                                  std::to_string(size) + " bytes, more than the file's " +
+                                  std::to_string(fileSize) + " bytes hold");
       }
       if (name == "dataWindow" && type == "box2i" && size == 16) {
         // OpenEXR sizes its chunk table from this before reading any pixel: refuse a
         // huge declared image here, with the same message as below.
         std::int32_t box[4];
         if (!in.read(reinterpret_cast<char*>(box), sizeof box)) return;
-        const std::int64_t w = std::int64_t(box[2]) - box[0] + 1, h = std::int64_t(box[3]) - box[1] + 1;
-        if (w > 0 && h > 0 && double(w) * double(h) > double(kMaxImagePixels)) throwTooLarge(path, w, h);
+        const std::int64_t w = std::int64_t(box[2]) - box[0] + 1,
+                           h = std::int64_t(box[3]) - box[1] + 1;
+        if (w > 0 && h > 0 && double(w) * double(h) > double(kMaxImagePixels))
+          throwTooLarge(path, w, h);
         continue;
       }
       in.seekg(size, std::ios::cur);
@@ -115,7 +121,9 @@ LoadedImage loadImage(const std::string& path) {
     throwInputError(path, "image has no pixels (" + std::to_string(spec.width) + "x" +
                               std::to_string(spec.height) + ")");
   }
-  if (spec.depth > 1) throwInputError(path, "is a volume image (depth " + std::to_string(spec.depth) + "), not a map");
+  if (spec.depth > 1)
+    throwInputError(path,
+                    "is a volume image (depth " + std::to_string(spec.depth) + "), not a map");
   const std::size_t pixelCount = std::size_t(spec.width) * std::size_t(spec.height);
   if (pixelCount > kMaxImagePixels) throwTooLarge(path, spec.width, spec.height);
 

@@ -25,17 +25,28 @@ bool hasExtension(const char* list, const char* name) {
 
 std::string eglErrorName(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(e);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(e);
   }
 }
 
@@ -48,7 +59,9 @@ class EglContext final : public GlContext {
     eglDestroyContext(display_, context_);
     eglTerminate(display_);
   }
-  void makeCurrent() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_); }
+  void makeCurrent() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+  }
   const ContextInfo& info() const override { return info_; }
 
  private:
@@ -82,8 +95,8 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay display, const std::string& bac
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
-    const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                              EGL_NONE};
+    const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                              EGL_PBUFFER_BIT, EGL_NONE};
     EGLint count = 0;
     if (!eglChooseConfig(display, attribs, &config, 1, &count) || count == 0) {
       why += backend + ": no OpenGL config; ";
@@ -91,9 +104,10 @@ std::unique_ptr<GlContext> tryDisplay(EGLDisplay display, const std::string& bac
       return nullptr;
     }
   }
-  std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, options.major, EGL_CONTEXT_MINOR_VERSION,
-                                 options.minor, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
+  std::vector<EGLint> attribs = {
+      EGL_CONTEXT_MAJOR_VERSION,       options.major,
+      EGL_CONTEXT_MINOR_VERSION,       options.minor,
+      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT};
   if (options.debug) attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
   attribs.push_back(EGL_NONE);
   EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs.data());
@@ -130,13 +144,15 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
   // so the no-GL paths (errors, the CPU fallback of `envlight occlusion --backend gpu`)
   // are tested on machines that do have one.
   if (const char* off = std::getenv("ENVLIGHT_GL_DISABLE"); off && std::strcmp(off, "1") == 0) {
-    throwRuntimeError("OpenGL", "cannot create a headless OpenGL " + std::to_string(options.major) + "." +
-                                    std::to_string(options.minor) + " context: disabled by ENVLIGHT_GL_DISABLE=1");
+    throwRuntimeError("OpenGL", "cannot create a headless OpenGL " + std::to_string(options.major) +
+                                    "." + std::to_string(options.minor) +
+                                    " context: disabled by ENVLIGHT_GL_DISABLE=1");
   }
   std::string why;
   const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-    EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (auto ctx = tryDisplay(display, "EGL surfaceless", options, why)) return ctx;
   } else {
     why += "EGL surfaceless: platform not offered; ";
@@ -148,17 +164,18 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
     eglQueryDevicesEXT(16, devices, &count);
     for (EGLint i = 0; i < count; ++i) {
       EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-      if (auto ctx = tryDisplay(display, "EGL device " + std::to_string(i), options, why)) return ctx;
+      if (auto ctx = tryDisplay(display, "EGL device " + std::to_string(i), options, why))
+        return ctx;
     }
     if (count == 0) why += "EGL device: none found; ";
   } else {
     why += "EGL device: platform not offered; ";
   }
   if (why.size() >= 2) why.resize(why.size() - 2);
-  throwRuntimeError("OpenGL", "cannot create a headless OpenGL " + std::to_string(options.major) + "." +
-                                  std::to_string(options.minor) +
-                                  " core context: " + why +
-                                  " (is Mesa installed? Debian packages libegl-mesa0 and libgl1-mesa-dri)");
+  throwRuntimeError("OpenGL",
+                    "cannot create a headless OpenGL " + std::to_string(options.major) + "." +
+                        std::to_string(options.minor) + " core context: " + why +
+                        " (is Mesa installed? Debian packages libegl-mesa0 and libgl1-mesa-dri)");
 }
 
 }  // namespace envlight::gl

@@ -10,7 +10,8 @@ namespace {
 std::string driverStrings() {
   const auto* vendor = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return std::string(" [driver: ") + (vendor ? vendor : "?") + ", " + (renderer ? renderer : "?") + "]";
+  return std::string(" [driver: ") + (vendor ? vendor : "?") + ", " + (renderer ? renderer : "?") +
+         "]";
 }
 // The info log of a shader or program (glGetShaderiv/InfoLog or the Program pair).
 template <typename GetIv, typename GetLog>
@@ -36,8 +37,9 @@ Program linkProgram(const std::vector<ShaderSource>& stages) {
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (!ok) {
-      throwRuntimeError(s.name, "shader does not compile: " + infoLog(shader, glGetShaderiv, glGetShaderInfoLog) +
-                                    driverStrings());
+      throwRuntimeError(
+          s.name, "shader does not compile: " + infoLog(shader, glGetShaderiv, glGetShaderInfoLog) +
+                      driverStrings());
     }
     glAttachShader(program, shader);
     names += (names.empty() ? "" : " + ") + s.name;
@@ -47,8 +49,9 @@ Program linkProgram(const std::vector<ShaderSource>& stages) {
   GLint ok = GL_FALSE;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) {
-    throwRuntimeError(names, "program does not link: " + infoLog(program, glGetProgramiv, glGetProgramInfoLog) +
-                                 driverStrings());
+    throwRuntimeError(
+        names, "program does not link: " + infoLog(program, glGetProgramiv, glGetProgramInfoLog) +
+                   driverStrings());
   }
   for (const Shader& s : shaders) glDetachShader(program, s);
   return program;

@@ -10,7 +10,11 @@
 layout(local_size_x = 64) in;
 
 layout(std430, binding = 1) readonly buffer DiskPositions { vec4 diskPosition[]; };
-layout(std430, binding = 7) buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
+layout(std430, binding = 7) buffer ReceiverList {
+  uint dispatchGroups[3];
+  uint listCount;
+  uint receiverIndex[];
+};
 layout(binding = 0) uniform sampler2D depthMap;
 
 uniform uint diskCount;
@@ -19,7 +23,9 @@ uniform mat4 inverseViewProjection;
 uniform ivec2 viewport;
 uniform float worldBias;
 
-float depthAt(ivec2 pixel) { return texelFetch(depthMap, clamp(pixel, ivec2(0), viewport - 1), 0).r; }
+float depthAt(ivec2 pixel) {
+  return texelFetch(depthMap, clamp(pixel, ivec2(0), viewport - 1), 0).r;
+}
 
 void main() {
   uint d = gl_GlobalInvocationID.x;
@@ -33,7 +39,8 @@ void main() {
   float farthest = max(max(max(depthAt(pixel + ivec2(-1, -1)), depthAt(pixel + ivec2(0, -1))),
                            max(depthAt(pixel + ivec2(1, -1)), depthAt(pixel + ivec2(-1, 0)))),
                        max(max(depthAt(pixel), depthAt(pixel + ivec2(1, 0))),
-                           max(max(depthAt(pixel + ivec2(-1, 1)), depthAt(pixel + ivec2(0, 1))), depthAt(pixel + ivec2(1, 1)))));
+                           max(max(depthAt(pixel + ivec2(-1, 1)), depthAt(pixel + ivec2(0, 1))),
+                               depthAt(pixel + ivec2(1, 1)))));
   bool visible = ndc.z * 0.5 + 0.5 <= farthest;
   if (!visible) {
     // How far in front the surface is, in world units: unproject the depth on the

@@ -5,7 +5,8 @@
 // same pair. Writes the vec4 positions the disk, depth and render passes read.
 layout(local_size_x = 64) in;
 
-layout(std430, binding = 0) readonly buffer Keyframes { float keyframe[]; };  // frames x vertices x 3, packed
+// frames x vertices x 3, packed
+layout(std430, binding = 0) readonly buffer Keyframes { float keyframe[]; };
 layout(std430, binding = 1) writeonly buffer Positions { vec4 position[]; };
 
 uniform uint vertexCount;

@@ -12,10 +12,13 @@
 layout(local_size_x = 64) in;
 
 layout(std430, binding = 0) readonly buffer Positions { vec4 position[]; };     // per mesh vertex
-layout(std430, binding = 1) writeonly buffer DiskPositions { vec4 diskPosition[]; };  // xyz; w: area
+// xyz; w: area
+layout(std430, binding = 1) writeonly buffer DiskPositions { vec4 diskPosition[]; };
 layout(std430, binding = 2) writeonly buffer DiskNormals { vec4 diskNormal[]; };
-layout(std430, binding = 3) readonly buffer Triangles { uint corner[]; };        // 3 vertex indices each
-layout(std430, binding = 4) readonly buffer AdjacencyOffsets { uint firstIncident[]; };  // diskCount + 1
+// 3 vertex indices each
+layout(std430, binding = 3) readonly buffer Triangles { uint corner[]; };
+// diskCount + 1
+layout(std430, binding = 4) readonly buffer AdjacencyOffsets { uint firstIncident[]; };
 layout(std430, binding = 5) readonly buffer Adjacency { uint incident[]; };      // triangle indices
 layout(std430, binding = 6) readonly buffer Representative { uint vertexOfDisk[]; };
 
@@ -29,15 +32,18 @@ void main() {
   uint end = firstIncident[d + 1u];
   for (uint j = firstIncident[d]; j < end; ++j) {
     uint t = incident[j] * 3u;
-    dvec3 a = dvec3(position[corner[t]].xyz), b = dvec3(position[corner[t + 1u]].xyz), c = dvec3(position[corner[t + 2u]].xyz);
+    dvec3 a = dvec3(position[corner[t]].xyz), b = dvec3(position[corner[t + 1u]].xyz),
+          c = dvec3(position[corner[t + 2u]].xyz);
     precise dvec3 u = b - a, v = c - a;
-    precise dvec3 twice = dvec3(u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x);  // glm::cross
+    precise dvec3 twice =
+        dvec3(u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x);  // glm::cross
     precise double twiceArea = sqrt(twice.x * twice.x + twice.y * twice.y + twice.z * twice.z);
     if (twiceArea == 0.0) continue;  // degenerate in this pose: contributes nothing
     normalSum += twice;
     area += twiceArea / 6.0;  // a third of the triangle's area
   }
-  precise double len = sqrt(normalSum.x * normalSum.x + normalSum.y * normalSum.y + normalSum.z * normalSum.z);
+  precise double len =
+      sqrt(normalSum.x * normalSum.x + normalSum.y * normalSum.y + normalSum.z * normalSum.z);
   diskPosition[d] = vec4(position[vertexOfDisk[d]].xyz, float(area));
   diskNormal[d] = vec4(len > 0.0 ? vec3(normalSum / len) : vec3(0.0, 1.0, 0.0), 0.0);
 }

@@ -14,8 +14,10 @@ struct Node {
   uint secondChild;
 };
 layout(std430, binding = 0) readonly buffer Nodes { Node nodes[]; };
-layout(std430, binding = 3) readonly buffer LevelNodes { uint levelNode[]; };  // node indices, level by level
-layout(std430, binding = 8) readonly buffer Ao { float ao[]; };               // per disk, the first pass
+// node indices, level by level
+layout(std430, binding = 3) readonly buffer LevelNodes { uint levelNode[]; };
+// per disk, the first pass
+layout(std430, binding = 8) readonly buffer Ao { float ao[]; };
 layout(std430, binding = 16) buffer NodeAo { float nodeAo[]; };
 
 uniform uint levelFirst;

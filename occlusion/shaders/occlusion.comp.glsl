@@ -22,14 +22,20 @@ struct Node {
 layout(std430, binding = 0) readonly buffer Nodes { Node nodes[]; };
 layout(std430, binding = 1) readonly buffer Receivers { vec4 receiverPosition[]; };  // xyz; w: area
 layout(std430, binding = 2) readonly buffer ReceiverNormals { vec4 receiverNormal[]; };
-layout(std430, binding = 3) readonly buffer SubCells { vec4 subCell[]; };   // xyz: tangent-space dir, w: cap radius
+// xyz: tangent-space dir, w: cap radius
+layout(std430, binding = 3) readonly buffer SubCells { vec4 subCell[]; };
 layout(std430, binding = 4) readonly buffer SubOmega { float subOmega[]; };
-layout(std430, binding = 5) readonly buffer CellBound { vec4 cellDirBound[]; };  // xyz: tangent dir, w: bound
+// xyz: tangent dir, w: bound
+layout(std430, binding = 5) readonly buffer CellBound { vec4 cellDirBound[]; };
 // Also the accumulators; with the sides combine (3) the second half, from
 // receiverCount x cellCount on, holds the sums of the occluders facing away.
 layout(std430, binding = 6) buffer Visibility { float visibility[]; };
 // The compacted visible disks: the indirect dispatch's group counts, then the list.
-layout(std430, binding = 7) readonly buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
+layout(std430, binding = 7) readonly buffer ReceiverList {
+  uint dispatchGroups[3];
+  uint listCount;
+  uint receiverIndex[];
+};
 layout(std430, binding = 8) writeonly buffer Ao { float ao[]; };
 layout(std430, binding = 9) buffer Stats { uint nodesVisited; uint unfinished; };
 // Resumable traversal: per receiver, the node to go on from (0: not begun; DONE:
@@ -118,7 +124,8 @@ void main() {
   // invocations there in divergent loops.
   uint base = r * cellCount;
   uint lightBase = r * lightCount;
-  uint backBase = receiverCount * cellCount + base, backLightBase = receiverCount * lightCount + lightBase;
+  uint backBase = receiverCount * cellCount + base,
+       backLightBase = receiverCount * lightCount + lightBase;
   uint i = cursor[r].node;
   if (i == DONE) return;  // finished in an earlier dispatch
   uint resumeRegion = cursor[r].region;  // stopped inside node i's near-field piece
@@ -159,7 +166,8 @@ void main() {
       } else if (node.disk >= 0) {
         if (node.disk != self) current = i;
         i = node.skip;
-      } else if (node.normalCoherence.w >= minCoherence && node.radius * node.radius < lod * lod * dot(v, v)) {
+      } else if (node.normalCoherence.w >= minCoherence &&
+                 node.radius * node.radius < lod * lod * dot(v, v)) {
         current = i;
         i = node.skip;
       } else {
@@ -179,8 +187,8 @@ void main() {
     vec3 occluderNormal = nodes[current].normalCoherence.xyz;
     int occluderDisk = nodes[current].disk;
     vec3 dir;
-    float capRadius = viewDisk(p, n, occluderPositionArea.xyz, occluderNormal, occluderPositionArea.w,
-                               bunnellSolidAngle, dir);
+    float capRadius = viewDisk(p, n, occluderPositionArea.xyz, occluderNormal,
+                               occluderPositionArea.w, bunnellSolidAngle, dir);
     // near_field.h's viewDiskNearField: a leaf within nearFieldRadii of its own radius is
     // the piece of mesh it stands for, exactly (a leaf's node fields are its disk's).
     vec3 c = occluderPositionArea.xyz - p;
@@ -202,7 +210,8 @@ void main() {
       if (j != first && work >= workBudget) break;
       work += 7u;
       // near_field.h's subtendedRegion: the quad c, mid(c, qa), the centroid mid3, mid(c, qb).
-      vec3 qa = receiverPosition[regions[j]].xyz - p, qb = receiverPosition[regions[j + 1u]].xyz - p;
+      vec3 qa = receiverPosition[regions[j]].xyz - p,
+           qb = receiverPosition[regions[j + 1u]].xyz - p;
       vec3 ma = 0.5 * (c + qa), mb = 0.5 * (c + qb), mid3 = (c + qa + qb) / 3.0;
       addClippedTriangle(c, ma, mid3, n, nearOmega, nearMean);
       addClippedTriangle(c, mid3, mb, n, nearOmega, nearMean);
@@ -216,7 +225,8 @@ void main() {
     if (inNearField) {
       float omega = nearOmega;
       vec3 v = nearMean;
-      float blend = clamp(dist / diskRadius - (nearFieldRadii - 1.0), 0.0, 1.0);  // 0: exact, 1: disk
+      float blend =
+          clamp(dist / diskRadius - (nearFieldRadii - 1.0), 0.0, 1.0);  // 0: exact, 1: disk
       if (blend > 0.0) {
         vec3 farDir = capRadius > 0.0 ? dir : vec3(0.0);
         float farOmega = capRadius > 0.0 ? capSolidAngle(capRadius) : 0.0;
@@ -336,7 +346,9 @@ void main() {
     if (!queried(l)) continue;
     float a = lightVisibility[lightBase + l];
     if (combineMode == 3u) a = max(a, lightVisibility[backLightBase + l]);
-    lightVisibility[lightBase + l] = combineMode == 0u ? a : combineMode == 2u ? exp(-a) : max(0.0, 1.0 - a);
+    lightVisibility[lightBase + l] = combineMode == 0u   ? a
+                                     : combineMode == 2u ? exp(-a)
+                                                         : max(0.0, 1.0 - a);
   }
   if (!lightsOnly) atomicAdd(nodesVisited, visited);  // an integer atomic: exact in any order
 }

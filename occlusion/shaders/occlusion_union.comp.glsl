@@ -24,12 +24,17 @@ layout(std430, binding = 2) readonly buffer ReceiverNormals { vec4 receiverNorma
 // Per sub-direction, cell-major (sub_directions.h): xyz its tangent-space direction, w yb.
 layout(std430, binding = 3) readonly buffer SubCells { vec4 subCell[]; };
 layout(std430, binding = 4) readonly buffer SubOmega { float subSine[]; };  // sb
-layout(std430, binding = 5) readonly buffer CellBound { vec4 cellDirBound[]; };  // xyz: the cell's centre
+// xyz: the cell's centre
+layout(std430, binding = 5) readonly buffer CellBound { vec4 cellDirBound[]; };
 // Visibility per receiver and cell, then the accumulators: one float per receiver, cell
 // and sub-direction for the occluders facing the receiver (from receiverCount x cellCount
 // on), then as many for those facing away.
 layout(std430, binding = 6) buffer Visibility { float visibility[]; };
-layout(std430, binding = 7) readonly buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
+layout(std430, binding = 7) readonly buffer ReceiverList {
+  uint dispatchGroups[3];
+  uint listCount;
+  uint receiverIndex[];
+};
 layout(std430, binding = 8) writeonly buffer Ao { float ao[]; };
 layout(std430, binding = 9) buffer Stats { uint nodesVisited; uint unfinished; };
 // occlusion.comp.glsl's cursor; a quad's coverage goes straight to the accumulators, so
@@ -47,7 +52,8 @@ layout(std430, binding = 18) readonly buffer Regions { uint regions[]; };
 // Per receiver and light the visibility, then kConeSamples accumulators per receiver and
 // light for each side, as Visibility.
 layout(std430, binding = 14) buffer LightVisibility { float lightVisibility[]; };
-layout(std430, binding = 15) readonly buffer CellCaps { vec4 cellCap[]; };  // z / w: cos / sin of its bound
+// z / w: cos / sin of its bound
+layout(std430, binding = 15) readonly buffer CellCaps { vec4 cellCap[]; };
 layout(std430, binding = 16) readonly buffer NodeAo { float nodeAo[]; };  // unused: no Bunnell pass
 
 uniform uint receiverCount;
@@ -105,7 +111,8 @@ vec2 concentricSquareToDisk(vec2 u) {
 
 // union_occlusion.cpp's makeConeSamples: sample j of a cone (world space).
 vec3 coneSample(uint j, vec3 axis, float oneMinusCos, vec3 t, vec3 b) {
-  vec2 disk = concentricSquareToDisk(vec2((float(j % 4u) + 0.5) / 4.0, (float(j / 4u) + 0.5) / 4.0));
+  vec2 disk =
+      concentricSquareToDisk(vec2((float(j % 4u) + 0.5) / 4.0, (float(j / 4u) + 0.5) / 4.0));
   float rho2 = dot(disk, disk), rho = sqrt(rho2);
   float y = rho2 * oneMinusCos, cosTheta = 1.0 - y, sinTheta = sqrt(max(0.0, y * (2.0 - y)));
   vec2 dir2 = rho > 0.0 ? disk / rho : vec2(1.0, 0.0);
@@ -164,7 +171,8 @@ void addCap(vec3 dirWorld, float omega, bool facing, float weight, inout uint wo
       uint base = (back ? backBase : frontBase) + k * perCell;
       for (uint q = 0u; q < perCell; ++q) {
         vec4 s = subCell[k * perCell + q];
-        visibility[base + q] += weight * capSubCoverage(dot(w, s.xyz), ya, sa, s.w, subSine[k * perCell + q]);
+        visibility[base + q] +=
+            weight * capSubCoverage(dot(w, s.xyz), ya, sa, s.w, subSine[k * perCell + q]);
       }
       work += perCell + 1u;
     }
@@ -211,8 +219,10 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, inout uint work) {
   if (!lightsOnly) {
     // Into the tangent frame, as the CPU's Frame does to the corners.
     vec3 axisL = vec3(dot(axis, tFrame), dot(axis, bFrame), dot(axis, n));
-    vec3 f0 = vec3(dot(e0, tFrame), dot(e0, bFrame), dot(e0, n)), f1 = vec3(dot(e1, tFrame), dot(e1, bFrame), dot(e1, n));
-    vec3 f2 = vec3(dot(e2, tFrame), dot(e2, bFrame), dot(e2, n)), f3 = vec3(dot(e3, tFrame), dot(e3, bFrame), dot(e3, n));
+    vec3 f0 = vec3(dot(e0, tFrame), dot(e0, bFrame), dot(e0, n)),
+         f1 = vec3(dot(e1, tFrame), dot(e1, bFrame), dot(e1, n));
+    vec3 f2 = vec3(dot(e2, tFrame), dot(e2, bFrame), dot(e2, n)),
+         f3 = vec3(dot(e3, tFrame), dot(e3, bFrame), dot(e3, n));
     uvec2 touched = touchedCells(axisL, cs, ss);
     work += cellCount + 1u;
     while ((touched.x | touched.y) != 0u) {
@@ -301,7 +311,8 @@ void main() {
       } else if (node.disk >= 0) {
         if (node.disk != self) current = i;
         i = node.skip;
-      } else if (node.normalCoherence.w >= minCoherence && node.radius * node.radius < lod * lod * dot(v, v)) {
+      } else if (node.normalCoherence.w >= minCoherence &&
+                 node.radius * node.radius < lod * lod * dot(v, v)) {
         current = i;
         i = node.skip;
       } else {
@@ -322,7 +333,8 @@ void main() {
     vec3 c = occluderPositionArea.xyz - p;
     float diskRadius = sqrt(occluderPositionArea.w / PI), dist = length(c);
     bool inNearField = exactNearField && occluderDisk >= 0 && dist < nearFieldRadii * diskRadius;
-    float capWeight = inNearField ? clamp(dist / diskRadius - (nearFieldRadii - 1.0), 0.0, 1.0) : 1.0;
+    float capWeight =
+        inNearField ? clamp(dist / diskRadius - (nearFieldRadii - 1.0), 0.0, 1.0) : 1.0;
     uint d = inNearField ? uint(occluderDisk) : 0u;
     uint j = inNearField ? regions[d] : 0u, end = inNearField ? regions[d + 1u] : 0u;
     if (resumeRegion != 0u) {
@@ -331,7 +343,8 @@ void main() {
     }
     for (uint first = j; j < end; j += 2u) {
       if (j != first && work >= workBudget) break;
-      vec3 qa = receiverPosition[regions[j]].xyz - p, qb = receiverPosition[regions[j + 1u]].xyz - p;
+      vec3 qa = receiverPosition[regions[j]].xyz - p,
+           qb = receiverPosition[regions[j + 1u]].xyz - p;
       addQuad(c, 0.5 * (c + qa), (c + qa + qb) / 3.0, 0.5 * (c + qb), 1.0 - capWeight, work);
     }
     if (j < end) {
@@ -343,8 +356,8 @@ void main() {
     ++visited;
     if (!(capWeight > 0.0)) continue;
     vec3 dir;
-    float capRadius = viewDisk(p, n, occluderPositionArea.xyz, occluderNormal, occluderPositionArea.w,
-                               bunnellSolidAngle, dir);
+    float capRadius = viewDisk(p, n, occluderPositionArea.xyz, occluderNormal,
+                               occluderPositionArea.w, bunnellSolidAngle, dir);
     if (capRadius <= 0.0) continue;
     bool facing = dot(occluderNormal, p - occluderPositionArea.xyz) >= 0.0;
     addCap(dir, capSolidAngle(capRadius), facing, capWeight, work);
@@ -370,7 +383,8 @@ void main() {
         backSum += bk;
       }
       float cells = float(perCell);
-      float v = 1.0 - cellOccluded(occluded / cells, sides ? max(frontSum, backSum) / cells : (frontSum + backSum) / cells);
+      float v = 1.0 - cellOccluded(occluded / cells, sides ? max(frontSum, backSum) / cells
+                                                           : (frontSum + backSum) / cells);
       visibility[r * cellCount + k] = v;
       sum += v;
     }
@@ -388,7 +402,8 @@ void main() {
     }
     float samples = float(kConeSamples);
     lightVisibility[r * lightCount + l] =
-        1.0 - cellOccluded(occluded / samples, sides ? max(frontSum, backSum) / samples : (frontSum + backSum) / samples);
+        1.0 - cellOccluded(occluded / samples, sides ? max(frontSum, backSum) / samples
+                                                     : (frontSum + backSum) / samples);
   }
   if (!lightsOnly) atomicAdd(nodesVisited, visited);
 }

@@ -15,7 +15,8 @@ struct Node {
 layout(std430, binding = 0) buffer Nodes { Node nodes[]; };
 layout(std430, binding = 1) readonly buffer DiskPositions { vec4 diskPosition[]; };  // xyz; w: area
 layout(std430, binding = 2) readonly buffer DiskNormals { vec4 diskNormal[]; };
-layout(std430, binding = 3) readonly buffer LevelNodes { uint levelNode[]; };  // node indices, level by level
+// node indices, level by level
+layout(std430, binding = 3) readonly buffer LevelNodes { uint levelNode[]; };
 
 uniform uint levelFirst;
 uniform uint levelCount;
@@ -40,11 +41,14 @@ void main() {
     precise float wa = area > 0.0 ? areaA / area : 0.5, wb = 1.0 - wa;
     precise vec3 centre = wa * a.positionArea.xyz + wb * b.positionArea.xyz;
     // The children's normals weighted by area and coherence (disk_tree.cpp).
-    precise vec3 sum = areaA * a.normalCoherence.w * a.normalCoherence.xyz + areaB * b.normalCoherence.w * b.normalCoherence.xyz;
+    precise vec3 sum = areaA * a.normalCoherence.w * a.normalCoherence.xyz +
+                       areaB * b.normalCoherence.w * b.normalCoherence.xyz;
     precise float len = length(sum);
     node.positionArea = vec4(centre, area);
-    node.normalCoherence = vec4(len > 0.0 ? sum / len : vec3(0.0, 1.0, 0.0), area > 0.0 ? min(1.0, len / area) : 0.0);
-    precise float ra = length(a.positionArea.xyz - centre) + a.radius, rb = length(b.positionArea.xyz - centre) + b.radius;
+    node.normalCoherence =
+        vec4(len > 0.0 ? sum / len : vec3(0.0, 1.0, 0.0), area > 0.0 ? min(1.0, len / area) : 0.0);
+    precise float ra = length(a.positionArea.xyz - centre) + a.radius,
+                  rb = length(b.positionArea.xyz - centre) + b.radius;
     node.radius = max(ra, rb);
   }
   nodes[i] = node;

@@ -14,10 +14,16 @@ layout(local_size_x = 64) in;
 layout(std430, binding = 1) readonly buffer DiskPositions { vec4 diskPosition[]; };
 layout(std430, binding = 2) readonly buffer DiskNormals { vec4 diskNormal[]; };
 layout(std430, binding = 6) readonly buffer Visibility { float visibility[]; };
-layout(std430, binding = 7) readonly buffer ReceiverList { uint dispatchGroups[3]; uint listCount; uint receiverIndex[]; };
+layout(std430, binding = 7) readonly buffer ReceiverList {
+  uint dispatchGroups[3];
+  uint listCount;
+  uint receiverIndex[];
+};
 layout(std430, binding = 8) readonly buffer Ao { float ao[]; };
-layout(std430, binding = 10) readonly buffer Coefficients { vec4 coefficient[]; };  // irradiance, then filtered radiance
-layout(std430, binding = 11) readonly buffer Directions { vec4 localDirection[]; };  // tangent space
+// irradiance, then filtered radiance
+layout(std430, binding = 10) readonly buffer Coefficients { vec4 coefficient[]; };
+// tangent space
+layout(std430, binding = 11) readonly buffer Directions { vec4 localDirection[]; };
 layout(std430, binding = 12) writeonly buffer DiskRadiance { vec4 diskRadiance[]; };
 layout(std430, binding = 14) readonly buffer LightVisibility { float lightVisibility[]; };
 
@@ -66,7 +72,9 @@ vec3 evalSh(uint first, vec3 d) {
       }
       uint k = first + uint(l * (l + 1));
       if (m == 0) sum += coefficient[k].xyz * cur;
-      else sum += coefficient[k + uint(m)].xyz * (SQRT2 * cur * re) + coefficient[k - uint(m)].xyz * (SQRT2 * cur * im);
+      else
+        sum += coefficient[k + uint(m)].xyz * (SQRT2 * cur * re) +
+               coefficient[k - uint(m)].xyz * (SQRT2 * cur * im);
     }
   }
   return sum;
@@ -122,7 +130,8 @@ vec3 lightIrradiance(uint l, vec3 probe, vec3 n) {
     axis = toLight / d;
     if (light.kind.x == 1u) sinSigma = double(light.position.w) / d;
     irradiance /= d * d;
-    if (light.kind.x == 3u && dot(dvec3(light.spot.xyz), -axis) < double(light.spot.w)) return vec3(0.0);
+    if (light.kind.x == 3u && dot(dvec3(light.spot.xyz), -axis) < double(light.spot.w))
+      return vec3(0.0);
   }
   double cosTheta = dot(dvec3(n), axis);
   if (sinSigma <= 0.0lf) return vec3(irradiance * max(cosTheta, 0.0lf));
@@ -157,7 +166,8 @@ void main() {
       occluded += radiance * visibility[r * cellCount + k];
       open += radiance;
     }
-    for (int c = 0; c < 3; ++c) e[c] = open[c] > 0.0 ? exact[c] * occluded[c] / open[c] : exact[c] * ao[r];
+    for (int c = 0; c < 3; ++c)
+      e[c] = open[c] > 0.0 ? exact[c] * occluded[c] / open[c] : exact[c] * ao[r];
   }
   for (uint l = 0u; l < lightCount; ++l) {
     // Positioned lights are seen from the receiver itself, not from the probe.

@@ -18,6 +18,7 @@ void main() {
   vec4 p = vec4(bindPosition[v].xyz, 1.0);
   uvec4 j = joints[v];
   vec4 w = weights[v];
-  vec4 s = w.x * (joint[j.x] * p) + w.y * (joint[j.y] * p) + w.z * (joint[j.z] * p) + w.w * (joint[j.w] * p);
+  vec4 s = w.x * (joint[j.x] * p) + w.y * (joint[j.y] * p) + w.z * (joint[j.z] * p) +
+           w.w * (joint[j.w] * p);
   position[v] = vec4(s.xyz, 1.0);
 }

@@ -19,7 +19,8 @@ PosePhase posePhase(std::size_t count, double framesPerSecond, double timeSecond
   phase.first = std::size_t(whole) % count;
   phase.second = (phase.first + 1) % count;
   phase.t = float(frame - whole);
-  if (phase.t >= 1.0f) phase.t = 0.0f, phase.first = phase.second, phase.second = (phase.first + 1) % count;
+  if (phase.t >= 1.0f)
+    phase.t = 0.0f, phase.first = phase.second, phase.second = (phase.first + 1) % count;
   return phase;
 }
 
@@ -43,7 +44,9 @@ std::size_t frameCount(const Mesh& mesh) {
 }
 
 std::vector<glm::vec3> poseAtFrame(const Mesh& mesh, std::size_t k) {
-  if (mesh.skin) return interpolatePose(mesh, mesh.framesPerSecond > 0.0 ? double(k) / mesh.framesPerSecond : 0.0);
+  if (mesh.skin)
+    return interpolatePose(mesh,
+                           mesh.framesPerSecond > 0.0 ? double(k) / mesh.framesPerSecond : 0.0);
   if (mesh.keyframes.empty()) return mesh.positions;
   return mesh.keyframes.at(k);
 }

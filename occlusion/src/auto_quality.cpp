@@ -16,7 +16,8 @@ namespace envlight {
 namespace {
 
 void checkTolerance(double tolerance) {
-  if (!(tolerance > 0.0 && tolerance < 1.0)) throwUsageError("--quality", "the tolerance must be between 0 and 100 %");
+  if (!(tolerance > 0.0 && tolerance < 1.0))
+    throwUsageError("--quality", "the tolerance must be between 0 and 100 %");
 }
 
 // Disks in a fixed random order, so that a prefix is a uniform subsample of receivers and
@@ -40,7 +41,8 @@ DiskSet prefix(const DiskSet& d, std::size_t n) {
   return p;
 }
 
-void aoErrors(const std::vector<float>& ao, const std::vector<float>& ref, double& mean, double& p95) {
+void aoErrors(const std::vector<float>& ao, const std::vector<float>& ref, double& mean,
+              double& p95) {
   std::vector<double> e(ao.size());
   for (std::size_t i = 0; i < ao.size(); ++i) e[i] = std::abs(double(ao[i]) - double(ref[i]));
   mean = e.empty() ? 0.0 : std::accumulate(e.begin(), e.end(), 0.0) / double(e.size());
@@ -76,7 +78,8 @@ struct Subsample {
   DiskTree tree;
 };
 
-Subsample makeSubsample(const Mesh& mesh, const std::vector<glm::vec3>& positions, const OcclusionQualityOptions& options) {
+Subsample makeSubsample(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                        const OcclusionQualityOptions& options) {
   std::size_t diskCount = 0;
   const std::vector<std::uint32_t> weld =
       weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &diskCount);
@@ -97,10 +100,13 @@ Subsample makeSubsample(const Mesh& mesh, const std::vector<glm::vec3>& position
 
 }  // namespace
 
-OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
-                                              double tolerance, const OcclusionQualityOptions& options) {
+OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh,
+                                              const std::vector<glm::vec3>& positions,
+                                              double tolerance,
+                                              const OcclusionQualityOptions& options) {
   checkTolerance(tolerance);
-  if (options.lods.empty() || options.directions.empty()) throwUsageError("--quality", "no candidates to search");
+  if (options.lods.empty() || options.directions.empty())
+    throwUsageError("--quality", "no candidates to search");
   const Subsample sample = makeSubsample(mesh, positions, options);
   const DiskSet& all = sample.all;
   const DiskSet& receivers = sample.receivers;
@@ -109,7 +115,8 @@ OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vecto
   OcclusionOptions exact;
   exact.lod = 0.0f;  // every node opened: every disk, as brute force
   exact.combine = options.combine;
-  const std::vector<float> reference = computeOcclusion(receivers, tree, makeHemisphereDirections(64), exact).ao;
+  const std::vector<float> reference =
+      computeOcclusion(receivers, tree, makeHemisphereDirections(64), exact).ao;
 
   OcclusionQualityChoice choice;
   choice.receivers = receivers.size();
@@ -142,12 +149,14 @@ OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vecto
   choice.meanError = best->meanError;
   choice.p95Error = best->p95Error;
   choice.ms = best->ms;
-  choice.estimatedFrameMs = best->ms * double(all.size()) / double(std::max<std::size_t>(receivers.size(), 1));
+  choice.estimatedFrameMs =
+      best->ms * double(all.size()) / double(std::max<std::size_t>(receivers.size(), 1));
   choice.met = met;
   return choice;
 }
 
-UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance, const OcclusionQualityChoice& quality,
+UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance,
+                                          const OcclusionQualityChoice& quality,
                                           const OcclusionQualityOptions& options) {
   checkTolerance(tolerance);
   UpdateIntervalChoice choice;
@@ -189,12 +198,15 @@ std::string describe(const UpdateIntervalChoice& c) {
   if (!c.animated) return "static: shaded once";
   char buf[200];
   if (c.every == 1 && !c.candidates.empty()) {
-    std::snprintf(buf, sizeof buf, "shade every frame (reusing one for %d frames changes AO by %.4f mean, over the tolerance)",
-                  c.candidates[0].every, c.candidates[0].staleError);
+    std::snprintf(
+        buf, sizeof buf,
+        "shade every frame (reusing one for %d frames changes AO by %.4f mean, over the tolerance)",
+        c.candidates[0].every, c.candidates[0].staleError);
     return buf;
   }
-  std::snprintf(buf, sizeof buf, "shade every %d frame%s (AO changes by %.4f mean at most over an interval)", c.every,
-                c.every == 1 ? "" : "s", c.staleError);
+  std::snprintf(buf, sizeof buf,
+                "shade every %d frame%s (AO changes by %.4f mean at most over an interval)",
+                c.every, c.every == 1 ? "" : "s", c.staleError);
   return buf;
 }
 
@@ -205,14 +217,15 @@ void applyQuality(const OcclusionQualityChoice& choice, MeshShadingOptions& opti
 
 std::string describe(const OcclusionQualityChoice& c) {
   char buf[320];
-  std::snprintf(buf, sizeof buf,
-                "lod %.3g, %d directions: AO error %.4f mean, %.4f p95 against the lod-0 tree at 64 directions on %zu "
-                "receivers (%s); %.1f ms there, about %.0f ms per frame",
-                double(c.lod), c.directions, c.meanError, c.p95Error, c.receivers,
-                c.met ? "meets the tolerance" : "nothing met the tolerance: the most accurate candidate", c.ms,
-                c.estimatedFrameMs);
+  std::snprintf(
+      buf, sizeof buf,
+      "lod %.3g, %d directions: AO error %.4f mean, %.4f p95 against the lod-0 tree at 64 "
+      "directions on %zu "
+      "receivers (%s); %.1f ms there, about %.0f ms per frame",
+      double(c.lod), c.directions, c.meanError, c.p95Error, c.receivers,
+      c.met ? "meets the tolerance" : "nothing met the tolerance: the most accurate candidate",
+      c.ms, c.estimatedFrameMs);
   return buf;
 }
-
 
 }  // namespace envlight

@@ -32,7 +32,9 @@ glm::vec3 liftToHemisphere(glm::vec2 disk) {
 HemisphereDirections makeHemisphereDirections(int n) {
   const int side = int(std::lround(std::sqrt(double(std::max(n, 0)))));
   if (n < 1 || n > 64 || side * side != n) {
-    throwUsageError("--dirs", std::to_string(n) + " is not a perfect square from 1 to 64 (e.g. 4, 9, 16, 25, 36, 64)");
+    throwUsageError(
+        "--dirs",
+        std::to_string(n) + " is not a perfect square from 1 to 64 (e.g. 4, 9, 16, 25, 36, 64)");
   }
   HemisphereDirections dirs;
   dirs.count = n;

@@ -2,11 +2,14 @@
 
 namespace envlight {
 
-DiskRegions buildDiskRegions(const std::vector<glm::uvec3>& triangles, const std::vector<std::uint32_t>& diskOfVertex,
+DiskRegions buildDiskRegions(const std::vector<glm::uvec3>& triangles,
+                             const std::vector<std::uint32_t>& diskOfVertex,
                              std::size_t diskCount) {
   DiskRegions regions;
   regions.offset.assign(diskCount + 1, 0u);
-  auto corners = [&](const glm::uvec3& t) { return glm::uvec3(diskOfVertex[t.x], diskOfVertex[t.y], diskOfVertex[t.z]); };
+  auto corners = [&](const glm::uvec3& t) {
+    return glm::uvec3(diskOfVertex[t.x], diskOfVertex[t.y], diskOfVertex[t.z]);
+  };
   auto usable = [](const glm::uvec3& d) { return d.x != d.y && d.y != d.z && d.x != d.z; };
   // Counting sort: sizes, prefix sums, then fill.
   for (const glm::uvec3& t : triangles) {

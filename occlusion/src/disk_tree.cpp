@@ -35,7 +35,8 @@ double treeLooseness(const DiskTree& tree) {
   return sum;
 }
 
-DiskTree buildNamedDiskTree(const std::string& name, const DiskSet& restDisks, const std::vector<glm::vec2>& uvs) {
+DiskTree buildNamedDiskTree(const std::string& name, const DiskSet& restDisks,
+                            const std::vector<glm::vec2>& uvs) {
   if (name != "auto") return buildDiskTree(restDisks, parseTreeKind(name), uvs);
   DiskTree spatial = buildDiskTree(restDisks, TreeKind::Spatial);
   if (!usableUvs(uvs, restDisks.size())) return spatial;
@@ -103,7 +104,8 @@ struct Builder {
     if (kind == TreeKind::Spatial) {  // the longest axis of the range's bounds
       glm::vec3 rangeLo(INFINITY), rangeHi(-INFINITY);
       for (std::size_t i = begin; i < end; ++i) {
-        const glm::vec3 q(spatialKey(order[i], 0), spatialKey(order[i], 1), spatialKey(order[i], 2));
+        const glm::vec3 q(spatialKey(order[i], 0), spatialKey(order[i], 1),
+                          spatialKey(order[i], 2));
         rangeLo = glm::min(rangeLo, q);
         rangeHi = glm::max(rangeHi, q);
       }
@@ -130,12 +132,14 @@ DiskTree buildDiskTree(const DiskSet& disks, TreeKind kind, const std::vector<gl
   tree.kind = kind;
   if (disks.size() == 0) return tree;
   if (kind == TreeKind::Uv && !usableUvs(uvs, disks.size())) {
-    throwUsageError("--tree", "the mesh has no usable texture coordinates for a uv tree (use --tree spatial)");
+    throwUsageError(
+        "--tree", "the mesh has no usable texture coordinates for a uv tree (use --tree spatial)");
   }
   Builder builder{disks, uvs, kind, tree, std::vector<std::uint32_t>(disks.size())};
   glm::vec3 hi(-INFINITY);
   builder.lo = glm::vec3(INFINITY);
-  for (const glm::vec3& p : disks.position) builder.lo = glm::min(builder.lo, p), hi = glm::max(hi, p);
+  for (const glm::vec3& p : disks.position)
+    builder.lo = glm::min(builder.lo, p), hi = glm::max(hi, p);
   const float extent = std::max({hi.x - builder.lo.x, hi.y - builder.lo.y, hi.z - builder.lo.z});
   builder.invExtent = extent > 0.0f ? 1.0f / extent : 1.0f;
   std::iota(builder.order.begin(), builder.order.end(), 0u);

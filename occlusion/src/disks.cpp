@@ -12,12 +12,14 @@ struct PositionHash {
   std::size_t operator()(const glm::vec3& p) const {
     std::uint32_t bits[3];
     std::memcpy(bits, &p, sizeof bits);
-    return (std::size_t(bits[0]) * 73856093u) ^ (std::size_t(bits[1]) * 19349663u) ^ (std::size_t(bits[2]) * 83492791u);
+    return (std::size_t(bits[0]) * 73856093u) ^ (std::size_t(bits[1]) * 19349663u) ^
+           (std::size_t(bits[2]) * 83492791u);
   }
 };
 }  // namespace
 
-std::vector<std::uint32_t> weldByPosition(const std::vector<glm::vec3>& positions, std::size_t* diskCount) {
+std::vector<std::uint32_t> weldByPosition(const std::vector<glm::vec3>& positions,
+                                          std::size_t* diskCount) {
   std::unordered_map<glm::vec3, std::uint32_t, PositionHash> index;
   std::vector<std::uint32_t> diskOf(positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v) {
@@ -28,7 +30,8 @@ std::vector<std::uint32_t> weldByPosition(const std::vector<glm::vec3>& position
   return diskOf;
 }
 
-DiskSet buildDisks(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
+DiskSet buildDisks(const std::vector<glm::vec3>& positions,
+                   const std::vector<glm::uvec3>& triangles,
                    const std::vector<std::uint32_t>& diskOfVertex, std::size_t diskCount) {
   DiskSet disks;
   disks.diskOfVertex = diskOfVertex;
@@ -60,7 +63,8 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions, const std::vector<gl
   return disks;
 }
 
-DiskSet buildDisks(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles) {
+DiskSet buildDisks(const std::vector<glm::vec3>& positions,
+                   const std::vector<glm::uvec3>& triangles) {
   std::size_t count = 0;
   const std::vector<std::uint32_t> weld = weldByPosition(positions, &count);
   return buildDisks(positions, triangles, weld, count);

@@ -4,7 +4,8 @@
 
 namespace envlight {
 
-DiskAdjacency buildDiskAdjacency(const std::vector<glm::uvec3>& triangles, const std::vector<std::uint32_t>& diskOfVertex,
+DiskAdjacency buildDiskAdjacency(const std::vector<glm::uvec3>& triangles,
+                                 const std::vector<std::uint32_t>& diskOfVertex,
                                  std::size_t diskCount) {
   DiskAdjacency adj;
   adj.offset.assign(diskCount + 1, 0u);
@@ -22,10 +23,12 @@ DiskAdjacency buildDiskAdjacency(const std::vector<glm::uvec3>& triangles, const
   std::vector<std::uint32_t> fill(adj.offset.begin(), adj.offset.end() - 1);
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     if (welded(triangles[t])) continue;
-    for (int i = 0; i < 3; ++i) adj.triangle[fill[diskOfVertex[triangles[t][i]]]++] = std::uint32_t(t);
+    for (int i = 0; i < 3; ++i)
+      adj.triangle[fill[diskOfVertex[triangles[t][i]]]++] = std::uint32_t(t);
   }
   adj.representative.assign(diskCount, 0u);
-  for (std::size_t v = 0; v < diskOfVertex.size(); ++v) adj.representative[diskOfVertex[v]] = std::uint32_t(v);
+  for (std::size_t v = 0; v < diskOfVertex.size(); ++v)
+    adj.representative[diskOfVertex[v]] = std::uint32_t(v);
   return adj;
 }
 

@@ -32,7 +32,9 @@ namespace {
 enum Pass { Deform, Disks, Refit, Cull, Occlude, Shade, PassCount };
 
 constexpr GLuint kGroup = 64;  // local_size_x of every compute pass
-GLuint groups(std::size_t n) { return GLuint((n + kGroup - 1) / kGroup); }
+GLuint groups(std::size_t n) {
+  return GLuint((n + kGroup - 1) / kGroup);
+}
 
 // The receiver list's header: the indirect dispatch's group counts, then the count.
 constexpr std::array<std::uint32_t, 4> kEmptyList{0u, 1u, 1u, 0u};
@@ -48,9 +50,10 @@ gpu::GpuLight packLight(const sh::Light& l) {
   g.direction = glm::vec4(glm::vec3(glm::normalize(l.direction)), float(l.angularRadius));
   g.position = glm::vec4(glm::vec3(l.position), float(l.radius));
   g.spot = glm::vec4(glm::vec3(glm::normalize(l.spotAxis)), float(std::cos(l.coneAngle)));
-  g.kind[0] = l.type == sh::LightType::Directional ? 0u : l.type == sh::LightType::Sphere ? 1u
-                                                    : l.type == sh::LightType::Point    ? 2u
-                                                                                         : 3u;
+  g.kind[0] = l.type == sh::LightType::Directional ? 0u
+              : l.type == sh::LightType::Sphere    ? 1u
+              : l.type == sh::LightType::Point     ? 2u
+                                                   : 3u;
   g.kind[1] = l.positioned ? 1u : 0u;
   return g;
 }
@@ -61,7 +64,8 @@ std::vector<gpu::GpuLight> packLights(const sh::LightingModel* lighting) {
   std::vector<gpu::GpuLight> lights;
   if (!lighting) return lights;
   for (const sh::Light& l : lighting->lights) {
-    if (l.type == sh::LightType::Hemisphere) throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+    if (l.type == sh::LightType::Hemisphere)
+      throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
     lights.push_back(packLight(l));
   }
   return lights;
@@ -76,7 +80,9 @@ bool sameCone(gpu::GpuLight a, gpu::GpuLight b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-unsigned modeCode(ShadingMode m) { return m == ShadingMode::None ? 0u : m == ShadingMode::Ao ? 1u : 2u; }
+unsigned modeCode(ShadingMode m) {
+  return m == ShadingMode::None ? 0u : m == ShadingMode::Ao ? 1u : 2u;
+}
 
 using gpu::setFloat;
 using gpu::setInt;
@@ -90,7 +96,8 @@ std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
 
 std::vector<glm::vec4> coefficientsOf(const sh::ShRgb& c) {
   std::vector<glm::vec4> out(c.coeffs.size());
-  for (std::size_t i = 0; i < c.coeffs.size(); ++i) out[i] = glm::vec4(glm::vec3(c.coeffs[i]), 0.0f);
+  for (std::size_t i = 0; i < c.coeffs.size(); ++i)
+    out[i] = glm::vec4(glm::vec3(c.coeffs[i]), 0.0f);
   return out;
 }
 
@@ -113,9 +120,11 @@ struct GpuFramePipeline::State {
   gl::Program deform, skinPass, diskPass, refit, cull, depth, shade, scatter;
   std::unique_ptr<gpu::OcclusionPass> occlusion;  // occlusion.comp.glsl, as GpuOcclusion runs it
   gl::Buffer bindPositions, skinJoints, skinWeights, jointMatrices;
-  gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative, diskOfVertex;
+  gl::Buffer keyframeData, positions, triangles, adjOffset, adjTriangle, representative,
+      diskOfVertex;
   gl::Buffer diskPosition, diskNormal, nodes, levelNodes, receiverList;
-  gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer, lightVisibility;
+  gl::Buffer coefficients, localDirections, diskRadiance, vertexRadiance, lightBuffer,
+      lightVisibility;
   gl::VertexArray vao;
   gl::Framebuffer fbo;
   gl::Texture depthTexture{GL_TEXTURE_2D};
@@ -145,12 +154,14 @@ struct GpuFramePipeline::State {
   void timed(Pass p, GpuFrameTimings& t, Body&& body);
   void shadePasses(GpuFrameTimings& t);
   void readTimers(GpuFrameTimings& t);
-  void uploadLighting(const sh::LightingModel* lighting, const Cubemap* cube, std::vector<gpu::GpuLight> packed);
+  void uploadLighting(const sh::LightingModel* lighting, const Cubemap* cube,
+                      std::vector<gpu::GpuLight> packed);
 };
 
 template <typename Body>
 void GpuFramePipeline::State::timed(Pass p, GpuFrameTimings& t, Body&& body) {
-  double* wall[PassCount] = {&t.wall.deform, &t.wall.disks, &t.wall.refit, &t.wall.cull, &t.wall.occlusion, &t.wall.shade};
+  double* wall[PassCount] = {&t.wall.deform, &t.wall.disks,     &t.wall.refit,
+                             &t.wall.cull,   &t.wall.occlusion, &t.wall.shade};
   const Stopwatch time;
   glBeginQuery(GL_TIME_ELAPSED, queries[p]);
   body();
@@ -163,7 +174,8 @@ void GpuFramePipeline::State::timed(Pass p, GpuFrameTimings& t, Body&& body) {
 }
 
 void GpuFramePipeline::State::readTimers(GpuFrameTimings& t) {
-  double* gpu[PassCount] = {&t.gpu.deform, &t.gpu.disks, &t.gpu.refit, &t.gpu.cull, &t.gpu.occlusion, &t.gpu.shade};
+  double* gpu[PassCount] = {&t.gpu.deform, &t.gpu.disks,     &t.gpu.refit,
+                            &t.gpu.cull,   &t.gpu.occlusion, &t.gpu.shade};
   for (int p = 0; p < PassCount; ++p) {
     if (!ran[std::size_t(p)]) continue;
     GLuint64 ns = 0;
@@ -176,7 +188,9 @@ void GpuFramePipeline::State::readTimers(GpuFrameTimings& t) {
 // scatter of disk radiance to the mesh's vertices.
 void GpuFramePipeline::State::shadePasses(GpuFrameTimings& t) {
   timed(Shade, t, [&] {
-    auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
+    auto bind = [](GLuint index, GLuint buffer) {
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer);
+    };
     bind(1, diskPosition);
     bind(2, diskNormal);
     bind(6, occlusion->visibility());
@@ -219,14 +233,16 @@ void GpuFramePipeline::State::shadePasses(GpuFrameTimings& t) {
 void GpuFramePipeline::State::uploadLighting(const sh::LightingModel* lighting, const Cubemap* cube,
                                              std::vector<gpu::GpuLight> packed) {
   using gpu::upload;
-  if (cube && lighting && !cube->valid()) throwUsageError("--lighting", "the radiance cube has faces of different sizes");
+  if (cube && lighting && !cube->valid())
+    throwUsageError("--lighting", "the radiance cube has faces of different sizes");
   const bool resized = !lightsAllocated || packed.size() != lights.size();
   lights = std::move(packed);
   shading = lighting != nullptr;
   upload(lightBuffer, lights.empty() ? std::vector<gpu::GpuLight>(1) : lights, GL_STATIC_DRAW);
   if (resized) {
     const float one = 1.0f;
-    gpu::allocate<float>(lightVisibility, disks * lights.size() * gpu::lightFloats(options.occlusion));
+    gpu::allocate<float>(lightVisibility,
+                         disks * lights.size() * gpu::lightFloats(options.occlusion));
     glClearNamedBufferData(lightVisibility, GL_R32F, GL_RED, GL_FLOAT, &one);
     occlusion->setLightCount(lights.size());
     setUint(shade, "lightCount", lights.size());
@@ -263,7 +279,8 @@ void GpuFramePipeline::State::uploadLighting(const sh::LightingModel* lighting, 
   setInt(shade, "useCube", useCube ? 1 : 0);
 }
 
-GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting) {
+GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading,
+                                const sh::LightingModel* lighting) {
   GpuFrameOptions g;
   g.directions = shading.directions;
   g.occlusion = shading.occlusion;
@@ -275,7 +292,8 @@ GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::Lig
   return g;
 }
 
-GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& options) : s_(std::make_unique<State>()) {
+GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& options)
+    : s_(std::make_unique<State>()) {
   State& s = *s_;
   s.options = options;
   s.dirs = makeHemisphereDirections(options.directions);
@@ -313,7 +331,8 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
 
   using gpu::upload;
   if (s.skin) {
-    if (s.skin->bindPositions.size() != s.vertices) throwInputError(mesh.name, "skin and mesh differ in vertex count");
+    if (s.skin->bindPositions.size() != s.vertices)
+      throwInputError(mesh.name, "skin and mesh differ in vertex count");
     upload(s.bindPositions, toVec4(s.skin->bindPositions, 1.0f), GL_STATIC_DRAW);
     upload(s.skinJoints, s.skin->joints, GL_STATIC_DRAW);
     upload(s.skinWeights, s.skin->weights, GL_STATIC_DRAW);
@@ -322,7 +341,8 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
     std::vector<float> packed;
     packed.reserve(s.keyframes * s.vertices * 3);
     for (const auto& frame : mesh.keyframes) {
-      if (frame.size() != s.vertices) throwInputError(mesh.name, "keyframes differ in vertex count");
+      if (frame.size() != s.vertices)
+        throwInputError(mesh.name, "keyframes differ in vertex count");
       for (const glm::vec3& p : frame) packed.insert(packed.end(), {p.x, p.y, p.z});
     }
     upload(s.keyframeData, packed, GL_STATIC_DRAW);
@@ -345,7 +365,8 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   std::vector<glm::vec4> local(std::size_t(s.dirs.count));
   for (std::size_t k = 0; k < local.size(); ++k) local[k] = glm::vec4(s.dirs.local[k], 0.0f);
   upload(s.localDirections, local, GL_STATIC_DRAW);
-  // Culled receivers keep the pass's initial visibility and AO (1) and this: open, unoccluded, black.
+  // Culled receivers keep the pass's initial visibility and AO (1) and this: open, unoccluded,
+  // black.
   s.occlusion->configure(s.dirs, options.occlusion, s.tree, s.disks, &regions, lights.size(),
                          options.occlusionWorkBudget);
   std::vector<std::uint32_t> list(4 + s.disks, 0u);
@@ -375,24 +396,29 @@ GpuFramePipeline::GpuFramePipeline(const Mesh& mesh, const GpuFrameOptions& opti
   setShading(options.mode, options.albedo);
   setUint(s.scatter, "vertexCount", s.vertices);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-    throwRuntimeError("OpenGL", "setting up the frame pipeline failed with GL error " + std::to_string(e) +
+    throwRuntimeError("OpenGL", "setting up the frame pipeline failed with GL error " +
+                                    std::to_string(e) +
                                     (e == GL_OUT_OF_MEMORY ? " (out of memory)" : ""));
   }
 }
 
 GpuFramePipeline::~GpuFramePipeline() = default;
 
-void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height, bool cull) {
+void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProjection, int width,
+                                int height, bool cull) {
   State& s = *s_;
-  if (cull && (width <= 0 || height <= 0)) throwUsageError("viewport", "culling needs a viewport of at least 1 x 1");
+  if (cull && (width <= 0 || height <= 0))
+    throwUsageError("viewport", "culling needs a viewport of at least 1 x 1");
   const Stopwatch frameTime;
   timings_ = {};
   s.ran.fill(false);
   auto pass = [&](Pass p, auto&& body) { s.timed(p, timings_, body); };
-  auto bind = [](GLuint index, GLuint buffer) { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer); };
+  auto bind = [](GLuint index, GLuint buffer) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, index, buffer);
+  };
   // One compute dispatch over `invocations` with `buffers` bound to bindings 0, 1, ...
-  auto dispatchWith = [&](GLuint program, std::initializer_list<GLuint> buffers, std::size_t invocations,
-                          GLbitfield barrier) {
+  auto dispatchWith = [&](GLuint program, std::initializer_list<GLuint> buffers,
+                          std::size_t invocations, GLbitfield barrier) {
     glUseProgram(program);
     GLuint index = 0;
     for (GLuint b : buffers) bind(index++, b);
@@ -400,7 +426,8 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
     glMemoryBarrier(barrier);
   };
   // Buffers later passes read as storage and the renderer as vertex attributes.
-  constexpr GLbitfield kVertexDataBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT;
+  constexpr GLbitfield kVertexDataBarrier =
+      GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT;
 
   // (a)-(c): the pose, its disks and the tree; once for a static mesh.
   const bool animated = s.keyframes > 0 || s.skin;
@@ -409,8 +436,10 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       pass(Deform, [&] {
         // The skeleton on the CPU (a few matrices), the vertices here.
         const std::vector<glm::mat4> joints = jointMatrices(*s.skin, timeSeconds);
-        glNamedBufferSubData(s.jointMatrices, 0, GLsizeiptr(joints.size() * sizeof(glm::mat4)), joints.data());
-        dispatchWith(s.skinPass, {s.bindPositions, s.skinJoints, s.skinWeights, s.jointMatrices, s.positions},
+        glNamedBufferSubData(s.jointMatrices, 0, GLsizeiptr(joints.size() * sizeof(glm::mat4)),
+                             joints.data());
+        dispatchWith(s.skinPass,
+                     {s.bindPositions, s.skinJoints, s.skinWeights, s.jointMatrices, s.positions},
                      s.vertices, kVertexDataBarrier);
       });
     } else if (animated) {
@@ -423,8 +452,9 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       });
     }
     pass(Disks, [&] {
-      dispatchWith(s.diskPass, {s.positions, s.diskPosition, s.diskNormal, s.triangles, s.adjOffset, s.adjTriangle,
-                                s.representative},
+      dispatchWith(s.diskPass,
+                   {s.positions, s.diskPosition, s.diskNormal, s.triangles, s.adjOffset,
+                    s.adjTriangle, s.representative},
                    s.disks, GL_SHADER_STORAGE_BARRIER_BIT);
     });
     pass(Refit, [&] {
@@ -433,7 +463,8 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       bind(1, s.diskPosition);
       bind(2, s.diskNormal);
       bind(3, s.levelNodes);
-      const GLint first = glGetUniformLocation(s.refit, "levelFirst"), count = glGetUniformLocation(s.refit, "levelCount");
+      const GLint first = glGetUniformLocation(s.refit, "levelFirst"),
+                  count = glGetUniformLocation(s.refit, "levelCount");
       for (std::size_t l = s.levels.levels(); l-- > 0;) {  // deepest first: children before parents
         const std::uint32_t begin = s.levels.offset[l], n = s.levels.offset[l + 1] - begin;
         glUniform1ui(first, begin);
@@ -482,13 +513,15 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       const float far = 1.0f;
       glClearNamedFramebufferfv(s.fbo, GL_DEPTH, 0, &far);
       glUseProgram(s.depth);
-      glUniformMatrix4fv(glGetUniformLocation(s.depth, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+      glUniformMatrix4fv(glGetUniformLocation(s.depth, "viewProjection"), 1, GL_FALSE,
+                         glm::value_ptr(viewProjection));
       glBindVertexArray(s.vao);
       glDrawElements(GL_TRIANGLES, GLsizei(3 * s.triangleCount), GL_UNSIGNED_INT, nullptr);
       glBindVertexArray(0);
 
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousFbo));
-      glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
+      glViewport(previousViewport[0], previousViewport[1], previousViewport[2],
+                 previousViewport[3]);
       if (!depthTest) glDisable(GL_DEPTH_TEST);
       if (cullFace) glEnable(GL_CULL_FACE);
       glDepthMask(depthMask);
@@ -496,9 +529,11 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
 
       glNamedBufferSubData(s.receiverList, 0, sizeof kEmptyList, kEmptyList.data());
       glUseProgram(s.cull);
-      glUniformMatrix4fv(glGetUniformLocation(s.cull, "viewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+      glUniformMatrix4fv(glGetUniformLocation(s.cull, "viewProjection"), 1, GL_FALSE,
+                         glm::value_ptr(viewProjection));
       const glm::mat4 inverse = glm::inverse(viewProjection);
-      glUniformMatrix4fv(glGetUniformLocation(s.cull, "inverseViewProjection"), 1, GL_FALSE, glm::value_ptr(inverse));
+      glUniformMatrix4fv(glGetUniformLocation(s.cull, "inverseViewProjection"), 1, GL_FALSE,
+                         glm::value_ptr(inverse));
       glUniform2i(glGetUniformLocation(s.cull, "viewport"), width, height);
       glBindTextureUnit(0, s.depthTexture);
       bind(1, s.diskPosition);
@@ -533,15 +568,19 @@ void GpuFramePipeline::setLighting(const sh::LightingModel* lighting, const Cube
   bool movedBeyond64 = false;
   for (std::size_t l = 0; l < n; ++l) {
     if (n == s.lights.size() && sameCone(next[l], s.lights[l])) continue;
-    if (l < 32) moved.x |= 1u << l;
-    else if (l < 64) moved.y |= 1u << (l - 32);
-    else movedBeyond64 = true;
+    if (l < 32)
+      moved.x |= 1u << l;
+    else if (l < 64)
+      moved.y |= 1u << (l - 32);
+    else
+      movedBeyond64 = true;
   }
   s.uploadLighting(lighting, radianceCube, std::move(next));
   s.pendingLights |= moved;
   s.pendingOcclusion = s.pendingOcclusion || movedBeyond64;
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-    throwRuntimeError("OpenGL", "updating the frame pipeline's lighting failed with GL error " + std::to_string(e));
+    throwRuntimeError("OpenGL", "updating the frame pipeline's lighting failed with GL error " +
+                                    std::to_string(e));
   }
 }
 
@@ -552,7 +591,8 @@ void GpuFramePipeline::setShading(ShadingMode mode, float albedo) {
 
 void GpuFramePipeline::reshade() {
   State& s = *s_;
-  if (s.options.geometryOnly) throwUsageError("reshade", "the pipeline was built to stop after the refit");
+  if (s.options.geometryOnly)
+    throwUsageError("reshade", "the pipeline was built to stop after the refit");
   if (!s.posed) throwUsageError("reshade", "needs a frame first (runFrame)");
   const Stopwatch frameTime;
   timings_ = {};
@@ -560,7 +600,8 @@ void GpuFramePipeline::reshade() {
   if (s.pendingOcclusion) {
     s.timed(Occlude, timings_, [&] { s.occlusion->run(s.occlusionInputs(), s.culled); });
   } else if ((s.pendingLights.x | s.pendingLights.y) != 0u) {
-    s.timed(Occlude, timings_, [&] { s.occlusion->runLights(s.occlusionInputs(), s.culled, s.pendingLights); });
+    s.timed(Occlude, timings_,
+            [&] { s.occlusion->runLights(s.occlusionInputs(), s.culled, s.pendingLights); });
   }
   s.pendingLights = glm::uvec2(0u);
   s.pendingOcclusion = false;
@@ -575,24 +616,46 @@ void GpuFramePipeline::reshade() {
   }
 }
 
-std::uint64_t GpuFramePipeline::occlusionDispatches() const { return s_->occlusion->dispatchCount(); }
-std::uint64_t GpuFramePipeline::lightQueryDispatches() const { return s_->occlusion->lightDispatchCount(); }
+std::uint64_t GpuFramePipeline::occlusionDispatches() const {
+  return s_->occlusion->dispatchCount();
+}
+std::uint64_t GpuFramePipeline::lightQueryDispatches() const {
+  return s_->occlusion->lightDispatchCount();
+}
 
-std::size_t GpuFramePipeline::diskCount() const { return s_->disks; }
-std::size_t GpuFramePipeline::vertexCount() const { return s_->vertices; }
-std::size_t GpuFramePipeline::nodeCount() const { return s_->tree.nodeCount(); }
-int GpuFramePipeline::treeDepth() const { return s_->tree.depth; }
-TreeKind GpuFramePipeline::treeKind() const { return s_->tree.kind; }
-const std::vector<std::uint32_t>& GpuFramePipeline::diskOfVertex() const { return s_->weld; }
-GLuint GpuFramePipeline::positionBuffer() const { return s_->positions; }
-GLuint GpuFramePipeline::radianceBuffer() const { return s_->vertexRadiance; }
+std::size_t GpuFramePipeline::diskCount() const {
+  return s_->disks;
+}
+std::size_t GpuFramePipeline::vertexCount() const {
+  return s_->vertices;
+}
+std::size_t GpuFramePipeline::nodeCount() const {
+  return s_->tree.nodeCount();
+}
+int GpuFramePipeline::treeDepth() const {
+  return s_->tree.depth;
+}
+TreeKind GpuFramePipeline::treeKind() const {
+  return s_->tree.kind;
+}
+const std::vector<std::uint32_t>& GpuFramePipeline::diskOfVertex() const {
+  return s_->weld;
+}
+GLuint GpuFramePipeline::positionBuffer() const {
+  return s_->positions;
+}
+GLuint GpuFramePipeline::radianceBuffer() const {
+  return s_->vertexRadiance;
+}
 
 std::size_t GpuFramePipeline::receiverCount() const {
   if (!s_->culled) return s_->disks;
   return gl::readBuffer<std::uint32_t>(s_->receiverList, 1, 3)[0];
 }
 
-std::uint64_t GpuFramePipeline::nodesVisited() const { return s_->occlusion->nodesVisited(); }
+std::uint64_t GpuFramePipeline::nodesVisited() const {
+  return s_->occlusion->nodesVisited();
+}
 
 std::vector<glm::vec3> GpuFramePipeline::readPositions() const {
   const std::vector<glm::vec4> p = gl::readBuffer<glm::vec4>(s_->positions, s_->vertices);
@@ -629,9 +692,12 @@ DiskTree GpuFramePipeline::readTree() const {
 }
 
 std::vector<float> GpuFramePipeline::readVisibility() const {
-  return gl::readBuffer<float>(s_->occlusion->visibility(), s_->disks * std::size_t(s_->dirs.count));
+  return gl::readBuffer<float>(s_->occlusion->visibility(),
+                               s_->disks * std::size_t(s_->dirs.count));
 }
-std::vector<float> GpuFramePipeline::readAo() const { return gl::readBuffer<float>(s_->occlusion->ao(), s_->disks); }
+std::vector<float> GpuFramePipeline::readAo() const {
+  return gl::readBuffer<float>(s_->occlusion->ao(), s_->disks);
+}
 
 std::vector<std::vector<float>> GpuFramePipeline::readLightVisibility() const {
   const std::size_t n = s_->lights.size();
@@ -644,7 +710,8 @@ std::vector<std::vector<float>> GpuFramePipeline::readLightVisibility() const {
 
 std::vector<std::uint32_t> GpuFramePipeline::readVisibleDisks() const {
   if (!s_->culled) return {};
-  std::vector<std::uint32_t> list = gl::readBuffer<std::uint32_t>(s_->receiverList, receiverCount(), 4);
+  std::vector<std::uint32_t> list =
+      gl::readBuffer<std::uint32_t>(s_->receiverList, receiverCount(), 4);
   std::sort(list.begin(), list.end());
   return list;
 }

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <initializer_list>
-#include <utility>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <epoxy/gl.h>
@@ -43,28 +43,35 @@ static_assert(sizeof(GpuNode) == 48);
 inline std::vector<GpuNode> packNodes(const DiskTree& tree) {
   std::vector<GpuNode> nodes(tree.nodeCount());
   for (std::size_t i = 0; i < tree.nodeCount(); ++i) {
-    nodes[i] = {glm::vec4(tree.position[i], tree.area[i]), glm::vec4(tree.normal[i], tree.coherence[i]), tree.radius[i],
-                tree.skip[i], tree.disk[i], tree.secondChild[i]};
+    nodes[i] = {glm::vec4(tree.position[i], tree.area[i]),
+                glm::vec4(tree.normal[i], tree.coherence[i]),
+                tree.radius[i],
+                tree.skip[i],
+                tree.disk[i],
+                tree.secondChild[i]};
   }
   return nodes;
 }
 
 // sub_cells.h's tables as occlusion.comp.glsl reads them (bindings 3, 4, 5, 15).
 struct CellTables {
-  std::vector<glm::vec4> subCells;   // xyz: tangent-space direction, w: cap radius
+  std::vector<glm::vec4> subCells;  // xyz: tangent-space direction, w: cap radius
   std::vector<float> subOmega;
   std::vector<glm::vec4> cellBound;  // xyz: tangent-space centre, w: bound
-  std::vector<glm::vec4> cellCaps;   // x: cell cap radius, y: solid angle, z, w: cos, sin of the bound
+  std::vector<glm::vec4>
+      cellCaps;  // x: cell cap radius, y: solid angle, z, w: cos, sin of the bound
 };
 
 inline CellTables packCells(const HemisphereDirections& dirs) {
   const SubCells cells = makeSubCells(dirs);
   CellTables t;
-  for (std::size_t q = 0; q < cells.local.size(); ++q) t.subCells.push_back(glm::vec4(cells.local[q], cells.radius[q]));
+  for (std::size_t q = 0; q < cells.local.size(); ++q)
+    t.subCells.push_back(glm::vec4(cells.local[q], cells.radius[q]));
   t.subOmega = cells.omega;
   for (std::size_t k = 0; k < std::size_t(dirs.count); ++k) {
     t.cellBound.push_back(glm::vec4(dirs.local[k], cells.cellBound[k]));
-    t.cellCaps.push_back(glm::vec4(cells.cellRadius[k], cells.cellOmega[k], cells.cosBound[k], cells.sinBound[k]));
+    t.cellCaps.push_back(
+        glm::vec4(cells.cellRadius[k], cells.cellOmega[k], cells.cosBound[k], cells.sinBound[k]));
   }
   return t;
 }
@@ -74,7 +81,8 @@ inline CellTables packCells(const HemisphereDirections& dirs) {
 inline CellTables packSubDirections(const HemisphereDirections& dirs) {
   const SubDirections s = makeSubDirections(dirs);
   CellTables t;
-  for (std::size_t q = 0; q < s.x.size(); ++q) t.subCells.push_back(glm::vec4(s.x[q], s.y[q], s.z[q], s.yb[q]));
+  for (std::size_t q = 0; q < s.x.size(); ++q)
+    t.subCells.push_back(glm::vec4(s.x[q], s.y[q], s.z[q], s.yb[q]));
   t.subOmega = s.sb;
   for (std::size_t k = 0; k < std::size_t(dirs.count); ++k) {
     t.cellBound.push_back(glm::vec4(s.cellDir[k], 0.0f));
@@ -100,19 +108,24 @@ inline std::vector<std::uint32_t> packRegions(const DiskRegions& regions) {
   const std::size_t header = regions.offset.size();
   std::vector<std::uint32_t> packed;
   packed.reserve(header + 2 * regions.others.size());
-  for (std::uint32_t o : regions.offset) packed.push_back(std::uint32_t(header + 2 * std::size_t(o)));
+  for (std::uint32_t o : regions.offset)
+    packed.push_back(std::uint32_t(header + 2 * std::size_t(o)));
   for (const glm::uvec2& pair : regions.others) packed.insert(packed.end(), {pair.x, pair.y});
   return packed;
 }
 
 // occlusion.cpp's checks of the near-field options, for the GPU passes: the regions of
 // the same disks, a reach of at least one radius (Error(Usage, "--near-field")).
-inline void checkNearField(const OcclusionOptions& options, const DiskRegions* regions, std::size_t diskCount) {
+inline void checkNearField(const OcclusionOptions& options, const DiskRegions* regions,
+                           std::size_t diskCount) {
   if (!options.exactNearField) return;
   if (!regions || regions->size() != diskCount) {
-    throwUsageError("--near-field", "the exact near field needs the disks' regions (buildDiskRegions) of the same disks");
+    throwUsageError(
+        "--near-field",
+        "the exact near field needs the disks' regions (buildDiskRegions) of the same disks");
   }
-  if (!(options.nearFieldRadii >= 1.0f)) throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
+  if (!(options.nearFieldRadii >= 1.0f))
+    throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
 }
 
 // A program's uniform by name (glProgramUniform: no program binding needed).
@@ -129,18 +142,24 @@ inline void setInt(GLuint program, const char* name, int v) {
 // occlusion.comp.glsl's uniforms for the enums.
 inline unsigned combineCode(CombineMode m) {
   // Bunnell runs as two sum passes, the second weighted (weightByAo).
-  return m == CombineMode::Multiplicative ? 0u : m == CombineMode::Exponential ? 2u : m == CombineMode::Sides ? 3u : 1u;
+  return m == CombineMode::Multiplicative ? 0u
+         : m == CombineMode::Exponential  ? 2u
+         : m == CombineMode::Sides        ? 3u
+                                          : 1u;
 }
 // The sides combine keeps a second set of accumulators (the occluders facing away) in
 // the second half of the visibility and light-visibility buffers.
-inline std::size_t accumulatorSets(CombineMode m) { return m == CombineMode::Sides ? 2 : 1; }
+inline std::size_t accumulatorSets(CombineMode m) {
+  return m == CombineMode::Sides ? 2 : 1;
+}
 // The union kernel (occlusion_union.comp.glsl) keeps, after the results, one accumulator
 // per sub-direction (a light: per cone sample) for each side.
 inline constexpr std::size_t kConeSamples = 16;  // union_occlusion.h's, the shader's
 // Floats per receiver in the visibility buffer (its cells) and per receiver and light in
 // the light-visibility buffer.
 inline std::size_t cellFloats(const OcclusionOptions& o, const HemisphereDirections& dirs) {
-  if (o.kernel != CoverageKernel::Union) return std::size_t(dirs.count) * accumulatorSets(o.combine);
+  if (o.kernel != CoverageKernel::Union)
+    return std::size_t(dirs.count) * accumulatorSets(o.combine);
   const std::size_t q = std::size_t(subDirectionsPerSide(dirs.side));
   return std::size_t(dirs.count) * (1 + 2 * q * q);
 }
@@ -162,18 +181,21 @@ void upload(GLuint buffer, const std::vector<T>& data, GLenum usage = GL_DYNAMIC
 // Allocates `count` elements of T, contents undefined.
 template <typename T>
 void allocate(GLuint buffer, std::size_t count, GLenum usage = GL_DYNAMIC_DRAW) {
-  glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr, usage);
+  glNamedBufferData(buffer, GLsizeiptr(std::max<std::size_t>(count, 1) * sizeof(T)), nullptr,
+                    usage);
 }
 
 // GLSL has no #include: a shader names a shared file (light_cap.glsl, kernel.glsl) on a
 // line of its own, replaced here by the file's text; each included text counts its lines
 // as source string 1, 2, ... and the file's own lines go on as source 0, so the driver's
 // messages name the right line. `extra`: further files a caller can include (a test's).
-inline std::string withIncludes(std::string_view code,
-                                std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
-  std::vector<std::pair<std::string_view, std::string_view>> files = {{"light_cap.glsl", shaders::light_cap},
-                                                                      {"kernel.glsl", shaders::kernel},
-                                                                      {"union_coverage.glsl", shaders::union_coverage}};
+inline std::string withIncludes(
+    std::string_view code,
+    std::initializer_list<std::pair<std::string_view, std::string_view>> extra = {}) {
+  std::vector<std::pair<std::string_view, std::string_view>> files = {
+      {"light_cap.glsl", shaders::light_cap},
+      {"kernel.glsl", shaders::kernel},
+      {"union_coverage.glsl", shaders::union_coverage}};
   files.insert(files.end(), extra.begin(), extra.end());
   std::string out;
   std::size_t line = 1;

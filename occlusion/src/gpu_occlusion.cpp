@@ -14,7 +14,8 @@ namespace envlight {
 GpuOcclusion::GpuOcclusion() : pass_(std::make_unique<gpu::OcclusionPass>()) {}
 GpuOcclusion::~GpuOcclusion() = default;
 
-OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
+OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree,
+                                      const HemisphereDirections& dirs,
                                       const OcclusionOptions& options, const DiskRegions* regions) {
   const Stopwatch time;
   const std::size_t n = std::size_t(dirs.count);

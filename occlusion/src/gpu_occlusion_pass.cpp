@@ -22,7 +22,6 @@ GLuint groups(std::size_t n) {
   return GLuint((n + kGroup - 1) / kGroup);
 }
 
-
 // node_ao.comp.glsl over the tree, deepest level first (children before parents), with
 // Nodes (0), LevelNodes (3), Ao (8) and NodeAo (16) bound.
 void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
@@ -41,11 +40,13 @@ void dispatchNodeAo(GLuint program, const TreeLevels& levels) {
 }  // namespace
 
 OcclusionPass::OcclusionPass() {
-  program_ = gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_comp), "occlusion.comp.glsl"}});
-  unionProgram_ =
-      gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_union_comp), "occlusion_union.comp.glsl"}});
+  program_ = gl::linkProgram(
+      {{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_comp), "occlusion.comp.glsl"}});
+  unionProgram_ = gl::linkProgram({{GL_COMPUTE_SHADER, withIncludes(shaders::occlusion_union_comp),
+                                    "occlusion_union.comp.glsl"}});
   active_ = program_;
-  nodeAoProgram_ = gl::linkProgram({{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
+  nodeAoProgram_ = gl::linkProgram(
+      {{GL_COMPUTE_SHADER, std::string(shaders::node_ao_comp), "node_ao.comp.glsl"}});
   // The list's header with no receivers: group counts 0, 1, 1, count 0.
   upload(emptyList_, std::vector<std::uint32_t>{0u, 1u, 1u, 0u}, GL_STATIC_DRAW);
 }
@@ -86,8 +87,10 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setUint(active_, "receiverCount", disks);
   setUint(active_, "nodeCount", tree.nodeCount());
   setUint(active_, "cellCount", n);
-  setUint(active_, "perCell", std::size_t(subDirectionsPerSide(dirs.side) * subDirectionsPerSide(dirs.side)));
-  setFloat(active_, "lod", options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
+  setUint(active_, "perCell",
+          std::size_t(subDirectionsPerSide(dirs.side) * subDirectionsPerSide(dirs.side)));
+  setFloat(active_, "lod",
+           options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
   setFloat(active_, "minCoherence", options.minCoherence);
   setUint(active_, "combineMode", combineCode(options.combine));
   setUint(active_, "coverageKernel", kernelCode(options.kernel));
@@ -100,7 +103,9 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setUint(active_, "workBudget", std::max(workBudget, 1u));
 }
 
-void OcclusionPass::setLightCount(std::size_t lightCount) { setUint(active_, "lightCount", lightCount); }
+void OcclusionPass::setLightCount(std::size_t lightCount) {
+  setUint(active_, "lightCount", lightCount);
+}
 
 void OcclusionPass::dispatchReceivers(bool useList, std::size_t receivers) {
   setInt(active_, "useReceiverList", useList ? 1 : 0);

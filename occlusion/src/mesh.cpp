@@ -10,7 +10,9 @@
 
 namespace envlight {
 
-float Bounds::radius() const { return 0.5f * glm::length(max - min); }
+float Bounds::radius() const {
+  return 0.5f * glm::length(max - min);
+}
 
 Bounds computeBounds(const std::vector<glm::vec3>& positions) {
   if (positions.empty()) return {};
@@ -48,20 +50,24 @@ bool finite(const glm::vec3& v) {
 // A skin whose indices or numbers are wrong would read out of bounds on the GPU.
 void validateSkin(const Skin& skin, std::size_t vertices, const std::string& source) {
   const std::size_t nodes = skin.nodes.size(), joints = skin.jointNode.size();
-  if (skin.bindPositions.size() != vertices || skin.joints.size() != vertices || skin.weights.size() != vertices) {
+  if (skin.bindPositions.size() != vertices || skin.joints.size() != vertices ||
+      skin.weights.size() != vertices) {
     throwInputError(source, "skin has per-vertex data for a different number of vertices");
   }
-  if (joints == 0 || skin.inverseBind.size() != joints) throwInputError(source, "skin has no joints, or joints without bind matrices");
+  if (joints == 0 || skin.inverseBind.size() != joints)
+    throwInputError(source, "skin has no joints, or joints without bind matrices");
   if (!(skin.durationSeconds >= 0.0) || !std::isfinite(skin.durationSeconds)) {
     throwInputError(source, "animation has a negative or non-finite duration");
   }
   for (std::size_t i = 0; i < nodes; ++i) {
     const int parent = skin.nodes[i].parent;
-    if (parent >= int(i)) throwInputError(source, "skeleton node " + std::to_string(i) + " has a parent after it");
+    if (parent >= int(i))
+      throwInputError(source, "skeleton node " + std::to_string(i) + " has a parent after it");
   }
   for (std::size_t j = 0; j < joints; ++j) {
     if (skin.jointNode[j] < 0 || std::size_t(skin.jointNode[j]) >= nodes) {
-      throwInputError(source, "joint " + std::to_string(j) + " refers to a node that does not exist");
+      throwInputError(source,
+                      "joint " + std::to_string(j) + " refers to a node that does not exist");
     }
   }
   for (std::size_t v = 0; v < vertices; ++v) {
@@ -69,12 +75,15 @@ void validateSkin(const Skin& skin, std::size_t vertices, const std::string& sou
     const glm::vec4 w = skin.weights[v];
     if (std::max({j.x, j.y, j.z, j.w}) >= joints) {
       throwInputError(source, "vertex " + std::to_string(v) + " is weighted to joint " +
-                                  std::to_string(std::max({j.x, j.y, j.z, j.w})) + " of " + std::to_string(joints));
+                                  std::to_string(std::max({j.x, j.y, j.z, j.w})) + " of " +
+                                  std::to_string(joints));
     }
     const float sum = w.x + w.y + w.z + w.w;
-    if (!finite(skin.bindPositions[v]) || !std::isfinite(sum) || std::min({w.x, w.y, w.z, w.w}) < 0.0f ||
-        std::abs(sum - 1.0f) > 1e-3f) {
-      throwInputError(source, "vertex " + std::to_string(v) + " has a non-finite bind position or skin weights that do not sum to 1");
+    if (!finite(skin.bindPositions[v]) || !std::isfinite(sum) ||
+        std::min({w.x, w.y, w.z, w.w}) < 0.0f || std::abs(sum - 1.0f) > 1e-3f) {
+      throwInputError(source,
+                      "vertex " + std::to_string(v) +
+                          " has a non-finite bind position or skin weights that do not sum to 1");
     }
   }
 }
@@ -87,7 +96,8 @@ std::size_t validateMesh(const Mesh& mesh, const std::string& source) {
   auto checkPositions = [&](const std::vector<glm::vec3>& ps, const std::string& where) {
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (!finite(ps[i])) {
-        throwInputError(source, "vertex " + std::to_string(i) + where + " has a non-finite position");
+        throwInputError(source,
+                        "vertex " + std::to_string(i) + where + " has a non-finite position");
       }
     }
   };
@@ -95,8 +105,8 @@ std::size_t validateMesh(const Mesh& mesh, const std::string& source) {
   for (std::size_t f = 0; f < mesh.keyframes.size(); ++f) {
     if (mesh.keyframes[f].size() != n) {
       throwInputError(source, "keyframe " + std::to_string(f) + " has " +
-                                  std::to_string(mesh.keyframes[f].size()) + " vertices, expected " +
-                                  std::to_string(n));
+                                  std::to_string(mesh.keyframes[f].size()) +
+                                  " vertices, expected " + std::to_string(n));
     }
     checkPositions(mesh.keyframes[f], " in keyframe " + std::to_string(f));
   }

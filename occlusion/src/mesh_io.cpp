@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
-#include <assimp/Importer.hpp>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -53,13 +53,14 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
   aiMatrix3x3 normalTransform(transform);
   normalTransform.Inverse().Transpose();
   for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-    if (node->mMeshes[m] >= scene->mNumMeshes) throwInputError(path, "a node references a mesh that does not exist");
+    if (node->mMeshes[m] >= scene->mNumMeshes)
+      throwInputError(path, "a node references a mesh that does not exist");
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[m]];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     soup.hasNormals = soup.hasNormals && mesh->HasNormals();
     soup.hasUvs = soup.hasUvs && mesh->HasTextureCoords(0);
-    const std::vector<skin_import::VertexSkin> vertexSkins = skins ? skins->vertexSkins(mesh, node)
-                                                                   : std::vector<skin_import::VertexSkin>{};
+    const std::vector<skin_import::VertexSkin> vertexSkins =
+        skins ? skins->vertexSkins(mesh, node) : std::vector<skin_import::VertexSkin>{};
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
@@ -67,7 +68,8 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
         const unsigned v = face.mIndices[c];
         // Skipping one corner would shift every later triangle; the file is wrong.
         if (v >= mesh->mNumVertices) {
-          throwInputError(path, "face " + std::to_string(f) + " indexes vertex " + std::to_string(v) + " of " +
+          throwInputError(path, "face " + std::to_string(f) + " indexes vertex " +
+                                    std::to_string(v) + " of " +
                                     std::to_string(mesh->mNumVertices));
         }
         Corner corner{};
@@ -88,20 +90,23 @@ void appendNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& par
       }
     }
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) appendNode(scene, node->mChildren[c], transform, soup, path, skins);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    appendNode(scene, node->mChildren[c], transform, soup, path, skins);
 }
 
 // Poses an animated soup at time 0. File normals are in mesh space, not posed: the
 // rest normals are recomputed from the faces.
 void poseSkinnedSoup(Soup& soup) {
   const std::vector<glm::mat4> joints = jointMatrices(*soup.skeleton, 0.0);
-  for (Corner& c : soup.corners) c.position = skinPosition(joints.data(), c.skin.joints, c.skin.weights, c.bind);
+  for (Corner& c : soup.corners)
+    c.position = skinPosition(joints.data(), c.skin.joints, c.skin.weights, c.bind);
   soup.hasNormals = false;
 }
 
 Soup importSoup(const std::string& path, int md2Keyframe) {
   Assimp::Importer importer;
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   if (md2Keyframe >= 0) importer.SetPropertyInteger(AI_CONFIG_IMPORT_MD2_KEYFRAME, md2Keyframe);
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene && scene->mRootNode) {
@@ -115,8 +120,10 @@ Soup importSoup(const std::string& path, int md2Keyframe) {
       for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
         const unsigned n = mesh->mFaces[f].mNumIndices;
         if (n == 0) throwInputError(path, "face " + std::to_string(f) + " has no vertex indices");
-        types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
-                                                                                          : aiPrimitiveType_POLYGON;
+        types |= n == 1   ? aiPrimitiveType_POINT
+                 : n == 2 ? aiPrimitiveType_LINE
+                 : n == 3 ? aiPrimitiveType_TRIANGLE
+                          : aiPrimitiveType_POLYGON;
       }
       mesh->mPrimitiveTypes = types;
     }
@@ -151,18 +158,22 @@ int md2FrameCount(const std::string& path) {
   }
   const int frames = header[10];
   if (frames < 1 || frames > 1024) {
-    throwInputError(path, "MD2 header declares " + std::to_string(frames) + " frames (expected 1 to 1024)");
+    throwInputError(
+        path, "MD2 header declares " + std::to_string(frames) + " frames (expected 1 to 1024)");
   }
   return frames;
 }
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
-bool isMd2(const std::string& path) { return lowerExtension(path) == ".md2"; }
+bool isMd2(const std::string& path) {
+  return lowerExtension(path) == ".md2";
+}
 
 bool startsWith(const std::string& path, const std::string& magic) {
   std::ifstream in(path, std::ios::binary);
@@ -186,7 +197,8 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line == "end_header") {
       if (!vertexLine || !faceLine) {
-        throwInputError(path, std::string("PLY header declares no ") + (vertexLine ? "face" : "vertex") + " element");
+        throwInputError(path, std::string("PLY header declares no ") +
+                                  (vertexLine ? "face" : "vertex") + " element");
       }
       return;
     }
@@ -194,17 +206,19 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
     std::istringstream fields(line.substr(8));
     std::string name, count;
     fields >> name >> count;
-    const bool digits = !count.empty() && count.size() <= 19 &&
-                        std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c); });
+    const bool digits =
+        !count.empty() && count.size() <= 19 &&
+        std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c); });
     if (!digits || std::stoull(count) > fileSize) {
-      throwInputError(path, "PLY header line " + std::to_string(lineNo) + " declares '" + count + "' " + name +
-                                " elements, more than the file's " + std::to_string(fileSize) + " bytes can hold");
+      throwInputError(path, "PLY header line " + std::to_string(lineNo) + " declares '" + count +
+                                "' " + name + " elements, more than the file's " +
+                                std::to_string(fileSize) + " bytes can hold");
     }
     for (auto [element, first] : {std::pair{"vertex", &vertexLine}, std::pair{"face", &faceLine}}) {
       if (name != element) continue;
       if (*first) {
-        throwInputError(path, "PLY header declares the " + name + " element twice (lines " + std::to_string(*first) +
-                                  " and " + std::to_string(lineNo) + ")");
+        throwInputError(path, "PLY header declares the " + name + " element twice (lines " +
+                                  std::to_string(*first) + " and " + std::to_string(lineNo) + ")");
       }
       *first = lineNo;
     }
@@ -216,7 +230,8 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
 
 Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throwInputError(path, "is a folder, not a mesh file");
+  if (std::filesystem::is_directory(path, ec))
+    throwInputError(path, "is a folder, not a mesh file");
   if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (size == 0) throwInputError(path, "file is empty");
@@ -249,13 +264,17 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   std::string key;
   for (std::size_t c = 0; c < cornerCount; ++c) {
     key.clear();
-    for (const Soup& s : frames) key.append(reinterpret_cast<const char*>(&s.corners[c].position), sizeof(glm::vec3));
-    if (base.hasNormals) key.append(reinterpret_cast<const char*>(&base.corners[c].normal), sizeof(glm::vec3));
-    if (base.hasUvs) key.append(reinterpret_cast<const char*>(&base.corners[c].uv), sizeof(glm::vec2));
+    for (const Soup& s : frames)
+      key.append(reinterpret_cast<const char*>(&s.corners[c].position), sizeof(glm::vec3));
+    if (base.hasNormals)
+      key.append(reinterpret_cast<const char*>(&base.corners[c].normal), sizeof(glm::vec3));
+    if (base.hasUvs)
+      key.append(reinterpret_cast<const char*>(&base.corners[c].uv), sizeof(glm::vec2));
     if (base.skeleton) {
       // Corners that coincide at rest but move differently stay apart.
       key.append(reinterpret_cast<const char*>(&base.corners[c].bind), sizeof(glm::vec3));
-      key.append(reinterpret_cast<const char*>(&base.corners[c].skin), sizeof(skin_import::VertexSkin));
+      key.append(reinterpret_cast<const char*>(&base.corners[c].skin),
+                 sizeof(skin_import::VertexSkin));
     }
     auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(firstCorner.size()));
     if (inserted) firstCorner.push_back(c);
@@ -267,7 +286,8 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
     if (base.hasUvs) mesh.uvs.push_back(base.corners[c].uv);
   }
   for (std::size_t t = 0; t < cornerCount / 3; ++t) {
-    mesh.triangles.emplace_back(cornerVertex[3 * t], cornerVertex[3 * t + 1], cornerVertex[3 * t + 2]);
+    mesh.triangles.emplace_back(cornerVertex[3 * t], cornerVertex[3 * t + 1],
+                                cornerVertex[3 * t + 2]);
   }
   if (base.skeleton) {
     auto skin = std::make_shared<Skin>(*base.skeleton);

@@ -22,16 +22,22 @@ CombineMode parseCombineMode(const std::string& name) {
   if (name == "exp") return CombineMode::Exponential;
   if (name == "bunnell") return CombineMode::Bunnell;
   if (name == "sides") return CombineMode::Sides;
-  throwUsageError("--combine", "unknown combine mode '" + name + "' (multiply, sum, exp, bunnell, sides)");
+  throwUsageError("--combine",
+                  "unknown combine mode '" + name + "' (multiply, sum, exp, bunnell, sides)");
 }
 
 std::string combineModeName(CombineMode mode) {
   switch (mode) {
-    case CombineMode::Multiplicative: return "multiply";
-    case CombineMode::SumClamp: return "sum";
-    case CombineMode::Exponential: return "exp";
-    case CombineMode::Bunnell: return "bunnell";
-    case CombineMode::Sides: return "sides";
+    case CombineMode::Multiplicative:
+      return "multiply";
+    case CombineMode::SumClamp:
+      return "sum";
+    case CombineMode::Exponential:
+      return "exp";
+    case CombineMode::Bunnell:
+      return "bunnell";
+    case CombineMode::Sides:
+      return "sides";
   }
   return "?";
 }
@@ -51,15 +57,20 @@ CoverageKernel parseCoverageKernel(const std::string& name) {
   if (name == "subcells") return CoverageKernel::SubCells;
   if (name == "cap") return CoverageKernel::Cap;
   if (name == "adaptive") return CoverageKernel::Adaptive;
-  throwUsageError("--kernel", "unknown coverage kernel '" + name + "' (union, subcells, cap, adaptive)");
+  throwUsageError("--kernel",
+                  "unknown coverage kernel '" + name + "' (union, subcells, cap, adaptive)");
 }
 
 std::string coverageKernelName(CoverageKernel kernel) {
   switch (kernel) {
-    case CoverageKernel::Union: return "union";
-    case CoverageKernel::SubCells: return "subcells";
-    case CoverageKernel::Cap: return "cap";
-    case CoverageKernel::Adaptive: return "adaptive";
+    case CoverageKernel::Union:
+      return "union";
+    case CoverageKernel::SubCells:
+      return "subcells";
+    case CoverageKernel::Cap:
+      return "cap";
+    case CoverageKernel::Adaptive:
+      return "adaptive";
   }
   return "?";
 }
@@ -77,50 +88,66 @@ struct Accumulator {
     back.assign(mode == CombineMode::Sides ? n : 0, 0.0f);
   }
   void add(std::size_t k, float o, bool facing) {
-    if (mode == CombineMode::Multiplicative) value[k] *= 1.0f - o;
-    else if (mode == CombineMode::Sides && !facing) back[k] += o;
-    else value[k] += o;
+    if (mode == CombineMode::Multiplicative)
+      value[k] *= 1.0f - o;
+    else if (mode == CombineMode::Sides && !facing)
+      back[k] += o;
+    else
+      value[k] += o;
   }
   float visibility(std::size_t k) const {
     switch (mode) {
-      case CombineMode::Multiplicative: return value[k];
+      case CombineMode::Multiplicative:
+        return value[k];
       case CombineMode::SumClamp:
-      case CombineMode::Bunnell: return std::max(0.0f, 1.0f - value[k]);
-      case CombineMode::Exponential: return std::exp(-value[k]);
-      case CombineMode::Sides: return std::max(0.0f, 1.0f - std::max(value[k], back[k]));
+      case CombineMode::Bunnell:
+        return std::max(0.0f, 1.0f - value[k]);
+      case CombineMode::Exponential:
+        return std::exp(-value[k]);
+      case CombineMode::Sides:
+        return std::max(0.0f, 1.0f - std::max(value[k], back[k]));
     }
     return 1.0f;
   }
 };
 
 // Whether an occluder at c with normal m shows the receiver at p its front (Sides).
-bool facesReceiver(const glm::vec3& p, const glm::vec3& c, const glm::vec3& m) { return glm::dot(m, p - c) >= 0.0f; }
+bool facesReceiver(const glm::vec3& p, const glm::vec3& c, const glm::vec3& m) {
+  return glm::dot(m, p - c) >= 0.0f;
+}
 
 // The view of one occluder: kernel.h's disk (or Bunnell's form factor), or near_field.h's
 // exact piece of mesh for a leaf when the near field is on (regions non-null).
-kernel::DiskView viewOccluder(const glm::vec3& p, const glm::vec3& n, const glm::vec3& c, const glm::vec3& m, float a,
-                              std::int32_t disk, const DiskSet& disks, const DiskRegions* regions, const OcclusionOptions& o) {
+kernel::DiskView viewOccluder(const glm::vec3& p, const glm::vec3& n, const glm::vec3& c,
+                              const glm::vec3& m, float a, std::int32_t disk, const DiskSet& disks,
+                              const DiskRegions* regions, const OcclusionOptions& o) {
   const bool bunnell = o.solidAngle == SolidAngleModel::Bunnell;
   if (regions && disk >= 0) {
-    return near_field::viewDiskNearField(p, n, disks, *regions, std::size_t(disk), o.nearFieldRadii, bunnell);
+    return near_field::viewDiskNearField(p, n, disks, *regions, std::size_t(disk), o.nearFieldRadii,
+                                         bunnell);
   }
   return kernel::viewDisk(p, n, c, m, a, bunnell);
 }
 
 // The regions to use: null unless options.exactNearField, which requires them.
-const DiskRegions* nearFieldRegions(const DiskSet& disks, const OcclusionOptions& options, const DiskRegions* regions) {
+const DiskRegions* nearFieldRegions(const DiskSet& disks, const OcclusionOptions& options,
+                                    const DiskRegions* regions) {
   if (!options.exactNearField) return nullptr;
   if (!regions || regions->size() != disks.size()) {
-    throwUsageError("--near-field", "the exact near field needs the disks' regions (buildDiskRegions) of the same disks");
+    throwUsageError(
+        "--near-field",
+        "the exact near field needs the disks' regions (buildDiskRegions) of the same disks");
   }
-  if (!(options.nearFieldRadii >= 1.0f)) throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
+  if (!(options.nearFieldRadii >= 1.0f))
+    throwUsageError("--near-field", "the near-field reach must be at least 1 disk radius");
   return regions;
 }
 
 // One traversal per receiver; with weights, each occluder's coverage is scaled by its own
 // (Bunnell's second pass).
-OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                              const OcclusionOptions& options, const std::vector<float>* nodeWeight,
+OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree,
+                              const HemisphereDirections& dirs, const OcclusionOptions& options,
+                              const std::vector<float>* nodeWeight,
                               const std::vector<float>* diskWeight, const DiskRegions* regions) {
   const std::size_t n = std::size_t(dirs.count);
   OcclusionResult result;
@@ -129,60 +156,69 @@ OcclusionResult occlusionPass(const DiskSet& disks, const DiskTree& tree, const 
   const SubCells cells = makeSubCells(dirs);
   constexpr std::size_t perCell = kSub * kSub;
   std::atomic<std::uint64_t> visited{0}, touched{0}, subCellCells{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    Accumulator acc{options.combine, {}, {}};
-    std::uint64_t localVisited = 0, localTouched = 0, localSub = 0;
-    for (std::size_t r = range.begin(); r < range.end(); ++r) {
-      const glm::vec3 p = disks.position[r], normal = disks.normal[r];
-      glm::vec3 t, b;
-      tangentFrame(normal, t, b);
-      acc.reset(n);
-      localVisited += detail::forEachOccluder(disks, tree, r, options, nodeWeight, diskWeight,
-                                      [&](const glm::vec3& c, const glm::vec3& m, float a, float w, std::int32_t disk) {
-        kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
-        if (!view.visible) return;
-        const bool facing = facesReceiver(p, c, m);
-        // The occluder's direction into the receiver's tangent frame, once: the cells and
-        // sub-cells are then used as tabulated (no per-cell rotation; the GPU's profile).
-        view.direction = glm::vec3(glm::dot(view.direction, t), glm::dot(view.direction, b), glm::dot(view.direction, normal));
-        // One trig pair per occluder for the cull below (it was a cos per cell).
-        const float ca = std::cos(view.capRadius), sa = std::sin(view.capRadius);
-        for (std::size_t k = 0; k < n; ++k) {
-          // Most occluders are small and touch one or two cells: skip the rest cheaply.
-          if (glm::dot(view.direction, dirs.local[k]) <=
-              kernel::touchCosine(view.capRadius, ca, sa, cells.cellBound[k], cells.cosBound[k], cells.sinBound[k])) {
-            continue;
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, disks.size(), 16),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        Accumulator acc{options.combine, {}, {}};
+        std::uint64_t localVisited = 0, localTouched = 0, localSub = 0;
+        for (std::size_t r = range.begin(); r < range.end(); ++r) {
+          const glm::vec3 p = disks.position[r], normal = disks.normal[r];
+          glm::vec3 t, b;
+          tangentFrame(normal, t, b);
+          acc.reset(n);
+          localVisited += detail::forEachOccluder(
+              disks, tree, r, options, nodeWeight, diskWeight,
+              [&](const glm::vec3& c, const glm::vec3& m, float a, float w, std::int32_t disk) {
+                kernel::DiskView view =
+                    viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
+                if (!view.visible) return;
+                const bool facing = facesReceiver(p, c, m);
+                // The occluder's direction into the receiver's tangent frame, once: the cells and
+                // sub-cells are then used as tabulated (no per-cell rotation; the GPU's profile).
+                view.direction = glm::vec3(glm::dot(view.direction, t), glm::dot(view.direction, b),
+                                           glm::dot(view.direction, normal));
+                // One trig pair per occluder for the cull below (it was a cos per cell).
+                const float ca = std::cos(view.capRadius), sa = std::sin(view.capRadius);
+                for (std::size_t k = 0; k < n; ++k) {
+                  // Most occluders are small and touch one or two cells: skip the rest cheaply.
+                  if (glm::dot(view.direction, dirs.local[k]) <=
+                      kernel::touchCosine(view.capRadius, ca, sa, cells.cellBound[k],
+                                          cells.cosBound[k], cells.sinBound[k])) {
+                    continue;
+                  }
+                  const float g = kernel::angleBetween(view.direction, dirs.local[k]);
+                  ++localTouched;
+                  float o = 0.0f;
+                  if (options.kernel == CoverageKernel::Cap ||
+                      (options.kernel == CoverageKernel::Adaptive &&
+                       view.capRadius <= cells.cellRadius[k])) {
+                    o = std::min(1.0f,
+                                 kernel::capIntersection(view.capRadius, cells.cellRadius[k], g) /
+                                     cells.cellOmega[k]);
+                  } else if (g + cells.cellBound[k] <= view.capRadius) {
+                    o = 1.0f;  // every sub-cap lies inside the occluder's cap
+                  } else {
+                    ++localSub;
+                    for (std::size_t q = k * perCell; q < (k + 1) * perCell; ++q) {
+                      o += kernel::coverage(view, cells.local[q], cells.radius[q], cells.omega[q]);
+                    }
+                    o /= float(perCell);
+                  }
+                  if (o > 0.0f) acc.add(k, w * o, facing);
+                }
+              });
+          float sum = 0.0f;
+          for (std::size_t k = 0; k < n; ++k) {
+            const float v = acc.visibility(k);
+            result.visibility[r * n + k] = v;
+            sum += v;
           }
-          const float g = kernel::angleBetween(view.direction, dirs.local[k]);
-          ++localTouched;
-          float o = 0.0f;
-          if (options.kernel == CoverageKernel::Cap ||
-              (options.kernel == CoverageKernel::Adaptive && view.capRadius <= cells.cellRadius[k])) {
-            o = std::min(1.0f, kernel::capIntersection(view.capRadius, cells.cellRadius[k], g) / cells.cellOmega[k]);
-          } else if (g + cells.cellBound[k] <= view.capRadius) {
-            o = 1.0f;  // every sub-cap lies inside the occluder's cap
-          } else {
-            ++localSub;
-            for (std::size_t q = k * perCell; q < (k + 1) * perCell; ++q) {
-              o += kernel::coverage(view, cells.local[q], cells.radius[q], cells.omega[q]);
-            }
-            o /= float(perCell);
-          }
-          if (o > 0.0f) acc.add(k, w * o, facing);
+          result.ao[r] = sum / float(n);
         }
+        visited += localVisited;
+        touched += localTouched;
+        subCellCells += localSub;
       });
-      float sum = 0.0f;
-      for (std::size_t k = 0; k < n; ++k) {
-        const float v = acc.visibility(k);
-        result.visibility[r * n + k] = v;
-        sum += v;
-      }
-      result.ao[r] = sum / float(n);
-    }
-    visited += localVisited;
-    touched += localTouched;
-    subCellCells += localSub;
-  });
   result.nodesVisited = visited;
   result.cellsTouched = touched;
   result.subCellCells = subCellCells;
@@ -207,8 +243,9 @@ std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float
   return value;
 }
 
-OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                                 const OcclusionOptions& options, const DiskRegions* regionsIn) {
+OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree,
+                                 const HemisphereDirections& dirs, const OcclusionOptions& options,
+                                 const DiskRegions* regionsIn) {
   const Stopwatch time;
   const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
   OcclusionResult result;
@@ -219,7 +256,8 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
   } else {
     OcclusionOptions first = options;
     first.combine = CombineMode::SumClamp;
-    const OcclusionResult pass1 = occlusionPass(disks, tree, dirs, first, nullptr, nullptr, regions);
+    const OcclusionResult pass1 =
+        occlusionPass(disks, tree, dirs, first, nullptr, nullptr, regions);
     const std::vector<float> nodeAo = nodeMeanOfDisks(tree, pass1.ao);
     result = occlusionPass(disks, tree, dirs, options, &nodeAo, &pass1.ao, regions);
     result.nodesVisited += pass1.nodesVisited;
@@ -230,16 +268,21 @@ OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, con
   return result;
 }
 
-float coneQueryRadius(float angularRadius) { return std::max(angularRadius, 0.25f * kernel::kPi / 180.0f); }
-
-std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  float angularRadius, const OcclusionOptions& options, const DiskRegions* regions) {
-  return coneVisibility(disks, tree, axes, std::vector<float>(disks.size(), angularRadius), options, regions);
+float coneQueryRadius(float angularRadius) {
+  return std::max(angularRadius, 0.25f * kernel::kPi / 180.0f);
 }
 
-std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  const std::vector<float>& angularRadii, const OcclusionOptions& options,
-                                  const DiskRegions* regionsIn) {
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree,
+                                  const std::vector<glm::vec3>& axes, float angularRadius,
+                                  const OcclusionOptions& options, const DiskRegions* regions) {
+  return coneVisibility(disks, tree, axes, std::vector<float>(disks.size(), angularRadius), options,
+                        regions);
+}
+
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree,
+                                  const std::vector<glm::vec3>& axes,
+                                  const std::vector<float>& angularRadii,
+                                  const OcclusionOptions& options, const DiskRegions* regionsIn) {
   const DiskRegions* regions = nearFieldRegions(disks, options, regionsIn);
   if (options.kernel == CoverageKernel::Union) {
     return detail::unionConeVisibility(disks, tree, axes, angularRadii, options, regions);
@@ -251,11 +294,14 @@ std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, co
     const float radius = coneQueryRadius(angularRadii[r]), omega = kernel::capSolidAngle(radius);
     Accumulator acc{options.combine, {}, {}};
     acc.reset(1);
-    detail::forEachOccluder(disks, tree, r, options, nullptr, nullptr,
-                    [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
-      const kernel::DiskView view = viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
-      if (view.visible) acc.add(0, kernel::coverage(view, axes[r], radius, omega), facesReceiver(p, c, m));
-    });
+    detail::forEachOccluder(
+        disks, tree, r, options, nullptr, nullptr,
+        [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+          const kernel::DiskView view =
+              viewOccluder(p, normal, c, m, a, disk, disks, regions, options);
+          if (view.visible)
+            acc.add(0, kernel::coverage(view, axes[r], radius, omega), facesReceiver(p, c, m));
+        });
     visibility[r] = acc.visibility(0);
   });
   return visibility;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <glm/geometric.hpp>
 #include <oneapi/tbb/parallel_for.h>
+#include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
 #include "envlight/core/latlong.h"
@@ -19,11 +19,14 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr std::uint64_t kStreamCosine = 11, kStreamMap = 12;
 
-double luminance(const glm::vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+double luminance(const glm::vec3& c) {
+  return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z;
+}
 
 void checkInputs(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
                  const RayShadingOptions& options) {
-  if (positions.size() != normals.size()) throwUsageError("traceShading", "positions and normals differ in size");
+  if (positions.size() != normals.size())
+    throwUsageError("traceShading", "positions and normals differ in size");
   if (options.samples < 1) throwUsageError("traceShading", "samples must be >= 1");
   if (options.lightRays < 1) throwUsageError("traceShading", "lightRays must be >= 1");
 }
@@ -52,7 +55,8 @@ class MapSampler {
     for (int j = 0; j < h_; ++j) {
       const double omega = latlong::rowTexelSolidAngle(j, w_, h_);
       double* cdf = &columnCdf_[std::size_t(j) * (w_ + 1)];
-      for (int i = 0; i < w_; ++i) cdf[i + 1] = cdf[i] + (std::max(luminance(map.at(i, j)), 0.0) + floor) * omega;
+      for (int i = 0; i < w_; ++i)
+        cdf[i + 1] = cdf[i] + (std::max(luminance(map.at(i, j)), 0.0) + floor) * omega;
       rowCdf_[j + 1] = rowCdf_[j] + cdf[w_];
     }
     norm_ = rowCdf_[h_];
@@ -64,9 +68,11 @@ class MapSampler {
     const double* cdf = &columnCdf_[std::size_t(j) * (w_ + 1)];
     const int i = pick(cdf, w_, double(u.x) * cdf[w_]);
     // Re-use the leftover of u within the chosen texel for the position inside it.
-    const double fu = std::clamp((double(u.x) * cdf[w_] - cdf[i]) / std::max(cdf[i + 1] - cdf[i], 1e-300), 0.0, 1.0);
-    const double fv =
-        std::clamp((double(u.y) * norm_ - rowCdf_[j]) / std::max(rowCdf_[j + 1] - rowCdf_[j], 1e-300), 0.0, 1.0);
+    const double fu = std::clamp(
+        (double(u.x) * cdf[w_] - cdf[i]) / std::max(cdf[i + 1] - cdf[i], 1e-300), 0.0, 1.0);
+    const double fv = std::clamp(
+        (double(u.y) * norm_ - rowCdf_[j]) / std::max(rowCdf_[j + 1] - rowCdf_[j], 1e-300), 0.0,
+        1.0);
     const double cos0 = std::cos(kPi * j / h_), cos1 = std::cos(kPi * (j + 1) / h_);
     const double cosTheta = cos0 + (cos1 - cos0) * fv;
     const double uu = (i + fu) / w_;
@@ -103,11 +109,14 @@ class MapSampler {
 
 }  // namespace
 
-std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene, const std::vector<glm::vec3>& positions,
-                                               const std::vector<glm::vec3>& normals, const ImageRGB& environment,
+std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene,
+                                               const std::vector<glm::vec3>& positions,
+                                               const std::vector<glm::vec3>& normals,
+                                               const ImageRGB& environment,
                                                const RayShadingOptions& options) {
   checkInputs(positions, normals, options);
-  if (environment.empty()) throwUsageError("traceEnvironmentShading", "the environment map is empty");
+  if (environment.empty())
+    throwUsageError("traceEnvironmentShading", "the environment map is empty");
   const MapSampler map(environment);
   const sampling::Strata strata(options.samples);
   const float offset = options.rays.offsetScale * scene.boundingRadius();
@@ -116,7 +125,8 @@ std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene, const std:
   tbb::parallel_for(std::size_t(0), positions.size(), [&](std::size_t r) {
     const glm::vec3 n = glm::normalize(normals[r]);
     const glm::vec3 origin = positions[r] + n * offset;
-    sampling::Rng cosineRng(options.rays.seed, r, kStreamCosine), mapRng(options.rays.seed, r, kStreamMap);
+    sampling::Rng cosineRng(options.rays.seed, r, kStreamCosine),
+        mapRng(options.rays.seed, r, kStreamMap);
     glm::dvec3 sum(0.0);
     for (int s = 0; s < options.samples; ++s) {
       // Cosine strategy: pdf_c = cos / pi.
@@ -135,7 +145,8 @@ std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene, const std:
         double pm = 0.0;
         const glm::vec3 w = map.sample(strata.sample(s, mapRng), l, pm);
         const double c = glm::dot(n, w);
-        if (c > 0.0 && !scene.occluded(origin, w, offset, INFINITY)) sum += glm::dvec3(l) * c / (c / kPi + pm);
+        if (c > 0.0 && !scene.occluded(origin, w, offset, INFINITY))
+          sum += glm::dvec3(l) * c / (c / kPi + pm);
       }
     }
     out[r] = glm::vec3(sum / double(options.samples) * scale);
@@ -143,8 +154,10 @@ std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene, const std:
   return out;
 }
 
-std::vector<glm::vec3> traceModelShading(const RayScene& scene, const std::vector<glm::vec3>& positions,
-                                         const std::vector<glm::vec3>& normals, const sh::LightingModel& model,
+std::vector<glm::vec3> traceModelShading(const RayScene& scene,
+                                         const std::vector<glm::vec3>& positions,
+                                         const std::vector<glm::vec3>& normals,
+                                         const sh::LightingModel& model,
                                          const RayShadingOptions& options) {
   checkInputs(positions, normals, options);
   const sh::ShRgb radiance = model.windowedResidual();
@@ -163,16 +176,20 @@ std::vector<glm::vec3> traceModelShading(const RayScene& scene, const std::vecto
       sum += glm::max(radiance.eval(glm::dvec3(w)), glm::dvec3(0.0));
       // Hemisphere lights are radiance over the whole sphere, not caps: sampled here.
       for (const sh::Light& light : model.lights) {
-        if (light.type == sh::LightType::Hemisphere) sum += sh::exactRadiance(light, glm::dvec3(origin), glm::dvec3(w));
+        if (light.type == sh::LightType::Hemisphere)
+          sum += sh::exactRadiance(light, glm::dvec3(origin), glm::dvec3(w));
       }
     }
     e[r] = sum * kPi / double(options.samples);  // E = pi * mean of L V under cosine sampling
   });
   for (const sh::Light& light : model.lights) {
     if (light.type == sh::LightType::Hemisphere) continue;
-    const std::vector<float> v = traceLightVisibility(scene, positions, normals, light, options.lightRays, options.rays);
+    const std::vector<float> v =
+        traceLightVisibility(scene, positions, normals, light, options.lightRays, options.rays);
     for (std::size_t r = 0; r < positions.size(); ++r) {
-      e[r] += sh::exactIrradiance(light, glm::dvec3(positions[r]), glm::normalize(glm::dvec3(normals[r]))) * double(v[r]);
+      e[r] += sh::exactIrradiance(light, glm::dvec3(positions[r]),
+                                  glm::normalize(glm::dvec3(normals[r]))) *
+              double(v[r]);
     }
   }
   std::vector<glm::vec3> out(positions.size());

@@ -136,7 +136,8 @@ Mesh makeBox(int cells, float size) {
     Mesh face = makePlane(cells, size);
     // Rotate the +Y facing plane so that +Y maps to n, keeping CCW winding outward.
     const glm::vec3 up(0, 1, 0);
-    glm::vec3 tangent = std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::normalize(glm::cross(up, n));
+    glm::vec3 tangent =
+        std::abs(n.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::normalize(glm::cross(up, n));
     glm::vec3 bitangent = glm::cross(tangent, n);  // right-handed (tangent, n, bitangent)
     for (std::size_t i = 0; i < face.positions.size(); ++i) {
       const glm::vec3 p = face.positions[i];
@@ -179,8 +180,10 @@ Mesh makeCylinder(int segments, int rings, float radius, float height) {
     }
     for (int s = 0; s < segments; ++s) {
       const std::uint32_t a = centre + 1 + s, b = centre + 1 + (s + 1) % segments;
-      if (cap) side.triangles.emplace_back(centre, a, b);
-      else side.triangles.emplace_back(centre, b, a);
+      if (cap)
+        side.triangles.emplace_back(centre, a, b);
+      else
+        side.triangles.emplace_back(centre, b, a);
     }
   }
   return side;
@@ -281,7 +284,9 @@ Mesh makeBendingTube() {
   return m;
 }
 
-std::vector<std::string> builtinSceneNames() { return {"torus", "shapes", "twisting-torus", "bending-tube"}; }
+std::vector<std::string> builtinSceneNames() {
+  return {"torus", "shapes", "twisting-torus", "bending-tube"};
+}
 
 Mesh makeBuiltinScene(const std::string& name) {
   if (name == "torus") return makeTorus();

@@ -28,7 +28,8 @@ sh::ShRgb prefilterForCells(const sh::ShRgb& radiance, int cellCount) {
   sh::ShRgb out = radiance;
   for (int l = 0; l <= out.order; ++l) {
     // Funk-Hecke factor of the normalised cap kernel: sqrt(4 pi / (2l + 1)) z_l / z_0-scaled.
-    const double f = std::sqrt(4.0 * std::numbers::pi / (2.0 * l + 1.0)) * z[l] / (std::sqrt(4.0 * std::numbers::pi) * z[0]);
+    const double f = std::sqrt(4.0 * std::numbers::pi / (2.0 * l + 1.0)) * z[l] /
+                     (std::sqrt(4.0 * std::numbers::pi) * z[0]);
     for (int m = -l; m <= l; ++m) out.coeffs[sh::index(l, m)] *= f;
   }
   return out;
@@ -36,12 +37,16 @@ sh::ShRgb prefilterForCells(const sh::ShRgb& radiance, int cellCount) {
 
 Cubemap cellRadianceCubemap(const sh::LightingModel& lighting, int cellCount, int size) {
   const sh::ShRgb filtered = prefilterForCells(lighting.windowedResidual(), cellCount);
-  return cubemapFromFunction([&](const glm::dvec3& d) { return glm::max(filtered.eval(d), glm::dvec3(0.0)); }, size);
+  return cubemapFromFunction(
+      [&](const glm::dvec3& d) { return glm::max(filtered.eval(d), glm::dvec3(0.0)); }, size);
 }
 
-std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vector<glm::vec3>& positions,
-                                      const std::vector<glm::vec3>& normals, const HemisphereDirections& dirs,
-                                      const std::vector<float>& visibility, const std::vector<float>& ao,
+std::vector<glm::vec3> shadeReceivers(const ShadingInput& input,
+                                      const std::vector<glm::vec3>& positions,
+                                      const std::vector<glm::vec3>& normals,
+                                      const HemisphereDirections& dirs,
+                                      const std::vector<float>& visibility,
+                                      const std::vector<float>& ao,
                                       const std::vector<std::vector<float>>& lightVisibility) {
   const sh::LightingModel& model = *input.lighting;
   const sh::ShRgb radiance = model.windowedResidual();
@@ -53,8 +58,12 @@ std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vect
     const glm::dvec3 n(normals[r]);
     glm::dvec3 e(0.0);
     switch (input.mode) {
-      case ShadingMode::None: e = glm::max(irradiance.eval(n), glm::dvec3(0.0)); break;
-      case ShadingMode::Ao: e = glm::max(irradiance.eval(n), glm::dvec3(0.0)) * double(ao[r]); break;
+      case ShadingMode::None:
+        e = glm::max(irradiance.eval(n), glm::dvec3(0.0));
+        break;
+      case ShadingMode::Ao:
+        e = glm::max(irradiance.eval(n), glm::dvec3(0.0)) * double(ao[r]);
+        break;
       case ShadingMode::Aniso: {
         // The n-direction sum estimates the occluded irradiance; its ratio to the same sum
         // unoccluded scales the exact SH irradiance. Unoccluded receivers then get exactly
@@ -63,13 +72,16 @@ std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vect
         glm::dvec3 occluded(0.0), open(0.0);
         for (int k = 0; k < dirs.count; ++k) {
           const glm::dvec3 w(worldDirection(dirs, k, normals[r]));
-          const glm::dvec3 lw = input.radianceCube ? glm::dvec3(sampleCubemap(*input.radianceCube, w)) : filtered.eval(w);
+          const glm::dvec3 lw = input.radianceCube
+                                    ? glm::dvec3(sampleCubemap(*input.radianceCube, w))
+                                    : filtered.eval(w);
           const glm::dvec3 l = glm::max(lw, glm::dvec3(0.0)) * double(dirs.weight);
           occluded += l * double(visibility[r * dirs.count + k]);
           open += l;
         }
         const glm::dvec3 exact = glm::max(irradiance.eval(n), glm::dvec3(0.0));
-        for (int c = 0; c < 3; ++c) e[c] = open[c] > 0.0 ? exact[c] * occluded[c] / open[c] : exact[c] * double(ao[r]);
+        for (int c = 0; c < 3; ++c)
+          e[c] = open[c] > 0.0 ? exact[c] * occluded[c] / open[c] : exact[c] * double(ao[r]);
         break;
       }
     }

@@ -14,8 +14,9 @@ template <typename T, typename Blend>
 T sample(const KeyTrack<T>& track, double t, Blend blend) {
   if (t <= track.front().first) return track.front().second;
   if (t >= track.back().first) return track.back().second;
-  const auto next = std::upper_bound(track.begin(), track.end(), t,
-                                     [](double time, const std::pair<double, T>& key) { return time < key.first; });
+  const auto next = std::upper_bound(
+      track.begin(), track.end(), t,
+      [](double time, const std::pair<double, T>& key) { return time < key.first; });
   const auto prev = next - 1;
   const double span = next->first - prev->first;
   const float u = span > 0.0 ? float((t - prev->first) / span) : 0.0f;
@@ -26,7 +27,9 @@ T sample(const KeyTrack<T>& track, double t, Blend blend) {
 
 glm::mat4 nodeLocalAt(const SkeletonNode& node, double timeSeconds) {
   if (!node.animated()) return node.restLocal;
-  const auto lerp = [](const glm::vec3& a, const glm::vec3& b, float u) { return glm::mix(a, b, u); };
+  const auto lerp = [](const glm::vec3& a, const glm::vec3& b, float u) {
+    return glm::mix(a, b, u);
+  };
   const auto slerp = [](glm::quat a, const glm::quat& b, float u) {
     if (glm::dot(a, b) < 0.0f) a = -a;  // the shorter way round
     return glm::normalize(glm::slerp(a, b, u));
@@ -50,7 +53,8 @@ std::vector<glm::mat4> jointMatrices(const Skin& skin, double timeSeconds) {
     global[n] = node.parent < 0 ? local : global[std::size_t(node.parent)] * local;
   }
   std::vector<glm::mat4> out(skin.jointNode.size());
-  for (std::size_t j = 0; j < out.size(); ++j) out[j] = global[std::size_t(skin.jointNode[j])] * skin.inverseBind[j];
+  for (std::size_t j = 0; j < out.size(); ++j)
+    out[j] = global[std::size_t(skin.jointNode[j])] * skin.inverseBind[j];
   return out;
 }
 

@@ -17,9 +17,12 @@ namespace envlight::skin_import {
 namespace {
 
 // assimp's matrices are row-major; glm's are column-major.
-glm::mat4 toGlm(const aiMatrix4x4& m) { return glm::transpose(glm::make_mat4(&m.a1)); }
+glm::mat4 toGlm(const aiMatrix4x4& m) {
+  return glm::transpose(glm::make_mat4(&m.a1));
+}
 
-void addNodes(const aiNode* node, int parent, Skin& skin, std::unordered_map<const aiNode*, int>& nodeOf,
+void addNodes(const aiNode* node, int parent, Skin& skin,
+              std::unordered_map<const aiNode*, int>& nodeOf,
               std::unordered_map<std::string, int>& named, std::vector<const aiNode*>& sources) {
   const int index = int(skin.nodes.size());
   SkeletonNode n;
@@ -29,19 +32,21 @@ void addNodes(const aiNode* node, int parent, Skin& skin, std::unordered_map<con
   nodeOf[node] = index;
   sources.push_back(node);
   named.try_emplace(node->mName.C_Str(), index);
-  for (unsigned c = 0; c < node->mNumChildren; ++c) addNodes(node->mChildren[c], index, skin, nodeOf, named, sources);
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    addNodes(node->mChildren[c], index, skin, nodeOf, named, sources);
 }
 
 // Key times in seconds, checked: the sampler's binary search needs them increasing.
 template <typename Key, typename T, typename Convert>
-KeyTrack<T> track(const Key* keys, unsigned count, double ticksPerSecond, Convert convert, const std::string& path,
-                  const std::string& channel) {
+KeyTrack<T> track(const Key* keys, unsigned count, double ticksPerSecond, Convert convert,
+                  const std::string& path, const std::string& channel) {
   KeyTrack<T> out;
   out.reserve(count);
   for (unsigned k = 0; k < count; ++k) {
     const double t = keys[k].mTime / ticksPerSecond;
     if (!std::isfinite(t) || (!out.empty() && t < out.back().first)) {
-      throwInputError(path, "animation channel '" + channel + "' has non-finite or decreasing key times");
+      throwInputError(path,
+                      "animation channel '" + channel + "' has non-finite or decreasing key times");
     }
     const T value = convert(keys[k].mValue);
     // A non-finite key would pose NaN vertices at some frames only, past validateMesh.
@@ -64,7 +69,8 @@ SkinBuilder::SkinBuilder(const aiScene* scene, const std::string& path) : path_(
   const aiAnimation* clip = scene->mAnimations[0];
   // assimp: 0 ticks per second means the format did not say; it documents 25 as the default.
   const double tps = clip->mTicksPerSecond > 0.0 ? clip->mTicksPerSecond : 25.0;
-  skin_.durationSeconds = std::isfinite(clip->mDuration) && clip->mDuration > 0.0 ? clip->mDuration / tps : 0.0;
+  skin_.durationSeconds =
+      std::isfinite(clip->mDuration) && clip->mDuration > 0.0 ? clip->mDuration / tps : 0.0;
   for (unsigned c = 0; c < clip->mNumChannels; ++c) {
     const aiNodeAnim* ch = clip->mChannels[c];
     const auto found = nodeNamed_.find(ch->mNodeName.C_Str());
@@ -72,10 +78,15 @@ SkinBuilder::SkinBuilder(const aiScene* scene, const std::string& path) : path_(
     SkeletonNode& node = skin_.nodes[std::size_t(found->second)];
     const std::string name = ch->mNodeName.C_Str();
     const auto vec = [](const aiVector3D& v) { return glm::vec3(v.x, v.y, v.z); };
-    const auto quat = [](const aiQuaternion& q) { return glm::normalize(glm::quat(q.w, q.x, q.y, q.z)); };
-    node.translation = track<aiVectorKey, glm::vec3>(ch->mPositionKeys, ch->mNumPositionKeys, tps, vec, path, name);
-    node.rotation = track<aiQuatKey, glm::quat>(ch->mRotationKeys, ch->mNumRotationKeys, tps, quat, path, name);
-    node.scale = track<aiVectorKey, glm::vec3>(ch->mScalingKeys, ch->mNumScalingKeys, tps, vec, path, name);
+    const auto quat = [](const aiQuaternion& q) {
+      return glm::normalize(glm::quat(q.w, q.x, q.y, q.z));
+    };
+    node.translation = track<aiVectorKey, glm::vec3>(ch->mPositionKeys, ch->mNumPositionKeys, tps,
+                                                     vec, path, name);
+    node.rotation =
+        track<aiQuatKey, glm::quat>(ch->mRotationKeys, ch->mNumRotationKeys, tps, quat, path, name);
+    node.scale =
+        track<aiVectorKey, glm::vec3>(ch->mScalingKeys, ch->mNumScalingKeys, tps, vec, path, name);
     // A channel without one of the three keeps that part of the node's own transform.
     aiVector3D s, t;
     aiQuaternion r;
@@ -102,17 +113,20 @@ std::vector<VertexSkin> SkinBuilder::vertexSkins(const aiMesh* mesh, const aiNod
     const aiBone* bone = mesh->mBones[b];
     const auto found = nodeNamed_.find(bone->mName.C_Str());
     if (found == nodeNamed_.end()) {
-      throwInputError(path_, std::string("bone '") + bone->mName.C_Str() + "' names no node of the scene");
+      throwInputError(path_,
+                      std::string("bone '") + bone->mName.C_Str() + "' names no node of the scene");
     }
     const int j = joint(found->second, toGlm(bone->mOffsetMatrix));
     for (unsigned w = 0; w < bone->mNumWeights; ++w) {
       const aiVertexWeight& vw = bone->mWeights[w];
       if (vw.mVertexId >= mesh->mNumVertices) {
         throwInputError(path_, std::string("bone '") + bone->mName.C_Str() + "' weights vertex " +
-                                   std::to_string(vw.mVertexId) + " of " + std::to_string(mesh->mNumVertices));
+                                   std::to_string(vw.mVertexId) + " of " +
+                                   std::to_string(mesh->mNumVertices));
       }
       if (!std::isfinite(vw.mWeight) || vw.mWeight < 0.0f) {
-        throwInputError(path_, std::string("bone '") + bone->mName.C_Str() + "' has a negative or non-finite weight");
+        throwInputError(path_, std::string("bone '") + bone->mName.C_Str() +
+                                   "' has a negative or non-finite weight");
       }
       if (vw.mWeight > 0.0f) influences[vw.mVertexId].emplace_back(vw.mWeight, j);
     }

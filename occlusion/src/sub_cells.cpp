@@ -26,11 +26,13 @@ SubCells makeSubCells(const HemisphereDirections& dirs) {
       }
     float bound = 0.0f;
     for (std::size_t q = std::size_t(k) * kSub * kSub; q < cells.local.size(); ++q) {
-      const float angle = std::acos(std::clamp(glm::dot(cells.local[q], dirs.local[k]), -1.0f, 1.0f));
+      const float angle =
+          std::acos(std::clamp(glm::dot(cells.local[q], dirs.local[k]), -1.0f, 1.0f));
       bound = std::max(bound, angle + cells.radius[q]);
     }
     float omega = 0.0f;
-    for (std::size_t q = std::size_t(k) * kSub * kSub; q < cells.local.size(); ++q) omega += cells.omega[q];
+    for (std::size_t q = std::size_t(k) * kSub * kSub; q < cells.local.size(); ++q)
+      omega += cells.omega[q];
     cells.cellOmega.push_back(omega);
     cells.cellRadius.push_back(kernel::capRadius(omega));
     // The bound must also hold the cell's own cap (the cheap kernels), or the cull would
@@ -42,6 +44,5 @@ SubCells makeSubCells(const HemisphereDirections& dirs) {
   }
   return cells;
 }
-
 
 }  // namespace envlight

@@ -8,7 +8,9 @@
 
 namespace envlight {
 
-int subDirectionsPerSide(int side) { return std::max(2, int(std::lround(16.0 / std::max(side, 1)))); }
+int subDirectionsPerSide(int side) {
+  return std::max(2, int(std::lround(16.0 / std::max(side, 1))));
+}
 
 SubDirections makeSubDirections(const HemisphereDirections& dirs) {
   SubDirections s;
@@ -23,7 +25,8 @@ SubDirections makeSubDirections(const HemisphereDirections& dirs) {
     double bound = 0.0;
     for (int b = 0; b < q; ++b) {
       for (int a = 0; a < q; ++a) {
-        const glm::vec2 u((float(ci * q + a) + 0.5f) / float(m), (float(cj * q + b) + 0.5f) / float(m));
+        const glm::vec2 u((float(ci * q + a) + 0.5f) / float(m),
+                          (float(cj * q + b) + 0.5f) / float(m));
         const glm::vec3 d = glm::normalize(liftToHemisphere(concentricSquareToDisk(u)));
         const double omega = projected / std::max(double(d.z), 1e-3);
         const double yb = omega / (2.0 * std::numbers::pi);  // 1 - cos b
@@ -33,7 +36,8 @@ SubDirections makeSubDirections(const HemisphereDirections& dirs) {
         s.z.push_back(d.z);
         s.yb.push_back(float(yb));
         s.sb.push_back(float(std::sin(radius)));
-        const double angle = std::acos(std::clamp(double(glm::dot(d, dirs.local[std::size_t(k)])), -1.0, 1.0));
+        const double angle =
+            std::acos(std::clamp(double(glm::dot(d, dirs.local[std::size_t(k)])), -1.0, 1.0));
         bound = std::max(bound, angle + radius);
       }
     }

@@ -22,8 +22,9 @@ namespace envlight::detail {
 // The occluder gets (position, normal, area, weight, disk): disk is the leaf's disk, -1
 // for an inner node.
 template <typename F>
-std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3& n, std::int32_t self,
-                       const OcclusionOptions& o, const std::vector<float>* weight, F&& occluder) {
+std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3& n,
+                       std::int32_t self, const OcclusionOptions& o,
+                       const std::vector<float>* weight, F&& occluder) {
   std::uint64_t visited = 0;
   std::size_t i = 0;
   const std::size_t count = tree.nodeCount();
@@ -36,14 +37,16 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3
     }
     if (tree.isLeaf(i)) {
       if (tree.disk[i] != self) {
-        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, tree.disk[i]);
+        occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f,
+                 tree.disk[i]);
         ++visited;
       }
       i = tree.skip[i];
       continue;
     }
     if (tree.coherence[i] >= o.minCoherence && r * r < o.lod * o.lod * glm::dot(v, v)) {
-      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f, std::int32_t(-1));
+      occluder(tree.position[i], tree.normal[i], tree.area[i], weight ? (*weight)[i] : 1.0f,
+               std::int32_t(-1));
       ++visited;
       i = tree.skip[i];
     } else {
@@ -59,11 +62,13 @@ template <typename F>
 std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
                               const OcclusionOptions& o, const std::vector<float>* nodeWeight,
                               const std::vector<float>* diskWeight, F&& occluder) {
-  if (!o.bruteForce) return detail::traverse(tree, disks.position[receiver], disks.normal[receiver], std::int32_t(receiver), o, nodeWeight,
-                                     occluder);
+  if (!o.bruteForce)
+    return detail::traverse(tree, disks.position[receiver], disks.normal[receiver],
+                            std::int32_t(receiver), o, nodeWeight, occluder);
   for (std::size_t d = 0; d < disks.size(); ++d) {
     if (d != receiver) {
-      occluder(disks.position[d], disks.normal[d], disks.area[d], diskWeight ? (*diskWeight)[d] : 1.0f, std::int32_t(d));
+      occluder(disks.position[d], disks.normal[d], disks.area[d],
+               diskWeight ? (*diskWeight)[d] : 1.0f, std::int32_t(d));
     }
   }
   return disks.size() - 1;

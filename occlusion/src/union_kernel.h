@@ -45,13 +45,15 @@ struct SampleSpan {
 // Whether a cone (unit axis u, cos / sin of its angular radius) can reach a cell whose
 // sub-caps lie within `bound` (cos / sin) of its centre `cellDir`: their angle is below
 // the sum of the radii. When the sum reaches pi every cell is reached (cos a <= -cos b).
-inline bool coneTouches(const vec3& u, float ca, float sa, const vec3& cellDir, float cb, float sb) {
+inline bool coneTouches(const vec3& u, float ca, float sa, const vec3& cellDir, float cb,
+                        float sb) {
   if (ca <= -cb) return true;
   return dot(u, cellDir) > ca * cb - sa * sb;
 }
 
 // acc[j] += weight * (coverage of sample j by the cap about w of 1 - cos a = ya, sin a = sa).
-inline void splatCap(const SampleSpan& s, float* __restrict acc, const vec3& w, float ya, float sa, float weight) {
+inline void splatCap(const SampleSpan& s, float* __restrict acc, const vec3& w, float ya, float sa,
+                     float weight) {
   for (int j = 0; j < s.count; ++j) {
     const float x = w.x * s.x[j] + w.y * s.y[j] + w.z * s.z[j];
     acc[j] += weight * capSubCoverage(x, ya, sa, s.yb[j], s.sb[j]);
@@ -97,12 +99,14 @@ inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3
 }
 
 // acc[j] += weight where sample j lies inside the quad (quadSubCoverage's soft edge).
-inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadView& q, float weight) {
+inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadView& q,
+                       float weight) {
   const vec3 e0 = q.edge[0], e1 = q.edge[1], e2 = q.edge[2], e3 = q.edge[3];
   for (int j = 0; j < s.count; ++j) {
     const float x = s.x[j], y = s.y[j], z = s.z[j];
-    const float d = std::min(std::min(e0.x * x + e0.y * y + e0.z * z, e1.x * x + e1.y * y + e1.z * z),
-                             std::min(e2.x * x + e2.y * y + e2.z * z, e3.x * x + e3.y * y + e3.z * z));
+    const float d =
+        std::min(std::min(e0.x * x + e0.y * y + e0.z * z, e1.x * x + e1.y * y + e1.z * z),
+                 std::min(e2.x * x + e2.y * y + e2.z * z, e3.x * x + e3.y * y + e3.z * z));
     acc[j] += weight * quadSubCoverage(d);
   }
 }

@@ -35,7 +35,9 @@ struct SampleGroups {
 // Rows of the rotation into the samples' frame (the tangent frame, or the identity).
 struct Frame {
   glm::vec3 t{1, 0, 0}, b{0, 1, 0}, n{0, 0, 1};
-  glm::vec3 operator()(const glm::vec3& v) const { return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)}; }
+  glm::vec3 operator()(const glm::vec3& v) const {
+    return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)};
+  }
 };
 
 struct Counters {
@@ -59,23 +61,27 @@ struct Raster {
     const float sa = union_kernel::capSine(omega), ca = 1.0f - ya;
     float* acc = side(facing);
     for (int k = 0; k < g.groups; ++k) {
-      if (!union_kernel::coneTouches(w, ca, sa, g.groupDir[k], g.cosBound[k], g.sinBound[k])) continue;
+      if (!union_kernel::coneTouches(w, ca, sa, g.groupDir[k], g.cosBound[k], g.sinBound[k]))
+        continue;
       ++count.touched;
       union_kernel::splatCap(g.span(k), acc + k * g.per, w, ya, sa, weight);
     }
   }
 
   // Corners relative to the receiver (world frame); `n` the receiver's normal.
-  void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, const glm::vec3& n,
-            float weight) {
+  void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+            const glm::vec3& n, float weight) {
     // Wholly below the tangent plane: hidden by the receiver's own surface.
-    if (glm::dot(a, n) <= 0.0f && glm::dot(b, n) <= 0.0f && glm::dot(c, n) <= 0.0f && glm::dot(d, n) <= 0.0f) return;
+    if (glm::dot(a, n) <= 0.0f && glm::dot(b, n) <= 0.0f && glm::dot(c, n) <= 0.0f &&
+        glm::dot(d, n) <= 0.0f)
+      return;
     const union_kernel::QuadView q = union_kernel::viewQuad(frame(a), frame(b), frame(c), frame(d));
     if (!q.visible) return;
     ++count.quads;
     float* acc = side(q.facing);
     for (int k = 0; k < g.groups; ++k) {
-      if (!union_kernel::coneTouches(q.axis, q.cosSpread, q.sinSpread, g.groupDir[k], g.cosBound[k], g.sinBound[k]))
+      if (!union_kernel::coneTouches(q.axis, q.cosSpread, q.sinSpread, g.groupDir[k], g.cosBound[k],
+                                     g.sinBound[k]))
         continue;
       union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, weight);
     }
@@ -85,25 +91,28 @@ struct Raster {
 // Marks one occluder: the near field's mesh pieces within reach (blended into the cap over
 // the last disk radius, as near_field.h, so the occlusion does not jump under animation),
 // else kernel.h's cap.
-void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const glm::vec3& c, const glm::vec3& m,
-                 float area, std::int32_t disk, const DiskSet& disks, const DiskRegions* regions,
-                 const OcclusionOptions& o) {
+void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const glm::vec3& c,
+                 const glm::vec3& m, float area, std::int32_t disk, const DiskSet& disks,
+                 const DiskRegions* regions, const OcclusionOptions& o) {
   float capWeight = 1.0f;
   if (regions && disk >= 0) {
     const float r = std::sqrt(area / kernel::kPi), dist = glm::length(c - p);
     if (dist < o.nearFieldRadii * r) {
-      const float t = std::clamp(dist / r - (o.nearFieldRadii - 1.0f), 0.0f, 1.0f);  // 0: pieces, 1: cap
+      const float t =
+          std::clamp(dist / r - (o.nearFieldRadii - 1.0f), 0.0f, 1.0f);  // 0: pieces, 1: cap
       const std::size_t d = std::size_t(disk);
       const glm::vec3 cc = c - p;
       for (std::uint32_t i = regions->offset[d]; i < regions->offset[d + 1]; ++i) {
-        const glm::vec3 a = disks.position[regions->others[i].x] - p, b = disks.position[regions->others[i].y] - p;
+        const glm::vec3 a = disks.position[regions->others[i].x] - p,
+                        b = disks.position[regions->others[i].y] - p;
         raster.quad(cc, 0.5f * (cc + a), (cc + a + b) / 3.0f, 0.5f * (cc + b), n, 1.0f - t);
       }
       if (!(t > 0.0f)) return;
       capWeight = t;
     }
   }
-  const kernel::DiskView view = kernel::viewDisk(p, n, c, m, area, o.solidAngle == SolidAngleModel::Bunnell);
+  const kernel::DiskView view =
+      kernel::viewDisk(p, n, c, m, area, o.solidAngle == SolidAngleModel::Bunnell);
   if (!view.visible) return;
   raster.cap(view.direction, view.omega, glm::dot(m, p - c) >= 0.0f, capWeight);
 }
@@ -120,8 +129,10 @@ bool unionSides(const OcclusionOptions& o) {
 // Function multiversioning (GCC's target_clones, resolved once at load time): the loops
 // over sub-directions are vectorised for AVX-512 (16 lanes: one cell of 16 sub-directions
 // per instruction), AVX2 and the x86-64 baseline, and run at the widest the CPU has.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define ENVLIGHT_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define ENVLIGHT_VECTOR_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define ENVLIGHT_VECTOR_CLONES
 #endif
@@ -139,11 +150,12 @@ struct PassInputs {
 
 // Receivers [begin, end): their cells' visibilities and AO into `result`.
 ENVLIGHT_VECTOR_CLONES
-void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end, OcclusionResult& result,
-                     Counters& count) {
+void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
+                     OcclusionResult& result, Counters& count) {
   const SubDirections& sub = in.sub;
-  const SampleGroups g{sub.cells, sub.perCell, sub.x.data(), sub.y.data(), sub.z.data(), sub.yb.data(), sub.sb.data(),
-                       sub.cellDir.data(), sub.cosBound.data(), sub.sinBound.data()};
+  const SampleGroups g{sub.cells,           sub.perCell,        sub.x.data(),  sub.y.data(),
+                       sub.z.data(),        sub.yb.data(),      sub.sb.data(), sub.cellDir.data(),
+                       sub.cosBound.data(), sub.sinBound.data()};
   const std::size_t n = std::size_t(sub.cells), total = n * std::size_t(sub.perCell);
   std::vector<float> front(total), back(total);
   for (std::size_t r = begin; r < end; ++r) {
@@ -154,14 +166,16 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end, O
     std::fill(front.begin(), front.end(), 0.0f);
     std::fill(back.begin(), back.end(), 0.0f);
     Raster raster{g, frame, front.data(), back.data(), in.sides, count};
-    count.visited += forEachOccluder(in.disks, in.tree, r, in.options, nullptr, nullptr,
-                                     [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
-      addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
-    });
+    count.visited += forEachOccluder(
+        in.disks, in.tree, r, in.options, nullptr, nullptr,
+        [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+          addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
+        });
     float sum = 0.0f;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t o = k * std::size_t(sub.perCell);
-      const float v = 1.0f - union_kernel::occludedFraction(front.data() + o, back.data() + o, sub.perCell, in.sides);
+      const float v = 1.0f - union_kernel::occludedFraction(front.data() + o, back.data() + o,
+                                                            sub.perCell, in.sides);
       result.visibility[r * n + k] = v;
       sum += v;
     }
@@ -171,8 +185,9 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end, O
 
 }  // namespace
 
-OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                               const OcclusionOptions& options, const DiskRegions* regions) {
+OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree,
+                               const HemisphereDirections& dirs, const OcclusionOptions& options,
+                               const DiskRegions* regions) {
   const SubDirections sub = makeSubDirections(dirs);
   const PassInputs in{disks, tree, sub, options, regions, unionSides(options)};
   const std::size_t n = std::size_t(dirs.count);
@@ -180,13 +195,14 @@ OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree, const
   result.visibility.assign(disks.size() * n, 1.0f);
   result.ao.assign(disks.size(), 1.0f);
   std::atomic<std::uint64_t> visited{0}, touched{0}, quads{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    Counters count;
-    rasterReceivers(in, range.begin(), range.end(), result, count);
-    visited += count.visited;
-    touched += count.touched;
-    quads += count.quads;
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      Counters count;
+                      rasterReceivers(in, range.begin(), range.end(), result, count);
+                      visited += count.visited;
+                      touched += count.touched;
+                      quads += count.quads;
+                    });
   result.nodesVisited = visited;
   result.cellsTouched = touched;
   result.quadsRasterised = quads;
@@ -204,7 +220,8 @@ ConeSamples makeConeSamples(const glm::vec3& axis, float radius) {
     const glm::vec2 disk = concentricSquareToDisk(u);
     const float rho2 = glm::dot(disk, disk), rho = std::sqrt(rho2);
     // Equal solid angles: 1 - cos(theta) grows with the disk's area, rho^2.
-    const float y = rho2 * oneMinusCos, cosTheta = 1.0f - y, sinTheta = std::sqrt(std::max(0.0f, y * (2.0f - y)));
+    const float y = rho2 * oneMinusCos, cosTheta = 1.0f - y,
+                sinTheta = std::sqrt(std::max(0.0f, y * (2.0f - y)));
     const glm::vec2 dir2 = rho > 0.0f ? disk / rho : glm::vec2(1.0f, 0.0f);
     const glm::vec3 d = glm::normalize(cosTheta * axis + sinTheta * (dir2.x * t + dir2.y * b));
     s.x[j] = d.x;
@@ -220,8 +237,10 @@ ConeSamples makeConeSamples(const glm::vec3& axis, float radius) {
   return s;
 }
 
-std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                       const std::vector<float>& angularRadii, const OcclusionOptions& options,
+std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree,
+                                       const std::vector<glm::vec3>& axes,
+                                       const std::vector<float>& angularRadii,
+                                       const OcclusionOptions& options,
                                        const DiskRegions* regions) {
   const bool sides = unionSides(options);
   std::vector<float> visibility(disks.size(), 1.0f);
@@ -235,8 +254,8 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
     Raster raster{g, identity, front, back, sides, count};
     forEachOccluder(disks, tree, r, options, nullptr, nullptr,
                     [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
-      addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
-    });
+                      addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
+                    });
     visibility[r] = 1.0f - union_kernel::occludedFraction(front, back, kConeSamples, sides);
   });
   return visibility;

@@ -16,16 +16,18 @@ namespace envlight::detail {
 
 // `regions` non-null: the near field is the mesh's own pieces (options.nearFieldRadii).
 // The combine is per sub-direction: Sides or SumClamp (others: Error(Usage, "--combine")).
-OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                               const OcclusionOptions& options, const DiskRegions* regions);
+OcclusionResult unionOcclusion(const DiskSet& disks, const DiskTree& tree,
+                               const HemisphereDirections& dirs, const OcclusionOptions& options,
+                               const DiskRegions* regions);
 
 // Whether the union kernel keeps two accumulators (Sides) or one (SumClamp); any other
 // combine is Error(Usage, "--combine"). The CPU passes and the GPU host both ask here.
 bool unionSides(const OcclusionOptions& options);
 
-std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                       const std::vector<float>& angularRadii, const OcclusionOptions& options,
-                                       const DiskRegions* regions);
+std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree,
+                                       const std::vector<glm::vec3>& axes,
+                                       const std::vector<float>& angularRadii,
+                                       const OcclusionOptions& options, const DiskRegions* regions);
 
 // The samples of a light's cone for the union kernel: a 4 x 4 concentric grid over the
 // cap of angular radius `radius` about the unit `axis` (equal solid angles), in world

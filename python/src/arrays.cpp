@@ -29,7 +29,8 @@ ImageRGB imageFromArray(const FloatArray& image, const std::string& name, bool r
     throwUsageError(name, "expected an H x W x 3 image (float32), got shape " + shapeOf(image));
   }
   const py::ssize_t h = image.shape(0), w = image.shape(1);
-  if (h > 16384 || w > 16384) throwUsageError(name, "width and height must be 1 to 16384, got " + shapeOf(image));
+  if (h > 16384 || w > 16384)
+    throwUsageError(name, "width and height must be 1 to 16384, got " + shapeOf(image));
   ImageRGB out(static_cast<int>(w), static_cast<int>(h));
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
   std::memcpy(out.pixels.data(), image.data(), out.pixels.size() * sizeof(glm::vec3));
@@ -48,7 +49,8 @@ sh::ShRgb shFromArray(const DoubleArray& coeffs, const std::string& name) {
   const py::ssize_t n = coeffs.shape(0);
   const int order = int(std::lround(std::sqrt(double(n)))) - 1;
   if (order < 0 || order > sh::kMaxOrder || sh::coefficientCount(order) != n) {
-    throwUsageError(name, std::to_string(n) + " coefficients is not (L + 1)^2 for an order L in 0.." +
+    throwUsageError(name, std::to_string(n) +
+                              " coefficients is not (L + 1)^2 for an order L in 0.." +
                               std::to_string(sh::kMaxOrder));
   }
   sh::ShRgb out(order);
@@ -62,7 +64,9 @@ sh::ShRgb shFromArray(const DoubleArray& coeffs, const std::string& name) {
   return out;
 }
 
-py::array_t<double> arrayFromSh(const sh::ShRgb& sh) { return arrayFromVectors(sh.coeffs); }
+py::array_t<double> arrayFromSh(const sh::ShRgb& sh) {
+  return arrayFromVectors(sh.coeffs);
+}
 
 std::vector<glm::dvec3> directionsFromArray(const DoubleArray& dirs, const std::string& name) {
   requireRows3(dirs, name);
@@ -109,7 +113,9 @@ py::array_t<float> arrayTakingOver(std::vector<glm::vec3>&& values) {
 
 py::array_t<float> arrayTakingOver(ImageRGB&& image) {
   const py::ssize_t h = image.height, w = image.width;
-  return arrayTakingOver(std::move(image.pixels)).attr("reshape")(h, w, 3).cast<py::array_t<float>>();
+  return arrayTakingOver(std::move(image.pixels))
+      .attr("reshape")(h, w, 3)
+      .cast<py::array_t<float>>();
 }
 
 }  // namespace envlight::python

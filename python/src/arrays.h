@@ -28,7 +28,8 @@ using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecas
 
 // An H x W x 3 image (row 0 at the top, docs/conventions.md); with `requireFinite`, a NaN or
 // infinite value is an Error(Usage) naming the pixel.
-ImageRGB imageFromArray(const FloatArray& image, const std::string& name, bool requireFinite = true);
+ImageRGB imageFromArray(const FloatArray& image, const std::string& name,
+                        bool requireFinite = true);
 
 // The image as an H x W x 3 float32 array, taking its pixels over.
 py::array_t<float> arrayTakingOver(ImageRGB&& image);

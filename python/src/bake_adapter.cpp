@@ -21,7 +21,8 @@ namespace {
 
 constexpr int kAutoMaxLights = sh::QualityRequest{}.maxLights;
 
-int parseCount(const std::string& text, const std::string& option, int lo, int hi, const std::string& what) {
+int parseCount(const std::string& text, const std::string& option, int lo, int hi,
+               const std::string& what) {
   try {
     std::size_t used = 0;
     const int v = std::stoi(text, &used);
@@ -37,10 +38,11 @@ CheckedBake checkBakeRequest(const BakeRequest& r) {
   CheckedBake c;
   c.autoOrder = r.order == "auto";
   if (!c.autoOrder) {
-    c.order = parseCount(r.order, "--order", std::numeric_limits<int>::min(), std::numeric_limits<int>::max(),
-                         "an integer or 'auto'");
+    c.order = parseCount(r.order, "--order", std::numeric_limits<int>::min(),
+                         std::numeric_limits<int>::max(), "an integer or 'auto'");
     if (c.order < 0 || c.order > sh::kMaxOrder) {
-      throwUsageError("--order", std::to_string(c.order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
+      throwUsageError("--order", std::to_string(c.order) + " is out of range 0.." +
+                                     std::to_string(sh::kMaxOrder));
     }
   }
   c.tolerance = parseQualityTolerance(r.tolerance, "--tolerance");
@@ -49,11 +51,14 @@ CheckedBake checkBakeRequest(const BakeRequest& r) {
   if (r.normals < 16 || r.normals > 100000) throwUsageError("--normals", "must be 16..100000");
   c.normals = r.normals;
   c.extractAuto = r.extractLights == "auto";
-  c.maxLights = c.extractAuto ? kAutoMaxLights : parseCount(r.extractLights, "--extract-lights", 0, 16, "0..16 or 'auto'");
+  c.maxLights = c.extractAuto
+                    ? kAutoMaxLights
+                    : parseCount(r.extractLights, "--extract-lights", 0, 16, "0..16 or 'auto'");
   return c;
 }
 
-sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& source, const CheckedBake& r) {
+sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& source,
+                           const CheckedBake& r) {
   const Stopwatch total;
   const bool autoOrder = r.autoOrder, extractAuto = r.extractAuto;
   const int order = r.order, maxLights = r.maxLights;
@@ -62,9 +67,10 @@ sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& 
 
   const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
   if (!autoOrder && order > supported) {
-    throwInputError(source, std::to_string(env.image.width) + "x" + std::to_string(env.image.height) +
-                                " map cannot support order " + std::to_string(order) +
-                                "; the highest it supports is " + std::to_string(supported));
+    throwInputError(source, std::to_string(env.image.width) + "x" +
+                                std::to_string(env.image.height) + " map cannot support order " +
+                                std::to_string(order) + "; the highest it supports is " +
+                                std::to_string(supported));
   }
   const int maxOrder = autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : order;
 
@@ -93,11 +99,13 @@ sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& 
   file.report.minimumRadiance = chosen.minimumRadiance;
   file.report.orderChoice = "given";
   if (autoOrder || extractAuto) {
-    file.report.orderChoice =
-        found ? "auto: the smallest order, then the fewest extracted lights, whose mean irradiance error is within " +
-                    r.toleranceText + " and max within 5x that"
-              : "auto: nothing up to order " + std::to_string(maxOrder) + " and " + std::to_string(maxLights) +
-                    " extracted lights meets " + r.toleranceText + "; the most accurate was kept";
+    file.report.orderChoice = found ? "auto: the smallest order, then the fewest extracted lights, "
+                                      "whose mean irradiance error is within " +
+                                          r.toleranceText + " and max within 5x that"
+                                    : "auto: nothing up to order " + std::to_string(maxOrder) +
+                                          " and " + std::to_string(maxLights) +
+                                          " extracted lights meets " + r.toleranceText +
+                                          "; the most accurate was kept";
   }
   const sh::ShRgb windowed = file.model.windowedResidual();
   for (int l = 0; l <= windowed.order; ++l) {

@@ -17,11 +17,11 @@
 namespace envlight::python {
 
 struct BakeRequest {
-  std::string order = "auto";           // an integer 0..kMaxOrder, or "auto"
-  std::string extractLights = "auto";   // 0..16, or "auto"
-  std::string tolerance = "0.01";       // as --tolerance: "1%" or "0.01"
-  std::string window = "auto";          // as --window
-  int normals = 1024;                   // as --normals
+  std::string order = "auto";          // an integer 0..kMaxOrder, or "auto"
+  std::string extractLights = "auto";  // 0..16, or "auto"
+  std::string tolerance = "0.01";      // as --tolerance: "1%" or "0.01"
+  std::string window = "auto";         // as --window
+  int normals = 1024;                  // as --normals
 };
 
 // The request checked, before any map is read (as the CLI does: a usage error must not
@@ -40,6 +40,7 @@ struct CheckedBake {
 CheckedBake checkBakeRequest(const BakeRequest& request);
 
 // Throws Error(Input) naming `source` for a map too small for a given order.
-sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& source, const CheckedBake& request);
+sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& source,
+                           const CheckedBake& request);
 
 }  // namespace envlight::python

@@ -4,9 +4,9 @@
 #include "arrays.h"
 #include "bake_adapter.h"
 #include "bindings.h"
-#include "model.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/hygiene.h"
+#include "model.h"
 
 namespace envlight::python {
 
@@ -14,7 +14,8 @@ namespace {
 
 // A path (str or os.PathLike) loaded as `envlight bake` loads it, or an H x W x 3 array
 // cleaned by the same policy (negatives clamped, NaN/Inf an error unless fixed).
-cli::EnvironmentInput environmentOf(const py::object& source, bool fixNonFinite, std::string& name) {
+cli::EnvironmentInput environmentOf(const py::object& source, bool fixNonFinite,
+                                    std::string& name) {
   cli::EnvironmentInput env;
   if (py::isinstance<py::str>(source) || py::hasattr(source, "__fspath__")) {
     name = py::str(py::module_::import("os").attr("fspath")(source));
@@ -66,7 +67,8 @@ Model bake(const py::object& source, const py::object& order, const py::object& 
 
 py::array_t<float> loadEnvironment(const py::object& path, bool fixNonFinite) {
   std::string name;
-  cli::EnvironmentInput env = environmentOf(py::module_::import("os").attr("fspath")(path), fixNonFinite, name);
+  cli::EnvironmentInput env =
+      environmentOf(py::module_::import("os").attr("fspath")(path), fixNonFinite, name);
   warnAll(env.notes);
   return arrayTakingOver(std::move(env.image));
 }
@@ -74,9 +76,9 @@ py::array_t<float> loadEnvironment(const py::object& path, bool fixNonFinite) {
 }  // namespace
 
 void addBakeFunctions(py::module_& m) {
-  m.def("bake", &bake, py::arg("source"), py::arg("order") = "auto", py::arg("extract_lights") = "auto",
-        py::arg("tolerance") = 0.01, py::arg("window") = "auto", py::arg("normals") = 1024,
-        py::arg("fix_nonfinite") = false,
+  m.def("bake", &bake, py::arg("source"), py::arg("order") = "auto",
+        py::arg("extract_lights") = "auto", py::arg("tolerance") = 0.01, py::arg("window") = "auto",
+        py::arg("normals") = 1024, py::arg("fix_nonfinite") = false,
         "Bakes an environment -- a file path (lat-long or cubemap, as `envlight bake` reads it)\n"
         "or an H x W x 3 float32 lat-long array -- into an envlight.sh.Model, as `envlight bake`\n"
         "does: order an integer or 'auto' (the smallest within `tolerance`, up to 8),\n"

@@ -5,9 +5,9 @@
 
 namespace envlight::python {
 
-void addShFunctions(pybind11::module_& sh);      // sh_bindings.cpp
-void addModelClass(pybind11::module_& sh);       // model_bindings.cpp
-void addBakeFunctions(pybind11::module_& m);     // bake_bindings.cpp
-void addOcclusionFunction(pybind11::module_& m); // occlusion_bindings.cpp
+void addShFunctions(pybind11::module_& sh);       // sh_bindings.cpp
+void addModelClass(pybind11::module_& sh);        // model_bindings.cpp
+void addBakeFunctions(pybind11::module_& m);      // bake_bindings.cpp
+void addOcclusionFunction(pybind11::module_& m);  // occlusion_bindings.cpp
 
 }  // namespace envlight::python

@@ -28,8 +28,12 @@ void registerErrors(py::module_& m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Error& e) {
-      PyObject* type = e.kind() == ErrorKind::Usage ? g_usage : e.kind() == ErrorKind::Input ? g_input : g_runtime;
-      const char* kind = e.kind() == ErrorKind::Usage ? "usage" : e.kind() == ErrorKind::Input ? "input" : "runtime";
+      PyObject* type = e.kind() == ErrorKind::Usage   ? g_usage
+                       : e.kind() == ErrorKind::Input ? g_input
+                                                      : g_runtime;
+      const char* kind = e.kind() == ErrorKind::Usage   ? "usage"
+                         : e.kind() == ErrorKind::Input ? "input"
+                                                        : "runtime";
       const std::string message = (e.subject().empty() ? "" : e.subject() + ": ") + e.what();
       const py::object value = py::reinterpret_borrow<py::object>(type)(message, kind, e.subject());
       PyErr_SetObject(type, value.ptr());

@@ -4,24 +4,27 @@
 
 #include "arrays.h"
 #include "bindings.h"
-#include "model.h"
-#include "text_file.h"
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/lights.h"
+#include "model.h"
+#include "text_file.h"
 
 namespace envlight::python {
 
 namespace {
 
-py::object jsonLoads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+py::object jsonLoads(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
 
 Model load(const std::filesystem::path& file) {
   const std::string path = file.string();
   const std::string text = cli::readTextFile(path);
   Model model{sh::readShJson(text, path), {}};
   const py::dict j = jsonLoads(text);
-  if (j.contains("report") && py::isinstance<py::dict>(j["report"])) model.report = j["report"].cast<py::dict>();
+  if (j.contains("report") && py::isinstance<py::dict>(j["report"]))
+    model.report = j["report"].cast<py::dict>();
   return model;
 }
 
@@ -33,7 +36,8 @@ void save(const Model& model, const std::filesystem::path& path) {
 
 // A model from plain coefficients and, optionally, lights in lights.json's form (a list of
 // light objects, docs/cli.md "lights.json") seen from `probe`.
-Model fromCoefficients(const DoubleArray& coeffs, const py::object& lights, const DoubleArray& probe) {
+Model fromCoefficients(const DoubleArray& coeffs, const py::object& lights,
+                       const DoubleArray& probe) {
   Model model;
   model.file.model.residual = shFromArray(coeffs, "coeffs");
   if (probe.ndim() != 1 || probe.shape(0) != 3) throwUsageError("probe", "expected [x, y, z]");
@@ -86,27 +90,38 @@ void addModelClass(py::module_& m) {
       .def_property_readonly(
           "residual", [](const Model& s) { return arrayFromSh(s.file.model.windowedResidual()); },
           "The windowed residual environment (sh.json's \"residual_coefficients\").")
-      .def_property_readonly("window", [](const Model& s) { return s.file.model.window; },
-                             "Per-band window factors applied to the residual (empty: none).")
-      .def_property_readonly("lights", [](const Model& s) -> py::object { return jsonLoads(sh::toShJson(s.file))["lights"]; },
-                             "The analytic lights, as sh.json lists them.")
-      .def_property_readonly("probe", [](const Model& s) { return arrayFromVectors({s.file.model.probe}).attr("reshape")(3); })
+      .def_property_readonly(
+          "window", [](const Model& s) { return s.file.model.window; },
+          "Per-band window factors applied to the residual (empty: none).")
+      .def_property_readonly(
+          "lights",
+          [](const Model& s) -> py::object { return jsonLoads(sh::toShJson(s.file))["lights"]; },
+          "The analytic lights, as sh.json lists them.")
+      .def_property_readonly(
+          "probe",
+          [](const Model& s) { return arrayFromVectors({s.file.model.probe}).attr("reshape")(3); })
       .def_readonly("report", &Model::report, "The bake's report: sh.json's \"report\" fields.")
-      .def("irradiance", [](const Model& s, const DoubleArray& n) { return evaluate(s, n, true); },
-           py::arg("normals"), "Irradiance (k, 3) at (k, 3) normals: SH of the residual plus exact lights.")
-      .def("radiance", [](const Model& s, const DoubleArray& d) { return evaluate(s, d, false); },
-           py::arg("dirs"), "Radiance (k, 3) arriving from (k, 3) directions, lights exact.")
+      .def(
+          "irradiance", [](const Model& s, const DoubleArray& n) { return evaluate(s, n, true); },
+          py::arg("normals"),
+          "Irradiance (k, 3) at (k, 3) normals: SH of the residual plus exact lights.")
+      .def(
+          "radiance", [](const Model& s, const DoubleArray& d) { return evaluate(s, d, false); },
+          py::arg("dirs"), "Radiance (k, 3) arriving from (k, 3) directions, lights exact.")
       .def("save", &save, py::arg("path"), "Writes sh.json (atomically: no half-written file).")
-      .def("to_json", [](const Model& s) { return sh::toShJson(s.file); }, "The sh.json text.")
+      .def(
+          "to_json", [](const Model& s) { return sh::toShJson(s.file); }, "The sh.json text.")
       .def("__repr__", [](const Model& s) {
         return "envlight.sh.Model(order=" + std::to_string(s.file.model.residual.order) +
                ", lights=" + std::to_string(s.file.model.lights.size()) + ")";
       });
-  m.def("load", &load, py::arg("path"), "Reads sh.json into a Model (Error naming the file and field).");
+  m.def("load", &load, py::arg("path"),
+        "Reads sh.json into a Model (Error naming the file and field).");
   m.def("save", &save, py::arg("model"), py::arg("path"), "Writes `model` as sh.json.");
   m.def(
-      "irradiance", [](const Model& s, const DoubleArray& n) { return evaluate(s, n, true); }, py::arg("model"),
-      py::arg("normals"), "Irradiance of a Model: SH of the residual plus its lights, exact.");
+      "irradiance", [](const Model& s, const DoubleArray& n) { return evaluate(s, n, true); },
+      py::arg("model"), py::arg("normals"),
+      "Irradiance of a Model: SH of the residual plus its lights, exact.");
 }
 
 }  // namespace envlight::python

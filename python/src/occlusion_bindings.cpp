@@ -19,7 +19,8 @@ Mesh meshOf(const FloatArray& positions, const py::array& triangles) {
   if (positions.ndim() != 2 || positions.shape(1) != 3) {
     throwUsageError("positions", "expected an (N, 3) float32 array");
   }
-  if (triangles.ndim() != 2 || triangles.shape(1) != 3) throwUsageError("triangles", "expected an (M, 3) array");
+  if (triangles.ndim() != 2 || triangles.shape(1) != 3)
+    throwUsageError("triangles", "expected an (M, 3) array");
   const char kind = triangles.dtype().kind();
   if (kind != 'i' && kind != 'u') throwUsageError("triangles", "expected integer indices");
   const IndexArray tri = triangles.cast<IndexArray>();
@@ -35,8 +36,9 @@ Mesh meshOf(const FloatArray& positions, const py::array& triangles) {
     for (int c = 0; c < 3; ++c) {
       const std::int64_t i = t[3 * f + std::size_t(c)];
       if (i < 0 || std::size_t(i) >= n) {
-        throwUsageError("triangles", "triangle " + std::to_string(f) + " has index " + std::to_string(i) +
-                                         ", outside 0.." + std::to_string(std::int64_t(n) - 1));
+        throwUsageError("triangles", "triangle " + std::to_string(f) + " has index " +
+                                         std::to_string(i) + ", outside 0.." +
+                                         std::to_string(std::int64_t(n) - 1));
       }
       mesh.triangles[f][c] = std::uint32_t(i);
     }
@@ -57,13 +59,17 @@ py::dict occlusion(const FloatArray& positions, const py::array& triangles, int 
   MeshShadingOptions options;
   options.directions = dirs;
   makeHemisphereDirections(dirs);  // Error(Usage, "--dirs") for a count it does not have
-  if (!(lod >= 0.0f && lod <= 4.0f)) throwUsageError("--lod", "must be in [0, 4] (radius over distance; 0 = exact)");
+  if (!(lod >= 0.0f && lod <= 4.0f))
+    throwUsageError("--lod", "must be in [0, 4] (radius over distance; 0 = exact)");
   options.occlusion.lod = lod;
   if (rays < 1 || rays > 65536) throwUsageError("--rays", "must be 1..65536");
   options.rays = rays;
-  if (backend == "cpu" || backend == "brute") options.backend = OcclusionBackend::Cpu;
-  else if (backend == "reference") options.backend = OcclusionBackend::Reference;
-  else throwUsageError("--backend", "unknown backend '" + backend + "' (cpu, brute, reference)");
+  if (backend == "cpu" || backend == "brute")
+    options.backend = OcclusionBackend::Cpu;
+  else if (backend == "reference")
+    options.backend = OcclusionBackend::Reference;
+  else
+    throwUsageError("--backend", "unknown backend '" + backend + "' (cpu, brute, reference)");
   options.occlusion.bruteForce = backend == "brute";
   const Mesh mesh = meshOf(positions, triangles);
 
@@ -78,10 +84,12 @@ py::dict occlusion(const FloatArray& positions, const py::array& triangles, int 
   out["ao"] = arrayTakingOver(std::move(r.occlusion.ao), v);
   out["positions"] = arrayTakingOver(std::move(r.disks.position));
   out["normals"] = arrayTakingOver(std::move(r.disks.normal));
-  out["vertex_disk"] = arrayTakingOver(std::move(r.disks.diskOfVertex), py::ssize_t(mesh.vertexCount()));
+  out["vertex_disk"] =
+      arrayTakingOver(std::move(r.disks.diskOfVertex), py::ssize_t(mesh.vertexCount()));
   out["directions"] = arrayTakingOver(std::move(r.dirs.local));
   out["backend"] = backend;
-  if (options.backend != OcclusionBackend::Reference) out["tree"] = r.treeKind == TreeKind::Uv ? "uv" : "spatial";
+  if (options.backend != OcclusionBackend::Reference)
+    out["tree"] = r.treeKind == TreeKind::Uv ? "uv" : "spatial";
   return out;
 }
 

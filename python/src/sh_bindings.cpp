@@ -17,7 +17,8 @@ namespace {
 
 int checkedOrder(int order) {
   if (order < 0 || order > sh::kMaxOrder) {
-    throwUsageError("order", std::to_string(order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
+    throwUsageError("order",
+                    std::to_string(order) + " is out of range 0.." + std::to_string(sh::kMaxOrder));
   }
   return order;
 }
@@ -46,11 +47,12 @@ py::array_t<double> evaluate(const sh::ShRgb& f, const std::vector<glm::dvec3>& 
 }  // namespace
 
 void addShFunctions(py::module_& m) {
-  m.def("project", &project, py::arg("image"), py::arg("order"),
-        "Radiance SH coefficients, (n, 3) float64 with n = (order + 1)^2, of an H x W x 3 lat-long\n"
-        "image (row 0 at the top), with exact texel integrals (sh/include/envlight/sh/project.h).\n"
-        "The pixels are used as they are: envlight.load_environment reads a file as `envlight\n"
-        "bake` does (negatives clamped, NaN refused).");
+  m.def(
+      "project", &project, py::arg("image"), py::arg("order"),
+      "Radiance SH coefficients, (n, 3) float64 with n = (order + 1)^2, of an H x W x 3 lat-long\n"
+      "image (row 0 at the top), with exact texel integrals (sh/include/envlight/sh/project.h).\n"
+      "The pixels are used as they are: envlight.load_environment reads a file as `envlight\n"
+      "bake` does (negatives clamped, NaN refused).");
   m.def(
       "brute_force_irradiance",
       [](const FloatArray& image, const DoubleArray& normals) {
@@ -64,15 +66,19 @@ void addShFunctions(py::module_& m) {
         return arrayFromVectors(e);
       },
       py::arg("image"), py::arg("normals"),
-      "Ground truth: the irradiance (k, 3) of the piecewise-constant lat-long image itself at (k, 3)\n"
+      "Ground truth: the irradiance (k, 3) of the piecewise-constant lat-long image itself at (k, "
+      "3)\n"
       "normals, integrated directly, no SH (sh/include/envlight/sh/accuracy.h; what `envlight\n"
       "bake` measures its error against, and `envlight sh eval --exact --irradiance`).");
   m.def(
-      "fibonacci_sphere", [](int n) {
-        if (n < 1 || n > 10000000) throwUsageError("n", std::to_string(n) + " is out of range 1..10000000");
+      "fibonacci_sphere",
+      [](int n) {
+        if (n < 1 || n > 10000000)
+          throwUsageError("n", std::to_string(n) + " is out of range 1..10000000");
         return arrayFromVectors(sh::fibonacciSphere(n));
       },
-      py::arg("n"), "n nearly uniform unit directions (n, 3), the Fibonacci lattice: the normals the bake\n"
+      py::arg("n"),
+      "n nearly uniform unit directions (n, 3), the Fibonacci lattice: the normals the bake\n"
       "measures its error at.");
   m.def("max_supported_order", &sh::maxSupportedOrder, py::arg("width"), py::arg("height"),
         "The highest order a width x height lat-long map resolves.");
@@ -80,10 +86,12 @@ void addShFunctions(py::module_& m) {
       "irradiance",
       [](const DoubleArray& coeffs, const DoubleArray& normals) {
         const sh::ShRgb radiance = shFromArray(coeffs, "coeffs");
-        return evaluate(sh::irradianceFromRadiance(radiance), directionsFromArray(normals, "normals"));
+        return evaluate(sh::irradianceFromRadiance(radiance),
+                        directionsFromArray(normals, "normals"));
       },
       py::arg("coeffs"), py::arg("normals"),
-      "Irradiance E(n), (k, 3), on surfaces with the given (k, 3) normals, of radiance coefficients\n"
+      "Irradiance E(n), (k, 3), on surfaces with the given (k, 3) normals, of radiance "
+      "coefficients\n"
       "(the clamped-cosine convolution, Ramamoorthi & Hanrahan 2001). Normals are normalised.");
   m.def(
       "radiance",
@@ -94,7 +102,8 @@ void addShFunctions(py::module_& m) {
   m.def(
       "rotate",
       [](const DoubleArray& coeffs, const DoubleArray& matrix) {
-        return arrayFromSh(sh::rotate(shFromArray(coeffs, "coeffs"), matrixFromArray(matrix, "matrix")));
+        return arrayFromSh(
+            sh::rotate(shFromArray(coeffs, "coeffs"), matrixFromArray(matrix, "matrix")));
       },
       py::arg("coeffs"), py::arg("matrix"),
       "Coefficients of the function rotated by the 3 x 3 rotation `matrix` (acting on column\n"
@@ -104,7 +113,8 @@ void addShFunctions(py::module_& m) {
       [](const DoubleArray& coeffs, const std::string& kind, double strength) {
         const sh::ShRgb f = shFromArray(coeffs, "coeffs");
         const sh::WindowKind k = sh::parseWindowKind(kind);
-        if (k == sh::WindowKind::Auto) return arrayFromSh(sh::applyWindow(f, sh::autoWindow(f).factors));
+        if (k == sh::WindowKind::Auto)
+          return arrayFromSh(sh::applyWindow(f, sh::autoWindow(f).factors));
         return arrayFromSh(sh::applyWindow(f, sh::windowFactors(k, f.order, strength)));
       },
       py::arg("coeffs"), py::arg("kind"), py::arg("strength") = 1.0,

@@ -34,9 +34,11 @@ using std::numbers::pi;
 // horizon the cosine-weighted integral of constant radiance L is exactly L n . V.
 glm::dvec3 cellVector(double u0, double u1, double v0, double v1) {
   const double t0 = pi * v0, t1 = pi * v1, p0 = 2.0 * pi * (u0 - 0.5), p1 = 2.0 * pi * (u1 - 0.5);
-  const double sin2 = 0.5 * ((t1 - std::sin(t1) * std::cos(t1)) - (t0 - std::sin(t0) * std::cos(t0)));
+  const double sin2 =
+      0.5 * ((t1 - std::sin(t1) * std::cos(t1)) - (t0 - std::sin(t0) * std::cos(t0)));
   const double cosSin = 0.5 * (std::sin(t1) * std::sin(t1) - std::sin(t0) * std::sin(t0));
-  return {sin2 * (std::cos(p0) - std::cos(p1)), cosSin * (p1 - p0), -sin2 * (std::sin(p1) - std::sin(p0))};
+  return {sin2 * (std::cos(p0) - std::cos(p1)), cosSin * (p1 - p0),
+          -sin2 * (std::sin(p1) - std::sin(p0))};
 }
 
 // A texel: its centre direction, the sine of an angle bounding it about the centre
@@ -55,15 +57,17 @@ constexpr int kSplit = 16;
 
 }  // namespace
 
-std::vector<glm::dvec3> bruteForceIrradiance(const ImageRGB& map, const std::vector<glm::dvec3>& normals) {
+std::vector<glm::dvec3> bruteForceIrradiance(const ImageRGB& map,
+                                             const std::vector<glm::dvec3>& normals) {
   const int w = map.width, h = map.height;
   std::vector<Texel> texels;
   texels.reserve(map.pixels.size());
   const double halfDiagonal = std::min(0.5 * std::hypot(pi / h, 2.0 * pi / w), pi / 2);
   for (int j = 0; j < h; ++j) {
     for (int i = 0; i < w; ++i) {
-      texels.push_back({latlong::pixelCentreDirection(i, j, w, h), std::sin(halfDiagonal),
-                        cellVector(double(i) / w, double(i + 1) / w, double(j) / h, double(j + 1) / h), i, j});
+      texels.push_back(
+          {latlong::pixelCentreDirection(i, j, w, h), std::sin(halfDiagonal),
+           cellVector(double(i) / w, double(i + 1) / w, double(j) / h, double(j + 1) / h), i, j});
     }
   }
   std::vector<glm::dvec3> result(normals.size());
@@ -81,7 +85,8 @@ std::vector<glm::dvec3> bruteForceIrradiance(const ImageRGB& map, const std::vec
       for (int sj = 0; sj < kSplit; ++sj) {  // straddles the horizon: split it
         const double v0 = (t.j + double(sj) / kSplit) / h, v1 = (t.j + double(sj + 1) / kSplit) / h;
         for (int si = 0; si < kSplit; ++si) {
-          const double u0 = (t.i + double(si) / kSplit) / w, u1 = (t.i + double(si + 1) / kSplit) / w;
+          const double u0 = (t.i + double(si) / kSplit) / w,
+                       u1 = (t.i + double(si + 1) / kSplit) / w;
           sum += radiance * std::max(0.0, glm::dot(n, cellVector(u0, u1, v0, v1)));
         }
       }
@@ -118,7 +123,8 @@ IrradianceError irradianceError(const LightingModel& model, const std::vector<gl
   double sumRel = 0.0, maxAbs = 0.0, sumRef = 0.0;
   for (std::size_t k = 0; k < normals.size(); ++k) {
     glm::dvec3 value = e.eval(normals[k]);
-    for (const Light& light : model.lights) value += exactIrradiance(light, model.probe, normals[k]);
+    for (const Light& light : model.lights)
+      value += exactIrradiance(light, model.probe, normals[k]);
     const double ref = luminance(reference[k]);
     const double diff = std::abs(luminance(value) - ref);
     sumRel += diff / std::max(ref, 1e-12);

@@ -27,7 +27,8 @@ void evalLegendre(int order, double cosTheta, double sinTheta, std::span<double>
       } else if (l > m + 1) {
         const double ll = l, mm = m;
         const double a = std::sqrt((4.0 * ll * ll - 1.0) / (ll * ll - mm * mm));
-        const double b = std::sqrt(((ll - 1) * (ll - 1) - mm * mm) / (4.0 * (ll - 1) * (ll - 1) - 1.0));
+        const double b =
+            std::sqrt(((ll - 1) * (ll - 1) - mm * mm) / (4.0 * (ll - 1) * (ll - 1) - 1.0));
         const double next = a * (z * cur - b * prev);
         prev = cur;
         cur = next;

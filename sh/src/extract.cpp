@@ -41,8 +41,8 @@ struct RegionTexel {
 // on the tangent plane at the centroid `c` (gnomonic coordinates), a uniform rectangle of
 // half-extent a along a principal axis has variance a^2 / 3 there. `minHalf` (about half a
 // texel) keeps a one-texel-wide region from a degenerate rect.
-std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::dvec3& c, const glm::dvec3& flux,
-                             double minHalf) {
+std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::dvec3& c,
+                             const glm::dvec3& flux, double minHalf) {
   const glm::dvec3 helper = std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
   const glm::dvec3 t1 = glm::normalize(glm::cross(helper, c)), t2 = glm::cross(c, t1);
   double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
@@ -57,11 +57,13 @@ std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::
   const double mx = sx / sw, my = sy / sw;
   const double cxx = sxx / sw - mx * mx, cyy = syy / sw - my * my, cxy = sxy / sw - mx * my;
   // Eigenvalues and the first eigenvector of the symmetric 2 x 2 covariance.
-  const double half = 0.5 * (cxx + cyy), root = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  const double half = 0.5 * (cxx + cyy),
+               root = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
   const double l1 = half + root, l2 = std::max(half - root, 0.0);
   const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
   const glm::dvec3 e1 = std::cos(angle) * t1 + std::sin(angle) * t2, e2 = glm::cross(c, e1);
-  const double a = std::max(std::sqrt(3.0 * l1), minHalf), b = std::max(std::sqrt(3.0 * l2), minHalf);
+  const double a = std::max(std::sqrt(3.0 * l1), minHalf),
+               b = std::max(std::sqrt(3.0 * l2), minHalf);
   Light rect;
   rect.positioned = false;
   setRectCorners(rect, c, a * e1, b * e2);
@@ -79,7 +81,8 @@ double sourceError(const Light& light, const std::vector<RegionTexel>& texels) {
   double worst = 0.0;
   for (const glm::dvec3& n : normals) {
     double e = 0.0;
-    for (const RegionTexel& t : texels) e += luminance(t.flux) * std::max(0.0, glm::dot(n, t.direction));
+    for (const RegionTexel& t : texels)
+      e += luminance(t.flux) * std::max(0.0, glm::dot(n, t.direction));
     worst = std::max(worst, std::abs(luminance(exactIrradiance(light, glm::dvec3(0.0), n)) - e));
   }
   return worst;
@@ -175,8 +178,9 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   result.peakOverMean = peakLum / mean;
   Light& light = result.light;
   light.type = LightType::Sphere;
-  light.direction = glm::length(centroid) > 0.0 ? glm::normalize(centroid)
-                                                 : latlong::pixelCentreDirection(int(peak % w), int(peak / w), w, h);
+  light.direction = glm::length(centroid) > 0.0
+                        ? glm::normalize(centroid)
+                        : latlong::pixelCentreDirection(int(peak % w), int(peak / w), w, h);
   // A uniform cap of the region's solid angle: Omega = 2 pi (1 - cos a). Its flux F and
   // its facing irradiance E = L pi sin^2 a relate by E = F (1 + cos a) / 2.
   const double cosA = 1.0 - solidAngle / (2.0 * std::numbers::pi);
@@ -185,7 +189,8 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   light.intensity = 1.0;
   light.name = "extracted";
   if (options.shapes) {
-    const std::optional<Light> rect = fitRect(texels, light.direction, flux, std::sqrt(solidAngle / region.size()));
+    const std::optional<Light> rect =
+        fitRect(texels, light.direction, flux, std::sqrt(solidAngle / region.size()));
     if (rect && sourceError(*rect, texels) < sourceError(light, texels)) {
       light = *rect;
       light.name = "extracted";
@@ -229,13 +234,15 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
   l.intensity = 1.0;
 }
 
-bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const ExtractionOptions& options) {
+bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
+                       const ExtractionOptions& options) {
   // Each merge cuts texels out of the map, so this ends; the bound is for safety only.
   for (int attempt = 0; attempt < 64; ++attempt) {
     auto next = extractBrightest(map, options);
     if (!next) return false;
-    auto same = std::find_if(lights.begin(), lights.end(),
-                             [&](const ExtractedLight& l) { return sameSource(l.light, next->light); });
+    auto same = std::find_if(lights.begin(), lights.end(), [&](const ExtractedLight& l) {
+      return sameSource(l.light, next->light);
+    });
     if (same == lights.end()) {
       lights.push_back(*next);
       return true;
@@ -245,7 +252,8 @@ bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const
   return false;
 }
 
-std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount, const ExtractionOptions& options) {
+std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount,
+                                          const ExtractionOptions& options) {
   std::vector<ExtractedLight> lights;
   while (int(lights.size()) < maxCount && extractNextSource(map, lights, options)) {
   }

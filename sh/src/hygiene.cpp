@@ -36,7 +36,8 @@ std::size_t fillNonFinite(ImageRGB& map) {
           for (int dj = -1; dj <= 1; ++dj)
             for (int di = -1; di <= 1; ++di) {
               const int jj = j + dj, ii = ((i + di) % w + w) % w;
-              if ((di || dj) && jj >= 0 && jj < h && std::isfinite(map.at(ii, jj)[c])) sum += map.at(ii, jj)[c], ++count;
+              if ((di || dj) && jj >= 0 && jj < h && std::isfinite(map.at(ii, jj)[c]))
+                sum += map.at(ii, jj)[c], ++count;
             }
           if (count > 0) {
             next[std::size_t(j) * w + i] = float(sum / count);
@@ -74,7 +75,8 @@ HygieneReport sanitiseEnvironment(ImageRGB& map, const std::string& source, bool
   }
   if (nonFinite > 0) {
     const int w = std::max(map.width, 1);
-    throwInputError(source, std::to_string(nonFinite) + " non-finite (NaN/Inf) channel values, first at pixel (" +
+    throwInputError(source, std::to_string(nonFinite) +
+                                " non-finite (NaN/Inf) channel values, first at pixel (" +
                                 std::to_string(first % w) + ", " + std::to_string(first / w) +
                                 "); --fix-nonfinite replaces them by their neighbours");
   }
@@ -86,13 +88,15 @@ HygieneReport sanitiseEnvironment(ImageRGB& map, const std::string& source, bool
 std::string describe(const HygieneReport& report) {
   std::string fixed;
   if (report.fixedNonFinite > 0) {
-    fixed = "replaced " + std::to_string(report.fixedNonFinite) + " non-finite channel values by their neighbours";
+    fixed = "replaced " + std::to_string(report.fixedNonFinite) +
+            " non-finite channel values by their neighbours";
   }
   if (report.clampedNegatives == 0) return fixed;
   char share[32];
   std::snprintf(share, sizeof share, "%.3g%%", 100.0 * report.clampedEnergyShare);
-  return (fixed.empty() ? "" : fixed + "; ") + "clamped " + std::to_string(report.clampedNegatives) +
-         " negative channel values to zero (" + share + " of the absolute energy)";
+  return (fixed.empty() ? "" : fixed + "; ") + "clamped " +
+         std::to_string(report.clampedNegatives) + " negative channel values to zero (" + share +
+         " of the absolute energy)";
 }
 
 }  // namespace envlight::sh

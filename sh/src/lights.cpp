@@ -25,11 +25,13 @@ std::vector<double> legendre(int n, double x) {
 }
 
 // Adds radiance `L` uniform over a cap (or `E` times a delta when radius = 0) about `axis`.
-void addCap(ShRgb& sh, const glm::dvec3& axis, double radius, const glm::dvec3& radianceOrIrradiance) {
+void addCap(ShRgb& sh, const glm::dvec3& axis, double radius,
+            const glm::dvec3& radianceOrIrradiance) {
   std::array<double, coefficientCount(kMaxOrder)> y{};
   evalBasis(sh.order, axis, y);
   if (radius <= 0.0) {  // a delta of integral E: coefficients E Y_lm(axis)
-    for (int k = 0; k < coefficientCount(sh.order); ++k) sh.coeffs[k] += radianceOrIrradiance * y[k];
+    for (int k = 0; k < coefficientCount(sh.order); ++k)
+      sh.coeffs[k] += radianceOrIrradiance * y[k];
     return;
   }
   // Funk-Hecke: a zonal function with coefficients z_l about `axis` has
@@ -37,7 +39,8 @@ void addCap(ShRgb& sh, const glm::dvec3& axis, double radius, const glm::dvec3& 
   const std::vector<double> z = capZonalCoefficients(radius, sh.order);
   for (int l = 0; l <= sh.order; ++l) {
     const double scale = std::sqrt(4.0 * pi / (2.0 * l + 1.0)) * z[l];
-    for (int m = -l; m <= l; ++m) sh.coeffs[index(l, m)] += radianceOrIrradiance * (scale * y[index(l, m)]);
+    for (int m = -l; m <= l; ++m)
+      sh.coeffs[index(l, m)] += radianceOrIrradiance * (scale * y[index(l, m)]);
   }
 }
 
@@ -51,7 +54,8 @@ double unitCapIrradiance(double cosTheta, double sigma) {
   const double x = std::sqrt(1.0 / sinSigmaSqr - 1.0);
   const double y = sinTheta > 0.0 ? std::clamp(-x * cosTheta / sinTheta, -1.0, 1.0) : 0.0;
   const double sinThetaSqrtY = sinTheta * std::sqrt(1.0 - y * y);
-  const double e = (cosTheta * std::acos(y) - x * sinThetaSqrtY) * sinSigmaSqr + std::atan(sinThetaSqrtY / x);
+  const double e =
+      (cosTheta * std::acos(y) - x * sinThetaSqrtY) * sinSigmaSqr + std::atan(sinThetaSqrtY / x);
   return std::max(e, 0.0);
 }
 
@@ -63,7 +67,8 @@ glm::dvec3 capRadiance(const CapView& cap) {
 }  // namespace
 
 std::vector<double> capZonalCoefficients(double radius, int order) {
-  // z_l = 2 pi K_l int_{cos r}^1 P_l(t) dt, with int_x^1 P_l = (P_{l-1}(x) - P_{l+1}(x)) / (2l + 1).
+  // z_l = 2 pi K_l int_{cos r}^1 P_l(t) dt, with int_x^1 P_l = (P_{l-1}(x) - P_{l+1}(x)) / (2l +
+  // 1).
   const double x = std::cos(radius);
   const std::vector<double> p = legendre(order + 1, x);
   std::vector<double> z(std::size_t(order) + 1);
@@ -77,14 +82,16 @@ std::vector<double> capZonalCoefficients(double radius, int order) {
 double bandLimitedLobe(const std::vector<double>& zonal, double cosGamma) {
   const std::vector<double> p = legendre(int(zonal.size()) - 1, cosGamma);
   double sum = 0.0;
-  for (std::size_t l = 0; l < zonal.size(); ++l) sum += std::sqrt((2.0 * l + 1.0) / (4.0 * pi)) * zonal[l] * p[l];
+  for (std::size_t l = 0; l < zonal.size(); ++l)
+    sum += std::sqrt((2.0 * l + 1.0) / (4.0 * pi)) * zonal[l] * p[l];
   return sum;
 }
 
 CapView capAsSeenFrom(const Light& light, const glm::dvec3& probe) {
   CapView view;
   const glm::dvec3 power = light.color * light.intensity;
-  if (light.type == LightType::Hemisphere || light.type == LightType::Polygon) return view;  // not caps
+  if (light.type == LightType::Hemisphere || light.type == LightType::Polygon)
+    return view;  // not caps
   if (!light.positioned) {
     view.visible = true;
     view.axis = glm::normalize(light.direction);
@@ -129,11 +136,13 @@ glm::dvec3 exactIrradiance(const Light& light, const glm::dvec3& probe, const gl
   if (light.type == LightType::Hemisphere) {
     // The upper hemisphere covers (1 + cos theta) / 2 of the cosine lobe at angle theta.
     const double h = glm::dot(n, glm::normalize(light.up));
-    return pi * (0.5 * (1.0 + h) * (light.color * light.intensity) + 0.5 * (1.0 - h) * light.ground);
+    return pi *
+           (0.5 * (1.0 + h) * (light.color * light.intensity) + 0.5 * (1.0 - h) * light.ground);
   }
   if (light.type == LightType::Polygon) {
     const std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
-    return p.empty() ? glm::dvec3(0.0) : light.color * light.intensity * polygonIrradianceFactor(p, n);
+    return p.empty() ? glm::dvec3(0.0)
+                     : light.color * light.intensity * polygonIrradianceFactor(p, n);
   }
   const CapView cap = capAsSeenFrom(light, probe);
   if (!cap.visible) return glm::dvec3(0.0);
@@ -157,12 +166,18 @@ glm::dvec3 exactRadiance(const Light& light, const glm::dvec3& probe, const glm:
 
 std::string lightTypeName(LightType type) {
   switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Sphere: return "sphere";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
-    case LightType::Hemisphere: return "hemisphere";
-    case LightType::Polygon: return "polygon";
+    case LightType::Directional:
+      return "directional";
+    case LightType::Sphere:
+      return "sphere";
+    case LightType::Point:
+      return "point";
+    case LightType::Spot:
+      return "spot";
+    case LightType::Hemisphere:
+      return "hemisphere";
+    case LightType::Polygon:
+      return "polygon";
   }
   return "?";
 }

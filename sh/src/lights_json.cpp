@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstring>
+#include <numbers>
 #include <set>
 #include <vector>
 
@@ -23,7 +23,8 @@ using Json = nlohmann::json;
 
 class Reader {
  public:
-  Reader(std::string source, const detail::JsonLines* lines) : source_(std::move(source)), lines_(lines) {}
+  Reader(std::string source, const detail::JsonLines* lines)
+      : source_(std::move(source)), lines_(lines) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
     throwInputError(source_, detail::fieldMessage(lines_, field, what));
@@ -85,12 +86,15 @@ Light parseLight(const Json& j, const std::string& at, const Reader& r) {
       light.positioned = true;
       light.position = r.vec3(j["position"], at + ".position", -kHuge, kHuge);
       light.radius = r.number(need("radius"), at + ".radius", 0.0, kHuge);
-      if (light.radius <= 0.0) r.fail(at + ".radius", "must be > 0 (use a point light for radius 0)");
+      if (light.radius <= 0.0)
+        r.fail(at + ".radius", "must be > 0 (use a point light for radius 0)");
       allowed.insert({"position", "radius"});
     } else {
       light.direction = r.direction(need("direction"), at + ".direction");
-      light.angularRadius = r.number(need("angular_radius_deg"), at + ".angular_radius_deg", 0.0, 90.0) * kDeg;
-      if (light.angularRadius <= 0.0) r.fail(at + ".angular_radius_deg", "must be > 0 (use a directional light)");
+      light.angularRadius =
+          r.number(need("angular_radius_deg"), at + ".angular_radius_deg", 0.0, 90.0) * kDeg;
+      if (light.angularRadius <= 0.0)
+        r.fail(at + ".angular_radius_deg", "must be > 0 (use a directional light)");
       allowed.insert({"direction", "angular_radius_deg"});
     }
   } else if (type == "point" || type == "spot") {
@@ -123,56 +127,69 @@ Light parseLight(const Json& j, const std::string& at, const Reader& r) {
     if (type == "rect") {
       const glm::dvec3 centre = r.vec3(need("center"), at + ".center", -kHuge, kHuge);
       const Json& axes = need("axes");
-      if (!axes.is_array() || axes.size() != 2) r.fail(at + ".axes", "must be two half-extent vectors [[ux,uy,uz],[vx,vy,vz]]");
-      const glm::dvec3 u = r.vec3(axes[0], at + ".axes[0]", -kHuge, kHuge), v = r.vec3(axes[1], at + ".axes[1]", -kHuge, kHuge);
+      if (!axes.is_array() || axes.size() != 2)
+        r.fail(at + ".axes", "must be two half-extent vectors [[ux,uy,uz],[vx,vy,vz]]");
+      const glm::dvec3 u = r.vec3(axes[0], at + ".axes[0]", -kHuge, kHuge),
+                       v = r.vec3(axes[1], at + ".axes[1]", -kHuge, kHuge);
       const double lu = glm::length(u), lv = glm::length(v);
       if (!(lu > 0.0) || !(lv > 0.0)) r.fail(at + ".axes", "must both be non-zero");
       if (std::abs(glm::dot(u, v)) > 1e-6 * lu * lv) r.fail(at + ".axes", "must be perpendicular");
-      if (!light.positioned && !(glm::length(centre) > 0.0)) r.fail(at + ".center", "must be a non-zero direction");
-      if (!light.positioned && std::abs(glm::dot(centre, u)) + std::abs(glm::dot(centre, v)) > 1e-6 * glm::length(centre) * (lu + lv))
+      if (!light.positioned && !(glm::length(centre) > 0.0))
+        r.fail(at + ".center", "must be a non-zero direction");
+      if (!light.positioned && std::abs(glm::dot(centre, u)) + std::abs(glm::dot(centre, v)) >
+                                   1e-6 * glm::length(centre) * (lu + lv))
         r.fail(at + ".axes", "of a distant rect must be perpendicular to its center direction");
       setRectCorners(light, centre, u, v);
       allowed.insert({"center", "axes"});
     } else {
       const Json& vs = need("vertices");
-      if (!vs.is_array() || vs.size() < 3 || vs.size() > 64) r.fail(at + ".vertices", "must be 3 to 64 corners [x, y, z]");
+      if (!vs.is_array() || vs.size() < 3 || vs.size() > 64)
+        r.fail(at + ".vertices", "must be 3 to 64 corners [x, y, z]");
       for (std::size_t k = 0; k < vs.size(); ++k)
-        light.vertices.push_back(r.vec3(vs[k], at + ".vertices[" + std::to_string(k) + "]", -kHuge, kHuge));
+        light.vertices.push_back(
+            r.vec3(vs[k], at + ".vertices[" + std::to_string(k) + "]", -kHuge, kHuge));
       allowed.insert("vertices");
       // Flat and convex, corners in order: every corner turns the same way about the normal.
       glm::dvec3 normal(0.0);
       for (std::size_t k = 0; k < light.vertices.size(); ++k)
         normal += glm::cross(light.vertices[k], light.vertices[(k + 1) % light.vertices.size()]);
       double extent = 0.0;
-      for (const glm::dvec3& v : light.vertices) extent = std::max(extent, glm::length(v - light.vertices[0]));
-      if (!(glm::length(normal) > 1e-12 * extent * extent)) r.fail(at + ".vertices", "enclose no area");
+      for (const glm::dvec3& v : light.vertices)
+        extent = std::max(extent, glm::length(v - light.vertices[0]));
+      if (!(glm::length(normal) > 1e-12 * extent * extent))
+        r.fail(at + ".vertices", "enclose no area");
       normal = glm::normalize(normal);
       const std::size_t n = light.vertices.size();
       for (std::size_t k = 0; k < n; ++k) {
-        const glm::dvec3 &a = light.vertices[k], &b = light.vertices[(k + 1) % n], &c = light.vertices[(k + 2) % n];
+        const glm::dvec3 &a = light.vertices[k], &b = light.vertices[(k + 1) % n],
+                         &c = light.vertices[(k + 2) % n];
         if (light.positioned && std::abs(glm::dot(normal, b - light.vertices[0])) > 1e-6 * extent)
-          r.fail(at + ".vertices[" + std::to_string((k + 1) % n) + "]", "is off the polygon's plane: it must be flat");
+          r.fail(at + ".vertices[" + std::to_string((k + 1) % n) + "]",
+                 "is off the polygon's plane: it must be flat");
         if (glm::dot(glm::cross(b - a, c - b), normal) < -1e-9 * extent * extent)
           r.fail(at + ".vertices", "must be a convex polygon with its corners in order");
       }
       if (!light.positioned) {
         glm::dvec3 centre(0.0);
         for (const glm::dvec3& v : light.vertices) centre += glm::normalize(v);
-        if (!(glm::length(centre) > 0.0)) r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
+        if (!(glm::length(centre) > 0.0))
+          r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
         light.direction = glm::normalize(centre);
         for (const glm::dvec3& v : light.vertices) {
           const double c = glm::dot(light.direction, glm::normalize(v));
-          if (!(c > 0.0)) r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
+          if (!(c > 0.0))
+            r.fail(at + ".vertices", "of a distant polygon must lie within a hemisphere");
           light.angularRadius = std::max(light.angularRadius, std::acos(std::min(c, 1.0)));
         }
       }
     }
   } else {
-    r.fail(at + ".type",
-           "unknown light type '" + type + "' (directional, sphere, point, spot, hemisphere, polygon, rect)");
+    r.fail(at + ".type", "unknown light type '" + type +
+                             "' (directional, sphere, point, spot, hemisphere, polygon, rect)");
   }
   if (j.contains("color")) light.color = r.vec3(j["color"], at + ".color", 0.0, kHuge);
-  if (j.contains("intensity")) light.intensity = r.number(j["intensity"], at + ".intensity", 0.0, kHuge);
+  if (j.contains("intensity"))
+    light.intensity = r.number(j["intensity"], at + ".intensity", 0.0, kHuge);
   if (j.contains("name")) {
     if (!j["name"].is_string()) r.fail(at + ".name", "must be a string");
     light.name = j["name"].get<std::string>();
@@ -195,7 +212,8 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
   // nlohmann::json stops at a NUL byte as at the end of the text: what follows it would
   // be silently ignored.
   if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-    throwInputError(source, "line " + lineAt(nul) + ": malformed JSON (a NUL byte at offset " + std::to_string(nul) + ")");
+    throwInputError(source, "line " + lineAt(nul) + ": malformed JSON (a NUL byte at offset " +
+                                std::to_string(nul) + ")");
   }
   try {
     return Json::parse(text);
@@ -207,8 +225,10 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     // message quotes the token, so find it for the line.
     const std::string what = e.what();
     const std::size_t open = what.find('\''), close = what.rfind('\'');
-    const std::size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
-    throwInputError(source, (at == std::string::npos ? "" : "line " + lineAt(at) + ": ") + "invalid JSON (" + what + ")");
+    const std::size_t at =
+        open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
+    throwInputError(source, (at == std::string::npos ? "" : "line " + lineAt(at) + ": ") +
+                                "invalid JSON (" + what + ")");
   }
 }
 
@@ -249,7 +269,8 @@ JsonLines::JsonLines(const std::string& text) {
       } else {
         lines_.emplace(pointer(), line);
       }
-    } else if (c == '{' || c == '[' || c == '-' || c == 't' || c == 'f' || c == 'n' || (c >= '0' && c <= '9')) {
+    } else if (c == '{' || c == '[' || c == '-' || c == 't' || c == 'f' || c == 'n' ||
+               (c >= '0' && c <= '9')) {
       lines_.emplace(pointer(), line);
       if (c == '{' || c == '[') {
         stack.push_back({c == '{', "", 0});
@@ -264,8 +285,10 @@ JsonLines::JsonLines(const std::string& text) {
 int JsonLines::lineOf(const std::string& field) const {
   std::string p = "/";
   for (char c : field) {
-    if (c == '[' || c == '.') p += '/';
-    else if (c != ']') p += c;
+    if (c == '[' || c == '.')
+      p += '/';
+    else if (c != ']')
+      p += c;
   }
   for (;;) {
     if (const auto it = lines_.find(p == "/" ? "" : p); it != lines_.end()) return it->second;
@@ -274,9 +297,11 @@ int JsonLines::lineOf(const std::string& field) const {
   }
 }
 
-std::string fieldMessage(const JsonLines* lines, const std::string& field, const std::string& what) {
+std::string fieldMessage(const JsonLines* lines, const std::string& field,
+                         const std::string& what) {
   const int line = lines ? lines->lineOf(field) : 0;
-  return (line > 0 ? "line " + std::to_string(line) + ": " : std::string()) + "field '" + field + "': " + what;
+  return (line > 0 ? "line " + std::to_string(line) + ": " : std::string()) + "field '" + field +
+         "': " + what;
 }
 
 Light lightFromJson(const nlohmann::json& j, const std::string& at, const std::string& source,
@@ -286,10 +311,14 @@ Light lightFromJson(const nlohmann::json& j, const std::string& at, const std::s
 
 nlohmann::json lightToJson(const Light& light) {
   auto v = [](const glm::dvec3& x) { return Json::array({x.x, x.y, x.z}); };
-  Json j = {{"type", lightTypeName(light.type)}, {"color", v(light.color)}, {"intensity", light.intensity}};
+  Json j = {{"type", lightTypeName(light.type)},
+            {"color", v(light.color)},
+            {"intensity", light.intensity}};
   if (!light.name.empty()) j["name"] = light.name;
   switch (light.type) {
-    case LightType::Directional: j["direction"] = v(light.direction); break;
+    case LightType::Directional:
+      j["direction"] = v(light.direction);
+      break;
     case LightType::Sphere:
       if (light.positioned) {
         j["position"] = v(light.position);
@@ -299,7 +328,9 @@ nlohmann::json lightToJson(const Light& light) {
         j["angular_radius_deg"] = light.angularRadius / kDeg;
       }
       break;
-    case LightType::Point: j["position"] = v(light.position); break;
+    case LightType::Point:
+      j["position"] = v(light.position);
+      break;
     case LightType::Spot:
       j["position"] = v(light.position);
       j["direction"] = v(light.spotAxis);
@@ -313,8 +344,9 @@ nlohmann::json lightToJson(const Light& light) {
       if (!light.positioned) j["distant"] = true;
       if (light.rect) {
         j["type"] = "rect";
-        j["center"] = v(light.positioned ? light.position : 0.25 * (light.vertices[0] + light.vertices[1] +
-                                                                     light.vertices[2] + light.vertices[3]));
+        j["center"] = v(light.positioned ? light.position
+                                         : 0.25 * (light.vertices[0] + light.vertices[1] +
+                                                   light.vertices[2] + light.vertices[3]));
         j["axes"] = Json::array({v(light.rectAxes[0]), v(light.rectAxes[1])});
       } else {
         Json corners = Json::array();
@@ -328,7 +360,8 @@ nlohmann::json lightToJson(const Light& light) {
 
 }  // namespace detail
 
-std::vector<Light> parseLightsJson(const std::string& text, const std::string& source, glm::dvec3& probe) {
+std::vector<Light> parseLightsJson(const std::string& text, const std::string& source,
+                                   glm::dvec3& probe) {
   const Json j = detail::parseJsonText(text, source);
   const detail::JsonLines lines(text);
   const Reader r(source, &lines);
@@ -336,19 +369,23 @@ std::vector<Light> parseLightsJson(const std::string& text, const std::string& s
   probe = glm::dvec3(0.0);
   if (j.is_object()) {
     for (const auto& [key, value] : j.items()) {
-      if (key != "lights" && key != "probe_position") r.fail(key, "is not a top-level field (lights, probe_position)");
+      if (key != "lights" && key != "probe_position")
+        r.fail(key, "is not a top-level field (lights, probe_position)");
     }
     if (!j.contains("lights")) r.fail("lights", "is missing");
     list = &j["lights"];
-    if (j.contains("probe_position")) probe = r.vec3(j["probe_position"], "probe_position", -kHuge, kHuge);
+    if (j.contains("probe_position"))
+      probe = r.vec3(j["probe_position"], "probe_position", -kHuge, kHuge);
   }
   if (!list->is_array()) r.fail("lights", "must be an array of light objects");
-  if (list->size() > 4096) r.fail("lights", "holds " + std::to_string(list->size()) + " lights; at most 4096");
+  if (list->size() > 4096)
+    r.fail("lights", "holds " + std::to_string(list->size()) + " lights; at most 4096");
   std::vector<Light> lights;
   for (std::size_t i = 0; i < list->size(); ++i) {
     lights.push_back(parseLight((*list)[i], "lights[" + std::to_string(i) + "]", r));
     const Light& l = lights.back();
-    if (l.positioned && l.type == LightType::Sphere && glm::length(l.position - probe) <= l.radius) {
+    if (l.positioned && l.type == LightType::Sphere &&
+        glm::length(l.position - probe) <= l.radius) {
       r.fail("lights[" + std::to_string(i) + "]", "the probe position is inside the sphere light");
     }
     if (l.positioned && l.type != LightType::Sphere && l.type != LightType::Polygon &&

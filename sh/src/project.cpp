@@ -35,10 +35,12 @@ ShRgb projectLatLong(const ImageRGB& map, int order) {
   for (int m = 0; m <= order; ++m) {
     const double scale = m == 0 ? 1.0 : std::numbers::sqrt2;
     for (int i = 0; i < w; ++i) {
-      const double p0 = 2.0 * pi * i / w - pi, p1 = 2.0 * pi * (i + 1) / w - pi;  // u = 0.5 + phi / 2pi
+      const double p0 = 2.0 * pi * i / w - pi,
+                   p1 = 2.0 * pi * (i + 1) / w - pi;  // u = 0.5 + phi / 2pi
       phiCos[std::size_t(m) * w + i] =
           m == 0 ? p1 - p0 : scale * (std::sin(m * p1) - std::sin(m * p0)) / m;
-      phiSin[std::size_t(m) * w + i] = m == 0 ? 0.0 : scale * (std::cos(m * p0) - std::cos(m * p1)) / m;
+      phiSin[std::size_t(m) * w + i] =
+          m == 0 ? 0.0 : scale * (std::cos(m * p0) - std::cos(m * p1)) / m;
     }
   }
   const QuadratureRule rule = gaussLegendre(2 * order + 16);

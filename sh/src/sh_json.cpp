@@ -26,7 +26,8 @@ Json rgbArray(const ShRgb& sh) {
 // The line table of the file being read, for messages (one read per thread at a time).
 thread_local const detail::JsonLines* t_lines = nullptr;
 
-[[noreturn]] void fail(const std::string& source, const std::string& field, const std::string& what) {
+[[noreturn]] void fail(const std::string& source, const std::string& field,
+                       const std::string& what) {
   throwInputError(source, detail::fieldMessage(t_lines, field, what));
 }
 
@@ -43,15 +44,18 @@ const Json& field(const Json& parent, const char* name, const std::string& sourc
   return parent.at(name);
 }
 
-ShRgb coefficientsFrom(const Json& a, int order, const std::string& name, const std::string& source) {
+ShRgb coefficientsFrom(const Json& a, int order, const std::string& name,
+                       const std::string& source) {
   ShRgb sh(order);
   if (!a.is_array() || a.size() != sh.coeffs.size()) {
-    fail(source, name, "must hold " + std::to_string(sh.coeffs.size()) + " [r, g, b] triples for order " +
-                           std::to_string(order));
+    fail(source, name,
+         "must hold " + std::to_string(sh.coeffs.size()) + " [r, g, b] triples for order " +
+             std::to_string(order));
   }
   for (std::size_t k = 0; k < a.size(); ++k) {
     const Json& c = a[k];
-    if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() || !c[2].is_number()) {
+    if (!c.is_array() || c.size() != 3 || !c[0].is_number() || !c[1].is_number() ||
+        !c[2].is_number()) {
       fail(source, name + "[" + std::to_string(k) + "]", "is not [r, g, b]");
     }
     const std::string at = name + "[" + std::to_string(k) + "]";
@@ -86,7 +90,8 @@ std::string toShJson(const ShFile& file) {
   j["lights"] = lights;
   j["probe_position"] = {file.model.probe.x, file.model.probe.y, file.model.probe.z};
   j["basis"] = {
-      {"type", "real spherical harmonics, orthonormal: integral over the sphere of Y_i Y_j = delta_ij"},
+      {"type",
+       "real spherical harmonics, orthonormal: integral over the sphere of Y_i Y_j = delta_ij"},
       {"index", "k = l*(l+1) + m, l = 0..order, m = -l..l"},
       {"frame", "world: right-handed, +Y up; directions are unit vectors (x, y, z)"},
       {"polar_axis", "+Y"},
@@ -95,30 +100,36 @@ std::string toShJson(const ShFile& file) {
       {"m_positive", "sqrt(2) K_l^m P_l^m(y) cos(m phi)"},
       {"m_negative", "sqrt(2) K_l^|m| P_l^|m|(y) sin(|m| phi)"},
       {"first_nine",
-       {"Y00 = 0.282095", "Y1-1 = 0.488603 x", "Y10 = 0.488603 y", "Y11 = -0.488603 z", "Y2-2 = -1.092548 x z",
-        "Y2-1 = 1.092548 x y", "Y20 = 0.315392 (3 y^2 - 1)", "Y21 = -1.092548 y z", "Y22 = 0.546274 (z^2 - x^2)"}},
-      {"coefficients_are", "radiance, in the units of the input image (scene-linear, Rec.709); no 1/pi folded in"},
+       {"Y00 = 0.282095", "Y1-1 = 0.488603 x", "Y10 = 0.488603 y", "Y11 = -0.488603 z",
+        "Y2-2 = -1.092548 x z", "Y2-1 = 1.092548 x y", "Y20 = 0.315392 (3 y^2 - 1)",
+        "Y21 = -1.092548 y z", "Y22 = 0.546274 (z^2 - x^2)"}},
+      {"coefficients_are",
+       "radiance, in the units of the input image (scene-linear, Rec.709); no 1/pi folded in"},
       {"irradiance_coefficients_are",
-       "coefficients times the clamped-cosine bands A_l (A0 = pi, A1 = 2pi/3, A2 = pi/4, ...): E(n) = sum_k c_k "
+       "coefficients times the clamped-cosine bands A_l (A0 = pi, A1 = 2pi/3, A2 = pi/4, ...): "
+       "E(n) = sum_k c_k "
        "Y_k(n); a Lambertian surface of albedo a exits a E / pi"},
       {"lights_are",
-       "analytic lights (docs/cli.md, lights.json) seen from probe_position; residual_coefficients + lights evaluated "
+       "analytic lights (docs/cli.md, lights.json) seen from probe_position; residual_coefficients "
+       "+ lights evaluated "
        "exactly is the accurate model, coefficients is both band-limited together"},
   };
   j["window"] = {{"kind", file.report.windowName},
                  {"strength", file.report.windowStrength},
-                 {"factors", file.model.window.empty() ? std::vector<double>(std::size_t(combined.order) + 1, 1.0)
-                                                       : file.model.window}};
-  j["report"] = {{"band_energy", file.report.bandEnergy},
-                 {"minimum_radiance", file.report.minimumRadiance},
-                 {"irradiance_error",
-                  {{"mean_relative", file.report.error.meanRelative},
-                   {"max_over_mean_irradiance", file.report.error.maxOfMean},
-                   {"mean_irradiance", file.report.error.meanIrradiance},
-                   {"normals", file.report.errorNormals},
-                   {"reference", "brute-force integral of the input image plus exact light irradiance"}}},
-                 {"order_choice", file.report.orderChoice},
-                 {"time_ms", file.report.timeMs}};
+                 {"factors", file.model.window.empty()
+                                 ? std::vector<double>(std::size_t(combined.order) + 1, 1.0)
+                                 : file.model.window}};
+  j["report"] = {
+      {"band_energy", file.report.bandEnergy},
+      {"minimum_radiance", file.report.minimumRadiance},
+      {"irradiance_error",
+       {{"mean_relative", file.report.error.meanRelative},
+        {"max_over_mean_irradiance", file.report.error.maxOfMean},
+        {"mean_irradiance", file.report.error.meanIrradiance},
+        {"normals", file.report.errorNormals},
+        {"reference", "brute-force integral of the input image plus exact light irradiance"}}},
+      {"order_choice", file.report.orderChoice},
+      {"time_ms", file.report.timeMs}};
   j["source"] = {{"file", file.sourceFile},
                  {"width", file.sourceWidth},
                  {"height", file.sourceHeight},
@@ -139,15 +150,17 @@ ShFile readShJson(const std::string& text, const std::string& source) {
   }
   const Json& order = field(j, "order", source);
   // As int64: get<int>() would wrap 4294967298 to 2.
-  if (!order.is_number_integer() || order.get<std::int64_t>() < 0 || order.get<std::int64_t>() > kMaxOrder) {
+  if (!order.is_number_integer() || order.get<std::int64_t>() < 0 ||
+      order.get<std::int64_t>() > kMaxOrder) {
     fail(source, "order", "must be an integer 0.." + std::to_string(kMaxOrder));
   }
   ShFile file;
   const int l = order.get<int>();
   // Files from other tools may hold only "coefficients": then that is the whole model.
   file.model.residual = coefficientsFrom(
-      j.contains("residual_coefficients") ? j["residual_coefficients"] : field(j, "coefficients", source), l,
-      j.contains("residual_coefficients") ? "residual_coefficients" : "coefficients", source);
+      j.contains("residual_coefficients") ? j["residual_coefficients"]
+                                          : field(j, "coefficients", source),
+      l, j.contains("residual_coefficients") ? "residual_coefficients" : "coefficients", source);
   if (j.contains("lights") && j.contains("residual_coefficients")) {
     const Json& lights = j["lights"];
     if (!lights.is_array()) fail(source, "lights", "must be an array");
@@ -158,10 +171,12 @@ ShFile readShJson(const std::string& text, const std::string& source) {
   }
   if (j.contains("probe_position")) {
     const Json& p = j["probe_position"];
-    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number()) {
+    if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() ||
+        !p[2].is_number()) {
       fail(source, "probe_position", "must be [x, y, z]");
     }
-    file.model.probe = {finiteNumber(p[0], source, "probe_position[0]"), finiteNumber(p[1], source, "probe_position[1]"),
+    file.model.probe = {finiteNumber(p[0], source, "probe_position[0]"),
+                        finiteNumber(p[1], source, "probe_position[1]"),
                         finiteNumber(p[2], source, "probe_position[2]")};
   }
   // The checks lights.json makes: a light the probe sits inside (or on) has no finite
@@ -170,8 +185,10 @@ ShFile readShJson(const std::string& text, const std::string& source) {
     const Light& light = file.model.lights[i];
     const double d = glm::length(light.position - file.model.probe);
     const std::string at = "lights[" + std::to_string(i) + "]";
-    if (light.positioned && light.type == LightType::Sphere && d <= light.radius) fail(source, at, "the probe position is inside the sphere light");
-    if (light.positioned && light.type != LightType::Sphere && d == 0.0) fail(source, at + ".position", "is the probe position itself");
+    if (light.positioned && light.type == LightType::Sphere && d <= light.radius)
+      fail(source, at, "the probe position is inside the sphere light");
+    if (light.positioned && light.type != LightType::Sphere && d == 0.0)
+      fail(source, at + ".position", "is the probe position itself");
   }
   return file;  // residual_coefficients are stored windowed: no window to apply again
 }

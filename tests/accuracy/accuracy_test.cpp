@@ -71,21 +71,27 @@ TEST_P(AccuracyAgainstEmbree, DefaultTreeAoWithinTheMeasuredBounds) {
   const RayScene scene(pose, mesh.triangles);
   RayReferenceOptions ref;
   ref.raysPerCell = 16;  // 256 rays per vertex, seed 1
-  const std::vector<float> truth =
-      traceVisibility(scene, tree.disks.position, tree.disks.normal, makeHemisphereDirections(16), ref).ao;
+  const std::vector<float> truth = traceVisibility(scene, tree.disks.position, tree.disks.normal,
+                                                   makeHemisphereDirections(16), ref)
+                                       .ao;
 
   const AoError e = aoError(tree.occlusion.ao, truth);
   const AccuracyFigure& f = figureOf(name);
-  std::printf("%s: %zu receivers, AO mean abs error %.5f (measured %.5f, bound %.5f), p95 %.5f (measured %.5f, "
-              "bound %.5f)\n",
-              name.c_str(), tree.disks.size(), e.mean, f.maeMeasured, boundOf(f.maeMeasured), e.p95, f.p95Measured,
-              boundOf(f.p95Measured));
+  std::printf(
+      "%s: %zu receivers, AO mean abs error %.5f (measured %.5f, bound %.5f), p95 %.5f (measured "
+      "%.5f, "
+      "bound %.5f)\n",
+      name.c_str(), tree.disks.size(), e.mean, f.maeMeasured, boundOf(f.maeMeasured), e.p95,
+      f.p95Measured, boundOf(f.p95Measured));
   EXPECT_LE(e.mean, boundOf(f.maeMeasured)) << name;
   EXPECT_LE(e.p95, boundOf(f.p95Measured)) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree, ::testing::Values("torus", "shapes", "bunny", "sydney", "spider", "wuson"),
-                         [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
+INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree,
+                         ::testing::Values("torus", "shapes", "bunny", "sydney", "spider", "wuson"),
+                         [](const ::testing::TestParamInfo<const char*>& i) {
+                           return std::string(i.param);
+                         });
 
 }  // namespace
 }  // namespace envlight::test

@@ -60,7 +60,8 @@ void writeGeneratedInputs(const fs::path& dir) {
   {
     std::ofstream j(dir / "too_many_lights.json");
     j << "{\"lights\": [\n";
-    for (int i = 0; i < 4097; ++i) j << (i ? ",\n" : "") << R"({"type": "directional", "direction": [0, 1, 0]})";
+    for (int i = 0; i < 4097; ++i)
+      j << (i ? ",\n" : "") << R"({"type": "directional", "direction": [0, 1, 0]})";
     j << "]}\n";
   }
   std::ofstream(dir / "probe_inside.json")
@@ -75,11 +76,13 @@ void writeBigGrid(const fs::path& path) {
   constexpr int n = 400;
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      obj << "v " << i * 0.01 << " " << 0.05 * std::sin(i * 0.3) * std::cos(j * 0.2) << " " << -j * 0.01 << "\n";
+      obj << "v " << i * 0.01 << " " << 0.05 * std::sin(i * 0.3) * std::cos(j * 0.2) << " "
+          << -j * 0.01 << "\n";
   for (int j = 0; j + 1 < n; ++j)
     for (int i = 0; i + 1 < n; ++i) {
       const int a = j * n + i + 1;
-      obj << "f " << a << " " << a + 1 << " " << a + n + 1 << "\nf " << a << " " << a + n + 1 << " " << a + n << "\n";
+      obj << "f " << a << " " << a + 1 << " " << a + n + 1 << "\nf " << a << " " << a + n + 1 << " "
+          << a + n << "\n";
     }
 }
 

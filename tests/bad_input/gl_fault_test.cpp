@@ -26,7 +26,8 @@ std::string readAll(const fs::path& p) {
 
 TEST(GlFault, GpuOcclusionFallsBackToCpuWithANote) {
   const fs::path dir = scratchDir();
-  const CliRun r = runCli("occlusion --scene torus --backend gpu -o " + (dir / "o.json").string(), false, kNoGl);
+  const CliRun r =
+      runCli("occlusion --scene torus --backend gpu -o " + (dir / "o.json").string(), false, kNoGl);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("envlight: note: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ENVLIGHT_GL_DISABLE"), std::string::npos) << r.output;
@@ -39,11 +40,12 @@ TEST(GlFault, GpuOcclusionFallsBackToCpuWithANote) {
 
 TEST(GlFault, RenderWithoutGlFailsWithExit3AndWritesNothing) {
   const fs::path dir = scratchDir();
-  const CliRun r = runCli("render --scene torus --size 16x16 -o " + (dir / "r.png").string() + " --exr " +
-                              (dir / "r.exr").string(),
+  const CliRun r = runCli("render --scene torus --size 16x16 -o " + (dir / "r.png").string() +
+                              " --exr " + (dir / "r.exr").string(),
                           false, kNoGl);
   EXPECT_EQ(r.exitCode, 3) << r.output;
-  EXPECT_NE(r.output.find("envlight: error: OpenGL: cannot create a headless OpenGL"), std::string::npos)
+  EXPECT_NE(r.output.find("envlight: error: OpenGL: cannot create a headless OpenGL"),
+            std::string::npos)
       << r.output;
   EXPECT_EQ(filesIn(dir), std::vector<std::string>{});
 }
@@ -56,11 +58,12 @@ TEST(GlFault, InfoWithoutGlSaysWhy) {
 
 TEST(GlFault, BakeNeedsNoGl) {
   const fs::path dir = scratchDir();
-  const CliRun r = runCli("bake " + sourcePath("envmaps/furnace.exr") + " --order 1 --format latlong --size 4 -q -o " +
-                              (dir / "b").string(),
+  const CliRun r = runCli("bake " + sourcePath("envmaps/furnace.exr") +
+                              " --order 1 --format latlong --size 4 -q -o " + (dir / "b").string(),
                           false, kNoGl);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_EQ(filesIn(dir / "b"), (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
+  EXPECT_EQ(filesIn(dir / "b"),
+            (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
 }
 
 }  // namespace

@@ -44,8 +44,10 @@ Interrupted interruptAfter(const std::string& args, double seconds, const fs::pa
 
 void expectCleanInterrupt(const Interrupted& r, const std::string& command, const fs::path& out) {
   EXPECT_EQ(r.exitCode, 130) << r.stderrText;
-  EXPECT_NE(r.stderrText.find("envlight: " + command + " interrupted"), std::string::npos) << r.stderrText;
-  EXPECT_NE(r.stderrText.find("no output was left half-written"), std::string::npos) << r.stderrText;
+  EXPECT_NE(r.stderrText.find("envlight: " + command + " interrupted"), std::string::npos)
+      << r.stderrText;
+  EXPECT_NE(r.stderrText.find("no output was left half-written"), std::string::npos)
+      << r.stderrText;
   EXPECT_EQ(filesIn(out), std::vector<std::string>{});
 }
 
@@ -53,10 +55,10 @@ TEST(Interrupt, OcclusionReferenceLeavesNothing) {
   const fs::path dir = scratchDir(), out = dir / "out";
   fs::create_directories(out);
   writeBigGrid(dir / "grid.obj");
-  const Interrupted r = interruptAfter("occlusion --mesh " + (dir / "grid.obj").string() +
-                                           " --backend reference --rays 256 --env " +
-                                           sourcePath("envmaps/sky.exr") + " -o " + (out / "o.json").string(),
-                                       2.0, dir / "err.txt");
+  const Interrupted r = interruptAfter(
+      "occlusion --mesh " + (dir / "grid.obj").string() + " --backend reference --rays 256 --env " +
+          sourcePath("envmaps/sky.exr") + " -o " + (out / "o.json").string(),
+      2.0, dir / "err.txt");
   expectCleanInterrupt(r, "occlusion", out);
 }
 
@@ -64,19 +66,20 @@ TEST(Interrupt, LargeRenderLeavesNothing) {
   const fs::path dir = scratchDir(), out = dir / "out";
   fs::create_directories(out);
   writeBigGrid(dir / "grid.obj");
-  const Interrupted r = interruptAfter("render --mesh " + (dir / "grid.obj").string() + " --dirs 64 --lod 0 --env " +
-                                           sourcePath("envmaps/sky.exr") + " --size 4096x4096 -o " +
-                                           (out / "r.png").string() + " --exr " + (out / "r.exr").string(),
-                                       2.0, dir / "err.txt");
+  const Interrupted r =
+      interruptAfter("render --mesh " + (dir / "grid.obj").string() + " --dirs 64 --lod 0 --env " +
+                         sourcePath("envmaps/sky.exr") + " --size 4096x4096 -o " +
+                         (out / "r.png").string() + " --exr " + (out / "r.exr").string(),
+                     2.0, dir / "err.txt");
   expectCleanInterrupt(r, "render", out);
 }
 
 TEST(Interrupt, HighOrderBakeLeavesNothing) {
   const fs::path dir = scratchDir();
-  const Interrupted r = interruptAfter("bake " + sourcePath("envmaps/sky.exr") +
-                                           " --order 32 --window auto --normals 100000 --size 1024 -o " +
-                                           (dir / "out").string(),
-                                       2.0, dir / "err.txt");
+  const Interrupted r = interruptAfter(
+      "bake " + sourcePath("envmaps/sky.exr") +
+          " --order 32 --window auto --normals 100000 --size 1024 -o " + (dir / "out").string(),
+      2.0, dir / "err.txt");
   EXPECT_FALSE(fs::exists(dir / "out")) << "the bake folder was left behind";
   EXPECT_EQ(r.exitCode, 130) << r.stderrText;
   EXPECT_NE(r.stderrText.find("envlight: bake interrupted"), std::string::npos) << r.stderrText;

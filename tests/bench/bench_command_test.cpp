@@ -24,7 +24,8 @@ std::string slurp(const std::filesystem::path& p) {
 
 TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
   const std::filesystem::path out = test::scratchDir();
-  const test::CliRun r = test::runCli("bench --quick --scenes sydney-f0 --repeats 1 --out " + out.string());
+  const test::CliRun r =
+      test::runCli("bench --quick --scenes sydney-f0 --repeats 1 --out " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string csv = slurp(out / "results.csv");
   std::string header;
@@ -37,7 +38,9 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
   ASSERT_FALSE(rows.empty());
 
   const MeshShadingOptions lib;
-  const DiskDefaults d{.lod = lib.occlusion.lod, .dirs = lib.directions, .kernel = coverageKernelName(lib.occlusion.kernel),
+  const DiskDefaults d{.lod = lib.occlusion.lod,
+                       .dirs = lib.directions,
+                       .kernel = coverageKernelName(lib.occlusion.kernel),
                        .combine = combineModeName(lib.occlusion.combine),
                        .nearField = lib.occlusion.exactNearField ? "exact" : "off"};
   // The tree `auto` picks, which the sweep's brute-force rows name.
@@ -53,17 +56,21 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
     if (row.method == "embree") continue;
     EXPECT_EQ(row.method.rfind("disk", 0), 0u) << row.method;
     const std::string kernel = paramValue(row, "kernel");
-    EXPECT_TRUE(kernel == "union" || kernel == "adaptive" || kernel == "subcells" || kernel == "cap") << row.params;
+    EXPECT_TRUE(kernel == "union" || kernel == "adaptive" || kernel == "subcells" ||
+                kernel == "cap")
+        << row.params;
     DiskDefaults withKernel = d;
     withKernel.kernel = kernel;
-    if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, autoTree)) kernelsAtDefaults.insert(kernel);
+    if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, autoTree))
+      kernelsAtDefaults.insert(kernel);
   }
   EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells", "union"}));
   EXPECT_TRUE(methods.count("disk-cpu") && methods.count("disk-brute") && methods.count("embree"));
 
   // The fronts the charts draw, written by the bench itself.
   const std::string fronts = slurp(out / "fronts.csv");
-  EXPECT_EQ(fronts.substr(0, fronts.find('\n')), "group,scene,what,row,method,params,x,error,speedup");
+  EXPECT_EQ(fronts.substr(0, fronts.find('\n')),
+            "group,scene,what,row,method,params,x,error,speedup");
   EXPECT_NE(fronts.find("\nocclusion,sydney-f0,cpu_front,"), std::string::npos) << fronts;
   EXPECT_NE(fronts.find("\nocclusion,sydney-f0,knee,"), std::string::npos) << fronts;
 

@@ -15,8 +15,15 @@ namespace {
 // Designated initializers: GCC 12's -Wrestrict misfires on assigning a literal to a
 // default-constructed string member.
 BenchRow occlusionRow() {
-  return BenchRow{.group = "occlusion", .method = "disk-cpu", .scene = "torus", .params = "lod=0.25;dirs=16",
-                  .ms = 12.5, .error = 0.015, .errorP95 = 0.0547, .errorRef1024 = 0.0149, .vertices = 1320,
+  return BenchRow{.group = "occlusion",
+                  .method = "disk-cpu",
+                  .scene = "torus",
+                  .params = "lod=0.25;dirs=16",
+                  .ms = 12.5,
+                  .error = 0.015,
+                  .errorP95 = 0.0547,
+                  .errorRef1024 = 0.0149,
+                  .vertices = 1320,
                   .repeats = 2};
 }
 
@@ -46,12 +53,13 @@ void expectSameRow(const BenchRow& a, const BenchRow& b) {
 }
 
 TEST(BenchCsv, HeaderIsTheDocumentedColumnSet) {
-  const std::vector<std::string> expected = {"group", "method", "scene", "params", "ms", "error", "error_p95",
-                                             "error_max", "error_ref1024", "vertices", "rays", "coeffs", "lights",
-                                             "repeats"};
+  const std::vector<std::string> expected = {
+      "group",     "method",        "scene",    "params", "ms",     "error",  "error_p95",
+      "error_max", "error_ref1024", "vertices", "rays",   "coeffs", "lights", "repeats"};
   EXPECT_EQ(resultsColumns(), expected);
   EXPECT_EQ(resultsCsv({}),
-            "group,method,scene,params,ms,error,error_p95,error_max,error_ref1024,vertices,rays,coeffs,lights,repeats\n");
+            "group,method,scene,params,ms,error,error_p95,error_max,error_ref1024,vertices,rays,"
+            "coeffs,lights,repeats\n");
 }
 
 TEST(BenchCsv, WritesAKnownRecord) {
@@ -60,18 +68,28 @@ TEST(BenchCsv, WritesAKnownRecord) {
   const std::string csv = resultsCsv({r});
   const std::string record = csv.substr(csv.find('\n') + 1);
   // Quoted where a comma or quote occurs, quotes doubled; missing numbers empty.
-  EXPECT_EQ(record, "occlusion,disk-cpu,torus,\"note=a,b;say=\"\"hi\"\"\",12.5,0.015,0.0547,,0.0149,1320,,,,2\n");
+  EXPECT_EQ(
+      record,
+      "occlusion,disk-cpu,torus,\"note=a,b;say=\"\"hi\"\"\",12.5,0.015,0.0547,,0.0149,1320,,,,2\n");
 }
 
 TEST(BenchCsv, RoundTripKeepsCommasQuotesNewlinesAndMissingValues) {
   BenchRow a = occlusionRow();
   a.scene = "scene, with a comma";
   a.params = "label=\"quoted, twice\";x=1\nsecond line";
-  const BenchRow b{.group = "sh", .method = "sh", .scene = "city", .params = "order=4;window=none;lights=auto",
-                   .ms = 2.01, .error = 0.00508, .errorMax = 0.0098, .coeffs = 25, .lights = 0, .repeats = 3};
+  const BenchRow b{.group = "sh",
+                   .method = "sh",
+                   .scene = "city",
+                   .params = "order=4;window=none;lights=auto",
+                   .ms = 2.01,
+                   .error = 0.00508,
+                   .errorMax = 0.0098,
+                   .coeffs = 25,
+                   .lights = 0,
+                   .repeats = 3};
   BenchRow c = occlusionRow();  // an unmeasured error: written empty, read as NaN
   c.error = kNoValue;
-  c.errorRef1024 = INFINITY;    // not finite: written empty as well
+  c.errorRef1024 = INFINITY;  // not finite: written empty as well
   const std::vector<BenchRow> rows = parseResultsCsv(resultsCsv({a, b, c}), "test");
   ASSERT_EQ(rows.size(), 3u);
   expectSameRow(rows[0], a);
@@ -102,12 +120,13 @@ TEST(BenchCsv, ReadsColumnsByNameInAnyOrderWithCrLfAndNoFinalNewline) {
 
 TEST(BenchCsv, MalformedTextIsAnInputError) {
   const std::string header = "group,method,scene,params,ms,error\n";
-  for (const std::string& bad : {std::string("group,method,scene,params,ms\n"),           // no error column
-                                 header + "occlusion,embree,torus,rays=1,1.5\n",          // a field short
-                                 header + "occlusion,embree,torus,rays=1,fast,0.1\n",     // not a number
-                                 header + "occlusion,embree,torus,\"rays=1,1.5,0.1\n",    // unterminated quote
-                                 header + "occlusion,embree,torus,\"rays\"=1,1.5,0.1\n",  // text after a quote
-                                 std::string()}) {
+  for (const std::string& bad :
+       {std::string("group,method,scene,params,ms\n"),           // no error column
+        header + "occlusion,embree,torus,rays=1,1.5\n",          // a field short
+        header + "occlusion,embree,torus,rays=1,fast,0.1\n",     // not a number
+        header + "occlusion,embree,torus,\"rays=1,1.5,0.1\n",    // unterminated quote
+        header + "occlusion,embree,torus,\"rays\"=1,1.5,0.1\n",  // text after a quote
+        std::string()}) {
     try {
       parseResultsCsv(bad, "bad.csv");
       ADD_FAILURE() << "accepted: " << bad;

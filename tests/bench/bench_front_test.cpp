@@ -15,8 +15,13 @@ constexpr std::size_t kNone = std::size_t(-1);
 // Designated initializers: GCC 12's -Wrestrict misfires on assigning a literal to a
 // default-constructed string member.
 BenchRow point(double ms, double error, std::string params = {}) {
-  return BenchRow{.group = "occlusion", .method = "disk-cpu", .scene = "s", .params = std::move(params), .ms = ms,
-                  .error = error, .errorRef1024 = error};
+  return BenchRow{.group = "occlusion",
+                  .method = "disk-cpu",
+                  .scene = "s",
+                  .params = std::move(params),
+                  .ms = ms,
+                  .error = error,
+                  .errorRef1024 = error};
 }
 
 std::vector<std::size_t> all(const std::vector<BenchRow>& rows) {
@@ -32,14 +37,16 @@ std::vector<std::size_t> all(const std::vector<BenchRow>& rows) {
 // 4 (40, .1) front                     10 (50, .2)  beaten by 4
 // 5 (40, .1) a duplicate of 4: one point, the first row kept
 std::vector<BenchRow> handMade() {
-  return {point(10, 0.5), point(20, 0.3), point(20, 0.4), point(30, 0.3), point(40, 0.1), point(40, 0.1),
-          point(5, NAN),  point(1, INFINITY), point(NAN, 0.01), point(100, 0.05), point(50, 0.2)};
+  return {point(10, 0.5),   point(20, 0.3),   point(20, 0.4), point(30, 0.3),
+          point(40, 0.1),   point(40, 0.1),   point(5, NAN),  point(1, INFINITY),
+          point(NAN, 0.01), point(100, 0.05), point(50, 0.2)};
 }
 
 TEST(BenchFront, KnownFrontWithTiesDuplicatesAndUnmeasuredRows) {
   const std::vector<BenchRow> rows = handMade();
   EXPECT_EQ(paretoFront(rows, all(rows)), (std::vector<std::size_t>{0, 1, 4, 9}));
-  EXPECT_EQ(measuredRows(rows, all(rows), &BenchRow::error), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 9, 10}));
+  EXPECT_EQ(measuredRows(rows, all(rows), &BenchRow::error),
+            (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 9, 10}));
 }
 
 TEST(BenchFront, DuplicateKeepsTheFirstRowWhateverTheCandidateOrder) {
@@ -75,7 +82,9 @@ TEST(BenchFront, KneeIsNotTheFarthestFromTheChord) {
   // Scaled points A (0, 1), B (.02, .6), C (.4, .25), D (1, 0) over 2 decades each: B is
   // farthest from the chord A-D (.269 against C's .247), C closest to utopia (.472
   // against B's .600). The knee is C.
-  auto p = [](double x, double y) { return point(std::pow(10.0, 2 * x), std::pow(10.0, 2 * y - 3)); };
+  auto p = [](double x, double y) {
+    return point(std::pow(10.0, 2 * x), std::pow(10.0, 2 * y - 3));
+  };
   const std::vector<BenchRow> rows = {p(0, 1), p(0.02, 0.6), p(0.4, 0.25), p(1, 0)};
   ASSERT_EQ(paretoFront(rows, all(rows)), (std::vector<std::size_t>{0, 1, 2, 3}));
   EXPECT_EQ(kneeOfFront(rows, {0, 1, 2, 3}), 2u);
@@ -94,10 +103,10 @@ TEST(BenchFront, KneeTiesGoToTheCheaperAndTinyErrorsCountAsOneMillionth) {
 TEST(BenchFront, DominatingFrontRowIsTheCheapestThatBeatsIt) {
   const std::vector<BenchRow> rows = handMade();
   const std::vector<std::size_t> front = paretoFront(rows, all(rows));
-  EXPECT_EQ(dominatingFrontRow(rows, front, 10), 4u);  // (50, .2): 4 (40, .1); 9 is dearer
-  EXPECT_EQ(dominatingFrontRow(rows, front, 2), 1u);   // same ms, worse error
-  EXPECT_EQ(dominatingFrontRow(rows, front, 3), 1u);   // same error, dearer
-  EXPECT_EQ(dominatingFrontRow(rows, front, 5), 4u);   // the duplicate left off
+  EXPECT_EQ(dominatingFrontRow(rows, front, 10), 4u);    // (50, .2): 4 (40, .1); 9 is dearer
+  EXPECT_EQ(dominatingFrontRow(rows, front, 2), 1u);     // same ms, worse error
+  EXPECT_EQ(dominatingFrontRow(rows, front, 3), 1u);     // same error, dearer
+  EXPECT_EQ(dominatingFrontRow(rows, front, 5), 4u);     // the duplicate left off
   EXPECT_EQ(dominatingFrontRow(rows, front, 1), kNone);  // on the front
   EXPECT_EQ(dominatingFrontRow(rows, front, 6), kNone);  // unmeasured
 }
@@ -105,31 +114,43 @@ TEST(BenchFront, DominatingFrontRowIsTheCheapestThatBeatsIt) {
 TEST(BenchFront, DefaultRowMatchesEveryParameter) {
   const DiskDefaults d{.lod = 0.25, .dirs = 16, .kernel = "adaptive", .combine = "multiply"};
   auto row = [](const std::string& params) { return point(1, 1, params); };
-  EXPECT_TRUE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
-  EXPECT_TRUE(isDefaultRow(row("kernel=adaptive;lod=0.250000;combine=multiply;dirs=16;tree=uv"), d, "uv"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "spatial"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.5;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=160;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
+  EXPECT_TRUE(
+      isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
+  EXPECT_TRUE(
+      isDefaultRow(row("kernel=adaptive;lod=0.250000;combine=multiply;dirs=16;tree=uv"), d, "uv"));
+  EXPECT_FALSE(
+      isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "spatial"));
+  EXPECT_FALSE(
+      isDefaultRow(row("lod=0.5;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
+  EXPECT_FALSE(
+      isDefaultRow(row("lod=0.25;dirs=160;tree=uv;combine=multiply;kernel=adaptive"), d, "uv"));
   EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=exp;kernel=adaptive"), d, "uv"));
   EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=cap"), d, "uv"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply"), d, "uv"));  // no kernel named
+  EXPECT_FALSE(
+      isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply"), d, "uv"));  // no kernel named
   EXPECT_FALSE(isDefaultRow(row("rays=16"), d, "uv"));
   // The near field: a row without `near=` (results from before it was an axis) is off.
-  EXPECT_TRUE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=off"), d, "uv"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=exact"), d, "uv"));
+  EXPECT_TRUE(isDefaultRow(
+      row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=off"), d, "uv"));
+  EXPECT_FALSE(isDefaultRow(
+      row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=exact"), d, "uv"));
   DiskDefaults exact = d;
   exact.nearField = "exact";
-  EXPECT_TRUE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=exact"), exact, "uv"));
-  EXPECT_FALSE(isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), exact, "uv"));
+  EXPECT_TRUE(isDefaultRow(
+      row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive;near=exact"), exact, "uv"));
+  EXPECT_FALSE(
+      isDefaultRow(row("lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive"), exact, "uv"));
 }
 
 TEST(BenchFront, TreeAgainstEmbreeAtEqualOrLowerError) {
   // Tree T0 (10, .05), T1 (4, .2), T2 (2, NaN). Embree E0 (1, .3): cheapest tree at
   // <= .3 is T1, .25x; E1 (50, .06): T0, 5x; E2 (200, .01): no tree that accurate;
   // E3 unmeasured: left out; E4 (8, .2): T1 at exactly equal error, 2x.
-  const std::vector<BenchRow> rows = {point(10, 0.05), point(4, 0.2), point(2, NAN), point(1, 0.3),
-                                      point(50, 0.06), point(200, 0.01), point(3, NAN), point(8, 0.2)};
-  const std::vector<SpeedMatch> m = treeAgainstEmbree(rows, {0, 1, 2}, {3, 4, 5, 6, 7}, &BenchRow::errorRef1024);
+  const std::vector<BenchRow> rows = {point(10, 0.05), point(4, 0.2),   point(2, NAN),
+                                      point(1, 0.3),   point(50, 0.06), point(200, 0.01),
+                                      point(3, NAN),   point(8, 0.2)};
+  const std::vector<SpeedMatch> m =
+      treeAgainstEmbree(rows, {0, 1, 2}, {3, 4, 5, 6, 7}, &BenchRow::errorRef1024);
   ASSERT_EQ(m.size(), 4u);
   EXPECT_EQ(m[0].embree, 3u);
   EXPECT_EQ(m[0].tree, 1u);

@@ -12,41 +12,56 @@
 namespace envlight::bench {
 namespace {
 
-BenchRow row(const std::string& group, const std::string& method, const std::string& scene, const std::string& params,
-             double ms, double error, int coeffs = -1) {
+BenchRow row(const std::string& group, const std::string& method, const std::string& scene,
+             const std::string& params, double ms, double error, int coeffs = -1) {
   // error_ref1024, the column the occlusion fronts use, differs from error on purpose.
-  return BenchRow{.group = group, .method = method, .scene = scene, .params = params, .ms = ms, .error = error,
-                  .errorRef1024 = group == "occlusion" ? error * 1.01 : kNoValue, .coeffs = coeffs};
+  return BenchRow{.group = group,
+                  .method = method,
+                  .scene = scene,
+                  .params = params,
+                  .ms = ms,
+                  .error = error,
+                  .errorRef1024 = group == "occlusion" ? error * 1.01 : kNoValue,
+                  .coeffs = coeffs};
 }
 
 std::vector<BenchRow> sample() {
   const std::string d = "lod=0.25;dirs=16;tree=uv;combine=multiply;kernel=adaptive";
   return {
-      row("sh", "sh", "city", "order=2;window=none;lights=0", 0.7, 0.0176, 9),                  // 0
-      row("sh", "sh", "city", "order=4;window=none;lights=auto", 2.0, 0.0051, 25),              // 1
-      row("sh", "sh", "city", "order=4;window=hann;lights=auto", 2.0, 0.0051, 25),              // 2: duplicate
-      row("sh", "sh", "city", "order=8;window=none;lights=0", 8.3, NAN, 81),                    // 3: unmeasured
-      row("occlusion", "embree", "torus", "rays=1", 1.7, 0.125),                                // 4
-      row("occlusion", "embree", "torus", "rays=16", 11.0, 0.0238),                             // 5
-      row("occlusion", "embree", "torus", "rays=256", 77.8, 0.0037),                            // 6
-      row("occlusion", "disk-cpu", "torus", d, 46.7, 0.0149),                                   // 7: the defaults
-      row("occlusion", "disk-cpu", "torus", "lod=1;dirs=4;tree=uv;combine=multiply;kernel=adaptive", 4.8, 0.023),
-      row("occlusion", "disk-cpu", "torus", "lod=1;dirs=36;tree=uv;combine=multiply;kernel=adaptive", 23.3, 0.0115),
-      row("occlusion", "disk-cpu", "torus", "lod=1;dirs=36;tree=uv;combine=multiply;kernel=cap", 23.3, 0.0115),
-      row("occlusion", "disk-cpu", "torus", "lod=0.1;dirs=36;tree=uv;combine=multiply;kernel=adaptive", 122, 0.0062),
-      row("occlusion", "disk-cpu", "torus", "lod=0.5;dirs=16;tree=uv;combine=\"odd, quoted\";kernel=adaptive", 30, NAN),
-      row("occlusion", "disk-gpu", "torus", "lod=1;dirs=4;tree=uv;combine=multiply;kernel=adaptive", 4.0, 0.023),
-      row("occlusion", "disk-brute", "torus", "lod=0;dirs=16;tree=uv;combine=multiply;kernel=adaptive", 1.0, 0.001),
-      row("occlusion", "embree", "bunny", "rays=4", 3.3, 0.056),                                // 15
-      row("occlusion", "disk-cpu", "bunny", "lod=0.25;dirs=16;tree=spatial;combine=multiply;kernel=adaptive", 30,
-          0.0128),                                                                              // 16
-      row("occlusion", "disk-cpu", "bunny", "lod=2;dirs=4;tree=spatial;combine=multiply;kernel=adaptive", 5.0, 0.02),
+      row("sh", "sh", "city", "order=2;window=none;lights=0", 0.7, 0.0176, 9),      // 0
+      row("sh", "sh", "city", "order=4;window=none;lights=auto", 2.0, 0.0051, 25),  // 1
+      row("sh", "sh", "city", "order=4;window=hann;lights=auto", 2.0, 0.0051, 25),  // 2: duplicate
+      row("sh", "sh", "city", "order=8;window=none;lights=0", 8.3, NAN, 81),        // 3: unmeasured
+      row("occlusion", "embree", "torus", "rays=1", 1.7, 0.125),                    // 4
+      row("occlusion", "embree", "torus", "rays=16", 11.0, 0.0238),                 // 5
+      row("occlusion", "embree", "torus", "rays=256", 77.8, 0.0037),                // 6
+      row("occlusion", "disk-cpu", "torus", d, 46.7, 0.0149),  // 7: the defaults
+      row("occlusion", "disk-cpu", "torus", "lod=1;dirs=4;tree=uv;combine=multiply;kernel=adaptive",
+          4.8, 0.023),
+      row("occlusion", "disk-cpu", "torus",
+          "lod=1;dirs=36;tree=uv;combine=multiply;kernel=adaptive", 23.3, 0.0115),
+      row("occlusion", "disk-cpu", "torus", "lod=1;dirs=36;tree=uv;combine=multiply;kernel=cap",
+          23.3, 0.0115),
+      row("occlusion", "disk-cpu", "torus",
+          "lod=0.1;dirs=36;tree=uv;combine=multiply;kernel=adaptive", 122, 0.0062),
+      row("occlusion", "disk-cpu", "torus",
+          "lod=0.5;dirs=16;tree=uv;combine=\"odd, quoted\";kernel=adaptive", 30, NAN),
+      row("occlusion", "disk-gpu", "torus", "lod=1;dirs=4;tree=uv;combine=multiply;kernel=adaptive",
+          4.0, 0.023),
+      row("occlusion", "disk-brute", "torus",
+          "lod=0;dirs=16;tree=uv;combine=multiply;kernel=adaptive", 1.0, 0.001),
+      row("occlusion", "embree", "bunny", "rays=4", 3.3, 0.056),  // 15
+      row("occlusion", "disk-cpu", "bunny",
+          "lod=0.25;dirs=16;tree=spatial;combine=multiply;kernel=adaptive", 30,
+          0.0128),  // 16
+      row("occlusion", "disk-cpu", "bunny",
+          "lod=2;dirs=4;tree=spatial;combine=multiply;kernel=adaptive", 5.0, 0.02),
   };
 }
 
 struct Parsed {
   std::string header;
-  std::map<std::string, std::string> rows;  // "group scene what" -> " i j ..."
+  std::map<std::string, std::string> rows;                 // "group scene what" -> " i j ..."
   std::map<std::string, std::vector<std::string>> fields;  // of the last record of each key
 };
 

@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include "envlight/core/image_io.h"
 #include "envlight/sh/sh_json.h"
-#include <nlohmann/json.hpp>
-#include <fstream>
-#include <sstream>
 #include "tests/cli/cli_run.h"
 #include "tests/test_paths.h"
 
@@ -20,7 +20,9 @@ namespace {
 
 using test::CliRun;
 
-CliRun run(const std::string& args, bool stdoutOnly = false) { return test::runCli(args, stdoutOnly); }
+CliRun run(const std::string& args, bool stdoutOnly = false) {
+  return test::runCli(args, stdoutOnly);
+}
 
 TEST(Cli, VersionAndHelp) {
   const CliRun v = run("--version");
@@ -42,8 +44,8 @@ TEST(Cli, InfoReportsAnOpenGL45Context) {
 TEST(Cli, RenderWritesAPngAndSaysWhatAndHowLong) {
   const auto dir = test::scratchDir();
   const std::string out = (dir / "torus.png").string(), exr = (dir / "torus.exr").string();
-  const CliRun r = run("render --scene torus --env " + test::sourcePath("envmaps/city.exr") + " --size 160x90 -o " +
-                    out + " --exr " + exr);
+  const CliRun r = run("render --scene torus --env " + test::sourcePath("envmaps/city.exr") +
+                       " --size 160x90 -o " + out + " --exr " + exr);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("wrote " + out), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(" ms"), std::string::npos) << r.output;
@@ -73,8 +75,8 @@ std::string readText(const std::filesystem::path& p) {
 
 TEST(Cli, BakeOfTheWhiteFurnaceGivesSqrtFourPiAndEvalGivesPi) {
   const auto dir = test::scratchDir();
-  const CliRun r = run("bake " + test::sourcePath("envmaps/furnace.exr") + " --order 4 --format latlong --size 8 -o " +
-                       (dir / "bake").string());
+  const CliRun r = run("bake " + test::sourcePath("envmaps/furnace.exr") +
+                       " --order 4 --format latlong --size 8 -o " + (dir / "bake").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("sh.json"), std::string::npos) << r.output;
   const sh::ShFile file = sh::readShJson(readText(dir / "bake" / "sh.json"), "sh.json");
@@ -82,7 +84,8 @@ TEST(Cli, BakeOfTheWhiteFurnaceGivesSqrtFourPiAndEvalGivesPi) {
   ASSERT_EQ(c.order, 4);
   EXPECT_NEAR(c.coeffs[0].r, std::sqrt(4.0 * M_PI), 1e-6);
   for (std::size_t k = 1; k < c.coeffs.size(); ++k) EXPECT_NEAR(c.coeffs[k].g, 0.0, 1e-6) << k;
-  EXPECT_EQ(test::filesIn(dir / "bake"), (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
+  EXPECT_EQ(test::filesIn(dir / "bake"),
+            (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
   // The irradiance map of the furnace is pi everywhere, the radiance map 1.
   for (const glm::vec3& p : loadImage((dir / "bake" / "irradiance.exr").string()).image.pixels) {
     EXPECT_NEAR(p.g, M_PI, 2e-3);  // half float
@@ -109,12 +112,17 @@ TEST(Cli, EvalMatchesTheExactIntegralWithinTheBakeReport) {
   // Order 8 on a soft map: SH irradiance agrees with the brute-force integral to a few percent.
   const auto dir = test::scratchDir();
   const std::string env = test::sourcePath("envmaps/city.exr");
-  ASSERT_EQ(run("bake " + env + " --order 8 --format latlong --size 8 --normals 64 -q -o " + (dir / "b").string()).exitCode, 0);
-  std::ofstream((dir / "dirs.txt").string()) << "0 1 0\n0 -1 0\n1 0 0\n-1 0 0\n0 0 1\n0 0 -1\n0.5 0.5 0.5\n";
-  const CliRun fromSh = run("sh eval " + (dir / "b" / "sh.json").string() + " --irradiance --dirs " +
-                                (dir / "dirs.txt").string(), true);
-  const CliRun exact =
-      run("sh eval --exact --env " + env + " --irradiance --dirs " + (dir / "dirs.txt").string(), true);
+  ASSERT_EQ(run("bake " + env + " --order 8 --format latlong --size 8 --normals 64 -q -o " +
+                (dir / "b").string())
+                .exitCode,
+            0);
+  std::ofstream((dir / "dirs.txt").string())
+      << "0 1 0\n0 -1 0\n1 0 0\n-1 0 0\n0 0 1\n0 0 -1\n0.5 0.5 0.5\n";
+  const CliRun fromSh = run("sh eval " + (dir / "b" / "sh.json").string() +
+                                " --irradiance --dirs " + (dir / "dirs.txt").string(),
+                            true);
+  const CliRun exact = run(
+      "sh eval --exact --env " + env + " --irradiance --dirs " + (dir / "dirs.txt").string(), true);
   ASSERT_EQ(fromSh.exitCode, 0) << fromSh.output;
   ASSERT_EQ(exact.exitCode, 0) << exact.output;
   std::istringstream a(fromSh.output), b(exact.output);
@@ -136,7 +144,8 @@ TEST(Cli, OcclusionJsonHasEveryFieldAndBackendsAgreeOnAConvexMesh) {
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 4; ++i) {
         const int a = j * 5 + i + 1;
-        obj << "f " << a << " " << a + 1 << " " << a + 6 << "\nf " << a << " " << a + 6 << " " << a + 5 << "\n";
+        obj << "f " << a << " " << a + 1 << " " << a + 6 << "\nf " << a << " " << a + 6 << " "
+            << a + 5 << "\n";
       }
   }
   for (const char* backend : {"cpu", "brute", "reference"}) {
@@ -145,8 +154,8 @@ TEST(Cli, OcclusionJsonHasEveryFieldAndBackendsAgreeOnAConvexMesh) {
                          test::sourcePath("envmaps/furnace.exr") + " --albedo 1 -o " + out);
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const nlohmann::json j = nlohmann::json::parse(readText(out));
-    for (const char* field : {"vertices", "positions", "normals", "directions", "weights", "visibility", "ao",
-                              "shading", "timing_ms", "stats"}) {
+    for (const char* field : {"vertices", "positions", "normals", "directions", "weights",
+                              "visibility", "ao", "shading", "timing_ms", "stats"}) {
       EXPECT_TRUE(j.contains(field)) << backend << " " << field;
     }
     EXPECT_EQ(j["vertices"], 25);
@@ -163,15 +172,25 @@ TEST(Cli, CubemapInputsBakeFromTheirOwnTexels) {
   // cube projects onto L00 = sqrt(4 pi) exactly (exact texel solid angles), zero elsewhere.
   const auto dir = test::scratchDir();
   const std::string furnace = test::sourcePath("envmaps/furnace.exr");
-  ASSERT_EQ(run("bake " + furnace + " --order 0 --format cube --size 8 -q -o " + (dir / "a").string()).exitCode, 0);
-  ASSERT_EQ(run("bake " + furnace + " --order 0 --format faces --size 8 -q -o " + (dir / "f").string()).exitCode, 0);
-  for (const std::string& input : {(dir / "a" / "radiance.exr").string(), (dir / "f" / "radiance_%s.exr").string()}) {
-    const CliRun r = run("bake '" + input + "' --order 2 --format latlong --size 4 -o " + (dir / "b").string());
+  ASSERT_EQ(
+      run("bake " + furnace + " --order 0 --format cube --size 8 -q -o " + (dir / "a").string())
+          .exitCode,
+      0);
+  ASSERT_EQ(
+      run("bake " + furnace + " --order 0 --format faces --size 8 -q -o " + (dir / "f").string())
+          .exitCode,
+      0);
+  for (const std::string& input :
+       {(dir / "a" / "radiance.exr").string(), (dir / "f" / "radiance_%s.exr").string()}) {
+    const CliRun r =
+        run("bake '" + input + "' --order 2 --format latlong --size 4 -o " + (dir / "b").string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("cubemap of 8 px faces"), std::string::npos) << r.output;
     const sh::ShFile file = sh::readShJson(readText(dir / "b" / "sh.json"), "sh.json");
-    EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI), 1e-6);  // 1 is exact in half float
-    for (std::size_t k = 1; k < file.model.residual.coeffs.size(); ++k) EXPECT_NEAR(file.model.residual.coeffs[k].g, 0.0, 1e-6);
+    EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI),
+                1e-6);  // 1 is exact in half float
+    for (std::size_t k = 1; k < file.model.residual.coeffs.size(); ++k)
+      EXPECT_NEAR(file.model.residual.coeffs[k].g, 0.0, 1e-6);
     std::filesystem::remove_all(dir / "b");
   }
 }
@@ -181,12 +200,14 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
   ImageRGB image(8, 4, glm::vec3(1.0f));
   image.at(3, 2).g = NAN;
   writeLinearImage((dir / "nan.exr").string(), image);
-  const CliRun r = run("bake " + (dir / "nan.exr").string() + " --fix-nonfinite --order 1 --format latlong --size 4 -o " +
-                       (dir / "b").string());
+  const CliRun r =
+      run("bake " + (dir / "nan.exr").string() +
+          " --fix-nonfinite --order 1 --format latlong --size 4 -o " + (dir / "b").string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("replaced 1 non-finite"), std::string::npos) << r.output;
   const sh::ShFile file = sh::readShJson(readText(dir / "b" / "sh.json"), "sh.json");
-  EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI), 1e-6);  // the constant map is whole again
+  EXPECT_NEAR(file.model.residual.coeffs[0].g, std::sqrt(4.0 * M_PI),
+              1e-6);  // the constant map is whole again
 }
 
 TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
@@ -198,30 +219,33 @@ TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
   ImageRGB nan(16, 8, glm::vec3(1.0f));
   nan.at(3, 2).g = NAN;
   writeLinearImage((dir / "holes.exr").string(), nan);
-  {
-    std::ofstream((dir / "broken.exr").string()) << "not an image";
-  }
+  { std::ofstream((dir / "broken.exr").string()) << "not an image"; }
   const std::string out = (dir / "out").string();
-  const CliRun r = run("bake " + test::sourcePath("envmaps/furnace.exr") + " " + (dir / "broken.exr").string() + " " +
-                       (dir / "bright.exr").string() + " " + (dir / "holes.exr").string() +
-                       " --order 0 --format latlong --size 4 --normals 64 -o " + out);
+  const CliRun r =
+      run("bake " + test::sourcePath("envmaps/furnace.exr") + " " + (dir / "broken.exr").string() +
+          " " + (dir / "bright.exr").string() + " " + (dir / "holes.exr").string() +
+          " --order 0 --format latlong --size 4 --normals 64 -o " + out);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_EQ(test::filesIn(out), (std::vector<std::string>{"bright", "furnace"})) << r.output;
   for (const auto& [stem, radiance] : {std::pair{"furnace", 1.0}, std::pair{"bright", 2.0}}) {
-    EXPECT_EQ(test::filesIn(dir / "out" / stem), (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
+    EXPECT_EQ(test::filesIn(dir / "out" / stem),
+              (std::vector<std::string>{"irradiance.exr", "radiance.exr", "sh.json"}));
     const sh::ShFile file = sh::readShJson(readText(dir / "out" / stem / "sh.json"), "sh.json");
     EXPECT_NEAR(file.model.residual.coeffs[0].g, radiance * std::sqrt(4.0 * M_PI), 1e-6) << stem;
   }
   // The summary names every map; the failures say which file and what is wrong.
   EXPECT_NE(r.output.find("map "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("failed: " + (dir / "broken.exr").string()), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("failed: " + (dir / "holes.exr").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failed: " + (dir / "broken.exr").string()), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("failed: " + (dir / "holes.exr").string()), std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("non-finite"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("2 of 4 maps baked"), std::string::npos) << r.output;
 
   // Two maps that would share a folder: a usage error before anything is baked.
-  const CliRun same = run("bake " + (dir / "bright.exr").string() + " " + (dir / "out" / "bright" / "radiance.exr").string() +
-                          " " + (dir / "out" / "furnace" / "radiance.exr").string() + " --order 0 -o " +
+  const CliRun same = run("bake " + (dir / "bright.exr").string() + " " +
+                          (dir / "out" / "bright" / "radiance.exr").string() + " " +
+                          (dir / "out" / "furnace" / "radiance.exr").string() + " --order 0 -o " +
                           (dir / "again").string());
   EXPECT_EQ(same.exitCode, 1) << same.output;
   EXPECT_NE(same.output.find("same file stem"), std::string::npos) << same.output;
@@ -231,14 +255,15 @@ TEST(Cli, BatchBakesEachMapIntoItsFolderAndSkipsTheBrokenOnes) {
 TEST(Cli, ALatLongMapThatIsNot2To1IsReadWithAWarningNamingItsSize) {
   const auto dir = test::scratchDir();
   writeLinearImage((dir / "wide.exr").string(), ImageRGB(10, 2, glm::vec3(1.0f)));
-  const CliRun r = run("bake " + (dir / "wide.exr").string() + " --order 0 --format latlong --size 4 -o " +
-                       (dir / "b").string());
+  const CliRun r = run("bake " + (dir / "wide.exr").string() +
+                       " --order 0 --format latlong --size 4 -o " + (dir / "b").string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("wide.exr: warning: 10x2 is not a 2:1 lat-long map"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wide.exr: warning: 10x2 is not a 2:1 lat-long map"), std::string::npos)
+      << r.output;
   // A 2:1 map gets none.
   writeLinearImage((dir / "right.exr").string(), ImageRGB(8, 4, glm::vec3(1.0f)));
-  const CliRun ok = run("bake " + (dir / "right.exr").string() + " --order 0 --format latlong --size 4 -o " +
-                        (dir / "c").string());
+  const CliRun ok = run("bake " + (dir / "right.exr").string() +
+                        " --order 0 --format latlong --size 4 -o " + (dir / "c").string());
   EXPECT_EQ(ok.exitCode, 0) << ok.output;
   EXPECT_EQ(ok.output.find("2:1"), std::string::npos) << ok.output;
 }
@@ -250,10 +275,12 @@ TEST(Cli, RectLightsAreEvaluatedBySHEvalAndRefusedByOcclusion) {
   const auto dir = test::scratchDir();
   writeLinearImage((dir / "black.exr").string(), ImageRGB(16, 8, glm::vec3(0.0f)));
   std::ofstream((dir / "rect.json").string())
-      << R"({"lights": [{"type": "rect", "center": [0, 1, 0], "axes": [[1000, 0, 0], [0, 0, 1000]], "intensity": 2}]})";
+      << R"({"lights": [{"type": "rect", "center": [0, 1, 0],)"
+         R"( "axes": [[1000, 0, 0], [0, 0, 1000]], "intensity": 2}]})";
   std::ofstream((dir / "dirs.txt").string()) << "0 1 0\n0 -1 0\n";
-  const CliRun e = run("sh eval --exact --env " + (dir / "black.exr").string() + " --lights " +
-                       (dir / "rect.json").string() + " --irradiance --dirs " + (dir / "dirs.txt").string());
+  const CliRun e =
+      run("sh eval --exact --env " + (dir / "black.exr").string() + " --lights " +
+          (dir / "rect.json").string() + " --irradiance --dirs " + (dir / "dirs.txt").string());
   ASSERT_EQ(e.exitCode, 0) << e.output;
   std::istringstream lines(e.output);
   double r, g, b;
@@ -264,7 +291,8 @@ TEST(Cli, RectLightsAreEvaluatedBySHEvalAndRefusedByOcclusion) {
   const CliRun o = run("occlusion --scene torus --lights " + (dir / "rect.json").string() + " -o " +
                        (dir / "o.json").string());
   EXPECT_EQ(o.exitCode, 1) << o.output;
-  EXPECT_NE(o.output.find("rect.json: rect lights are not supported by occlusion and render"), std::string::npos)
+  EXPECT_NE(o.output.find("rect.json: rect lights are not supported by occlusion and render"),
+            std::string::npos)
       << o.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "o.json"));
 }
@@ -275,10 +303,11 @@ TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {
   // race the signal): exit code 128 + SIGINT, a message, and no folder or temporary left.
   const auto dir = test::scratchDir();
   const std::string err = (dir / "err.txt").string();
-  const std::string script = std::string(ENVLIGHT_CLI) + " bake " + test::sourcePath("envmaps/sky.exr") +
-                             " --order auto --extract-lights auto --normals 4096 --reference brute -o " + (dir / "out").string() +
-                             " 2>" + err + " & pid=$!; for i in $(seq 300); do [ -s " + err +
-                             " ] && break; sleep 0.05; done; sleep 0.2; kill -INT $pid; wait $pid; echo $?";
+  const std::string script =
+      std::string(ENVLIGHT_CLI) + " bake " + test::sourcePath("envmaps/sky.exr") +
+      " --order auto --extract-lights auto --normals 4096 --reference brute -o " +
+      (dir / "out").string() + " 2>" + err + " & pid=$!; for i in $(seq 300); do [ -s " + err +
+      " ] && break; sleep 0.05; done; sleep 0.2; kill -INT $pid; wait $pid; echo $?";
   FILE* pipe = popen(script.c_str(), "r");
   char buf[64] = {0};
   ASSERT_NE(std::fgets(buf, sizeof buf, pipe), nullptr);
@@ -317,24 +346,34 @@ TEST(Cli, BadRequestsFailClearlyAndWriteNothing) {
       {"render --mesh " + (dir / "missing.obj").string() + out, 2, "missing.obj"},
       {"render --frame 5 --size 8x8" + out, 1, "--frame"},
       {"render --size 8x8 -o " + (dir / "no/such/dir/out.png").string(), 3, "does not exist"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --order -3 -o " + (dir / "b").string(), 1, "--order"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --order x -o " + (dir / "b").string(), 1, "--order"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --window wobbly -o " + (dir / "b").string(), 1, "--window"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --tolerance 200% -o " + (dir / "b").string(), 1,
-       "--tolerance"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --size 0 -o " + (dir / "b").string(), 1, "--size"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --order -3 -o " + (dir / "b").string(),
+       1, "--order"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --order x -o " + (dir / "b").string(),
+       1, "--order"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --window wobbly -o " +
+           (dir / "b").string(),
+       1, "--window"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --tolerance 200% -o " +
+           (dir / "b").string(),
+       1, "--tolerance"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --size 0 -o " + (dir / "b").string(),
+       1, "--size"},
       {"bake " + tinyExr + " --order 8 -o " + (dir / "b").string(), 2, "highest it supports is 1"},
       {"bake " + nanExr + " -o " + (dir / "b").string(), 2, "non-finite"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --lights " + (dir / "none.json").string() + " -o " +
-           (dir / "b").string(), 2, "none.json: no such file"},
-      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --format latlong -o " + (dir / "no/such/b").string(), 3,
-       "no/such/b"},
-      {"sh eval " + (dir / "missing.json").string() + " --dirs " + (dir / "d.txt").string(), 2, "no such file"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --lights " +
+           (dir / "none.json").string() + " -o " + (dir / "b").string(),
+       2, "none.json: no such file"},
+      {"bake " + test::sourcePath("envmaps/furnace.exr") + " --format latlong -o " +
+           (dir / "no/such/b").string(),
+       3, "no/such/b"},
+      {"sh eval " + (dir / "missing.json").string() + " --dirs " + (dir / "d.txt").string(), 2,
+       "no such file"},
       {"sh eval --exact --dirs x", 1, "--exact --env"},
       {"occlusion --scene torus --dirs 10 -o " + (dir / "o.json").string(), 1, "--dirs"},
       {"occlusion --scene torus --combine maybe -o " + (dir / "o.json").string(), 1, "--combine"},
       {"occlusion --scene torus --backend magic -o " + (dir / "o.json").string(), 1, "--backend"},
-      {"occlusion --mesh " + (dir / "none.obj").string() + " -o " + (dir / "o.json").string(), 2, "none.obj"},
+      {"occlusion --mesh " + (dir / "none.obj").string() + " -o " + (dir / "o.json").string(), 2,
+       "none.obj"},
       {"occlusion --scene torus -o " + (dir / "no/such/o.json").string(), 3, "does not exist"},
       // An output that names a folder says so (it read "cannot write: Success").
       {"occlusion --scene torus -o " + dir.string(), 3, dir.string() + ": is a folder"},

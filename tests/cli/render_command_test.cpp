@@ -31,11 +31,10 @@ float srgbEncode(float linear) {
 // The PNG's 8-bit display values (loadImage linearises 8-bit sRGB; undo it exactly).
 ImageRGB displayValues(const std::string& png) {
   ImageRGB image = loadImage(png).image;
-  for (glm::vec3& p : image.pixels) p = glm::vec3(srgbEncode(p.x), srgbEncode(p.y), srgbEncode(p.z));
+  for (glm::vec3& p : image.pixels)
+    p = glm::vec3(srgbEncode(p.x), srgbEncode(p.y), srgbEncode(p.z));
   return image;
 }
-
-
 
 // A fixed exposure: these tests compare against transforms at exposure 0 (auto exposure
 // has its own test).
@@ -44,12 +43,13 @@ const std::string kSmall = " --scene torus --size 96x64 --backend cpu --exposure
 TEST(RenderCommand, PngIsTheOcioViewOfTheSceneLinearExr) {
   const auto dir = test::scratchDir();
   const std::string png = (dir / "aces.png").string(), exr = (dir / "aces.exr").string();
-  const test::CliRun r = runCli("render" + kSmall + " --view 'ACES 1.0 SDR-video' -o " + png + " --exr " + exr);
+  const test::CliRun r =
+      runCli("render" + kSmall + " --view 'ACES 1.0 SDR-video' -o " + png + " --exr " + exr);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("ACES 1.0 SDR-video"), std::string::npos) << r.output;
   const ImageRGB linear = loadImage(exr).image;
-  const ImageRGB expected =
-      color::applyDisplayTransform(color::ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, linear);
+  const ImageRGB expected = color::applyDisplayTransform(color::ColorConfig::builtin(),
+                                                         {.view = "ACES 1.0 SDR-video"}, linear);
   // 8-bit rounding (half a step) plus the EXR's half-float rounding.
   EXPECT_LE(maxDifference(displayValues(png), expected), 1.0 / 255.0);
 }
@@ -73,8 +73,9 @@ TEST(RenderCommand, EveryModeIsFiniteAndNotFlatAndAnisoIsDarkerThanNone) {
   std::map<std::string, double> mean;
   for (const std::string mode : {"none", "ao", "aniso", "reference"}) {
     const std::string exr = (dir / (mode + ".exr")).string();
-    const test::CliRun r = runCli("render --scene shapes --size 96x64 --backend cpu --rays 4 --mode " + mode +
-                                  " --camera 30,35 -o " + exr);
+    const test::CliRun r =
+        runCli("render --scene shapes --size 96x64 --backend cpu --rays 4 --mode " + mode +
+               " --camera 30,35 -o " + exr);
     ASSERT_EQ(r.exitCode, 0) << mode << "\n" << r.output;
     const ImageRGB image = loadImage(exr).image;
     float lo = 1e30f, hi = -1e30f;
@@ -94,7 +95,8 @@ TEST(RenderCommand, EveryModeIsFiniteAndNotFlatAndAnisoIsDarkerThanNone) {
 // Relative to the brightest channel of `b`: the images' scale.
 double relativeMaxDifference(const ImageRGB& a, const ImageRGB& b) {
   double peak = 0.0;
-  for (const glm::vec3& p : b.pixels) peak = std::max({peak, double(p.x), double(p.y), double(p.z)});
+  for (const glm::vec3& p : b.pixels)
+    peak = std::max({peak, double(p.x), double(p.y), double(p.z)});
   return maxDifference(a, b) / std::max(peak, 1e-30);
 }
 
@@ -107,7 +109,8 @@ TEST(RenderCommand, GpuPipelineBuffersDrawTheCpuImage) {
   for (const std::string backend : {"cpu", "gpu"}) {
     const std::string exr = (dir / (backend + ".exr")).string();
     const test::CliRun r =
-        runCli("render --scene bending-tube --frame 30 --size 96x64 --camera 20,25 --backend " + backend + " -o " + exr);
+        runCli("render --scene bending-tube --frame 30 --size 96x64 --camera 20,25 --backend " +
+               backend + " -o " + exr);
     ASSERT_EQ(r.exitCode, 0) << backend << "\n" << r.output;
     image[backend] = loadImage(exr).image;
   }
@@ -123,14 +126,17 @@ TEST(RenderCommand, CubeLightingPathMatchesTheShPath) {
   for (const std::string run : {"sh cpu", "cube cpu", "cube gpu"}) {
     const std::string path = run.substr(0, run.find(' ')), backend = run.substr(run.find(' ') + 1);
     const std::string exr = (dir / (path + "-" + backend + ".exr")).string();
-    const test::CliRun r = runCli("render --scene torus --size 96x64 --lighting " + path + " --backend " + backend + " -o " + exr);
+    const test::CliRun r = runCli("render --scene torus --size 96x64 --lighting " + path +
+                                  " --backend " + backend + " -o " + exr);
     ASSERT_EQ(r.exitCode, 0) << run << "\n" << r.output;
     image[run] = loadImage(exr).image;
   }
   EXPECT_LE(relativeMaxDifference(image["cube cpu"], image["sh cpu"]), 5e-3);
-  EXPECT_GT(relativeMaxDifference(image["cube cpu"], image["sh cpu"]), 0.0) << "the cube was not used";
+  EXPECT_GT(relativeMaxDifference(image["cube cpu"], image["sh cpu"]), 0.0)
+      << "the cube was not used";
   EXPECT_LE(relativeMaxDifference(image["cube gpu"], image["cube cpu"]), 3e-3);
-  const test::CliRun bad = runCli("render --scene torus --lighting probes -o " + (dir / "x.png").string());
+  const test::CliRun bad =
+      runCli("render --scene torus --lighting probes -o " + (dir / "x.png").string());
   EXPECT_EQ(bad.exitCode, 1) << bad.output;
   EXPECT_NE(bad.output.find("--lighting"), std::string::npos) << bad.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
@@ -138,24 +144,31 @@ TEST(RenderCommand, CubeLightingPathMatchesTheShPath) {
 
 TEST(RenderCommand, FramesWriteANumberedSequenceOfTheAnimation) {
   const auto dir = test::scratchDir();
-  const test::CliRun r = runCli("render --scene twisting-torus --size 64x48 --backend cpu --frame 2 --frames 3 --stats -o " +
-                                (dir / "seq.###.png").string());
+  const test::CliRun r = runCli(
+      "render --scene twisting-torus --size 64x48 --backend cpu --frame 2 --frames 3 --stats -o " +
+      (dir / "seq.###.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("frames/s"), std::string::npos) << r.output;
-  EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"seq.002.png", "seq.003.png", "seq.004.png"}));
-  EXPECT_GT(maxDifference(displayValues((dir / "seq.002.png").string()), displayValues((dir / "seq.004.png").string())),
+  EXPECT_EQ(test::filesIn(dir),
+            (std::vector<std::string>{"seq.002.png", "seq.003.png", "seq.004.png"}));
+  EXPECT_GT(maxDifference(displayValues((dir / "seq.002.png").string()),
+                          displayValues((dir / "seq.004.png").string())),
             0.02);
 }
 
 TEST(RenderCommand, CameraMovesTheViewAndShFolderLights) {
   const auto dir = test::scratchDir();
-  ASSERT_EQ(runCli("bake " + test::sourcePath("envmaps/sky.exr") + " --order 3 --out " + (dir / "bake").string())
+  ASSERT_EQ(runCli("bake " + test::sourcePath("envmaps/sky.exr") + " --order 3 --out " +
+                   (dir / "bake").string())
                 .exitCode,
             0);
   const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string();
-  const test::CliRun ra = runCli("render" + kSmall + " --sh " + (dir / "bake").string() + " -o " + a);
+  const test::CliRun ra =
+      runCli("render" + kSmall + " --sh " + (dir / "bake").string() + " -o " + a);
   ASSERT_EQ(ra.exitCode, 0) << ra.output;
-  ASSERT_EQ(runCli("render" + kSmall + " --sh " + (dir / "bake").string() + " --camera 200,-30,60 -o " + b).exitCode,
+  ASSERT_EQ(runCli("render" + kSmall + " --sh " + (dir / "bake").string() +
+                   " --camera 200,-30,60 -o " + b)
+                .exitCode,
             0);
   EXPECT_GT(maxDifference(displayValues(a), displayValues(b)), 0.1);
 }
@@ -172,7 +185,8 @@ TEST(RenderCommand, BadViewCameraOrConfigFailClearlyAndWriteNothing) {
   const std::string broken = (dir / "broken.ocio").string();
   std::ofstream(broken) << "ocio_profile_version: 2.1\nroles: [\n";
   for (const Case& c : std::vector<Case>{
-           {"render" + kSmall + " --view Filmic" + out, 1, "valid: 'ACES 1.0 SDR-video', 'Standard (sRGB)', 'Raw'"},
+           {"render" + kSmall + " --view Filmic" + out, 1,
+            "valid: 'ACES 1.0 SDR-video', 'Standard (sRGB)', 'Raw'"},
            {"render" + kSmall + " --display P3" + out, 1, "unknown OCIO display 'P3'"},
            {"render" + kSmall + " --look Punchy" + out, 1, "unknown OCIO look"},
            {"render" + kSmall + " --camera 10" + out, 1, "--camera"},
@@ -192,15 +206,18 @@ TEST(RenderCommand, BadViewCameraOrConfigFailClearlyAndWriteNothing) {
 
 TEST(RenderCommand, QualityChoosesAndReportsTheCheapestConfiguration) {
   const auto dir = test::scratchDir();
-  const test::CliRun r = runCli("render --scene torus --size 64x48 --backend cpu --env " +
-                                test::sourcePath("envmaps/sky.exr") + " --quality 5% -o " + (dir / "q.png").string());
+  const test::CliRun r =
+      runCli("render --scene torus --size 64x48 --backend cpu --env " +
+             test::sourcePath("envmaps/sky.exr") + " --quality 5% -o " + (dir / "q.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("quality 5%: lighting"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("quality 5%: occlusion"), std::string::npos) << r.output;
-  const test::CliRun both = runCli("render" + kSmall + " --quality 2% --lod 1 -o " + (dir / "x.png").string());
+  const test::CliRun both =
+      runCli("render" + kSmall + " --quality 2% --lod 1 -o " + (dir / "x.png").string());
   EXPECT_EQ(both.exitCode, 1) << both.output;
   EXPECT_NE(both.output.find("--quality"), std::string::npos) << both.output;
-  const test::CliRun bad = runCli("render" + kSmall + " --quality 200% -o " + (dir / "x.png").string());
+  const test::CliRun bad =
+      runCli("render" + kSmall + " --quality 200% -o " + (dir / "x.png").string());
   EXPECT_EQ(bad.exitCode, 1) << bad.output;
   EXPECT_EQ(test::filesIn(dir), std::vector<std::string>{"q.png"});
 }
@@ -209,16 +226,20 @@ TEST(RenderCommand, QualityChoosesAndReportsTheCheapestConfiguration) {
 // and the CPU loop shades exactly that often.
 TEST(RenderCommand, QualityChoosesTheUpdateIntervalOfAnAnimation) {
   const auto dir = test::scratchDir();
-  const test::CliRun r = runCli("render --scene twisting-torus --quality 40% --frames 8 --stats --size 64x48 "
-                                "--backend cpu -o " + (dir / "f.#.png").string());
+  const test::CliRun r = runCli(
+      "render --scene twisting-torus --quality 40% --frames 8 --stats --size 64x48 "
+      "--backend cpu -o " +
+      (dir / "f.#.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::size_t at = r.output.find("updates shade every ");
   ASSERT_NE(at, std::string::npos) << r.output;
   const int every = std::atoi(r.output.c_str() + at + std::string("updates shade every ").size());
   ASSERT_GE(every, 2) << "a 40 % tolerance allows reuse on the slowly twisting torus\n" << r.output;
   const int shaded = (8 + every - 1) / every;
-  EXPECT_NE(r.output.find("shaded " + std::to_string(shaded) + " of 8 frames (every " + std::to_string(every) + ")"),
-            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("shaded " + std::to_string(shaded) + " of 8 frames (every " +
+                          std::to_string(every) + ")"),
+            std::string::npos)
+      << r.output;
   EXPECT_EQ(test::filesIn(dir).size(), 8u);
 }
 
@@ -249,15 +270,20 @@ TEST(RenderCommand, AutoExposureGivesTheSameImageUnderAMapScaledByFour) {
   const std::string bright = (dir / "studio4.exr").string();
   writeLinearImage(bright, map);
   const std::string base = " --scene torus --size 96x64 --backend cpu --stats";
-  const test::CliRun a = runCli("render" + base + " --env " + test::sourcePath("envmaps/studio.exr") + " -o " +
-                                (dir / "a.png").string());
-  const test::CliRun b = runCli("render" + base + " --env " + bright + " -o " + (dir / "b.png").string());
+  const test::CliRun a =
+      runCli("render" + base + " --env " + test::sourcePath("envmaps/studio.exr") + " -o " +
+             (dir / "a.png").string());
+  const test::CliRun b =
+      runCli("render" + base + " --env " + bright + " -o " + (dir / "b.png").string());
   ASSERT_EQ(a.exitCode, 0) << a.output;
   ASSERT_EQ(b.exitCode, 0) << b.output;
-  const double evA = numberAfter(a.output, "auto exposure: "), evB = numberAfter(b.output, "auto exposure: ");
+  const double evA = numberAfter(a.output, "auto exposure: "),
+               evB = numberAfter(b.output, "auto exposure: ");
   EXPECT_NEAR(evB - evA, -2.0, 1e-3) << a.output << b.output;
   // The same display image, to the 8-bit rounding (and the map's half-float rounding).
-  EXPECT_LE(maxDifference(displayValues((dir / "a.png").string()), displayValues((dir / "b.png").string())), 1.5 / 255.0);
+  EXPECT_LE(maxDifference(displayValues((dir / "a.png").string()),
+                          displayValues((dir / "b.png").string())),
+            1.5 / 255.0);
   // And not blown out: the mesh's key is mid-grey, so the mean is well inside the range.
   const double mean = meanLuminance(displayValues((dir / "a.png").string()));
   EXPECT_GT(mean, 0.05);
@@ -271,34 +297,45 @@ TEST(RenderCommand, TurntableFramesEqualSingleRendersAtTheSameAngles) {
   const test::CliRun tt = runCli("render" + kSmall + " --env-rotate 0:90 --frames 3 --stats -o " +
                                  (dir / "tt.#.exr").string());
   ASSERT_EQ(tt.exitCode, 0) << tt.output;
-  EXPECT_NE(tt.output.find("occlusion: computed once for all 3 frames"), std::string::npos) << tt.output;
+  EXPECT_NE(tt.output.find("occlusion: computed once for all 3 frames"), std::string::npos)
+      << tt.output;
   EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"tt.0.exr", "tt.1.exr", "tt.2.exr"}));
   for (const auto& [frame, degrees] : {std::pair{0, "0"}, {1, "30"}, {2, "60"}}) {
     const std::string single = (dir / ("single" + std::to_string(frame) + ".exr")).string();
     const test::CliRun r = runCli("render" + kSmall + " --env-rotate " + degrees + " -o " + single);
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    EXPECT_LE(maxDifference(loadImage((dir / ("tt." + std::to_string(frame) + ".exr")).string()).image,
-                            loadImage(single).image), 1e-4)
+    EXPECT_LE(
+        maxDifference(loadImage((dir / ("tt." + std::to_string(frame) + ".exr")).string()).image,
+                      loadImage(single).image),
+        1e-4)
         << "frame " << frame;
   }
   // The GPU pipeline's turntable (relit live: setLighting, reshade) draws the same frames
   // as the CPU's, as its single frames do (GpuPipelineBuffersDrawTheCpuImage).
-  const test::CliRun gpu = runCli("render --scene torus --size 96x64 --backend gpu --exposure 0 --env-rotate 0:90 "
-                                  "--frames 3 --stats -o " + (dir / "gpu.#.exr").string());
+  const test::CliRun gpu = runCli(
+      "render --scene torus --size 96x64 --backend gpu --exposure 0 --env-rotate 0:90 "
+      "--frames 3 --stats -o " +
+      (dir / "gpu.#.exr").string());
   ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
-  EXPECT_NE(gpu.output.find("computed once for all frames; 2 frames relit"), std::string::npos) << gpu.output;
+  EXPECT_NE(gpu.output.find("computed once for all frames; 2 frames relit"), std::string::npos)
+      << gpu.output;
   for (int frame = 0; frame < 3; ++frame) {
     const ImageRGB cpu = loadImage((dir / ("tt." + std::to_string(frame) + ".exr")).string()).image;
-    const ImageRGB onGpu = loadImage((dir / ("gpu." + std::to_string(frame) + ".exr")).string()).image;
+    const ImageRGB onGpu =
+        loadImage((dir / ("gpu." + std::to_string(frame) + ".exr")).string()).image;
     EXPECT_LE(relativeMaxDifference(onGpu, cpu), 3e-3) << "frame " << frame;
   }
   // The frames differ: the environment does turn.
-  EXPECT_GT(maxDifference(loadImage((dir / "tt.0.exr").string()).image, loadImage((dir / "tt.2.exr").string()).image),
+  EXPECT_GT(maxDifference(loadImage((dir / "tt.0.exr").string()).image,
+                          loadImage((dir / "tt.2.exr").string()).image),
             0.01);
-  const test::CliRun bad = runCli("render" + kSmall + " --env-rotate 10:x -o " + (dir / "bad.png").string());
+  const test::CliRun bad =
+      runCli("render" + kSmall + " --env-rotate 10:x -o " + (dir / "bad.png").string());
   EXPECT_EQ(bad.exitCode, 1);
-  EXPECT_NE(bad.output.find("--env-rotate: '10:x' is not A or A:B in degrees"), std::string::npos) << bad.output;
-  const test::CliRun skinned = runCli("render --scene bending-tube --size 16x16 --ground -o " + (dir / "bad.png").string());
+  EXPECT_NE(bad.output.find("--env-rotate: '10:x' is not A or A:B in degrees"), std::string::npos)
+      << bad.output;
+  const test::CliRun skinned =
+      runCli("render --scene bending-tube --size 16x16 --ground -o " + (dir / "bad.png").string());
   EXPECT_EQ(skinned.exitCode, 1);
   EXPECT_NE(skinned.output.find("--ground"), std::string::npos) << skinned.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));

@@ -41,7 +41,8 @@ ImageRGB testImage() {
 
 TEST(DisplayTransform, StandardViewIsTheSrgbCurve) {
   const ImageRGB in = testImage();
-  const ImageRGB out = applyDisplayTransform(ColorConfig::builtin(), {.view = "Standard (sRGB)"}, in);
+  const ImageRGB out =
+      applyDisplayTransform(ColorConfig::builtin(), {.view = "Standard (sRGB)"}, in);
   for (int x = 0; x < in.width; ++x) {
     for (int y : {0, 7}) {
       EXPECT_NEAR(out.at(x, y).x, srgbEncode(in.at(x, y).x), 2e-4f) << x << "," << y;
@@ -75,14 +76,16 @@ TEST(DisplayTransform, RawIsIdentityClamped) {
 
 TEST(DisplayTransform, AcesCompressesHighlightsInsteadOfClipping) {
   const ImageRGB in = testImage();
-  const ImageRGB aces = applyDisplayTransform(ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, in);
+  const ImageRGB aces =
+      applyDisplayTransform(ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, in);
   // Monotonic in the grey ramp, below white at 4x diffuse white, and mid grey lands in
   // the middle of the display range (ACES 1.0 puts 0.18 at about 0.39 on sRGB).
   for (int x = 1; x < in.width; ++x) EXPECT_GE(aces.at(x, 0).x, aces.at(x - 1, 0).x);
   ImageRGB probe(2, 1);
   probe.at(0, 0) = glm::vec3(0.18f);
   probe.at(1, 0) = glm::vec3(4.0f);
-  const ImageRGB p = applyDisplayTransform(ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, probe);
+  const ImageRGB p =
+      applyDisplayTransform(ColorConfig::builtin(), {.view = "ACES 1.0 SDR-video"}, probe);
   EXPECT_GT(p.at(0, 0).x, 0.3f);
   EXPECT_LT(p.at(0, 0).x, 0.5f);
   EXPECT_LT(p.at(1, 0).x, 0.99f);
@@ -130,14 +133,16 @@ TEST(DisplayTransform, DynamicExposureAndGammaEqualAFreshlyBuiltProcessor) {
   for (const std::string view : {"Standard (sRGB)", "ACES 1.0 SDR-video"}) {
     CpuDisplayTransform cpu(config, {.view = view});
     GpuDisplayTransform gpu(config, {.view = view});
-    for (const auto& [ev, gamma] : {std::pair{-2.5f, 1.0f}, {1.25f, 2.2f}, {0.0f, 0.6f}, {-6.0f, 1.0f}}) {
+    for (const auto& [ev, gamma] :
+         {std::pair{-2.5f, 1.0f}, {1.25f, 2.2f}, {0.0f, 0.6f}, {-6.0f, 1.0f}}) {
       cpu.setExposure(ev);
       cpu.setGamma(gamma);
       gpu.setExposure(ev);
       gpu.setGamma(gamma);
       const ViewSettings fixed{.view = view, .exposureEv = ev, .gamma = gamma};
       const ImageRGB fresh = applyDisplayTransform(config, fixed, in);
-      EXPECT_LE(worstDifference(cpu.apply(in), fresh), 1e-5f) << view << " ev " << ev << " gamma " << gamma;
+      EXPECT_LE(worstDifference(cpu.apply(in), fresh), 1e-5f)
+          << view << " ev " << ev << " gamma " << gamma;
       EXPECT_LE(worstDifference(gpu.apply(in), GpuDisplayTransform(config, fixed).apply(in)), 1e-5f)
           << view << " ev " << ev << " gamma " << gamma;
       EXPECT_EQ(cpu.settings().exposureEv, ev);

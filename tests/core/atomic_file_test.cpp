@@ -27,9 +27,7 @@ TEST(RemovedOnSignal, ReleasedGuardsAndUnguardedFilesStay) {
   std::ofstream(dir / "kept.exr") << "x";
   std::ofstream(dir / "other.txt") << "y";
   kept.release();
-  {
-    RemovedOnSignal gone((dir / "gone.exr").string());
-  }  // destroyed: no longer swept
+  { RemovedOnSignal gone((dir / "gone.exr").string()); }  // destroyed: no longer swept
   std::ofstream(dir / "gone.exr") << "z";
   removeTemporaryFilesForSignal();
   EXPECT_EQ(test::filesIn(dir), (std::vector<std::string>{"gone.exr", "kept.exr", "other.txt"}));

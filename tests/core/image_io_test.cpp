@@ -10,7 +10,6 @@
 namespace envlight {
 namespace {
 
-
 TEST(ImageIo, BundledFurnaceIsConstantOne) {
   const LoadedImage loaded = loadImage(test::sourcePath("envmaps/furnace.exr"));
   EXPECT_EQ(loaded.format, "openexr");
@@ -37,7 +36,8 @@ TEST(ImageIo, ExrRoundTripsHalfPrecision) {
   const ImageRGB back = loadImage((dir / "a.exr").string()).image;
   ASSERT_EQ(back.width, 5);
   ASSERT_EQ(back.height, 3);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) EXPECT_EQ(back.pixels[i], image.pixels[i]);  // exact in half
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    EXPECT_EQ(back.pixels[i], image.pixels[i]);                      // exact in half
   EXPECT_EQ(test::filesIn(dir), std::vector<std::string>{"a.exr"});  // no temporary left
 }
 
@@ -55,15 +55,19 @@ TEST(ImageIo, PngIsReadAsSrgbAndLinearisedWithAWarning) {
 
 TEST(ImageIo, MissingTruncatedAndGarbageFilesAreInputErrors) {
   const auto dir = test::scratchDir();
-  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "missing.exr").string()); }), ErrorKind::Input);
+  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "missing.exr").string()); }),
+            ErrorKind::Input);
   {
     std::ifstream in(test::sourcePath("envmaps/studio.exr"), std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::ofstream((dir / "truncated.exr").string(), std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+    std::ofstream((dir / "truncated.exr").string(), std::ios::binary)
+        << bytes.substr(0, bytes.size() / 3);
     std::ofstream((dir / "garbage.exr").string(), std::ios::binary) << "not an image at all";
   }
-  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "truncated.exr").string()); }), ErrorKind::Input);
-  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "garbage.exr").string()); }), ErrorKind::Input);
+  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "truncated.exr").string()); }),
+            ErrorKind::Input);
+  EXPECT_EQ(test::errorKindOf([&] { loadImage((dir / "garbage.exr").string()); }),
+            ErrorKind::Input);
   try {
     loadImage((dir / "garbage.exr").string());
   } catch (const Error& e) {
@@ -73,7 +77,9 @@ TEST(ImageIo, MissingTruncatedAndGarbageFilesAreInputErrors) {
 
 TEST(ImageIo, UnwritableFolderIsARuntimeErrorAndWritesNothing) {
   const auto dir = test::scratchDir();
-  EXPECT_EQ(test::errorKindOf([&] { writeLinearImage((dir / "no" / "such" / "a.exr").string(), ImageRGB(1, 1)); }),
+  EXPECT_EQ(test::errorKindOf([&] {
+              writeLinearImage((dir / "no" / "such" / "a.exr").string(), ImageRGB(1, 1));
+            }),
             ErrorKind::Runtime);
   EXPECT_TRUE(test::filesIn(dir).empty());
 }

@@ -18,12 +18,13 @@ struct AxisCase {
 
 TEST(LatLong, SixAxisDirectionsMapAsConventionsSay) {
   const AxisCase cases[] = {
-      {{0, 0, -1}, {0.5, 0.5}},  {{1, 0, 0}, {0.75, 0.5}}, {{-1, 0, 0}, {0.25, 0.5}},
-      {{0, 0, 1}, {0.0, 0.5}},   {{0, 1, 0}, {0.5, 0.0}},  {{0, -1, 0}, {0.5, 1.0}},
+      {{0, 0, -1}, {0.5, 0.5}}, {{1, 0, 0}, {0.75, 0.5}}, {{-1, 0, 0}, {0.25, 0.5}},
+      {{0, 0, 1}, {0.0, 0.5}},  {{0, 1, 0}, {0.5, 0.0}},  {{0, -1, 0}, {0.5, 1.0}},
   };
   for (const AxisCase& c : cases) {
     const glm::dvec2 uv = latlong::directionToUv(c.direction);
-    EXPECT_NEAR(uv.x, c.uv.x, kTol) << c.direction.x << " " << c.direction.y << " " << c.direction.z;
+    EXPECT_NEAR(uv.x, c.uv.x, kTol)
+        << c.direction.x << " " << c.direction.y << " " << c.direction.z;
     EXPECT_NEAR(uv.y, c.uv.y, kTol);
     const glm::dvec3 back = latlong::uvToDirection(c.uv);
     EXPECT_NEAR(glm::length(back - c.direction), 0.0, 1e-12);
@@ -52,7 +53,8 @@ TEST(LatLong, TexelSolidAnglesSumToFourPi) {
 
 TEST(LatLong, PolarRowsAreSmallerThanEquatorRows) {
   EXPECT_LT(latlong::rowTexelSolidAngle(0, 512, 256), latlong::rowTexelSolidAngle(128, 512, 256));
-  EXPECT_NEAR(latlong::rowTexelSolidAngle(0, 512, 256), latlong::rowTexelSolidAngle(255, 512, 256), 1e-15);
+  EXPECT_NEAR(latlong::rowTexelSolidAngle(0, 512, 256), latlong::rowTexelSolidAngle(255, 512, 256),
+              1e-15);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ TEST(HeadlessContext, IsOpenGL45Core) {
 
 TEST(HeadlessContext, ComputeShaderGivesTheKnownResult) {
   auto context = createHeadlessContext();
-  Program program = linkProgram({{GL_COMPUTE_SHADER, test::shaders::squares_comp, "squares.comp.glsl"}});
+  Program program =
+      linkProgram({{GL_COMPUTE_SHADER, test::shaders::squares_comp, "squares.comp.glsl"}});
   const GLuint count = 1000;
   Buffer buffer;
   glNamedBufferStorage(buffer, count * sizeof(GLuint), nullptr, GL_DYNAMIC_STORAGE_BIT);
@@ -41,7 +42,8 @@ TEST(HeadlessContext, ComputeShaderGivesTheKnownResult) {
 TEST(HeadlessContext, BrokenShaderIsARuntimeErrorWithTheLog) {
   auto context = createHeadlessContext();
   try {
-    linkProgram({{GL_COMPUTE_SHADER, "#version 450 core\nvoid main() { undefined_call(); }\n", "broken.comp"}});
+    linkProgram({{GL_COMPUTE_SHADER, "#version 450 core\nvoid main() { undefined_call(); }\n",
+                  "broken.comp"}});
     FAIL() << "compiled";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Runtime);

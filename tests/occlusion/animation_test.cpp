@@ -25,11 +25,12 @@ Mesh twoFrames() {
 TEST(Animation, InterpolatesConsecutiveKeyframesAndLoops) {
   const Mesh m = twoFrames();
   EXPECT_FLOAT_EQ(interpolatePose(m, 0.0)[0].y, 0.0f);
-  EXPECT_FLOAT_EQ(interpolatePose(m, 0.125)[0].y, 1.0f);   // frame 0.25
-  EXPECT_FLOAT_EQ(interpolatePose(m, 0.5)[0].y, 4.0f);     // frame 1: the second keyframe
-  EXPECT_FLOAT_EQ(interpolatePose(m, 0.75)[0].y, 2.0f);    // frame 1.5: back towards the first
-  EXPECT_FLOAT_EQ(interpolatePose(m, 1.125)[0].y, 1.0f);   // one loop later
-  EXPECT_FLOAT_EQ(interpolatePose(m, -0.375)[0].y, 3.0f);  // frame -0.75 = 1.25: negative times wrap too
+  EXPECT_FLOAT_EQ(interpolatePose(m, 0.125)[0].y, 1.0f);  // frame 0.25
+  EXPECT_FLOAT_EQ(interpolatePose(m, 0.5)[0].y, 4.0f);    // frame 1: the second keyframe
+  EXPECT_FLOAT_EQ(interpolatePose(m, 0.75)[0].y, 2.0f);   // frame 1.5: back towards the first
+  EXPECT_FLOAT_EQ(interpolatePose(m, 1.125)[0].y, 1.0f);  // one loop later
+  EXPECT_FLOAT_EQ(interpolatePose(m, -0.375)[0].y,
+                  3.0f);  // frame -0.75 = 1.25: negative times wrap too
   const PosePhase p = posePhase(m, 0.75);
   EXPECT_EQ(p.first, 1u);
   EXPECT_EQ(p.second, 0u);
@@ -57,7 +58,8 @@ TEST(Animation, TheGpuDeformPassEqualsTheCpu) {
       ASSERT_EQ(gpu.size(), cpu.size());
       for (std::size_t v = 0; v < cpu.size(); ++v) {
         for (int c = 0; c < 3; ++c) {
-          ASSERT_NEAR(gpu[v][c], cpu[v][c], 1e-6f * (1.0f + std::abs(cpu[v][c]))) << mesh.name << " t " << t << " v " << v;
+          ASSERT_NEAR(gpu[v][c], cpu[v][c], 1e-6f * (1.0f + std::abs(cpu[v][c])))
+              << mesh.name << " t " << t << " v " << v;
         }
       }
     }

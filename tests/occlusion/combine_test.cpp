@@ -29,7 +29,8 @@ Scene receiverUnder(const Mesh& occluder, const glm::vec3& offset) {
   return s;
 }
 
-float receiverAo(const Scene& s, CombineMode mode, int n, CoverageKernel kernel = CoverageKernel::Adaptive) {
+float receiverAo(const Scene& s, CombineMode mode, int n,
+                 CoverageKernel kernel = CoverageKernel::Adaptive) {
   OcclusionOptions options;
   options.combine = mode;
   options.kernel = kernel;
@@ -50,7 +51,8 @@ TEST(CombineSides, ClosedSphereIsCountedOnce) {
       const float sides = receiverAo(s, CombineMode::Sides, n, CoverageKernel::SubCells);
       EXPECT_NEAR(sides, expected, 0.015f) << "d " << d << " n " << n;
       // Summing both halves counts the cap twice.
-      EXPECT_LT(receiverAo(s, CombineMode::SumClamp, n, CoverageKernel::SubCells), expected - 0.05f) << "d " << d;
+      EXPECT_LT(receiverAo(s, CombineMode::SumClamp, n, CoverageKernel::SubCells), expected - 0.05f)
+          << "d " << d;
     }
     // With 16 cells each is tiled by many small pieces, of which the product leaves a
     // share open: 0.08 and 0.02 AO too dark at d = 1.5, 2.5.

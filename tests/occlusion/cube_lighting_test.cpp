@@ -42,7 +42,8 @@ struct Shaded {
 float worstRelative(const std::vector<glm::vec3>& a, const std::vector<glm::vec3>& b) {
   float worst = 0.0f;
   for (std::size_t i = 0; i < a.size(); ++i)
-    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(a[i][c] - b[i][c]) / std::max(std::abs(b[i][c]), 1e-3f));
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(a[i][c] - b[i][c]) / std::max(std::abs(b[i][c]), 1e-3f));
   return worst;
 }
 
@@ -54,9 +55,11 @@ Shaded shadeBoth(const sh::LightingModel& model, int cubeSize) {
   const Cubemap cube = cellRadianceCubemap(model, dirs.count, cubeSize);
   ShadingInput input{&model, 0.8f, ShadingMode::Aniso};
   Shaded out;
-  out.sh = shadeReceivers(input, frame.disks.position, frame.disks.normal, dirs, occ.visibility, occ.ao, {});
+  out.sh = shadeReceivers(input, frame.disks.position, frame.disks.normal, dirs, occ.visibility,
+                          occ.ao, {});
   input.radianceCube = &cube;
-  out.cube = shadeReceivers(input, frame.disks.position, frame.disks.normal, dirs, occ.visibility, occ.ao, {});
+  out.cube = shadeReceivers(input, frame.disks.position, frame.disks.normal, dirs, occ.visibility,
+                            occ.ao, {});
   return out;
 }
 
@@ -77,7 +80,8 @@ TEST(CubeLighting, TheCubePathConvergesToTheShPathAsTexelsShrink) {
     d.push_back(worstRelative(s.cube, s.sh));
     std::printf("cube %d: worst relative difference to the SH path %.2e\n", size, double(d.back()));
   }
-  for (std::size_t i = 1; i < d.size(); ++i) EXPECT_LT(d[i], d[i - 1]) << "finer cubes must be closer";
+  for (std::size_t i = 1; i < d.size(); ++i)
+    EXPECT_LT(d[i], d[i - 1]) << "finer cubes must be closer";
   EXPECT_LE(d[3], d[1] / 8.0f) << "16 -> 64 texels";
   EXPECT_LE(d[3], 1e-3f) << "a 64 x 64 cube";
 }
@@ -97,7 +101,8 @@ TEST(CubeLighting, TheGpuCubePathEqualsTheCpu) {
     const HemisphereDirections dirs = makeHemisphereDirections(options.directions);
     const ShadingInput input{&model, options.albedo, ShadingMode::Aniso, &cube};
     const std::vector<glm::vec3> cpu =
-        shadeReceivers(input, disks.position, disks.normal, dirs, pipeline.readVisibility(), pipeline.readAo(), {});
+        shadeReceivers(input, disks.position, disks.normal, dirs, pipeline.readVisibility(),
+                       pipeline.readAo(), {});
     // The GPU's bilinear weights are fixed point (8 bits on llvmpipe): a fraction of a
     // texel-to-texel step, small for a smooth cube, within the pipeline's 1e-3.
     EXPECT_LE(worstRelative(pipeline.readDiskRadiance(), cpu), 1e-3f) << mesh.name;

@@ -36,10 +36,12 @@ TEST(Directions, ConcentricCellsHaveEqualDiskArea) {
         for (int i = 0; i < sub; ++i) {
           const float h = 1.0f / (s * sub);
           const float x0 = ci / float(s) + i * h, y0 = cj / float(s) + j * h;
-          const glm::vec2 q[4] = {concentricSquareToDisk({x0, y0}), concentricSquareToDisk({x0 + h, y0}),
-                                  concentricSquareToDisk({x0 + h, y0 + h}), concentricSquareToDisk({x0, y0 + h})};
+          const glm::vec2 q[4] = {
+              concentricSquareToDisk({x0, y0}), concentricSquareToDisk({x0 + h, y0}),
+              concentricSquareToDisk({x0 + h, y0 + h}), concentricSquareToDisk({x0, y0 + h})};
           double twice = 0.0;
-          for (int k = 0; k < 4; ++k) twice += double(q[k].x) * q[(k + 1) % 4].y - double(q[(k + 1) % 4].x) * q[k].y;
+          for (int k = 0; k < 4; ++k)
+            twice += double(q[k].x) * q[(k + 1) % 4].y - double(q[(k + 1) % 4].x) * q[k].y;
           area += 0.5 * std::abs(twice);
         }
       EXPECT_NEAR(area, M_PI / (s * s), 0.01 * M_PI / (s * s)) << ci << " " << cj;
@@ -51,8 +53,8 @@ TEST(Directions, NonSquareCountsAreUsageErrors) {
 }
 
 TEST(Directions, TangentFramesAreOrthonormalAndRightHanded) {
-  for (const glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0), glm::vec3(0, 0, -1),
-                            glm::normalize(glm::vec3(0.3f, -0.8f, 0.5f))}) {
+  for (const glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0),
+                            glm::vec3(0, 0, -1), glm::normalize(glm::vec3(0.3f, -0.8f, 0.5f))}) {
     glm::vec3 t, b;
     tangentFrame(n, t, b);
     EXPECT_NEAR(glm::dot(t, n), 0.0f, 1e-6f);

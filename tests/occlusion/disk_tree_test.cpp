@@ -21,7 +21,8 @@ TEST(Occlusion, RefitAfterDeformationEqualsAFreshBuild) {
   refit(tree, moved);
   DiskTree fresh = buildDiskTree(rest, TreeKind::Uv, diskUvs(rest, t.uvs));  // same topology
   refit(fresh, moved);
-  DiskTree rebuilt = buildDiskTree(moved, TreeKind::Uv, diskUvs(moved, t.uvs));  // UV topology does not move
+  DiskTree rebuilt =
+      buildDiskTree(moved, TreeKind::Uv, diskUvs(moved, t.uvs));  // UV topology does not move
   for (std::size_t i = 0; i < tree.nodeCount(); ++i) {
     EXPECT_EQ(tree.position[i], fresh.position[i]);
     EXPECT_EQ(tree.position[i], rebuilt.position[i]);
@@ -58,7 +59,8 @@ TEST(DiskTree, AutoKeepsCleanUvsAndDropsOverlappingCharts) {
   // The same torus four times, 3 apart, every copy on the same [0, 1]^2: each uv node holds
   // pieces of all four, so its bound spans the scene.
   Mesh copies;
-  for (int i = 0; i < 4; ++i) appendMesh(copies, makeTorus(), glm::vec3(3.0f * float(i), 0.0f, 0.0f));
+  for (int i = 0; i < 4; ++i)
+    appendMesh(copies, makeTorus(), glm::vec3(3.0f * float(i), 0.0f, 0.0f));
   EXPECT_EQ(choice(copies), TreeKind::Spatial);
   {
     const DiskSet disks = buildDisks(copies.positions, copies.triangles);
@@ -76,7 +78,8 @@ TEST(DiskTree, AutoKeepsCleanUvsAndDropsOverlappingCharts) {
   const DiskSet disks = buildDisks(copies.positions, copies.triangles);
   const std::vector<glm::vec2> uvs = diskUvs(disks, copies.uvs);
   EXPECT_EQ(buildNamedDiskTree("uv", disks, uvs).kind, TreeKind::Uv);
-  const DiskTree chosen = buildNamedDiskTree("auto", disks, uvs), spatial = buildDiskTree(disks, TreeKind::Spatial);
+  const DiskTree chosen = buildNamedDiskTree("auto", disks, uvs),
+                 spatial = buildDiskTree(disks, TreeKind::Spatial);
   EXPECT_EQ(chosen.kind, TreeKind::Spatial);
   EXPECT_EQ(chosen.position, spatial.position);
   EXPECT_EQ(chosen.skip, spatial.skip);

@@ -35,7 +35,8 @@ TEST(Disks, OnePerPositionWithAThirdOfTheArea) {
 TEST(Disks, SeamVerticesWeldAndDegenerateTrianglesAreSkipped) {
   // Two triangles of a unit square whose shared edge is duplicated (a UV seam), plus a
   // zero-area triangle.
-  const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0}, {1, 0, -1}, {0, 0, 0}, {1, 0, -1}, {0, 0, -1}};
+  const std::vector<glm::vec3> p = {{0, 0, 0}, {1, 0, 0},  {1, 0, -1},
+                                    {0, 0, 0}, {1, 0, -1}, {0, 0, -1}};
   const std::vector<glm::uvec3> t = {{0, 1, 2}, {3, 4, 5}, {0, 3, 1}};
   const DiskSet disks = buildDisks(p, t);
   EXPECT_EQ(disks.size(), 4u);

@@ -20,9 +20,9 @@ namespace envlight::test {
 // The kernel a test of combine mode `m` runs: the union kernel (the default) takes the
 // sides and sum combines per sub-direction; the others are the sub-cell kernel's.
 inline CoverageKernel kernelFor(CombineMode m) {
-  return m == CombineMode::Sides || m == CombineMode::SumClamp ? CoverageKernel::Union : CoverageKernel::SubCells;
+  return m == CombineMode::Sides || m == CombineMode::SumClamp ? CoverageKernel::Union
+                                                               : CoverageKernel::SubCells;
 }
-
 
 struct CpuFrame {
   std::vector<glm::vec3> positions;
@@ -30,7 +30,8 @@ struct CpuFrame {
   DiskTree tree;
 };
 
-inline CpuFrame cpuFrame(const Mesh& mesh, double timeSeconds, const std::string& treeName = "auto") {
+inline CpuFrame cpuFrame(const Mesh& mesh, double timeSeconds,
+                         const std::string& treeName = "auto") {
   const std::vector<glm::vec3>& rest = mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0];
   std::size_t count = 0;
   const std::vector<std::uint32_t> weld = weldByPosition(rest, &count);

@@ -23,18 +23,22 @@ namespace {
 constexpr float kDiskTolerance = 1e-5f;       // relative: float on the GPU, double sums on the CPU
 constexpr float kOcclusionTolerance = 1e-3f;  // the GPU occlusion pass's bound (gpu_occlusion_test)
 
-float relative(float a, float b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-30f}); }
+float relative(float a, float b) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-30f});
+}
 
 // Keyframed poses are bit-identical (`precise` blends); skinned ones are matrix products,
 // equal to float rounding: `positionTolerance` is absolute.
-void expectDisksEqual(const DiskSet& gpu, const DiskSet& cpu, const std::string& what, float positionTolerance = 0.0f) {
+void expectDisksEqual(const DiskSet& gpu, const DiskSet& cpu, const std::string& what,
+                      float positionTolerance = 0.0f) {
   ASSERT_EQ(gpu.size(), cpu.size()) << what;
   float worstArea = 0.0f, worstNormal = 0.0f;
   for (std::size_t d = 0; d < cpu.size(); ++d) {
     if (positionTolerance == 0.0f) {
       ASSERT_EQ(gpu.position[d], cpu.position[d]) << what << " disk " << d;  // copied, not computed
     } else {
-      ASSERT_LE(glm::length(gpu.position[d] - cpu.position[d]), positionTolerance) << what << " disk " << d;
+      ASSERT_LE(glm::length(gpu.position[d] - cpu.position[d]), positionTolerance)
+          << what << " disk " << d;
     }
     worstArea = std::max(worstArea, relative(gpu.area[d], cpu.area[d]));
     worstNormal = std::max(worstNormal, glm::length(gpu.normal[d] - cpu.normal[d]));
@@ -45,19 +49,23 @@ void expectDisksEqual(const DiskSet& gpu, const DiskSet& cpu, const std::string&
 
 // Node fields to `tolerance` relative to the mesh's scale (positions, radii), its largest
 // area (areas) or absolutely (unit normals, coherence).
-void expectTreesEqual(const DiskTree& gpu, const DiskTree& cpu, float tolerance, const std::string& what) {
+void expectTreesEqual(const DiskTree& gpu, const DiskTree& cpu, float tolerance,
+                      const std::string& what) {
   ASSERT_EQ(gpu.nodeCount(), cpu.nodeCount()) << what;
   const float scale = cpu.radius[0], area = cpu.area[0];
   for (std::size_t i = 0; i < cpu.nodeCount(); ++i) {
     ASSERT_EQ(gpu.skip[i], cpu.skip[i]);
     ASSERT_EQ(gpu.disk[i], cpu.disk[i]);
-    ASSERT_LE(glm::length(gpu.position[i] - cpu.position[i]), tolerance * scale) << what << " node " << i;
+    ASSERT_LE(glm::length(gpu.position[i] - cpu.position[i]), tolerance * scale)
+        << what << " node " << i;
     ASSERT_LE(std::abs(gpu.radius[i] - cpu.radius[i]), tolerance * scale) << what << " node " << i;
-    ASSERT_LE(std::abs(gpu.area[i] - cpu.area[i]), tolerance * std::max(area, 1e-30f)) << what << " node " << i;
+    ASSERT_LE(std::abs(gpu.area[i] - cpu.area[i]), tolerance * std::max(area, 1e-30f))
+        << what << " node " << i;
     ASSERT_LE(std::abs(gpu.coherence[i] - cpu.coherence[i]), tolerance) << what << " node " << i;
     // A node whose normals nearly cancel has an ill-conditioned mean normal.
     if (cpu.coherence[i] > 1e-2f) {
-      ASSERT_LE(glm::length(gpu.normal[i] - cpu.normal[i]), tolerance / cpu.coherence[i]) << what << " node " << i;
+      ASSERT_LE(glm::length(gpu.normal[i] - cpu.normal[i]), tolerance / cpu.coherence[i])
+          << what << " node " << i;
     }
   }
 }
@@ -71,7 +79,8 @@ TEST(FrameTopology, AdjacencyListsEachDisksTrianglesInOrder) {
   EXPECT_EQ(adj.triangle.size(), 3 * torus.triangleCount());  // closed, no welded corners
   for (std::size_t d = 0; d < count; ++d) {
     EXPECT_EQ(adj.offset[d + 1] - adj.offset[d], 6u);  // a regular torus grid
-    EXPECT_TRUE(std::is_sorted(adj.triangle.begin() + adj.offset[d], adj.triangle.begin() + adj.offset[d + 1]));
+    EXPECT_TRUE(std::is_sorted(adj.triangle.begin() + adj.offset[d],
+                               adj.triangle.begin() + adj.offset[d + 1]));
   }
 }
 
@@ -82,7 +91,8 @@ TEST(FrameTopology, LevelsPutChildrenOneLevelBelowTheirParent) {
   const TreeLevels levels = treeLevels(tree);
   std::vector<std::size_t> level(tree.nodeCount());
   for (std::size_t l = 0; l < levels.levels(); ++l)
-    for (std::uint32_t j = levels.offset[l]; j < levels.offset[l + 1]; ++j) level[levels.node[j]] = l;
+    for (std::uint32_t j = levels.offset[l]; j < levels.offset[l + 1]; ++j)
+      level[levels.node[j]] = l;
   EXPECT_EQ(levels.node.size(), tree.nodeCount());
   EXPECT_EQ(levels.levels(), std::size_t(tree.depth + 1));
   for (std::size_t i = 0; i < tree.nodeCount(); ++i) {
@@ -93,13 +103,14 @@ TEST(FrameTopology, LevelsPutChildrenOneLevelBelowTheirParent) {
 }
 
 // Disks, refit and occlusion of one frame against the CPU.
-void expectFrameEqualsCpu(GpuFramePipeline& pipeline, const Mesh& mesh, double t, const GpuFrameOptions& options,
-                          bool checkOcclusion) {
+void expectFrameEqualsCpu(GpuFramePipeline& pipeline, const Mesh& mesh, double t,
+                          const GpuFrameOptions& options, bool checkOcclusion) {
   const std::string what = mesh.name + " t=" + std::to_string(t);
   pipeline.runFrame(t, test::frontCamera(), 1, 1, false);
   const test::CpuFrame cpu = test::cpuFrame(mesh, t, options.tree);
   const DiskSet gpuDisks = pipeline.readDisks();
-  const float positionTolerance = mesh.skin ? kDiskTolerance * computeBounds(cpu.positions).radius() : 0.0f;
+  const float positionTolerance =
+      mesh.skin ? kDiskTolerance * computeBounds(cpu.positions).radius() : 0.0f;
   expectDisksEqual(gpuDisks, cpu.disks, what, positionTolerance);
   const DiskTree gpuTree = pipeline.readTree();
   // The refit pass is disk_tree.cpp's refit: on the GPU's own disks to float rounding,
@@ -111,8 +122,10 @@ void expectFrameEqualsCpu(GpuFramePipeline& pipeline, const Mesh& mesh, double t
   if (!checkOcclusion) return;
   const HemisphereDirections dirs = makeHemisphereDirections(options.directions);
   // The exact near field's pieces (ignored unless options.occlusion.exactNearField).
-  const DiskRegions regions = buildDiskRegions(mesh.triangles, cpu.disks.diskOfVertex, cpu.disks.size());
-  const OcclusionResult ref = computeOcclusion(cpu.disks, cpu.tree, dirs, options.occlusion, &regions);
+  const DiskRegions regions =
+      buildDiskRegions(mesh.triangles, cpu.disks.diskOfVertex, cpu.disks.size());
+  const OcclusionResult ref =
+      computeOcclusion(cpu.disks, cpu.tree, dirs, options.occlusion, &regions);
   const std::vector<float> vis = pipeline.readVisibility(), ao = pipeline.readAo();
   ASSERT_EQ(vis.size(), ref.visibility.size());
   float worst = 0.0f;
@@ -121,9 +134,12 @@ void expectFrameEqualsCpu(GpuFramePipeline& pipeline, const Mesh& mesh, double t
     if (const float d = std::abs(vis[i] - ref.visibility[i]); d > worst) worst = d, at = i;
   }
   EXPECT_LE(worst, kOcclusionTolerance) << what << " receiver " << at / std::size_t(dirs.count);
-  for (std::size_t r = 0; r < ao.size(); ++r) ASSERT_NEAR(ao[r], ref.ao[r], kOcclusionTolerance) << what << " " << r;
+  for (std::size_t r = 0; r < ao.size(); ++r)
+    ASSERT_NEAR(ao[r], ref.ao[r], kOcclusionTolerance) << what << " " << r;
   // Occluders evaluated: the same traversal, up to LOD decisions on float ties.
-  EXPECT_NEAR(double(pipeline.nodesVisited()), double(ref.nodesVisited), 1e-3 * double(ref.nodesVisited)) << what;
+  EXPECT_NEAR(double(pipeline.nodesVisited()), double(ref.nodesVisited),
+              1e-3 * double(ref.nodesVisited))
+      << what;
 }
 
 TEST(GpuFramePipeline, DisksRefitAndOcclusionEqualTheCpuOnTheAnimatedMeshes) {
@@ -152,12 +168,13 @@ TEST(GpuFramePipeline, OcclusionEqualsTheCpuOnTheStaticScenes) {
     GpuFrameOptions options;
     options.directions = 4;
     options.tree = mesh == &torus ? "uv" : "spatial";
-    options.occlusion.combine = mesh == &shapes ? CombineMode::SumClamp
+    options.occlusion.combine = mesh == &shapes  ? CombineMode::SumClamp
                                 : mesh == &bunny ? CombineMode::Sides
                                                  : CombineMode::Multiplicative;
     options.occlusion.kernel = test::kernelFor(options.occlusion.combine);
     GpuFramePipeline pipeline(*mesh, options);
-    expectFrameEqualsCpu(pipeline, *mesh, 0.0, options, true);  // a static pose is the same at every time
+    expectFrameEqualsCpu(pipeline, *mesh, 0.0, options,
+                         true);  // a static pose is the same at every time
   }
 }
 
@@ -188,8 +205,9 @@ TEST(GpuFramePipeline, ResumingTheTraversalChangesNothing) {
   lighting.lights = {sun};
   // With the exact near field a piece of mesh (five or six triangles, seven iterations each)
   // does not fit in 40: receivers stop inside pieces and go on with their partial sums.
-  for (auto [combine, nearField] : {std::pair{CombineMode::Multiplicative, false}, std::pair{CombineMode::Bunnell, false},
-                                    std::pair{CombineMode::Multiplicative, true}, std::pair{CombineMode::Sides, true}}) {
+  for (auto [combine, nearField] :
+       {std::pair{CombineMode::Multiplicative, false}, std::pair{CombineMode::Bunnell, false},
+        std::pair{CombineMode::Multiplicative, true}, std::pair{CombineMode::Sides, true}}) {
     const std::string what = combineModeName(combine) + (nearField ? " near field" : "");
     GpuFrameOptions options;
     options.directions = 9;
@@ -227,8 +245,9 @@ TEST(GpuFramePipeline, ExactNearFieldWithLightsEqualsTheCpu) {
   lighting.lights = {sun};
   const Mesh shapes = makeShapes();
   const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
-  for (auto [mesh, combine] : {std::pair{&shapes, CombineMode::Multiplicative}, std::pair{&shapes, CombineMode::Sides},
-                               std::pair{&sydney, CombineMode::Sides}}) {
+  for (auto [mesh, combine] :
+       {std::pair{&shapes, CombineMode::Multiplicative}, std::pair{&shapes, CombineMode::Sides},
+        std::pair{&sydney, CombineMode::Sides}}) {
     const double t = mesh == &sydney ? 0.55 : 0.0;
     GpuFrameOptions options;
     options.directions = 4;
@@ -240,10 +259,12 @@ TEST(GpuFramePipeline, ExactNearFieldWithLightsEqualsTheCpu) {
     GpuFramePipeline pipeline(*mesh, options);
     expectFrameEqualsCpu(pipeline, *mesh, t, options, true);
     const test::CpuFrame cpu = test::cpuFrame(*mesh, t, options.tree);
-    const DiskRegions regions = buildDiskRegions(mesh->triangles, cpu.disks.diskOfVertex, cpu.disks.size());
+    const DiskRegions regions =
+        buildDiskRegions(mesh->triangles, cpu.disks.diskOfVertex, cpu.disks.size());
     std::vector<glm::vec3> axes(cpu.disks.size(), glm::vec3(glm::normalize(sun.direction)));
     const float radius = float(sun.angularRadius);
-    const std::vector<float> ref = coneVisibility(cpu.disks, cpu.tree, axes, radius, options.occlusion, &regions);
+    const std::vector<float> ref =
+        coneVisibility(cpu.disks, cpu.tree, axes, radius, options.occlusion, &regions);
     OcclusionOptions off = options.occlusion;
     off.exactNearField = false;
     const std::vector<float> disksOnly = coneVisibility(cpu.disks, cpu.tree, axes, radius, off);
@@ -258,8 +279,9 @@ TEST(GpuFramePipeline, ExactNearFieldWithLightsEqualsTheCpu) {
       shadowed += ref[r] < 0.5f;
     }
     EXPECT_LE(worst, kOcclusionTolerance) << mesh->name;
-    EXPECT_GT(shadowed, ref.size() / 50) << mesh->name;  // the sun is behind something for some receivers
-    EXPECT_GT(changed, 0.1f) << mesh->name;            // where the near field decides the shadow
+    EXPECT_GT(shadowed, ref.size() / 50)
+        << mesh->name;                       // the sun is behind something for some receivers
+    EXPECT_GT(changed, 0.1f) << mesh->name;  // where the near field decides the shadow
   }
 }
 
@@ -333,7 +355,8 @@ TEST(GpuFramePipeline, CullingKeepsTheVisibleDisksAndTheirValues) {
   culled.runFrame(0.0, camera, 128, 128, true);
   GLint viewport[4] = {};
   glGetIntegerv(GL_VIEWPORT, viewport);
-  EXPECT_EQ(viewport[0] + viewport[1] * 10 + viewport[2] * 100 + viewport[3] * 1000, 4321);  // the caller's, restored
+  EXPECT_EQ(viewport[0] + viewport[1] * 10 + viewport[2] * 100 + viewport[3] * 1000,
+            4321);  // the caller's, restored
   const std::vector<std::uint32_t> list = culled.readVisibleDisks();
   ASSERT_EQ(list.size(), culled.receiverCount());
   EXPECT_GT(list.size(), 0u);
@@ -382,8 +405,9 @@ TEST(GpuFramePipeline, CullingKeepsTheVisibleDisksAndTheirValues) {
     }
   }
   // The camera moves: the list follows (everything visible from behind the torus, +Y up).
-  const glm::mat4 above = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f) *
-                          glm::lookAt(glm::vec3(0.0f, 6.0f, 0.01f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+  const glm::mat4 above =
+      glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f) *
+      glm::lookAt(glm::vec3(0.0f, 6.0f, 0.01f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
   culled.runFrame(0.0, above, 64, 64, true);
   std::size_t topSide = 0, listedTop = 0;
   const std::vector<std::uint32_t> fromAbove = culled.readVisibleDisks();

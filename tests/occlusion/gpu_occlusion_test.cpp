@@ -20,11 +20,14 @@ constexpr float kGpuCpuTolerance = 1e-3f;
 
 // Returns the GPU's result (empty on a size mismatch). `exactNearField`: both measure the
 // same mesh pieces (near_field.h).
-OcclusionResult expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& positions, CombineMode combine,
-                                   int n, CoverageKernel kernel = CoverageKernel::SubCells, bool exactNearField = false,
+OcclusionResult expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& positions,
+                                   CombineMode combine, int n,
+                                   CoverageKernel kernel = CoverageKernel::SubCells,
+                                   bool exactNearField = false,
                                    SolidAngleModel solidAngle = SolidAngleModel::Disk) {
   std::size_t count = 0;
-  const auto weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &count);
+  const auto weld =
+      weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &count);
   const DiskSet disks = buildDisks(positions, mesh.triangles, weld, count);
   const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
   const HemisphereDirections dirs = makeHemisphereDirections(n);
@@ -45,10 +48,12 @@ OcclusionResult expectGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3
     const float d = std::abs(g.visibility[i] - cpu.visibility[i]);
     if (d > worst) worst = d, at = i;
   }
-  EXPECT_LE(worst, kGpuCpuTolerance) << mesh.name << " at receiver " << at / dirs.count << " cell " << at % dirs.count;
+  EXPECT_LE(worst, kGpuCpuTolerance)
+      << mesh.name << " at receiver " << at / dirs.count << " cell " << at % dirs.count;
   for (std::size_t r = 0; r < cpu.ao.size(); ++r) {
     if (std::abs(g.ao[r] - cpu.ao[r]) > kGpuCpuTolerance) {
-      ADD_FAILURE() << mesh.name << " receiver " << r << ": ao " << g.ao[r] << " against " << cpu.ao[r];
+      ADD_FAILURE() << mesh.name << " receiver " << r << ": ao " << g.ao[r] << " against "
+                    << cpu.ao[r];
       break;
     }
   }
@@ -75,7 +80,8 @@ TEST(GpuOcclusion, EqualsTheCpuOnTheAnimatedCharacterAtSeveralFrames) {
   auto context = gl::createHeadlessContext();
   const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
   for (int frame : {0, 40, 120}) {
-    expectGpuEqualsCpu(sydney, sydney.keyframes[frame], frame == 120 ? CombineMode::Sides : CombineMode::Multiplicative, 16);
+    expectGpuEqualsCpu(sydney, sydney.keyframes[frame],
+                       frame == 120 ? CombineMode::Sides : CombineMode::Multiplicative, 16);
   }
 }
 
@@ -113,15 +119,17 @@ TEST(GpuOcclusion, BunnellEqualsTheCpu) {
 TEST(GpuOcclusion, ExactNearFieldEqualsTheCpu) {
   auto context = gl::createHeadlessContext();
   const Mesh shapes = makeShapes();
-  const OcclusionResult on = expectGpuEqualsCpu(shapes, shapes.positions, CombineMode::Multiplicative, 9,
-                                                CoverageKernel::Adaptive, true);
-  const OcclusionResult off = expectGpuEqualsCpu(shapes, shapes.positions, CombineMode::Multiplicative, 9,
-                                                 CoverageKernel::Adaptive, false);
-  // Not equal because ignored: the GPU's AO moves with it (0.030 on average with the CLI's defaults).
+  const OcclusionResult on = expectGpuEqualsCpu(
+      shapes, shapes.positions, CombineMode::Multiplicative, 9, CoverageKernel::Adaptive, true);
+  const OcclusionResult off = expectGpuEqualsCpu(
+      shapes, shapes.positions, CombineMode::Multiplicative, 9, CoverageKernel::Adaptive, false);
+  // Not equal because ignored: the GPU's AO moves with it (0.030 on average with the CLI's
+  // defaults).
   ASSERT_EQ(on.ao.size(), off.ao.size());
   EXPECT_GT(meanAbsDifference(on.ao, off.ao), 0.01);
   const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
-  expectGpuEqualsCpu(sydney, sydney.keyframes[40], CombineMode::SumClamp, 9, CoverageKernel::Adaptive, true);
+  expectGpuEqualsCpu(sydney, sydney.keyframes[40], CombineMode::SumClamp, 9,
+                     CoverageKernel::Adaptive, true);
 }
 
 TEST(GpuOcclusion, BunnellsSolidAngleEqualsTheCpu) {
@@ -130,10 +138,12 @@ TEST(GpuOcclusion, BunnellsSolidAngleEqualsTheCpu) {
   const std::vector<glm::vec3>& pose = sydney.keyframes[40];
   // With the near field (which takes the nearest leaves whichever view) and without; off,
   // the two views differ by a few hundredths on this coarse mesh: it is another view.
-  expectGpuEqualsCpu(sydney, pose, CombineMode::Sides, 9, CoverageKernel::SubCells, true, SolidAngleModel::Bunnell);
+  expectGpuEqualsCpu(sydney, pose, CombineMode::Sides, 9, CoverageKernel::SubCells, true,
+                     SolidAngleModel::Bunnell);
   const OcclusionResult disk = expectGpuEqualsCpu(sydney, pose, CombineMode::Sides, 9);
   const OcclusionResult bunnell =
-      expectGpuEqualsCpu(sydney, pose, CombineMode::Sides, 9, CoverageKernel::SubCells, false, SolidAngleModel::Bunnell);
+      expectGpuEqualsCpu(sydney, pose, CombineMode::Sides, 9, CoverageKernel::SubCells, false,
+                         SolidAngleModel::Bunnell);
   EXPECT_GT(meanAbsDifference(disk.ao, bunnell.ao), 0.01);
 }
 
@@ -163,7 +173,8 @@ TEST(GpuOcclusion, PlanesStayOpenOnTheGpu) {
   const DiskSet disks = buildDisks(plane.positions, plane.triangles);
   const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
   GpuOcclusion gpu;
-  for (CoverageKernel kernel : {CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive}) {
+  for (CoverageKernel kernel :
+       {CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive}) {
     OcclusionOptions options;
     options.kernel = kernel;
     const OcclusionResult r = gpu.compute(disks, tree, makeHemisphereDirections(16), options);

@@ -23,11 +23,13 @@ namespace {
 using test::sky;
 using test::skyWithLights;
 
-float worstRelative(const std::vector<glm::vec3>& gpu, const std::vector<glm::vec3>& cpu, float floor) {
+float worstRelative(const std::vector<glm::vec3>& gpu, const std::vector<glm::vec3>& cpu,
+                    float floor) {
   float worst = 0.0f;
   for (std::size_t i = 0; i < cpu.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
-      worst = std::max(worst, std::abs(gpu[i][c] - cpu[i][c]) / std::max(std::abs(cpu[i][c]), floor));
+      worst =
+          std::max(worst, std::abs(gpu[i][c] - cpu[i][c]) / std::max(std::abs(cpu[i][c]), floor));
     }
   }
   return worst;
@@ -56,12 +58,15 @@ TEST(GpuShading, EqualsShadeReceiversOnTheGpusOwnOcclusion) {
       const HemisphereDirections dirs = makeHemisphereDirections(options.directions);
       const ShadingInput input{&model, options.albedo, mode};
       const std::vector<glm::vec3> cpu =
-          shadeReceivers(input, disks.position, disks.normal, dirs, pipeline.readVisibility(), pipeline.readAo(), {});
+          shadeReceivers(input, disks.position, disks.normal, dirs, pipeline.readVisibility(),
+                         pipeline.readAo(), {});
       const std::vector<glm::vec3> gpu = pipeline.readDiskRadiance();
       // Float on the GPU, double on the CPU: rounding, far below the 1e-3 bound.
-      EXPECT_LE(worstRelative(gpu, cpu, 1e-3f * meanOf(cpu)), 1e-4f) << mesh->name << " mode " << int(mode);
+      EXPECT_LE(worstRelative(gpu, cpu, 1e-3f * meanOf(cpu)), 1e-4f)
+          << mesh->name << " mode " << int(mode);
       const std::vector<glm::vec3> perVertex = pipeline.readVertexRadiance();
-      for (std::size_t v = 0; v < perVertex.size(); ++v) ASSERT_EQ(perVertex[v], gpu[disks.diskOfVertex[v]]);
+      for (std::size_t v = 0; v < perVertex.size(); ++v)
+        ASSERT_EQ(perVertex[v], gpu[disks.diskOfVertex[v]]);
     }
   }
 }
@@ -69,7 +74,8 @@ TEST(GpuShading, EqualsShadeReceiversOnTheGpusOwnOcclusion) {
 TEST(GpuShading, EqualsShadeMeshEndToEnd) {
   auto context = gl::createHeadlessContext();
   const sh::LightingModel model = sky();
-  const Mesh torus = makeTorus(24, 12), scene = test::sphereOnPlane(), twisting = test::smallTwistingTorus();
+  const Mesh torus = makeTorus(24, 12), scene = test::sphereOnPlane(),
+             twisting = test::smallTwistingTorus();
   for (ShadingMode mode : {ShadingMode::None, ShadingMode::Ao, ShadingMode::Aniso}) {
     for (const Mesh* mesh : {&torus, &scene, &twisting}) {
       GpuFrameOptions options;
@@ -106,7 +112,8 @@ TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
     pipeline.runFrame(t, test::frontCamera(), 1, 1, false);
     // The cone queries against occlusion.cpp's coneVisibility on the CPU frame.
     const test::CpuFrame cpu = test::cpuFrame(*mesh, t);
-    const DiskRegions regions = buildDiskRegions(mesh->triangles, cpu.disks.diskOfVertex, cpu.disks.size());
+    const DiskRegions regions =
+        buildDiskRegions(mesh->triangles, cpu.disks.diskOfVertex, cpu.disks.size());
     const std::vector<std::vector<float>> lightVis = pipeline.readLightVisibility();
     ASSERT_EQ(lightVis.size(), model.lights.size());
     float lowest = 1.0f;
@@ -114,11 +121,13 @@ TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
       std::vector<glm::vec3> axes(cpu.disks.size());
       std::vector<float> radii(cpu.disks.size());
       for (std::size_t i = 0; i < axes.size(); ++i) {
-        const sh::CapView cap = sh::capAsSeenFrom(model.lights[l], glm::dvec3(cpu.disks.position[i]));
+        const sh::CapView cap =
+            sh::capAsSeenFrom(model.lights[l], glm::dvec3(cpu.disks.position[i]));
         axes[i] = glm::vec3(cap.axis);
         radii[i] = float(cap.radius);
       }
-      const std::vector<float> ref = coneVisibility(cpu.disks, cpu.tree, axes, radii, options.occlusion, &regions);
+      const std::vector<float> ref =
+          coneVisibility(cpu.disks, cpu.tree, axes, radii, options.occlusion, &regions);
       for (std::size_t r = 0; r < ref.size(); ++r) {
         ASSERT_NEAR(lightVis[l][r], ref[r], 1e-3f) << mesh->name << " light " << l << " disk " << r;
         lowest = std::min(lowest, ref[r]);
@@ -128,14 +137,18 @@ TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
     // Shading with the lights on the GPU's own inputs, then end to end against shadeMesh.
     const DiskSet disks = pipeline.readDisks();
     const ShadingInput input{&model, options.albedo, ShadingMode::Aniso};
-    const std::vector<glm::vec3> own = shadeReceivers(input, disks.position, disks.normal, makeHemisphereDirections(9),
-                                                      pipeline.readVisibility(), pipeline.readAo(), lightVis);
+    const std::vector<glm::vec3> own =
+        shadeReceivers(input, disks.position, disks.normal, makeHemisphereDirections(9),
+                       pipeline.readVisibility(), pipeline.readAo(), lightVis);
     const std::vector<glm::vec3> gpu = pipeline.readDiskRadiance();
     EXPECT_LE(worstRelative(gpu, own, 1e-3f * meanOf(own)), 1e-4f) << mesh->name;
     MeshShadingOptions cpuOptions;
     cpuOptions.directions = 9;
-    const MeshShadingResult whole = shadeMesh(*mesh, mesh->animated() ? mesh->keyframes[2] : mesh->positions, &model, cpuOptions);
-    EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), whole.vertexRadiance, 0.05f * meanOf(whole.vertexRadiance)), 1e-3f)
+    const MeshShadingResult whole = shadeMesh(
+        *mesh, mesh->animated() ? mesh->keyframes[2] : mesh->positions, &model, cpuOptions);
+    EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), whole.vertexRadiance,
+                            0.05f * meanOf(whole.vertexRadiance)),
+              1e-3f)
         << mesh->name;
   }
 }

@@ -26,10 +26,11 @@ float worstDifference(const std::vector<float>& a, const std::vector<float>& b) 
   return worst;
 }
 
-void expectUnionGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& pose, int n, bool nearField,
-                             CombineMode combine = CombineMode::Sides) {
+void expectUnionGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& pose, int n,
+                             bool nearField, CombineMode combine = CombineMode::Sides) {
   std::size_t count = 0;
-  const auto weld = weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &count);
+  const auto weld =
+      weldByPosition(mesh.keyframes.empty() ? mesh.positions : mesh.keyframes[0], &count);
   const DiskSet disks = buildDisks(pose, mesh.triangles, weld, count);
   const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
   const DiskRegions regions = buildDiskRegions(mesh.triangles, weld, count);
@@ -41,7 +42,8 @@ void expectUnionGpuEqualsCpu(const Mesh& mesh, const std::vector<glm::vec3>& pos
   const OcclusionResult cpu = computeOcclusion(disks, tree, dirs, o, &regions);
   GpuOcclusion gpu;
   const OcclusionResult g = gpu.compute(disks, tree, dirs, o, &regions);
-  EXPECT_LE(worstDifference(g.visibility, cpu.visibility), kGpuCpuTolerance) << mesh.name << " n " << n;
+  EXPECT_LE(worstDifference(g.visibility, cpu.visibility), kGpuCpuTolerance)
+      << mesh.name << " n " << n;
   EXPECT_LE(worstDifference(g.ao, cpu.ao), kGpuCpuTolerance) << mesh.name << " n " << n;
   EXPECT_EQ(g.nodesVisited, cpu.nodesVisited) << mesh.name;
 }
@@ -52,7 +54,8 @@ TEST(GpuUnion, EqualsTheCpuOnThePapersScenes) {
   const Mesh sydney = loadMesh(test::sourcePath("meshes/sydney.md2"));
   expectUnionGpuEqualsCpu(shapes, shapes.positions, 16, true);
   expectUnionGpuEqualsCpu(torus, torus.positions, 9, false, CombineMode::SumClamp);
-  for (int frame : {0, 120}) expectUnionGpuEqualsCpu(sydney, sydney.keyframes[std::size_t(frame)], 16, true);
+  for (int frame : {0, 120})
+    expectUnionGpuEqualsCpu(sydney, sydney.keyframes[std::size_t(frame)], 16, true);
   expectUnionGpuEqualsCpu(sydney, sydney.keyframes[40], 36, true);
 }
 
@@ -90,7 +93,8 @@ TEST(GpuUnion, FramePipelineCellsAndLightsEqualTheCpu) {
     axes[i] = glm::vec3(cap.axis);
     radii[i] = float(cap.radius);
   }
-  const std::vector<float> cone = coneVisibility(disks, tree, axes, radii, options.occlusion, &regions);
+  const std::vector<float> cone =
+      coneVisibility(disks, tree, axes, radii, options.occlusion, &regions);
   const auto lights = pipeline.readLightVisibility();
   ASSERT_EQ(lights.size(), 1u);
   EXPECT_LE(worstDifference(lights[0], cone), kGpuCpuTolerance);

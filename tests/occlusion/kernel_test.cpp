@@ -31,8 +31,10 @@ TEST(Kernel, BunnellsFormFactorIsTheDiskOnItsAxisAndScalesTheSolidAngleOffIt) {
   const float t = std::numbers::pi_v<float> / 3;
   const glm::vec3 tilted(std::sin(t), -std::cos(t), 0.0f);
   const float derived = 2 * pi * (1 - d / std::sqrt(d * d + r * r * std::cos(t)));
-  EXPECT_NEAR(omega(kernel::viewDisk(p, n, c, tilted, pi * r * r, false)), derived, 1e-4f * derived);
-  EXPECT_NEAR(omega(kernel::viewDisk(p, n, c, tilted, pi * r * r, true)), onAxis * std::cos(t), 1e-4f * onAxis);
+  EXPECT_NEAR(omega(kernel::viewDisk(p, n, c, tilted, pi * r * r, false)), derived,
+              1e-4f * derived);
+  EXPECT_NEAR(omega(kernel::viewDisk(p, n, c, tilted, pi * r * r, true)), onAxis * std::cos(t),
+              1e-4f * onAxis);
   EXPECT_EQ(parseSolidAngleModel("bunnell"), SolidAngleModel::Bunnell);
   EXPECT_EQ(solidAngleModelName(parseSolidAngleModel("disk")), "disk");
   EXPECT_THROW(parseSolidAngleModel("exact"), Error);
@@ -40,8 +42,10 @@ TEST(Kernel, BunnellsFormFactorIsTheDiskOnItsAxisAndScalesTheSolidAngleOffIt) {
 
 TEST(Kernel, CapIntersectionHasKnownValues) {
   const float pi = kernel::kPi;
-  EXPECT_NEAR(kernel::capIntersection(pi / 2, pi / 2, pi / 2), pi, 1e-5f);  // two hemispheres at 90 deg: a quarter sphere
-  EXPECT_NEAR(kernel::capIntersection(0.3f, 0.1f, 0.05f), 2 * pi * (1 - std::cos(0.1f)), 1e-6f);  // nested
+  EXPECT_NEAR(kernel::capIntersection(pi / 2, pi / 2, pi / 2), pi,
+              1e-5f);  // two hemispheres at 90 deg: a quarter sphere
+  EXPECT_NEAR(kernel::capIntersection(0.3f, 0.1f, 0.05f), 2 * pi * (1 - std::cos(0.1f)),
+              1e-6f);                                          // nested
   EXPECT_EQ(kernel::capIntersection(0.3f, 0.1f, 0.5f), 0.0f);  // apart
   // Two equal caps by Monte Carlo-free quadrature: integrate the indicator on a fine grid.
   const float a = 0.4f, g = 0.5f;
@@ -51,9 +55,11 @@ TEST(Kernel, CapIntersectionHasKnownValues) {
     const double theta = (i + 0.5) * 0.9 / nt;  // covers both caps around +Z... first cap at +Z
     for (int j = 0; j < np; ++j) {
       const double phi = (j + 0.5) * 2 * M_PI / np;
-      const glm::dvec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      const glm::dvec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                         std::cos(theta));
       const glm::dvec3 c2(std::sin(g), 0.0, std::cos(g));
-      if (d.z >= std::cos(a) && glm::dot(d, c2) >= std::cos(a)) sum += std::sin(theta) * (0.9 / nt) * (2 * M_PI / np);
+      if (d.z >= std::cos(a) && glm::dot(d, c2) >= std::cos(a))
+        sum += std::sin(theta) * (0.9 / nt) * (2 * M_PI / np);
     }
   }
   EXPECT_NEAR(kernel::capIntersection(a, a, g), sum, 2e-4);

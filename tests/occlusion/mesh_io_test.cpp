@@ -64,10 +64,13 @@ TEST(MeshIo, BadFilesAreInputErrors) {
   EXPECT_EQ(loadErrorKind((dir / "missing.obj").string()), ErrorKind::Input);
   EXPECT_EQ(loadErrorKind(write("empty.obj", "")), ErrorKind::Input);
   EXPECT_EQ(loadErrorKind(write("faceless.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n")), ErrorKind::Input);
-  EXPECT_EQ(loadErrorKind(write("badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")), ErrorKind::Input);
-  EXPECT_EQ(loadErrorKind(write("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), ErrorKind::Input);
-  EXPECT_EQ(loadErrorKind(write("garbage.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\n")),
+  EXPECT_EQ(loadErrorKind(write("badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n")),
             ErrorKind::Input);
+  EXPECT_EQ(loadErrorKind(write("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")),
+            ErrorKind::Input);
+  EXPECT_EQ(
+      loadErrorKind(write("garbage.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\n")),
+      ErrorKind::Input);
   EXPECT_EQ(loadErrorKind(write("short.md2", "IDP2")), ErrorKind::Input);
 }
 
@@ -106,7 +109,8 @@ TEST(MeshIo, GltfFbxAndPlyLoadWithTheirCounts) {
     EXPECT_EQ(!m.uvs.empty(), c.uvs) << c.file;
   }
   // A glTF whose accessor holds infinities is refused, naming the vertex.
-  EXPECT_EQ(loadErrorKind(models + "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"), ErrorKind::Input);
+  EXPECT_EQ(loadErrorKind(models + "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"),
+            ErrorKind::Input);
 }
 
 TEST(MeshValidation, DegenerateTrianglesAreCountedNotRejected) {

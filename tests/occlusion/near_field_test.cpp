@@ -19,7 +19,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Solid angle of a 2a x 2a square seen on its axis from distance h: 4 asin(a^2 / (a^2 + h^2)).
-double squareSolidAngle(double a, double h) { return 4.0 * std::asin(a * a / (a * a + h * h)); }
+double squareSolidAngle(double a, double h) {
+  return 4.0 * std::asin(a * a / (a * a + h * h));
+}
 
 // Form factor from a point to a parallel 2a x 2a square centred above it at distance h: four
 // corner rectangles of the differential-area-to-parallel-rectangle factor (Howell's catalogue,
@@ -60,7 +62,8 @@ TEST(NearField, TriangleSolidAngleHasKnownValues) {
   EXPECT_NEAR(near_field::triangleSolidAngle({1, 0, 0}, {0, 1, 0}, {0, 0, 1}), kPi / 2.0, 1e-6);
   EXPECT_NEAR(near_field::triangleSolidAngle({0, 1, 0}, {1, 0, 0}, {0, 0, 1}), kPi / 2.0, 1e-6);
   // Half of a square on its axis (the diagonal splits it): half of 4 asin(a^2 / (a^2 + h^2)).
-  EXPECT_NEAR(near_field::triangleSolidAngle({-1, 0.5f, -1}, {1, 0.5f, -1}, {1, 0.5f, 1}), squareSolidAngle(1, 0.5) / 2, 1e-5);
+  EXPECT_NEAR(near_field::triangleSolidAngle({-1, 0.5f, -1}, {1, 0.5f, -1}, {1, 0.5f, 1}),
+              squareSolidAngle(1, 0.5) / 2, 1e-5);
   // A triangle in a plane through the receiver is seen edge-on, even around the receiver.
   EXPECT_EQ(near_field::triangleSolidAngle({-1, 0, -1}, {1, 0, -1}, {0, 0, 2}), 0.0f);
   // The mean vector's component along an axis is the projected solid angle: an octant seen
@@ -91,7 +94,9 @@ TEST(NearField, RegionsTileTheCeilingExactly) {
     double half = 0.0;
     for (std::size_t d = 0; d < c.disks.size(); ++d) {
       if (d == c.receiver) continue;
-      half += near_field::subtendedRegion(glm::vec3(0.0f), glm::vec3(1, 0, 0), c.disks, c.regions, d).omega;
+      half +=
+          near_field::subtendedRegion(glm::vec3(0.0f), glm::vec3(1, 0, 0), c.disks, c.regions, d)
+              .omega;
     }
     EXPECT_NEAR(half, squareSolidAngle(a, h) / 2, 2e-5 * squareSolidAngle(a, h)) << "h = " << h;
   }
@@ -130,9 +135,10 @@ TEST(NearField, ReceiverUnderALowCeilingApproachesTheFormFactor) {
   OcclusionOptions unionExact = exact;
   unionExact.kernel = CoverageKernel::Union;
   unionExact.nearFieldRadii = OcclusionOptions{}.nearFieldRadii;
-  const float rasterised = computeOcclusion(c.disks, tree, dirs, unionExact, &c.regions).ao[c.receiver];
-  std::printf("ceiling: AO exact %.5f, near field %.5f, disks only %.5f, union kernel %.5f\n", expected, near, plain,
-              rasterised);
+  const float rasterised =
+      computeOcclusion(c.disks, tree, dirs, unionExact, &c.regions).ao[c.receiver];
+  std::printf("ceiling: AO exact %.5f, near field %.5f, disks only %.5f, union kernel %.5f\n",
+              expected, near, plain, rasterised);
   EXPECT_NEAR(near, expected, kAoTolerance);
   EXPECT_LT(std::abs(near - expected), 0.6f * std::abs(plain - expected));
   EXPECT_NEAR(rasterised, expected, kUnionAoTolerance);

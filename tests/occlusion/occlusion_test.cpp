@@ -20,8 +20,11 @@ namespace {
 class OcclusionKernel : public testing::TestWithParam<CoverageKernel> {};
 
 INSTANTIATE_TEST_SUITE_P(Kernels, OcclusionKernel,
-                         testing::Values(CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive),
-                         [](const testing::TestParamInfo<CoverageKernel>& p) { return coverageKernelName(p.param); });
+                         testing::Values(CoverageKernel::SubCells, CoverageKernel::Cap,
+                                         CoverageKernel::Adaptive),
+                         [](const testing::TestParamInfo<CoverageKernel>& p) {
+                           return coverageKernelName(p.param);
+                         });
 
 // A receiver at the origin facing +Y, and a horizontal occluder of radius r at height h.
 // The closed form is a single large occluder: the kernels that measure large occluders
@@ -31,7 +34,9 @@ class OcclusionKernelLargeOccluder : public testing::TestWithParam<CoverageKerne
 
 INSTANTIATE_TEST_SUITE_P(Kernels, OcclusionKernelLargeOccluder,
                          testing::Values(CoverageKernel::SubCells, CoverageKernel::Adaptive),
-                         [](const testing::TestParamInfo<CoverageKernel>& p) { return coverageKernelName(p.param); });
+                         [](const testing::TestParamInfo<CoverageKernel>& p) {
+                           return coverageKernelName(p.param);
+                         });
 
 TEST_P(OcclusionKernelLargeOccluder, ReceiverUnderALargeDiskSeesTheClosedForm) {
   for (auto [h, r] : {std::pair{1.0f, 1.0f}, std::pair{1.0f, 2.0f}, std::pair{2.0f, 1.0f}}) {
@@ -41,12 +46,16 @@ TEST_P(OcclusionKernelLargeOccluder, ReceiverUnderALargeDiskSeesTheClosedForm) {
     disks.area = {1e-6f, kernel::kPi * r * r};
     const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
     for (int n : {16, 64}) {
-          for (CombineMode mode : {CombineMode::Multiplicative, CombineMode::SumClamp, CombineMode::Bunnell, CombineMode::Sides}) {  // one occluder: all exact
+      for (CombineMode mode :
+           {CombineMode::Multiplicative, CombineMode::SumClamp, CombineMode::Bunnell,
+            CombineMode::Sides}) {  // one occluder: all exact
         OcclusionOptions options;
         options.combine = mode;
         options.kernel = GetParam();
-        const OcclusionResult result = computeOcclusion(disks, tree, makeHemisphereDirections(n), options);
-        EXPECT_NEAR(result.ao[0], h * h / (h * h + r * r), 0.02) << "h " << h << " r " << r << " n " << n;
+        const OcclusionResult result =
+            computeOcclusion(disks, tree, makeHemisphereDirections(n), options);
+        EXPECT_NEAR(result.ao[0], h * h / (h * h + r * r), 0.02)
+            << "h " << h << " r " << r << " n " << n;
       }
     }
   }
@@ -58,8 +67,10 @@ TEST_P(OcclusionKernel, PlanesAndConvexMeshesOccludeNothing) {
   for (const Mesh& m : {makePlane(20, 4.0f), makeIcosphere(3), makeIcosphere(1)}) {
     const DiskSet disks = buildDisks(m.positions, m.triangles);
     const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
-    const OcclusionResult result = computeOcclusion(disks, tree, makeHemisphereDirections(16), options);
-    for (std::size_t i = 0; i < disks.size(); ++i) EXPECT_GE(result.ao[i], 0.999f) << m.name << " " << i;
+    const OcclusionResult result =
+        computeOcclusion(disks, tree, makeHemisphereDirections(16), options);
+    for (std::size_t i = 0; i < disks.size(); ++i)
+      EXPECT_GE(result.ao[i], 0.999f) << m.name << " " << i;
   }
 }
 
@@ -75,8 +86,10 @@ TEST_P(OcclusionKernel, TreeAtLodZeroEqualsBruteForce) {
     exact.lod = 0.0f;
     OcclusionOptions brute = exact;
     brute.bruteForce = true;
-    const OcclusionResult a = computeOcclusion(disks, tree, dirs, exact), b = computeOcclusion(disks, tree, dirs, brute);
-    for (std::size_t i = 0; i < a.visibility.size(); ++i) EXPECT_NEAR(a.visibility[i], b.visibility[i], 1e-5f);
+    const OcclusionResult a = computeOcclusion(disks, tree, dirs, exact),
+                          b = computeOcclusion(disks, tree, dirs, brute);
+    for (std::size_t i = 0; i < a.visibility.size(); ++i)
+      EXPECT_NEAR(a.visibility[i], b.visibility[i], 1e-5f);
     // And the default LOD visits far fewer occluders for a small change.
     const OcclusionResult lod = computeOcclusion(disks, tree, dirs, options);
     EXPECT_LT(lod.nodesVisited, a.nodesVisited / 2);
@@ -92,13 +105,16 @@ TEST_P(OcclusionKernel, UniformScalingChangesNothing) {
   const Mesh shapes = makeShapes();
   const HemisphereDirections dirs = makeHemisphereDirections(16);
   const DiskSet base = buildDisks(shapes.positions, shapes.triangles);
-  const OcclusionResult ref = computeOcclusion(base, buildDiskTree(base, TreeKind::Spatial), dirs, options);
+  const OcclusionResult ref =
+      computeOcclusion(base, buildDiskTree(base, TreeKind::Spatial), dirs, options);
   for (float s : {1e-3f, 1e3f}) {
     std::vector<glm::vec3> p = shapes.positions;
     for (glm::vec3& q : p) q *= s;
     const DiskSet disks = buildDisks(p, shapes.triangles);
-    const OcclusionResult r = computeOcclusion(disks, buildDiskTree(disks, TreeKind::Spatial), dirs, options);
-    for (std::size_t i = 0; i < ref.ao.size(); ++i) ASSERT_NEAR(r.ao[i], ref.ao[i], 1e-4f) << s << " " << i;
+    const OcclusionResult r =
+        computeOcclusion(disks, buildDiskTree(disks, TreeKind::Spatial), dirs, options);
+    for (std::size_t i = 0; i < ref.ao.size(); ++i)
+      ASSERT_NEAR(r.ao[i], ref.ao[i], 1e-4f) << s << " " << i;
   }
 }
 
@@ -124,20 +140,23 @@ TEST(Occlusion, BunnellWeightsEachOccluderByItsOwnAo) {
   bunnell.kernel = CoverageKernel::SubCells;
   bunnell.combine = CombineMode::Bunnell;
   const HemisphereDirections dirs = makeHemisphereDirections(9);
-  const OcclusionResult a = computeOcclusion(disks, tree, dirs, sum), b = computeOcclusion(disks, tree, dirs, bunnell);
+  const OcclusionResult a = computeOcclusion(disks, tree, dirs, sum),
+                        b = computeOcclusion(disks, tree, dirs, bunnell);
   double gain = 0.0;
   for (std::size_t i = 0; i < a.visibility.size(); ++i) {
     ASSERT_GE(b.visibility[i], a.visibility[i] - 1e-6f) << i;
     gain += b.visibility[i] - a.visibility[i];
   }
-  EXPECT_GT(gain / double(a.visibility.size()), 1e-3);  // it does reweight: shapes have deep contacts
-  EXPECT_EQ(b.nodesVisited, 2 * a.nodesVisited);        // two traversals
+  EXPECT_GT(gain / double(a.visibility.size()),
+            1e-3);                                // it does reweight: shapes have deep contacts
+  EXPECT_EQ(b.nodesVisited, 2 * a.nodesVisited);  // two traversals
   EXPECT_EQ(parseCombineMode("bunnell"), CombineMode::Bunnell);
   EXPECT_EQ(combineModeName(CombineMode::Bunnell), "bunnell");
 }
 
 TEST(Occlusion, CoverageKernelNamesRoundTrip) {
-  for (CoverageKernel k : {CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive}) {
+  for (CoverageKernel k :
+       {CoverageKernel::SubCells, CoverageKernel::Cap, CoverageKernel::Adaptive}) {
     EXPECT_EQ(parseCoverageKernel(coverageKernelName(k)), k);
   }
   EXPECT_THROW(parseCoverageKernel("rays"), Error);

@@ -87,19 +87,25 @@ TEST(RayShading, DiskOccluderLeavesTheClosedFormOpenFraction) {
   model.lights = {above};
   EXPECT_NEAR(traceModelShading(disk, p, n, model, o)[0].x, 0.0f, 1e-6f);
   model.lights = {side};
-  EXPECT_NEAR(traceModelShading(disk, p, n, model, o)[0].x, o.albedo / kPi * 0.2 / std::sqrt(1.04), 1e-4);
+  EXPECT_NEAR(traceModelShading(disk, p, n, model, o)[0].x, o.albedo / kPi * 0.2 / std::sqrt(1.04),
+              1e-4);
 }
 
 TEST(RayShading, BadArgumentsAreUsageErrors) {
   const RayScene empty({}, {});
   RayShadingOptions o;
   o.samples = 0;
-  EXPECT_EQ(test::errorKindOf([&] { traceEnvironmentShading(empty, {{0, 0, 0}}, {{0, 1, 0}}, ImageRGB(4, 2), o); }),
+  EXPECT_EQ(test::errorKindOf([&] {
+              traceEnvironmentShading(empty, {{0, 0, 0}}, {{0, 1, 0}}, ImageRGB(4, 2), o);
+            }),
             ErrorKind::Usage);
   o.samples = 4;
-  EXPECT_EQ(test::errorKindOf([&] { traceEnvironmentShading(empty, {{0, 0, 0}}, {}, ImageRGB(4, 2), o); }),
+  EXPECT_EQ(test::errorKindOf([&] {
+              traceEnvironmentShading(empty, {{0, 0, 0}}, {}, ImageRGB(4, 2), o);
+            }),
             ErrorKind::Usage);
-  EXPECT_EQ(test::errorKindOf([&] { traceEnvironmentShading(empty, {}, {}, ImageRGB(), o); }), ErrorKind::Usage);
+  EXPECT_EQ(test::errorKindOf([&] { traceEnvironmentShading(empty, {}, {}, ImageRGB(), o); }),
+            ErrorKind::Usage);
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ double signedVolume(const Mesh& m) {
   double v = 0.0;
   for (const glm::uvec3& t : m.triangles) {
     v += glm::dot(glm::dvec3(m.positions[t.x]),
-                  glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) / 6.0;
+                  glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) /
+         6.0;
   }
   return v;
 }

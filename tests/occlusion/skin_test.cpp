@@ -27,8 +27,9 @@ constexpr float kTolerance = 1e-5f;  // float matrix products of unit-sized valu
 constexpr float kPi = std::numbers::pi_v<float>;
 
 void expectNear(const glm::vec3& got, const glm::vec3& want, const std::string& what) {
-  EXPECT_LE(glm::length(got - want), kTolerance) << what << ": got (" << got.x << ", " << got.y << ", " << got.z
-                                                 << "), want (" << want.x << ", " << want.y << ", " << want.z << ")";
+  EXPECT_LE(glm::length(got - want), kTolerance)
+      << what << ": got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x
+      << ", " << want.y << ", " << want.z << ")";
 }
 
 // A two-joint chain along +x: the root at the origin, the elbow at x = 1 turning about Z
@@ -54,7 +55,8 @@ TEST(Skin, JointMatricesTurnTheElbowByTheKeyedAngle) {
     const float angle = float(t <= 1.0 ? t : 2.0 - t) * kPi / 2;  // slerp: the angle is linear in t
     const std::vector<glm::mat4> j = jointMatrices(s, t);
     const glm::vec3 tip = glm::vec3(j[1] * glm::vec4(2, 0, 0, 1));
-    expectNear(tip, {1.0f + std::cos(angle), std::sin(angle), 0.0f}, "tip at t=" + std::to_string(t));
+    expectNear(tip, {1.0f + std::cos(angle), std::sin(angle), 0.0f},
+               "tip at t=" + std::to_string(t));
     expectNear(glm::vec3(j[0] * glm::vec4(2, 0, 0, 1)), {2, 0, 0}, "root joint");
   }
   // The clip loops: t = 2.5 s is t = 0.5 s, and negative times wrap too.
@@ -79,7 +81,8 @@ TEST(Skin, TheBendingTubeLiftsItsOuterEndAndKeepsTheGround) {
   ASSERT_TRUE(m.skin);
   EXPECT_EQ(validateMesh(m, m.name), 0u);
   EXPECT_EQ(frameCount(m), 60u);
-  const std::vector<glm::vec3> rest = poseAtFrame(m, 0), bent = poseAtFrame(m, 30);  // t = 1 s: 70 degrees
+  const std::vector<glm::vec3> rest = poseAtFrame(m, 0),
+                               bent = poseAtFrame(m, 30);  // t = 1 s: 70 degrees
   for (std::size_t v = 0; v < rest.size(); ++v) expectNear(rest[v], m.positions[v], "rest pose");
   const float angle = 70.0f * kPi / 180.0f;
   for (std::size_t v = 0; v < rest.size(); ++v) {
@@ -88,8 +91,9 @@ TEST(Skin, TheBendingTubeLiftsItsOuterEndAndKeepsTheGround) {
       expectNear(bent[v], p, "ground vertex");
     } else if (p.x >= 0.3f) {  // outer end, all on the elbow: turned about (0, 0.5, 0)
       const glm::vec3 d = p - glm::vec3(0, 0.5f, 0);
-      const glm::vec3 want = glm::vec3(0, 0.5f, 0) + glm::vec3(std::cos(angle) * d.x - std::sin(angle) * d.y,
-                                                              std::sin(angle) * d.x + std::cos(angle) * d.y, d.z);
+      const glm::vec3 want =
+          glm::vec3(0, 0.5f, 0) + glm::vec3(std::cos(angle) * d.x - std::sin(angle) * d.y,
+                                            std::sin(angle) * d.x + std::cos(angle) * d.y, d.z);
       expectNear(bent[v], want, "outer tube vertex " + std::to_string(v));
     } else if (p.x <= -0.3f) {
       expectNear(bent[v], p, "inner tube vertex");
@@ -122,7 +126,8 @@ std::string base64(const std::vector<unsigned char>& bytes) {
   static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const unsigned n = unsigned(bytes[i]) << 16 | (i + 1 < bytes.size() ? unsigned(bytes[i + 1]) << 8 : 0u) |
+    const unsigned n = unsigned(bytes[i]) << 16 |
+                       (i + 1 < bytes.size() ? unsigned(bytes[i + 1]) << 8 : 0u) |
                        (i + 2 < bytes.size() ? unsigned(bytes[i + 2]) : 0u);
     out += table[(n >> 18) & 63];
     out += table[(n >> 12) & 63];
@@ -142,26 +147,30 @@ std::size_t append(std::vector<unsigned char>& buffer, const std::vector<T>& val
 
 // A strip from x = 0 to 2 (y = 0 and 0.1, z = 0): x <= 1 on the root joint, x = 2 on the
 // elbow; the elbow's rotation keys at 0, 1 and 2 s are 0, 90 and 0 degrees about Z.
-std::string writeGltfChain(const std::filesystem::path& dir, float middleRotationW = std::sqrt(0.5f)) {
+std::string writeGltfChain(const std::filesystem::path& dir,
+                           float middleRotationW = std::sqrt(0.5f)) {
   std::vector<unsigned char> b;
   const std::vector<float> positions{0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 0.1f, 0, 1, 0.1f, 0, 2, 0.1f, 0};
-  const std::vector<unsigned char> joints{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0};
+  const std::vector<unsigned char> joints{0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0,
+                                          0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0};
   std::vector<float> weights;
   for (int v = 0; v < 6; ++v) weights.insert(weights.end(), {1, 0, 0, 0});
   const std::vector<unsigned short> indices{0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4};
-  std::vector<float> ibm{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,  // column-major
+  std::vector<float> ibm{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,  // column-major
                          1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1};
   const std::vector<float> times{0, 1, 2};
   const float h = std::sqrt(0.5f);
   const std::vector<float> rotations{0, 0, 0, 1, 0, 0, h, middleRotationW, 0, 0, 0, 1};  // x y z w
-  const std::size_t oPos = append(b, positions), oJoints = append(b, joints), oWeights = append(b, weights),
-                    oIndices = append(b, indices), oIbm = append(b, ibm), oTimes = append(b, times),
-                    oRot = append(b, rotations);
+  const std::size_t oPos = append(b, positions), oJoints = append(b, joints),
+                    oWeights = append(b, weights), oIndices = append(b, indices),
+                    oIbm = append(b, ibm), oTimes = append(b, times), oRot = append(b, rotations);
   auto view = [](std::size_t offset, std::size_t length) {
-    return "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(length) + "}";
+    return "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+           ",\"byteLength\":" + std::to_string(length) + "}";
   };
   const std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,1]}],
- "nodes":[{"mesh":0,"skin":0},{"name":"root","children":[2]},{"name":"elbow","translation":[1,0,0]}],
+ "nodes":[{"mesh":0,"skin":0},{"name":"root","children":[2]},
+          {"name":"elbow","translation":[1,0,0]}],
  "meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2},"indices":3}]}],
  "skins":[{"joints":[1,2],"inverseBindMatrices":4}],
  "animations":[{"channels":[{"sampler":0,"target":{"node":2,"path":"rotation"}}],
@@ -174,10 +183,13 @@ std::string writeGltfChain(const std::filesystem::path& dir, float middleRotatio
   {"bufferView":4,"componentType":5126,"count":2,"type":"MAT4"},
   {"bufferView":5,"componentType":5126,"count":3,"type":"SCALAR","min":[0],"max":[2]},
   {"bufferView":6,"componentType":5126,"count":3,"type":"VEC4"}],
- "bufferViews":[)" + view(oPos, 72) + "," + view(oJoints, 24) + "," + view(oWeights, 96) + "," +
-                           view(oIndices, 24) + "," + view(oIbm, 128) + "," + view(oTimes, 12) + "," + view(oRot, 48) +
+ "bufferViews":[)" + view(oPos, 72) +
+                           "," + view(oJoints, 24) + "," + view(oWeights, 96) + "," +
+                           view(oIndices, 24) + "," + view(oIbm, 128) + "," + view(oTimes, 12) +
+                           "," + view(oRot, 48) +
                            R"(],
- "buffers":[{"byteLength":)" + std::to_string(b.size()) +
+ "buffers":[{"byteLength":)" +
+                           std::to_string(b.size()) +
                            R"(,"uri":"data:application/octet-stream;base64,)" + base64(b) + "\"}]}";
   const std::string path = (dir / "chain.gltf").string();
   std::ofstream(path) << json;
@@ -200,15 +212,20 @@ TEST(Skin, AGltfSkinIsReadAndPosedAsWritten) {
     for (std::size_t v = 0; v < m.vertexCount(); ++v) {
       const glm::vec3 p = m.skin->bindPositions[v];
       glm::vec3 want = p;
-      if (p.x > 1.5f) want = {1.0f + std::cos(a) * (p.x - 1.0f) - std::sin(a) * p.y, std::sin(a) * (p.x - 1.0f) + std::cos(a) * p.y, 0};
-      expectNear(pose[v], want, "vertex at (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") t=" + std::to_string(t));
+      if (p.x > 1.5f)
+        want = {1.0f + std::cos(a) * (p.x - 1.0f) - std::sin(a) * p.y,
+                std::sin(a) * (p.x - 1.0f) + std::cos(a) * p.y, 0};
+      expectNear(pose[v], want,
+                 "vertex at (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                     ") t=" + std::to_string(t));
     }
   }
 }
 
 // A key that is not a number would pose NaN vertices at some frames only: refused at load.
 TEST(Skin, ANonFiniteKeyIsAnInputError) {
-  const std::string path = writeGltfChain(test::scratchDir(), std::numeric_limits<float>::quiet_NaN());
+  const std::string path =
+      writeGltfChain(test::scratchDir(), std::numeric_limits<float>::quiet_NaN());
   try {
     loadMesh(path);
     FAIL() << "no error";

@@ -40,12 +40,14 @@ TEST(UnionKernel, SubDirectionsTileTheHemisphere) {
 // Sum over a fine sphere sampling of capSubCoverage times the sample's solid angle: the
 // profile integrates to the occluder's solid angle exactly (2 pi dx per unit of x).
 double integratedCoverage(double ya, double yb) {
-  const float sa = union_kernel::capSine(float(2.0 * kPi * ya)), sb = std::sqrt(float(yb * (2.0 - yb)));
+  const float sa = union_kernel::capSine(float(2.0 * kPi * ya)),
+              sb = std::sqrt(float(yb * (2.0 - yb)));
   const int steps = 200000;
   double sum = 0.0;
   for (int i = 0; i < steps; ++i) {
     const double x = -1.0 + 2.0 * (i + 0.5) / steps;  // cos of the angle to the cap's centre
-    sum += union_kernel::capSubCoverage(float(x), float(ya), sa, float(yb), sb) * (2.0 * kPi * 2.0 / steps);
+    sum += union_kernel::capSubCoverage(float(x), float(ya), sa, float(yb), sb) *
+           (2.0 * kPi * 2.0 / steps);
   }
   return sum;
 }
@@ -54,7 +56,8 @@ TEST(UnionKernel, CapProfileConservesTheSolidAngle) {
   // Occluders far smaller, comparable and far larger than a sub-direction; up to a hemisphere.
   for (double yb : {1e-3, 1e-2}) {
     for (double ya : {1e-5, 3e-4, 1e-3, 5e-3, 2e-2, 0.1, 0.5, 1.0}) {
-      EXPECT_NEAR(integratedCoverage(ya, yb) / (2.0 * kPi * ya), 1.0, 2e-3) << "ya " << ya << " yb " << yb;
+      EXPECT_NEAR(integratedCoverage(ya, yb) / (2.0 * kPi * ya), 1.0, 2e-3)
+          << "ya " << ya << " yb " << yb;
     }
   }
 }
@@ -114,13 +117,15 @@ std::size_t receiverIndex(const Scene& s) {
   return 0;
 }
 
-float ao(const Scene& s, CoverageKernel kernel, CombineMode combine = CombineMode::Sides, bool nearField = true) {
+float ao(const Scene& s, CoverageKernel kernel, CombineMode combine = CombineMode::Sides,
+         bool nearField = true) {
   OcclusionOptions o;
   o.kernel = kernel;
   o.combine = combine;
   o.lod = 0.0f;  // every disk: the kernel alone
   o.exactNearField = nearField;
-  return computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o, &s.regions).ao[receiverIndex(s)];
+  return computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o, &s.regions)
+      .ao[receiverIndex(s)];
 }
 
 Mesh sphereAt(float radius, glm::vec3 centre, int levels = 3) {
@@ -130,13 +135,16 @@ Mesh sphereAt(float radius, glm::vec3 centre, int levels = 3) {
 }
 
 // AO of a sphere of radius R centred d above the receiver: 1 - (R / d)^2.
-float sphereAo(float radius, float d) { return 1.0f - (radius / d) * (radius / d); }
+float sphereAo(float radius, float d) {
+  return 1.0f - (radius / d) * (radius / d);
+}
 
 TEST(UnionKernel, ClosedSphereIsCountedOnce) {
   for (float d : {1.5f, 2.5f, 6.0f}) {
     const Scene s = receiverUnder(sphereAt(1.0f, {0, d, 0}));
     EXPECT_NEAR(ao(s, CoverageKernel::Union), sphereAo(1.0f, d), 0.015f) << d;
-    EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::Sides, false), sphereAo(1.0f, d), 0.015f) << d;
+    EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::Sides, false), sphereAo(1.0f, d), 0.015f)
+        << d;
   }
 }
 
@@ -185,7 +193,9 @@ TEST(UnionKernel, OneDiskIsExactWhicheverWayItFaces) {
     s.tree = buildDiskTree(s.disks, TreeKind::Spatial);
     OcclusionOptions o;
     o.lod = 0.0f;
-    EXPECT_NEAR(computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o).ao[0], 0.5f, 0.02f) << facing;
+    EXPECT_NEAR(computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o).ao[0], 0.5f,
+                0.02f)
+        << facing;
   }
 }
 
@@ -199,7 +209,8 @@ TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
     const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
     OcclusionOptions o;
     o.exactNearField = true;
-    const OcclusionResult r = computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
+    const OcclusionResult r =
+        computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
     float worst = 1.0f;
     for (float v : r.ao) worst = std::min(worst, v);
     EXPECT_GT(worst, 0.995f) << (m == &plane ? "plane" : "sphere");

@@ -15,9 +15,11 @@ int main(int argc, char** argv) {
   }
   envlight::ImageRGB map(std::atoi(argv[2]), std::atoi(argv[3]));
   std::ifstream in(argv[1], std::ios::binary);
-  in.read(reinterpret_cast<char*>(map.pixels.data()), std::streamsize(map.pixels.size() * sizeof(glm::vec3)));
+  in.read(reinterpret_cast<char*>(map.pixels.data()),
+          std::streamsize(map.pixels.size() * sizeof(glm::vec3)));
   if (!in || map.empty()) {
-    std::fprintf(stderr, "sh_projection_dump: cannot read %s as %s x %s RGB float32\n", argv[1], argv[2], argv[3]);
+    std::fprintf(stderr, "sh_projection_dump: cannot read %s as %s x %s RGB float32\n", argv[1],
+                 argv[2], argv[3]);
     return 1;
   }
   const envlight::sh::ShRgb sh = envlight::sh::projectLatLong(map, std::atoi(argv[4]));

@@ -63,7 +63,8 @@ TEST(Basis, OrthonormalToOrder16ByQuadrature) {
   }
   double worst = 0.0;
   for (int a = 0; a < n; ++a)
-    for (int b = 0; b <= a; ++b) worst = std::max(worst, std::abs(gram[a * n + b] - (a == b ? 1.0 : 0.0)));
+    for (int b = 0; b <= a; ++b)
+      worst = std::max(worst, std::abs(gram[a * n + b] - (a == b ? 1.0 : 0.0)));
   EXPECT_LT(worst, kOrthoTol);
 }
 
@@ -125,7 +126,8 @@ TEST(ClampedCosine, BandsEqualTheProjectedKernel) {
   std::vector<double> k(order + 1, 0.0);
   const int nPhi = 2 * (order + 2) + 1;
   for (std::size_t s = 0; s < q.directions.size(); s += nPhi) {
-    const double x = q.directions[s].z, w = q.weights[s] * nPhi / (2.0 * pi);  // node, weight on [-1, 1]
+    const double x = q.directions[s].z,
+                 w = q.weights[s] * nPhi / (2.0 * pi);  // node, weight on [-1, 1]
     const double z = 0.5 * (x + 1.0);
     evalBasis(order, {std::sqrt(1.0 - z * z), z, 0.0}, y);  // pole +Y
     for (int l = 0; l <= order; ++l) k[l] += 2.0 * pi * 0.5 * w * z * y[index(l, 0)];

@@ -21,7 +21,6 @@ namespace {
 
 using std::numbers::pi;
 
-
 // A cube whose texels hold f(centre direction) in every channel.
 Cubemap cubeOf(int n, const std::function<double(const glm::dvec3&)>& f) {
   Cubemap c(n);

@@ -33,15 +33,19 @@ TEST(Extraction, RecoversASunAndLeavesTheBackground) {
   const ImageRGB original = map;
   auto sun = extractBrightest(map);
   ASSERT_TRUE(sun.has_value());
-  EXPECT_GT(glm::dot(sun->light.direction, axis), std::cos(0.2 * pi / 180.0));  // within 0.2 degrees
+  EXPECT_GT(glm::dot(sun->light.direction, axis),
+            std::cos(0.2 * pi / 180.0));  // within 0.2 degrees
   EXPECT_NEAR(sun->light.angularRadius, 2.0 * pi / 180.0, 0.2 * pi / 180.0);
-  for (const glm::vec3& p : map.pixels) EXPECT_NEAR(p.g, 0.5f, 1e-6f);  // the hole is filled with the background
+  for (const glm::vec3& p : map.pixels)
+    EXPECT_NEAR(p.g, 0.5f, 1e-6f);  // the hole is filled with the background
   // Flux is conserved: the light's cap plus the filled map integrate to the original.
   double capFlux = 0.0;  // of the rasterised sun, above the background
   for (int j = 0; j < 256; ++j)
     for (int i = 0; i < 512; ++i)
-      if (original.at(i, j).g > 1.0f) capFlux += (2000.0 - 0.5) * latlong::rowTexelSolidAngle(j, 512, 256);
-  const double lightFlux = sun->light.color.g * 2.0 / (1.0 + std::cos(sun->light.angularRadius));  // E = F (1 + cos a) / 2
+      if (original.at(i, j).g > 1.0f)
+        capFlux += (2000.0 - 0.5) * latlong::rowTexelSolidAngle(j, 512, 256);
+  const double lightFlux = sun->light.color.g * 2.0 /
+                           (1.0 + std::cos(sun->light.angularRadius));  // E = F (1 + cos a) / 2
   EXPECT_NEAR(lightFlux, capFlux, 1e-9 * capFlux);
   // Nothing else qualifies.
   EXPECT_FALSE(extractBrightest(map).has_value());

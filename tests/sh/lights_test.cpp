@@ -70,7 +70,8 @@ TEST(Lights, FacingIrradianceOfEveryLightIsItsStatedValue) {
 
 // Irradiance of a unit-radiance cap by direct quadrature over the cap.
 double capIrradianceByQuadrature(const glm::dvec3& axis, double radius, const glm::dvec3& n) {
-  const glm::dvec3 t = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
+  const glm::dvec3 t = glm::normalize(
+      glm::cross(axis, std::abs(axis.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0)));
   const glm::dvec3 b = glm::cross(axis, t);
   const int nu = 800, nv = 800;
   double sum = 0.0;
@@ -96,7 +97,8 @@ TEST(Lights, SphereCapIrradianceMatchesQuadratureAcrossTheHorizon) {
   sphere.intensity = unitRadianceE;  // radiance 1
   for (double theta : {0.0, 0.6, 1.0, 1.3, 1.5708, 1.8, 2.0, 2.2}) {
     const glm::dvec3 n(std::sin(theta), 0.0, std::cos(theta));
-    EXPECT_NEAR(exactIrradiance(sphere, glm::dvec3(0.0), n).r, capIrradianceByQuadrature({0, 0, 1}, 0.5, n), 2e-5)
+    EXPECT_NEAR(exactIrradiance(sphere, glm::dvec3(0.0), n).r,
+                capIrradianceByQuadrature({0, 0, 1}, 0.5, n), 2e-5)
         << theta;
   }
 }
@@ -127,7 +129,8 @@ TEST(Lights, HemisphereIrradianceIsExactAndItsSHConverges) {
   // A step in radiance has only odd bands beyond l = 0; its irradiance is linear in
   // cos theta, so order 1 already reproduces it exactly (A_l vanishes for odd l > 1).
   const ShRgb e = irradianceFromRadiance(projectLight(sky, {}, 1));
-  for (const glm::dvec3& n : fibonacciSphere(30)) EXPECT_NEAR(e.eval(n).r, exactIrradiance(sky, {}, n).r, 1e-12);
+  for (const glm::dvec3& n : fibonacciSphere(30))
+    EXPECT_NEAR(e.eval(n).r, exactIrradiance(sky, {}, n).r, 1e-12);
 }
 
 TEST(Lights, BandLimitedLobeEqualsTheSHReconstruction) {
@@ -176,21 +179,29 @@ TEST(LightsJson, ParsesEveryTypeWithDefaults) {
 }
 
 TEST(LightsJson, BadFilesNameTheFieldOrLine) {
-  EXPECT_NE(lightsError("{\"lights\": [\n{\"type\": \"directional\",,}]}").find("line 2"), std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "laser"}])").find("unknown light type 'laser'"), std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "sphere", "position": [0,0,5], "radius": -1}])").find("lights[0].radius"),
+  EXPECT_NE(lightsError("{\"lights\": [\n{\"type\": \"directional\",,}]}").find("line 2"),
             std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "directional", "direction": [0,0,0]}])").find("non-zero direction"),
+  EXPECT_NE(lightsError(R"([{"type": "laser"}])").find("unknown light type 'laser'"),
             std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "directional", "direction": "up"}])").find("array of 3 numbers"),
+  EXPECT_NE(lightsError(R"([{"type": "sphere", "position": [0,0,5], "radius": -1}])")
+                .find("lights[0].radius"),
             std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "point", "position": [1,2,3], "colour": [1,1,1]}])").find("lights[0].colour"),
+  EXPECT_NE(
+      lightsError(R"([{"type": "directional", "direction": [0,0,0]}])").find("non-zero direction"),
+      std::string::npos);
+  EXPECT_NE(
+      lightsError(R"([{"type": "directional", "direction": "up"}])").find("array of 3 numbers"),
+      std::string::npos);
+  EXPECT_NE(lightsError(R"([{"type": "point", "position": [1,2,3], "colour": [1,1,1]}])")
+                .find("lights[0].colour"),
             std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "point", "position": [1,2,3], "intensity": -2}])").find("intensity"),
-            std::string::npos);
+  EXPECT_NE(
+      lightsError(R"([{"type": "point", "position": [1,2,3], "intensity": -2}])").find("intensity"),
+      std::string::npos);
   EXPECT_NE(lightsError(R"({"light": []})").find("light"), std::string::npos);
-  EXPECT_NE(lightsError(R"([{"type": "sphere", "position": [0,0,0.5], "radius": 1}])").find("inside"),
-            std::string::npos);
+  EXPECT_NE(
+      lightsError(R"([{"type": "sphere", "position": [0,0,0.5], "radius": 1}])").find("inside"),
+      std::string::npos);
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ TEST(BruteForce, MatchesAnIndependentSupersampledSum) {
   ImageRGB map(w, h);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) map.at(i, j) = glm::vec3(float(1 + (i * 7 + j * 3) % 5));
-  const std::vector<glm::dvec3> normals = {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, glm::normalize(glm::dvec3(0.3, -0.5, 0.8))};
+  const std::vector<glm::dvec3> normals = {
+      {0, 1, 0}, {1, 0, 0}, {0, 0, -1}, glm::normalize(glm::dvec3(0.3, -0.5, 0.8))};
   const std::vector<glm::dvec3> fast = bruteForceIrradiance(map, normals);
   for (std::size_t k = 0; k < normals.size(); ++k) {
     double sum = 0.0;

@@ -88,7 +88,8 @@ TEST(AutoQuality, UpdateIntervalFollowsHowFastTheOcclusionChanges) {
   const UpdateIntervalChoice tight = chooseUpdateInterval(twisting, 1e-5, q);
   EXPECT_EQ(tight.every, 1);
   ASSERT_FALSE(tight.candidates.empty());
-  EXPECT_GT(tight.candidates[0].staleError, 1e-5) << "the twisting torus's occlusion changes between frames";
+  EXPECT_GT(tight.candidates[0].staleError, 1e-5)
+      << "the twisting torus's occlusion changes between frames";
   const UpdateIntervalChoice loose = chooseUpdateInterval(twisting, 0.5, q);
   EXPECT_EQ(loose.every, 8);
   EXPECT_LE(loose.staleError, 0.5);

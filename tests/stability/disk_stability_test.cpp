@@ -36,7 +36,8 @@ TEST(StabilityDisks, OverlappingDisksAreBounded) {
   appendMesh(sheets, makePlane(16, 2.0f), glm::vec3(0.0f, -1e-6f, 0.0f));
   const MeshShadingResult r = treeAo(sheets);
   ASSERT_TRUE(finiteIn01(r.occlusion.visibility));
-  for (std::size_t v = 0; v < upper; ++v) EXPECT_GE(r.occlusion.ao[r.disks.diskOfVertex[v]], 0.999f) << v;
+  for (std::size_t v = 0; v < upper; ++v)
+    EXPECT_GE(r.occlusion.ao[r.disks.diskOfVertex[v]], 0.999f) << v;
 }
 
 // Zero-area triangles (a repeated index, three collinear points) are counted and add
@@ -99,7 +100,8 @@ TEST(StabilityDisks, ScaleInvariance1eMinus3To1e3) {
     const std::vector<float> ao = treeAo(test::scaled(torus, s)).occlusion.ao;
     ASSERT_EQ(ao.size(), unit.size());
     double worst = 0.0;
-    for (std::size_t i = 0; i < ao.size(); ++i) worst = std::max(worst, double(std::abs(ao[i] - unit[i])));
+    for (std::size_t i = 0; i < ao.size(); ++i)
+      worst = std::max(worst, double(std::abs(ao[i] - unit[i])));
     EXPECT_LT(worst, 1e-4) << "scale " << s;
   }
 }
@@ -126,7 +128,8 @@ TEST(StabilityDisks, OverlappingUvsStayBounded) {
   const MeshShadingResult uv = treeAo(torus, 0.25f, 16, "uv");
   EXPECT_EQ(uv.treeKind, TreeKind::Uv);
   ASSERT_TRUE(finiteIn01(uv.occlusion.visibility));
-  EXPECT_LT(test::meanAbsDiff(uv.occlusion.ao, treeAo(torus, 0.25f, 16, "spatial").occlusion.ao), 0.02);
+  EXPECT_LT(test::meanAbsDiff(uv.occlusion.ao, treeAo(torus, 0.25f, 16, "spatial").occlusion.ao),
+            0.02);
 }
 
 // A torus whose tube is wider than its ring (it passes through itself): bounded.

@@ -111,7 +111,8 @@ TEST(StabilitySh, OneByOneMapIsAnExactConstant) {
   EXPECT_NEAR(c.coeffs[0].x, 3.0 * std::sqrt(4.0 * M_PI), 1e-9);
   const sh::LightingModel m = modelOf(map, 0);
   EXPECT_NEAR(m.irradiance(glm::dvec3(0.3, 0.8, -0.5) / std::sqrt(0.98)).x, 3.0 * M_PI, 1e-9);
-  const std::vector<glm::dvec3> e = sh::bruteForceIrradiance(map, {glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0)});
+  const std::vector<glm::dvec3> e =
+      sh::bruteForceIrradiance(map, {glm::dvec3(0, 1, 0), glm::dvec3(1, 0, 0)});
   EXPECT_NEAR(e[0].x, 3.0 * M_PI, 1e-6);
   EXPECT_NEAR(e[1].x, 3.0 * M_PI, 1e-6);
 }
@@ -127,7 +128,9 @@ TEST(StabilitySh, FourByTwoMapSupportsOrderOne) {
   EXPECT_NEAR(c.coeffs[0].x, 1.5 * std::sqrt(4.0 * M_PI), 1e-9);  // the mean
   EXPECT_GT(c.coeffs[sh::index(1, 0)].x, 0.0);                    // brighter towards +Y
   const std::vector<glm::dvec3> normals = sh::fibonacciSphere(64);
-  const double err = sh::irradianceError(modelOf(map, 1), normals, sh::bruteForceIrradiance(map, normals)).meanRelative;
+  const double err =
+      sh::irradianceError(modelOf(map, 1), normals, sh::bruteForceIrradiance(map, normals))
+          .meanRelative;
   EXPECT_LT(err, 0.05);
 }
 
@@ -137,9 +140,11 @@ TEST(StabilitySh, CubemapSeamsAreContinuous) {
   ImageRGB map(256, 128);
   for (int y = 0; y < map.height; ++y) {
     for (int x = 0; x < map.width; ++x) {
-      const double theta = M_PI * (y + 0.5) / map.height, phi = 2.0 * M_PI * ((x + 0.5) / map.width - 0.5);
+      const double theta = M_PI * (y + 0.5) / map.height,
+                   phi = 2.0 * M_PI * ((x + 0.5) / map.width - 0.5);
       // latlong.h: u = 0.5 + atan2(x, -z) / 2 pi, v = acos(y) / pi.
-      const glm::dvec3 d(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+      const glm::dvec3 d(std::sin(theta) * std::sin(phi), std::cos(theta),
+                         -std::sin(theta) * std::cos(phi));
       map.at(x, y) = glm::vec3(float(1.0 + 0.5 * d.y + 0.3 * d.x));
     }
   }
@@ -165,7 +170,8 @@ TEST(StabilitySh, CubemapSeamsAreContinuous) {
   ASSERT_TRUE(allFinite(c));
   EXPECT_NEAR(c.coeffs[0].x, std::sqrt(4.0 * M_PI), 2e-3);
   EXPECT_NEAR(c.coeffs[sh::index(1, 0)].x, 0.5 * std::sqrt(4.0 * M_PI / 3.0), 5e-3);
-  for (int k = 4; k < 9; ++k) EXPECT_NEAR(c.coeffs[std::size_t(k)].x, 0.0, 5e-3) << "band 2, k " << k;
+  for (int k = 4; k < 9; ++k)
+    EXPECT_NEAR(c.coeffs[std::size_t(k)].x, 0.0, 5e-3) << "band 2, k " << k;
 }
 
 }  // namespace

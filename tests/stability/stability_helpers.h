@@ -12,7 +12,8 @@
 
 namespace envlight::test {
 
-inline MeshShadingResult treeAo(const Mesh& mesh, float lod = 0.25f, int dirs = 16, const std::string& tree = "auto",
+inline MeshShadingResult treeAo(const Mesh& mesh, float lod = 0.25f, int dirs = 16,
+                                const std::string& tree = "auto",
                                 const std::vector<glm::vec3>* pose = nullptr) {
   MeshShadingOptions o;
   o.directions = dirs;
@@ -23,7 +24,8 @@ inline MeshShadingResult treeAo(const Mesh& mesh, float lod = 0.25f, int dirs = 
 }
 
 // Embree, 16 cells x 16 rays (256 per vertex), at the same welded receivers as `disks`.
-inline std::vector<float> embreeAo(const Mesh& mesh, const std::vector<glm::vec3>& pose, const DiskSet& disks) {
+inline std::vector<float> embreeAo(const Mesh& mesh, const std::vector<glm::vec3>& pose,
+                                   const DiskSet& disks) {
   const RayScene scene(pose, mesh.triangles);
   RayReferenceOptions o;
   o.raysPerCell = 16;
@@ -31,10 +33,13 @@ inline std::vector<float> embreeAo(const Mesh& mesh, const std::vector<glm::vec3
 }
 
 inline bool finiteIn01(const std::vector<float>& v) {
-  return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x) && x >= 0.0f && x <= 1.0f; });
+  return std::all_of(v.begin(), v.end(),
+                     [](float x) { return std::isfinite(x) && x >= 0.0f && x <= 1.0f; });
 }
 
-inline float minOf(const std::vector<float>& v) { return *std::min_element(v.begin(), v.end()); }
+inline float minOf(const std::vector<float>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
 
 inline double meanAbsDiff(const std::vector<float>& a, const std::vector<float>& b) {
   double s = 0.0;

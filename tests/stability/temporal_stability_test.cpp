@@ -46,7 +46,8 @@ TEST(StabilityTemporal, LodPoppingIsSmall) {
   for (int k = 1; k <= 20; ++k) {
     const std::vector<float> ao = test::treeAo(torus, 0.20f + 0.005f * float(k)).occlusion.ao;
     worstMean = std::max(worstMean, test::meanAbsDiff(ao, previous));
-    for (std::size_t i = 0; i < ao.size(); ++i) worstVertex = std::max(worstVertex, double(std::abs(ao[i] - previous[i])));
+    for (std::size_t i = 0; i < ao.size(); ++i)
+      worstVertex = std::max(worstVertex, double(std::abs(ao[i] - previous[i])));
     previous = ao;
   }
   std::printf("lod popping: worst step mean %.5f, worst vertex %.4f\n", worstMean, worstVertex);

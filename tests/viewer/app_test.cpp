@@ -8,12 +8,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "auto_quality_setting.h"
+#include "environment_model.h"
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
-#include "auto_quality_setting.h"
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/scenes.h"
-#include "environment_model.h"
 #include "orbit_camera.h"
 #include "script.h"
 #include "settings.h"
@@ -22,7 +22,9 @@
 namespace envlight::view {
 namespace {
 
-ScriptLine line(std::vector<std::string> words) { return {"t.txt", 1, std::move(words)}; }
+ScriptLine line(std::vector<std::string> words) {
+  return {"t.txt", 1, std::move(words)};
+}
 
 TEST(Script, CommandsEditTheState) {
   ViewState s;
@@ -30,7 +32,9 @@ TEST(Script, CommandsEditTheState) {
   EXPECT_EQ(s.mode, ViewMode::Ao);
   applyCommand(line({"env-rotate", "370"}), s);
   EXPECT_FLOAT_EQ(s.envRotationDegrees, 10.0f);
-  applyCommand(line({"light", "spot", "pos=0,3,0", "dir=0,-2,0", "angle=20", "color=1,0.5,0", "intensity=7"}), s);
+  applyCommand(line({"light", "spot", "pos=0,3,0", "dir=0,-2,0", "angle=20", "color=1,0.5,0",
+                     "intensity=7"}),
+               s);
   ASSERT_EQ(s.lights.size(), 1u);
   EXPECT_EQ(s.lights[0].type, sh::LightType::Spot);
   EXPECT_EQ(s.lights[0].spotAxis, glm::dvec3(0, -1, 0));  // normalised
@@ -66,7 +70,8 @@ TEST(AutoQuality, TheViewerTakesTheLibrarysChoiceForTheMesh) {
   EXPECT_EQ(settings.lod, 0.77f);
   EXPECT_EQ(settings.directions, 49);
   settings.autoTolerance = 0.02f;
-  const std::optional<OcclusionQualityChoice> choice = applyAutoQuality(settings, torus, torus.positions);
+  const std::optional<OcclusionQualityChoice> choice =
+      applyAutoQuality(settings, torus, torus.positions);
   ASSERT_TRUE(choice);
   EXPECT_EQ(settings.lod, choice->lod);
   EXPECT_EQ(settings.directions, choice->directions);
@@ -81,11 +86,24 @@ TEST(AutoQuality, TheViewerTakesTheLibrarysChoiceForTheMesh) {
 
 TEST(Script, BadArgumentsAreUsageErrors) {
   ViewState s;
-  for (const auto& words : std::vector<std::vector<std::string>>{
-           {"mode"}, {"mode", "x"}, {"dirs", "0"}, {"dirs", "2.5"}, {"lod", "abc"}, {"light", "laser"},
-           {"light", "directional", "dir=0,0,0"}, {"light", "directional", "colour=-1,0,0"},
-           {"light-remove", "0"}, {"camera", "spin"}, {"camera", "orbit", "0", "95"}, {"combine", "max"},
-           {"window", "box"}, {"frames", "0"}, {"quality", "150%"}, {"quality"}, {"nonsense"}}) {
+  for (const auto& words :
+       std::vector<std::vector<std::string>>{{"mode"},
+                                             {"mode", "x"},
+                                             {"dirs", "0"},
+                                             {"dirs", "2.5"},
+                                             {"lod", "abc"},
+                                             {"light", "laser"},
+                                             {"light", "directional", "dir=0,0,0"},
+                                             {"light", "directional", "colour=-1,0,0"},
+                                             {"light-remove", "0"},
+                                             {"camera", "spin"},
+                                             {"camera", "orbit", "0", "95"},
+                                             {"combine", "max"},
+                                             {"window", "box"},
+                                             {"frames", "0"},
+                                             {"quality", "150%"},
+                                             {"quality"},
+                                             {"nonsense"}}) {
     EXPECT_THROW(applyCommand(line(words), s), Error) << words[0];
   }
 }
@@ -162,7 +180,8 @@ TEST(EnvironmentModel, RotationTurnsTheLightingAndTheExtractedLights) {
   EnvironmentSettings settings;
   settings.order = 3;
   settings.extractLights = 1;
-  const EnvironmentModel model = buildEnvironment(map, settings, computeAccuracyReference(map, "sky", 32));
+  const EnvironmentModel model =
+      buildEnvironment(map, settings, computeAccuracyReference(map, "sky", 32));
   ASSERT_EQ(model.extracted.size(), 1u);
   EXPECT_GT(model.accuracyNormals, 0);
   const sh::LightingModel a = lightingFor(model, 0.0f, 1.0f, {});

@@ -4,11 +4,11 @@
 
 #include "envlight/core/image_io.h"
 #include "envlight/gl/context.h"
+#include "envlight/occlusion/mesh_shading.h"
 #include "envlight/occlusion/scenes.h"
+#include "envlight/sh/project.h"
 #include "envlight/viewer/display.h"
 #include "envlight/viewer/scene_renderer.h"
-#include "envlight/occlusion/mesh_shading.h"
-#include "envlight/sh/project.h"
 #include "tests/test_paths.h"
 
 namespace envlight::viewer {
@@ -32,7 +32,8 @@ TEST(ShadedRender, WhiteFurnaceRendersRadianceOneEverywhere) {
     renderer.setMesh(sphere.positions, sphere.triangles);
     renderer.setVertexRadiance(shaded.vertexRadiance);
     renderer.setEnvironment(furnace);
-    const ImageRGB image = renderer.render(Camera::framing(computeBounds(sphere.positions)), 64, 48);
+    const ImageRGB image =
+        renderer.render(Camera::framing(computeBounds(sphere.positions)), 64, 48);
     for (const glm::vec3& p : image.pixels) {
       ASSERT_NEAR(p.r, 1.0f, 1e-4f);
       ASSERT_NEAR(p.b, 1.0f, 1e-4f);
@@ -53,7 +54,8 @@ TEST(ShadedRender, AnisoIsDarkerThanNoneWhereGeometryOccludes) {
   const MeshShadingResult aniso = shadeMesh(scene, scene.positions, &lighting, options);
   double sumNone = 0.0, sumAniso = 0.0;
   for (std::size_t v = 0; v < none.vertexRadiance.size(); ++v) {
-    EXPECT_LE(aniso.vertexRadiance[v].g, none.vertexRadiance[v].g * (1.0f + 1e-5f) + 1e-7f) << v;  // never brighter
+    EXPECT_LE(aniso.vertexRadiance[v].g, none.vertexRadiance[v].g * (1.0f + 1e-5f) + 1e-7f)
+        << v;  // never brighter
     sumNone += none.vertexRadiance[v].g;
     sumAniso += aniso.vertexRadiance[v].g;
   }
@@ -66,7 +68,8 @@ TEST(SceneRenderer, DrawsTheMeshInFrontOfTheEnvironment) {
   const Mesh sphere = makeIcosphere(2);
   SceneRenderer renderer;
   renderer.setMesh(sphere.positions, sphere.triangles);
-  renderer.setVertexRadiance(std::vector<glm::vec3>(sphere.vertexCount(), glm::vec3(0.25f, 0.5f, 0.75f)));
+  renderer.setVertexRadiance(
+      std::vector<glm::vec3>(sphere.vertexCount(), glm::vec3(0.25f, 0.5f, 0.75f)));
   renderer.setEnvironment(furnace, 2.0f);
   const ImageRGB image = renderer.render(Camera::framing(computeBounds(sphere.positions)), 80, 60);
   // Centre pixel: the sphere's colour; corner: the environment times its intensity.
@@ -103,7 +106,8 @@ TEST(Display, SrgbEncodingHasKnownValues) {
   EXPECT_NEAR(out.at(1, 0).g, 1.0f, 1e-6f);
   EXPECT_NEAR(out.at(2, 0).r, 0.4613561f, 1e-5f);  // IEC 61966-2-1 of 0.18
   EXPECT_EQ(out.at(3, 0), glm::vec3(0.0f, 1.0f, 0.0f));
-  EXPECT_NEAR(encodeSrgb(linear, 1.0f).at(2, 0).r, encodeSrgb(ImageRGB(1, 1, glm::vec3(0.36f))).at(0, 0).r, 1e-6f);
+  EXPECT_NEAR(encodeSrgb(linear, 1.0f).at(2, 0).r,
+              encodeSrgb(ImageRGB(1, 1, glm::vec3(0.36f))).at(0, 0).r, 1e-6f);
 }
 
 }  // namespace

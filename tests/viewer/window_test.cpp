@@ -37,7 +37,8 @@ std::string slurp(const fs::path& p) {
 }
 
 // Runs envlight-view under xvfb-run with `args`; `env` is prefixed (VAR=value ...).
-ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::string& env = "", bool xvfb = true) {
+ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::string& env = "",
+                    bool xvfb = true) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt", code = dir / "exit-code.txt";
   ViewerRun r;
   if (!xvfb) {
@@ -48,9 +49,11 @@ ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::str
   } else {
     // The viewer's own exit code, written from inside the X session: xvfb-run's may be
     // its own ("problem while cleaning up temporary directory" when runs overlap).
-    const std::string command = env + " " + std::string(ENVLIGHT_XVFB_RUN) + " -a -s '-screen 0 640x480x24' sh -c '\"$0\" \"$@\" >" +
-                                out.string() + " 2>" + err.string() + "; echo $? >" + code.string() + "' " +
-                                ENVLIGHT_VIEW + " " + args + " >/dev/null 2>&1";
+    const std::string command = env + " " + std::string(ENVLIGHT_XVFB_RUN) +
+                                " -a -s '-screen 0 640x480x24' sh -c '\"$0\" \"$@\" >" +
+                                out.string() + " 2>" + err.string() + "; echo $? >" +
+                                code.string() + "' " + ENVLIGHT_VIEW + " " + args +
+                                " >/dev/null 2>&1";
     fs::remove(code);
     std::system(command.c_str());
     const std::string text = slurp(code);
@@ -60,8 +63,6 @@ ViewerRun runViewer(const fs::path& dir, const std::string& args, const std::str
   r.err = slurp(err);
   return r;
 }
-
-
 
 class ViewerWindow : public ::testing::Test {
  protected:
@@ -74,84 +75,135 @@ class ViewerWindow : public ::testing::Test {
     const std::string d = dir_.string() + "/";
     std::ofstream(dir_ / "script.txt") << "# the window test's script\n"
                                           "mode none\n"
-                                          "screenshot " << d << "none.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "none.png\n"
                                           "\n"
                                           "mode aniso   # the paper's method\n"
-                                          "screenshot " << d << "aniso.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "aniso.png\n"
                                           "env-rotate 90\n"
-                                          "screenshot " << d << "rot90.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "rot90.png\n"
                                           "env-rotate 0\n"
                                           "frames 2\n"
-                                          "screenshot " << d << "aniso_again.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "aniso_again.png\n"
                                           "light directional dir=0,1,0 color=1,1,1 intensity=3\n"
-                                          "screenshot " << d << "light.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "light.png\n"
                                           "light-clear\n"
                                           "split none 0.5\n"
-                                          "screenshot " << d << "split.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "split.png\n"
                                           "compare off\n"
                                           "exposure 1\n"
-                                          "screenshot " << d << "exposure.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "exposure.png\n"
                                           "exposure 0\n"
                                           "background black\n"
-                                          "screenshot " << d << "black.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "black.png\n"
                                           "background map\n"
                                           "camera orbit 120 10\n"
-                                          "screenshot " << d << "orbit.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "orbit.png\n"
                                           "camera reset\n"
                                           "rays 4\n"
                                           "error-map 0.5\n"
-                                          "screenshot " << d << "error.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "error.png\n"
                                           "compare off\n"
                                           "background sh\n"
-                                          "screenshot " << d << "shbg.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "shbg.png\n"
                                           "background map\n"
                                           "order 1\n"
                                           "extract 0\n"
-                                          "screenshot " << d << "order1.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "order1.png\n"
                                           "order 4\n"
                                           "extract 3\n"
                                           "env sky\n"
-                                          "screenshot " << d << "sky.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "sky.png\n"
                                           "env studio\n"
                                           "resize 200 160\n"
                                           "frames 2\n"
-                                          "screenshot " << d << "small.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "small.png\n"
                                           "print-stats\n"
                                           "resize 160 120\n"
                                           "dirs 4\n"
-                                          "screenshot " << d << "cpu4.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "cpu4.png\n"
                                           "pipeline on\n"
                                           "culling off\n"
-                                          "screenshot " << d << "gpu4.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "gpu4.png\n"
                                           "pipeline off\n"
                                           "dirs 16\n"
-                                          "screenshot " << d << "standard.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "standard.png\n"
                                           "view Raw\n"
-                                          "screenshot " << d << "raw.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "raw.png\n"
                                           "view Standard (sRGB)\n"
                                           "mesh twisting-torus\n"
                                           "frame 0\n"
-                                          "screenshot " << d << "tt0.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "tt0.png\n"
                                           "frame 15\n"
-                                          "screenshot " << d << "tt15.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "tt15.png\n"
                                           "play\n"
                                           "frames 3\n"
                                           "pause\n"
-                                          "screenshot " << d << "ttplay.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "ttplay.png\n"
                                           "pipeline on\n"
                                           "frame 0\n"
-                                          "screenshot " << d << "ttgpu0.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "ttgpu0.png\n"
                                           "frame 15\n"
-                                          "screenshot " << d << "ttgpu15.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "ttgpu15.png\n"
                                           "pipeline off\n"
-                                          "screenshot " << d << "ttback15.png\n"
+                                          "screenshot "
+                                       << d
+                                       << "ttback15.png\n"
                                           "quit\n";
-    run_ = runViewer(dir_, "--size 320x240 --script " + d + "script.txt", "XDG_CONFIG_HOME=" + d + "config");
+    run_ = runViewer(dir_, "--size 320x240 --script " + d + "script.txt",
+                     "XDG_CONFIG_HOME=" + d + "config");
   }
   static void TearDownTestSuite() {
     if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
   }
-  static ImageRGB shot(const std::string& name) { return envlight::loadImage((dir_ / name).string()).image; }
+  static ImageRGB shot(const std::string& name) {
+    return envlight::loadImage((dir_ / name).string()).image;
+  }
 
   static fs::path dir_;
   static ViewerRun run_;
@@ -161,7 +213,8 @@ ViewerRun ViewerWindow::run_;
 
 TEST_F(ViewerWindow, RunsTheScriptAndExitsZero) {
   ASSERT_EQ(run_.exitCode, 0) << run_.err;
-  EXPECT_NE(run_.out.find("wrote " + (dir_ / "none.png").string() + " and " + (dir_ / "none.exr").string()),
+  EXPECT_NE(run_.out.find("wrote " + (dir_ / "none.png").string() + " and " +
+                          (dir_ / "none.exr").string()),
             std::string::npos)
       << run_.out;
   EXPECT_TRUE(fs::exists(dir_ / "aniso.exr"));
@@ -239,7 +292,7 @@ TEST_F(ViewerWindow, ErrorMapAgainstTheReferenceIsFalseColourWithoutAnExr) {
 
 TEST_F(ViewerWindow, EnvironmentControlsChangeTheImage) {
   const ImageRGB aniso = shot("aniso.png");
-  EXPECT_GT(meanAbsDifference(aniso, shot("shbg.png")), 0.01);    // SH reconstruction behind the mesh
+  EXPECT_GT(meanAbsDifference(aniso, shot("shbg.png")), 0.01);  // SH reconstruction behind the mesh
   EXPECT_GT(meanAbsDifference(aniso, shot("order1.png")), 1e-3);  // order 1, no extracted lights
   EXPECT_GT(meanAbsDifference(aniso, shot("sky.png")), 0.01);     // another bundled map
 }
@@ -272,10 +325,12 @@ TEST_F(ViewerWindow, ThePipelineAnimatesAndHandsThePoseBackToTheCpu) {
 }
 
 TEST(ViewerScript, AnUnknownOcioViewFailsWithItsLine) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-view-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-view-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "v.txt") << "mode none\nview No Such View\nquit\n";
-  const ViewerRun r = runViewer(dir, "--no-settings --size 64x48 --script " + (dir / "v.txt").string());
+  const ViewerRun r =
+      runViewer(dir, "--no-settings --size 64x48 --script " + (dir / "v.txt").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_NE(r.err.find("v.txt:2: unknown OCIO view 'No Such View'"), std::string::npos) << r.err;
   fs::remove_all(dir);
@@ -283,24 +338,29 @@ TEST(ViewerScript, AnUnknownOcioViewFailsWithItsLine) {
 
 // Script errors are found before the window opens: no Xvfb needed.
 TEST(ViewerScript, AnUnknownCommandFailsWithItsFileAndLine) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-bad-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-bad-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "bad.txt") << "# comment\nmode ao\n\nfrobnicate 3\nquit\n";
-  const ViewerRun r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
+  const ViewerRun r =
+      runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "bad.txt").string() + ":4: unknown command 'frobnicate'"),
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "bad.txt").string() +
+                       ":4: unknown command 'frobnicate'"),
             std::string::npos)
       << r.err;
   fs::remove_all(dir);
 }
 
 TEST(ViewerScript, ABadArgumentFailsWithItsFileAndLine) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-badarg-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-badarg-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "bad.txt") << "mode shiny\n";
   ViewerRun r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("bad.txt:1: unknown value 'shiny' (expected none, ao, aniso, reference)"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.txt:1: unknown value 'shiny' (expected none, ao, aniso, reference)"),
+            std::string::npos)
       << r.err;
   std::ofstream(dir / "bad.txt") << "light directional dir=0,0\n";
   r = runViewer(dir, "--no-settings --script " + (dir / "bad.txt").string(), "", false);
@@ -313,12 +373,16 @@ TEST(ViewerScript, ABadArgumentFailsWithItsFileAndLine) {
 }
 
 TEST(ViewerScript, AMissingMeshIsAnInputError) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-nomesh-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-nomesh-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::ofstream(dir / "q.txt") << "quit\n";
-  const ViewerRun r = runViewer(dir, "--no-settings " + (dir / "nothere.obj").string() + " --script " + (dir / "q.txt").string());
+  const ViewerRun r = runViewer(dir, "--no-settings " + (dir / "nothere.obj").string() +
+                                         " --script " + (dir / "q.txt").string());
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "nothere.obj").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "nothere.obj").string()),
+            std::string::npos)
+      << r.err;
   fs::remove_all(dir);
 }
 
@@ -341,83 +405,96 @@ std::vector<std::string> statLines(const std::string& out) {
 // change leaves occlusion_runs as it was (a moved light is one light query), the display
 // transform is not rebuilt for exposure or gamma, and a geometry change does run.
 TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-relight-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-relight-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::ofstream(dir / "r.txt") << "mesh shapes\n"
-                                  "wait\n"
-                                  "print-stats\n"
-                                  "extract 0\n"  // no extracted sun: turning the map then moves no light
-                                  "env-rotate 90\n"
-                                  "intensity 2\n"
-                                  "background sh\n"
-                                  "order 2\n"
-                                  "window hann\n"
-                                  "light directional dir=0,1,0 intensity=2\n"
-                                  "light-edit 0 color=1,0.5,0.2\n"
-                                  "light-edit 0 dir=1,1,0\n"
-                                  "albedo 0.5\n"
-                                  "mode ao\n"
-                                  "exposure 1\n"
-                                  "gamma 1.2\n"
-                                  "frames 3\n"
-                                  "wait\n"
-                                  "print-stats\n"
-                                  "lod 0.5\n"
-                                  "wait\n"
-                                  "print-stats\n"
-                                  "ground on\n"
-                                  "wait\n"
-                                  "print-stats\n"
-                                  "pipeline on\n"
-                                  "culling off\n"
-                                  "frames 2\n"
-                                  "print-stats\n"
-                                  "env-rotate 135\n"
-                                  "intensity 0.7\n"
-                                  "albedo 0.7\n"
-                                  "light-edit 0 color=0.2,1,0.2\n"
-                                  "mode aniso\n"
-                                  "frames 2\n"
-                                  "print-stats\n"
-                                  "quit\n";
-  const ViewerRun r = runViewer(dir, "--no-settings --size 160x120 --script " + (dir / "r.txt").string());
+  std::ofstream(dir / "r.txt")
+      << "mesh shapes\n"
+         "wait\n"
+         "print-stats\n"
+         "extract 0\n"  // no extracted sun: turning the map then moves no light
+         "env-rotate 90\n"
+         "intensity 2\n"
+         "background sh\n"
+         "order 2\n"
+         "window hann\n"
+         "light directional dir=0,1,0 intensity=2\n"
+         "light-edit 0 color=1,0.5,0.2\n"
+         "light-edit 0 dir=1,1,0\n"
+         "albedo 0.5\n"
+         "mode ao\n"
+         "exposure 1\n"
+         "gamma 1.2\n"
+         "frames 3\n"
+         "wait\n"
+         "print-stats\n"
+         "lod 0.5\n"
+         "wait\n"
+         "print-stats\n"
+         "ground on\n"
+         "wait\n"
+         "print-stats\n"
+         "pipeline on\n"
+         "culling off\n"
+         "frames 2\n"
+         "print-stats\n"
+         "env-rotate 135\n"
+         "intensity 0.7\n"
+         "albedo 0.7\n"
+         "light-edit 0 color=0.2,1,0.2\n"
+         "mode aniso\n"
+         "frames 2\n"
+         "print-stats\n"
+         "quit\n";
+  const ViewerRun r =
+      runViewer(dir, "--no-settings --size 160x120 --script " + (dir / "r.txt").string());
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::vector<std::string> stats = statLines(r.out);
   ASSERT_EQ(stats.size(), 6u) << r.out;
-  const long before = statField(stats[0], "occlusion_runs"), after = statField(stats[1], "occlusion_runs");
+  const long before = statField(stats[0], "occlusion_runs"),
+             after = statField(stats[1], "occlusion_runs");
   EXPECT_GT(before, 0) << stats[0];
   EXPECT_EQ(after, before) << stats[1];
   EXPECT_GT(statField(stats[2], "occlusion_runs"), after) << stats[2];  // lod: geometry
   // The new and the moved light were queried (alone), the recoloured one was not.
-  EXPECT_EQ(statField(stats[1], "light_queries") - statField(stats[0], "light_queries"), 2) << stats[1];
-  EXPECT_EQ(statField(stats[1], "display_builds"), statField(stats[0], "display_builds")) << stats[1];
+  EXPECT_EQ(statField(stats[1], "light_queries") - statField(stats[0], "light_queries"), 2)
+      << stats[1];
+  EXPECT_EQ(statField(stats[1], "display_builds"), statField(stats[0], "display_builds"))
+      << stats[1];
   EXPECT_EQ(statField(stats[1], "busy"), 0);
   EXPECT_NE(stats[1].find(" frame_ms "), std::string::npos);
   // The ground is geometry: more vertices, and the occlusion runs again.
-  EXPECT_GT(statField(stats[3], "occlusion_runs"), statField(stats[2], "occlusion_runs")) << stats[3];
+  EXPECT_GT(statField(stats[3], "occlusion_runs"), statField(stats[2], "occlusion_runs"))
+      << stats[3];
   EXPECT_GT(statField(stats[3], "vertices"), statField(stats[2], "vertices")) << stats[3];
   // The GPU pipeline relights live (setLighting, reshade): its occlusion passes stay.
-  EXPECT_GT(statField(stats[4], "occlusion_runs"), statField(stats[3], "occlusion_runs")) << stats[4];
-  EXPECT_EQ(statField(stats[5], "occlusion_runs"), statField(stats[4], "occlusion_runs")) << stats[5];
+  EXPECT_GT(statField(stats[4], "occlusion_runs"), statField(stats[3], "occlusion_runs"))
+      << stats[4];
+  EXPECT_EQ(statField(stats[5], "occlusion_runs"), statField(stats[4], "occlusion_runs"))
+      << stats[5];
   fs::remove_all(dir);
 }
 
 // Auto exposure (on by default): the same scene under a map four times as bright is the
 // same picture; --exposure turns it off.
 TEST(ViewerRelight, AutoExposureGivesTheSameImageUnderAMapScaledByFour) {
-  const fs::path dir = fs::temp_directory_path() / ("envlight-view-exposure-" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-exposure-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  ImageRGB map = envlight::loadImage(std::string(ENVLIGHT_SOURCE_DIR) + "/envmaps/studio.exr").image;
+  ImageRGB map =
+      envlight::loadImage(std::string(ENVLIGHT_SOURCE_DIR) + "/envmaps/studio.exr").image;
   for (glm::vec3& p : map.pixels) p *= 4.0f;
   envlight::writeLinearImage((dir / "studio4.exr").string(), map);
   const std::string studio = std::string(ENVLIGHT_SOURCE_DIR) + "/envmaps/studio.exr";
   std::vector<ImageRGB> shots;
-  for (const auto& [env, extra] : {std::pair{studio, ""}, {(dir / "studio4.exr").string(), ""},
+  for (const auto& [env, extra] : {std::pair{studio, ""},
+                                   {(dir / "studio4.exr").string(), ""},
                                    {(dir / "studio4.exr").string(), "--exposure 0"}}) {
     const fs::path png = dir / ("shot" + std::to_string(shots.size()) + ".png");
     std::ofstream(dir / "e.txt") << "screenshot " << png.string() << "\nquit\n";
-    const ViewerRun r = runViewer(dir, std::string("--no-settings --size 96x72 ") + extra + " torus " + env +
-                                           " --script " + (dir / "e.txt").string());
+    const ViewerRun r =
+        runViewer(dir, std::string("--no-settings --size 96x72 ") + extra + " torus " + env +
+                           " --script " + (dir / "e.txt").string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     shots.push_back(envlight::loadImage(png.string()).image);
   }

@@ -1,14 +1,16 @@
 #include "app.h"
 
+// epoxy before GLFW: epoxy refuses a GL header included ahead of it.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
@@ -31,10 +33,14 @@ namespace {
 
 // Ctrl-C or a TERM signal ends the viewer like closing its window (settings are saved).
 volatile std::sig_atomic_t gStopRequested = 0;
-extern "C" void requestStop(int) { gStopRequested = 1; }
+extern "C" void requestStop(int) {
+  gStopRequested = 1;
+}
 
 double nowMs() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -70,9 +76,11 @@ void App::drawScene(int width, int height) {
   const float reach = 1.25f * std::max(bounds_.radius(), 1e-6f);
   for (const sh::Light& l : state_.lights) {
     const glm::vec3 c(l.color / std::max({l.color.r, l.color.g, l.color.b, 1e-6}));
-    const glm::vec3 p = l.positioned ? glm::vec3(l.position) : bounds_.centre() + reach * glm::vec3(l.direction);
+    const glm::vec3 p =
+        l.positioned ? glm::vec3(l.position) : bounds_.centre() + reach * glm::vec3(l.direction);
     markers.push_back({p, 4.0f * c, 11.0f});
-    if (l.type == sh::LightType::Spot) markers.push_back({p + 0.15f * reach * glm::vec3(l.spotAxis), 4.0f * c, 6.0f});
+    if (l.type == sh::LightType::Spot)
+      markers.push_back({p + 0.15f * reach * glm::vec3(l.spotAxis), 4.0f * c, 6.0f});
   }
   for (viewer::SceneRenderer* r : {&primary_, &secondary_}) {
     r->setMarkers(markers);
@@ -83,10 +91,12 @@ void App::drawScene(int width, int height) {
   primary_.draw(camera, width, height);
   if (state_.compare == CompareKind::Split) {
     secondary_.draw(camera, width, height);
-    compositor_.split(primary_.colourTexture(), secondary_.colourTexture(), width, height, state_.splitPosition);
+    compositor_.split(primary_.colourTexture(), secondary_.colourTexture(), width, height,
+                      state_.splitPosition);
   } else if (state_.compare == CompareKind::ErrorMap) {
     secondary_.draw(camera, width, height);
-    compositor_.errorMap(primary_.colourTexture(), secondary_.colourTexture(), width, height, state_.errorScale);
+    compositor_.errorMap(primary_.colourTexture(), secondary_.colourTexture(), width, height,
+                         state_.errorScale);
   }
 }
 
@@ -100,25 +110,32 @@ void App::takeScreenshot(const std::string& path) {
   if (state_.compare == CompareKind::ErrorMap) {
     writeScreenshot(paths, compositor_.readback(), {});  // already display-referred
   } else {
-    const ImageRGB linear = state_.compare == CompareKind::Split ? compositor_.readback() : primary_.readback();
+    const ImageRGB linear =
+        state_.compare == CompareKind::Split ? compositor_.readback() : primary_.readback();
     writeScreenshot(paths, display_.encode(linear), linear);
   }
   lastScreenshot_ = paths.png;
-  std::cout << "wrote " << paths.png << (state_.compare == CompareKind::ErrorMap ? "" : " and " + paths.exr) << "\n"
+  std::cout << "wrote " << paths.png
+            << (state_.compare == CompareKind::ErrorMap ? "" : " and " + paths.exr) << "\n"
             << std::flush;
 }
 
 void App::printStats() const {
   const FrameStats& s = stats_;
-  std::printf("stats: mesh %s vertices %zu triangles %zu mode %s backend \"%s\" fps %.1f frame_ms %.3f shade_ms %.3f "
-              "tree_ms %.3f cull_ms %.3f deform_ms %.3f occlusion_ms %.3f light_shade_ms %.3f draw_ms %.3f display_ms %.3f ui_ms %.3f "
-              "receivers %zu nodes_visited %llu occlusion_runs %llu light_queries %llu busy %d display_builds %zu size %dx%d\n",
-              mesh_->name.c_str(), mesh_->vertexCount(), mesh_->triangleCount(), viewModeName(state_.mode).c_str(), s.backend.c_str(),
-              s.fps, s.frameMs, s.shadeMs, s.treeMs, s.cullMs, s.deformMs, s.occlusionMs, s.lightShadeMs, s.drawMs, s.presentMs, s.uiMs,
-              s.receivers, static_cast<unsigned long long>(s.nodesVisited),
-              static_cast<unsigned long long>(worker_.occlusionRuns() + engine_.pipelineOcclusionRuns()),
-              static_cast<unsigned long long>(worker_.lightQueries() + relighter_.lightQueries()), worker_.busy() ? 1 : 0, display_.builds(),
-              lastWidth_, lastHeight_);
+  std::printf(
+      "stats: mesh %s vertices %zu triangles %zu mode %s backend \"%s\" fps %.1f frame_ms %.3f "
+      "shade_ms %.3f "
+      "tree_ms %.3f cull_ms %.3f deform_ms %.3f occlusion_ms %.3f light_shade_ms %.3f draw_ms %.3f "
+      "display_ms %.3f ui_ms %.3f "
+      "receivers %zu nodes_visited %llu occlusion_runs %llu light_queries %llu busy %d "
+      "display_builds %zu size %dx%d\n",
+      mesh_->name.c_str(), mesh_->vertexCount(), mesh_->triangleCount(),
+      viewModeName(state_.mode).c_str(), s.backend.c_str(), s.fps, s.frameMs, s.shadeMs, s.treeMs,
+      s.cullMs, s.deformMs, s.occlusionMs, s.lightShadeMs, s.drawMs, s.presentMs, s.uiMs,
+      s.receivers, static_cast<unsigned long long>(s.nodesVisited),
+      static_cast<unsigned long long>(worker_.occlusionRuns() + engine_.pipelineOcclusionRuns()),
+      static_cast<unsigned long long>(worker_.lightQueries() + relighter_.lightQueries()),
+      worker_.busy() ? 1 : 0, display_.builds(), lastWidth_, lastHeight_);
   std::fflush(stdout);
 }
 
@@ -129,7 +146,9 @@ void App::stepScript() {
       const ScriptAction action = applyCommand(line, state_);
       sync();
       switch (action.kind) {
-        case ScriptAction::Frames: pendingFrames_ = action.count; break;
+        case ScriptAction::Frames:
+          pendingFrames_ = action.count;
+          break;
         case ScriptAction::Screenshot:
           settle();  // the final picture, not the coarse cut or the last pose's
           takeScreenshot(action.path);
@@ -142,19 +161,27 @@ void App::stepScript() {
           windowShotCountdown_ = 2;
           pendingFrames_ = 2;
           break;
-        case ScriptAction::Quit: quit_ = true; break;
-        case ScriptAction::Wait: settle(); break;
-        case ScriptAction::PrintStats: printStats(); break;
+        case ScriptAction::Quit:
+          quit_ = true;
+          break;
+        case ScriptAction::Wait:
+          settle();
+          break;
+        case ScriptAction::PrintStats:
+          printStats();
+          break;
         case ScriptAction::Resize:
           glfwSetWindowSize(context_.window(), action.count, action.height);
           pendingFrames_ = 2;  // let the resize arrive before anything else runs
           break;
-        case ScriptAction::None: break;
+        case ScriptAction::None:
+          break;
       }
     } catch (const Error& e) {
       // A request the script made that cannot be met (an unknown OCIO view, the reference
       // on an animated mesh) is the script's fault, like the errors its dry run finds.
-      throw Error(e.kind() == ErrorKind::Usage ? ErrorKind::Input : e.kind(), line.location(), e.what());
+      throw Error(e.kind() == ErrorKind::Usage ? ErrorKind::Input : e.kind(), line.location(),
+                  e.what());
     }
   }
 }
@@ -168,7 +195,8 @@ void App::frame() {
   }
   // Animation: wall-clock time for a person, a fixed 1/60 s per frame for scripts (so a
   // script's frames are reproducible).
-  const double dt = scripted ? 1.0 / 60.0 : (lastFrameTime_ > 0 ? (start - lastFrameTime_) / 1000.0 : 0.0);
+  const double dt =
+      scripted ? 1.0 / 60.0 : (lastFrameTime_ > 0 ? (start - lastFrameTime_) / 1000.0 : 0.0);
   if (state_.playing && mesh_ && mesh_->animated()) {
     state_.animationFrame += std::min(dt, 0.25) * mesh_->framesPerSecond * state_.animationSpeed;
   }
@@ -285,8 +313,10 @@ void App::frame() {
   stats_.receivers = shown.stats.receivers;
   stats_.nodesVisited = shown.stats.nodesVisited;
   stats_.backend = state_.mode == ViewMode::Reference ? "Embree"
-                   : shown.pipeline ? (state_.occlusion.culling ? "GPU pipeline, culled" : "GPU pipeline")
-                   : state_.occlusion.gpu ? "GPU pass" : "CPU";
+                   : shown.pipeline
+                       ? (state_.occlusion.culling ? "GPU pipeline, culled" : "GPU pipeline")
+                   : state_.occlusion.gpu ? "GPU pass"
+                                          : "CPU";
   stats_.cullMs = shown.stats.cullMs;
   stats_.deformMs = shown.stats.deformMs;
   stats_.vertices = mesh_->vertexCount();
@@ -297,7 +327,8 @@ void App::frame() {
   stats_.frameMs = t3 - start;
   if (lastFrameTime_ > 0) {
     const double interval = start - lastFrameTime_;
-    smoothedFrameInterval_ = smoothedFrameInterval_ > 0 ? 0.9 * smoothedFrameInterval_ + 0.1 * interval : interval;
+    smoothedFrameInterval_ =
+        smoothedFrameInterval_ > 0 ? 0.9 * smoothedFrameInterval_ + 0.1 * interval : interval;
     stats_.fps = 1000.0 / std::max(smoothedFrameInterval_, 1e-3);
   }
   lastFrameTime_ = start;
@@ -322,7 +353,8 @@ int App::run() {
     glfwPollEvents();
     frame();
     // A script without `quit` leaves the window open for a person once it has run.
-    if (!options_.script.empty() && scriptCursor_ >= options_.script.size() && pendingFrames_ == 0 && !quit_) {
+    if (!options_.script.empty() && scriptCursor_ >= options_.script.size() &&
+        pendingFrames_ == 0 && !quit_) {
       options_.script.clear();
       glfwSwapInterval(1);
     }

@@ -53,12 +53,13 @@ class App {
   };
   struct Layer {
     ViewMode mode = ViewMode::None;
-    std::uint64_t inputs = ~std::uint64_t(0);  // the pipeline's or reference's generation of what it shows
-    ShadeKey shaded;                           // CPU layers
-    OrbitPose camera;                          // GPU pipeline with culling: the view it culled for
+    std::uint64_t inputs =
+        ~std::uint64_t(0);  // the pipeline's or reference's generation of what it shows
+    ShadeKey shaded;        // CPU layers
+    OrbitPose camera;       // GPU pipeline with culling: the view it culled for
     int width = 0, height = 0;
     bool pipeline = false;
-    bool shown = false;                        // has any radiance
+    bool shown = false;  // has any radiance
     ShadeStats stats;
   };
 
@@ -84,7 +85,7 @@ class App {
   // pose_ at the current frame, posed (and given to the renderers that draw it) if stale.
   const std::vector<glm::vec3>& currentPose();
 
-  void frame();  // one window frame
+  void frame();                           // one window frame
   void drawScene(int width, int height);  // the offscreen renders and comparison
   GLuint sceneTexture() const;
   void takeScreenshot(const std::string& path);
@@ -115,7 +116,7 @@ class App {
   bool softwareGl_ = true;  // llvmpipe and kin: the CPU path unless the pipeline is asked for
 
   std::shared_ptr<const Mesh> mesh_;
-  Bounds bounds_;               // of the mesh without its ground (what the camera frames)
+  Bounds bounds_;                  // of the mesh without its ground (what the camera frames)
   std::size_t meshTriangles_ = 0;  // the mesh's own triangles (auto exposure leaves a ground out)
   ImageRGB envMap_;
   AccuracyReference accuracyRef_;
@@ -136,8 +137,8 @@ class App {
   VisibilityWorker worker_;
   Relighter relighter_;
   Layer main_, other_;
-  AutoQualityKey qualityKey_;          // what the "auto" choice was made for
-  OcclusionSettings qualityChoice_;    // its lod and directions
+  AutoQualityKey qualityKey_;        // what the "auto" choice was made for
+  OcclusionSettings qualityChoice_;  // its lod and directions
   std::string qualityReport_;
 
   FrameStats stats_;

@@ -1,7 +1,9 @@
 // envlight-view's rebuilds: each step compares the state asked for with what was built
 // and redoes only what changed (mesh, environment model, lighting, pose, shading per
 // layer, display transform). inputsGen_ counts the changes that alter shading.
+// epoxy before GLFW: epoxy refuses a GL header included ahead of it.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
@@ -20,11 +22,14 @@
 
 namespace envlight::view {
 
-bool App::referenceAllowed() const { return !mesh_ || !mesh_->animated(); }
+bool App::referenceAllowed() const {
+  return !mesh_ || !mesh_->animated();
+}
 
 std::vector<glm::vec3> App::poseAt(double frame) const {
   // Frames are the mesh's (keyframes, or a skin's clip sampled at framesPerSecond).
-  return interpolatePose(*mesh_, mesh_->framesPerSecond > 0.0 ? frame / mesh_->framesPerSecond : 0.0);
+  return interpolatePose(*mesh_,
+                         mesh_->framesPerSecond > 0.0 ? frame / mesh_->framesPerSecond : 0.0);
 }
 
 void App::syncMesh() {
@@ -44,7 +49,8 @@ void App::syncMesh() {
     bounds_ = previousBounds;
     throw;
   }
-  for (viewer::SceneRenderer* r : {&primary_, &secondary_}) r->setMesh(mesh_->positions, mesh_->triangles);
+  for (viewer::SceneRenderer* r : {&primary_, &secondary_})
+    r->setMesh(mesh_->positions, mesh_->triangles);
   pose_ = mesh_->positions;
   poseFrame_ = mesh_->animated() ? -1.0 : 0.0;
   inputsFrame_ = -1.0;
@@ -98,12 +104,13 @@ void App::syncEnvironment() {
     const sh::Light &a = state_.lights[i], &b = built_.lights[i];
     lightsChanged = a.type != b.type || a.color != b.color || a.intensity != b.intensity ||
                     a.direction != b.direction || a.angularRadius != b.angularRadius ||
-                    a.positioned != b.positioned || a.position != b.position || a.radius != b.radius ||
-                    a.spotAxis != b.spotAxis || a.coneAngle != b.coneAngle;
+                    a.positioned != b.positioned || a.position != b.position ||
+                    a.radius != b.radius || a.spotAxis != b.spotAxis || a.coneAngle != b.coneAngle;
   }
   if (lightsChanged || state_.envRotationDegrees != built_.envRotationDegrees ||
       state_.envIntensity != built_.envIntensity || lightingEnvGen_ != envModelGen_) {
-    lighting_ = lightingFor(*envModel_, state_.envRotationDegrees, state_.envIntensity, state_.lights);
+    lighting_ =
+        lightingFor(*envModel_, state_.envRotationDegrees, state_.envIntensity, state_.lights);
     built_.envRotationDegrees = state_.envRotationDegrees;
     built_.envIntensity = state_.envIntensity;
     built_.lights = state_.lights;
@@ -144,7 +151,8 @@ void App::syncQuality() {
   }
   if (key != qualityKey_ || qualityReport_.empty()) {
     qualityChoice_ = o;
-    const std::optional<OcclusionQualityChoice> choice = applyAutoQuality(qualityChoice_, *mesh_, currentPose());
+    const std::optional<OcclusionQualityChoice> choice =
+        applyAutoQuality(qualityChoice_, *mesh_, currentPose());
     qualityReport_ = choice ? describe(*choice) : "";
     qualityKey_ = key;
     note("auto quality: " + qualityReport_);
@@ -161,27 +169,35 @@ void App::syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode
     // The per-frame GPU pipeline: a frame whenever the pose or options change, and, when
     // it culls, whenever the view does; a lighting, mode or albedo change re-shades the
     // live pipeline (setLighting, setShading, reshade: the visibility is kept).
-    const bool viewChanged = state_.occlusion.culling && (!(layer.camera == state_.camera) ||
-                                                          layer.width != lastWidth_ || layer.height != lastHeight_);
+    const bool viewChanged =
+        state_.occlusion.culling && (!(layer.camera == state_.camera) ||
+                                     layer.width != lastWidth_ || layer.height != lastHeight_);
     // Ao and aniso switch on the live pipeline (setShading); none is built apart.
     const std::uint64_t buildKey = staticGen_ * 2 + (mode == ViewMode::None ? 1u : 0u);
-    const ShadeKey lit{buildKey, true, lightingGen_, state_.occlusion.albedo, 0};  // sequence: the build
-    const bool sameMode = layer.mode == mode || (layer.mode != ViewMode::None && mode != ViewMode::None);
-    const bool sameFrame = layer.pipeline && sameMode && layer.inputs == visibilityGen_ && layer.shown &&
-                           !viewChanged && layer.shaded.sequence == buildKey;
+    const ShadeKey lit{buildKey, true, lightingGen_, state_.occlusion.albedo,
+                       0};  // sequence: the build
+    const bool sameMode =
+        layer.mode == mode || (layer.mode != ViewMode::None && mode != ViewMode::None);
+    const bool sameFrame = layer.pipeline && sameMode && layer.inputs == visibilityGen_ &&
+                           layer.shown && !viewChanged && layer.shaded.sequence == buildKey;
     if (sameFrame && layer.mode == mode && layer.shaded == lit) return;
     const viewer::Camera camera = cameraFor(state_.camera, bounds_);
     const glm::mat4 vp = camera.projection(float(lastWidth_) / float(lastHeight_)) * camera.view();
-    const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0 ? state_.animationFrame / mesh_->framesPerSecond : 0.0;
-    const PipelineRequest request{buildKey, lightingGen_, !sameFrame, seconds, vp, lastWidth_, lastHeight_};
+    const double seconds = mesh_->animated() && mesh_->framesPerSecond > 0
+                               ? state_.animationFrame / mesh_->framesPerSecond
+                               : 0.0;
+    const PipelineRequest request{buildKey, lightingGen_, !sameFrame, seconds,
+                                  vp,       lastWidth_,   lastHeight_};
     const ShadeOutput out = engine_.runPipeline(*mesh_, lighting_, mode, state_.occlusion, request);
     // The pipeline's pose and radiance, drawn from its buffers with no read-back.
     renderer.useVertexBuffers(out.positionBuffer, out.radianceBuffer, out.vertexCount);
     if (autoExposurePending_ && state_.display.autoExposure) {
       // Its radiance stays on the GPU: exposed for the unshadowed mesh instead.
-      applyAutoExposure(shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo), true);
+      applyAutoExposure(shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo),
+                        true);
     }
-    layer = {mode, visibilityGen_, lit, state_.camera, lastWidth_, lastHeight_, true, true, out.stats};
+    layer = {mode,        visibilityGen_, lit,  state_.camera, lastWidth_,
+             lastHeight_, true,           true, out.stats};
     return;
   }
   if (mode != ViewMode::Reference) {
@@ -228,31 +244,38 @@ void App::requestVisibility() {
 
 void App::applyAutoExposure(const std::vector<glm::vec3>& radiance, bool final) {
   if (!autoExposurePending_ || !state_.display.autoExposure) return;
-  state_.display.exposureEv = viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance, meshTriangles_);
+  state_.display.exposureEv =
+      viewer::autoExposureEv(currentPose(), mesh_->triangles, radiance, meshTriangles_);
   if (final) autoExposurePending_ = false;
 }
 
-void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView) {
+void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode,
+                       bool mainView) {
   // Geometry runs in the background (visibility_worker.h): the layer shows the newest
   // visibility published for this mesh, re-shaded here whenever it or the lighting changes.
   const KeptVisibility* kept = relighter_.kept();
   const bool usable = kept && kept->mesh == mesh_;
-  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_, state_.occlusion.albedo,
-                     relighter_.exactGeneration()};
+  const ShadeKey key{usable ? kept->sequence : 0, usable && kept->final, lightingGen_,
+                     state_.occlusion.albedo, relighter_.exactGeneration()};
   if (layer.mode == mode && layer.shaded == key && layer.shown && !layer.pipeline) return;
-  if (renderer.drawsExternalPositions()) renderer.setPositions(currentPose());  // back from the pipeline
+  if (renderer.drawsExternalPositions())
+    renderer.setPositions(currentPose());  // back from the pipeline
   const auto start = std::chrono::steady_clock::now();
   ShadeStats stats;
   if (!usable) {
     // Nothing yet for this mesh: unshadowed meanwhile, so the mesh is not grey (and, on
     // load, a first exposure for it).
-    const std::vector<glm::vec3> radiance = shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo);
+    const std::vector<glm::vec3> radiance =
+        shadeUnshadowed(*mesh_, currentPose(), lighting_, state_.occlusion.albedo);
     if (mainView) applyAutoExposure(radiance, false);
     renderer.setVertexRadiance(radiance);
   } else {
-    const ShadingMode shading = mode == ViewMode::None ? ShadingMode::None : mode == ViewMode::Ao ? ShadingMode::Ao : ShadingMode::Aniso;
+    const ShadingMode shading = mode == ViewMode::None ? ShadingMode::None
+                                : mode == ViewMode::Ao ? ShadingMode::Ao
+                                                       : ShadingMode::Aniso;
     RelightStats relight;
-    const std::vector<glm::vec3> radiance = relighter_.shade(lighting_, shading, state_.occlusion.albedo, &relight);
+    const std::vector<glm::vec3> radiance =
+        relighter_.shade(lighting_, shading, state_.occlusion.albedo, &relight);
     if (mainView) applyAutoExposure(radiance, kept->final);
     renderer.setVertexRadiance(radiance);
     stats.treeMs = kept->result.treeMs;
@@ -262,7 +285,8 @@ void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode m
     stats.treeNodes = kept->result.treeNodes;
     stats.shadeMs = relight.shadeMs + relight.lightQueryMs;
   }
-  stats.totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  stats.totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   layer = Layer{};
   layer.mode = mode;
   layer.shaded = key;
@@ -290,7 +314,8 @@ void App::sync() {
     const OcclusionSettings& b = built_.occlusion;
     // Albedo only re-shades; rays, culling and the pipeline switch leave the kept
     // visibility as it is.
-    if (a.directions != b.directions || a.lod != b.lod || a.combine != b.combine || a.tree != b.tree || a.gpu != b.gpu) {
+    if (a.directions != b.directions || a.lod != b.lod || a.combine != b.combine ||
+        a.tree != b.tree || a.gpu != b.gpu) {
       ++visibilityGen_;
     }
     // The GPU pipeline is built for all of them but albedo (setShading on the live one).
@@ -301,9 +326,10 @@ void App::sync() {
     ++inputsGen_;
   }
   if (!referenceAllowed()) {
-    if (state_.mode == ViewMode::Reference) throwUsageError("mode", "reference: static meshes only");
-    if (state_.compare == CompareKind::ErrorMap || (state_.compare == CompareKind::Split &&
-                                                    state_.compareMode == ViewMode::Reference)) {
+    if (state_.mode == ViewMode::Reference)
+      throwUsageError("mode", "reference: static meshes only");
+    if (state_.compare == CompareKind::ErrorMap ||
+        (state_.compare == CompareKind::Split && state_.compareMode == ViewMode::Reference)) {
       throwUsageError("compare", "the reference needs a static mesh");
     }
   }
@@ -311,12 +337,15 @@ void App::sync() {
   const auto cpuLayer = [&](ViewMode m, bool mainView) {
     return m != ViewMode::Reference && !(mainView && state_.occlusion.pipeline);
   };
-  if (cpuLayer(state_.mode, true) || (state_.compare == CompareKind::Split && cpuLayer(state_.compareMode, false))) {
+  if (cpuLayer(state_.mode, true) ||
+      (state_.compare == CompareKind::Split && cpuLayer(state_.compareMode, false))) {
     requestVisibility();
   }
   syncLayer(main_, primary_, state_.mode, true);
-  if (state_.compare == CompareKind::Split) syncLayer(other_, secondary_, state_.compareMode, false);
-  if (state_.compare == CompareKind::ErrorMap) syncLayer(other_, secondary_, ViewMode::Reference, false);
+  if (state_.compare == CompareKind::Split)
+    syncLayer(other_, secondary_, state_.compareMode, false);
+  if (state_.compare == CompareKind::ErrorMap)
+    syncLayer(other_, secondary_, ViewMode::Reference, false);
   display_.configure(state_.display);
   firstSync_ = false;
 }

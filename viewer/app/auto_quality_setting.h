@@ -28,7 +28,8 @@ struct AutoQualityKey {
 // choice and returns it (auto_quality.h's describe words it; it is timed, so two calls
 // may choose differently when candidates cost about the same). Otherwise leaves them and
 // returns nothing.
-std::optional<OcclusionQualityChoice> applyAutoQuality(OcclusionSettings& settings, const Mesh& mesh,
+std::optional<OcclusionQualityChoice> applyAutoQuality(OcclusionSettings& settings,
+                                                       const Mesh& mesh,
                                                        const std::vector<glm::vec3>& pose);
 
 }  // namespace envlight::view

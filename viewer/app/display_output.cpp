@@ -40,24 +40,34 @@ DisplayOutput::~DisplayOutput() = default;
 
 #if ENVLIGHT_VIEW_HAS_COLOR
 
-bool DisplayOutput::usesOcio() const { return true; }
-std::string DisplayOutput::configSource() const { return impl_->config.source(); }
-std::vector<std::string> DisplayOutput::displays() const { return impl_->config.displays(); }
+bool DisplayOutput::usesOcio() const {
+  return true;
+}
+std::string DisplayOutput::configSource() const {
+  return impl_->config.source();
+}
+std::vector<std::string> DisplayOutput::displays() const {
+  return impl_->config.displays();
+}
 std::vector<std::string> DisplayOutput::views(const std::string& display) const {
   return impl_->config.views(display.empty() ? impl_->config.defaultDisplay() : display);
 }
-std::vector<std::string> DisplayOutput::looks() const { return impl_->config.looks(); }
+std::vector<std::string> DisplayOutput::looks() const {
+  return impl_->config.looks();
+}
 
 void DisplayOutput::configure(const DisplaySettings& s) {
   const color::ViewSettings wanted{s.display, s.view, s.look, s.exposureEv, s.gamma};
   auto& built = impl_->built;
   const auto sameNames = [&](const Impl::Built& b) {
-    return b.names.display == wanted.display && b.names.view == wanted.view && b.names.look == wanted.look;
+    return b.names.display == wanted.display && b.names.view == wanted.view &&
+           b.names.look == wanted.look;
   };
   auto it = std::find_if(built.begin(), built.end(), sameNames);
   if (it == built.end()) {
     const color::ViewSettings resolved = impl_->config.resolve(wanted);  // throws on unknown names
-    built.push_front(Impl::Built{wanted, resolved, color::GpuDisplayTransform(impl_->config, resolved), std::nullopt});
+    built.push_front(Impl::Built{
+        wanted, resolved, color::GpuDisplayTransform(impl_->config, resolved), std::nullopt});
     ++rebuilds_;
     if (built.size() > Impl::kKept) built.pop_back();
   } else if (it != built.begin()) {
@@ -67,10 +77,12 @@ void DisplayOutput::configure(const DisplaySettings& s) {
   if (b.gpu.settings().exposureEv != wanted.exposureEv) b.gpu.setExposure(wanted.exposureEv);
   if (b.gpu.settings().gamma != wanted.gamma) b.gpu.setGamma(wanted.gamma);
   impl_->settings = wanted;
-  resolved_ = {b.resolved.display, b.resolved.view, b.resolved.look, wanted.exposureEv, wanted.gamma};
+  resolved_ = {b.resolved.display, b.resolved.view, b.resolved.look, wanted.exposureEv,
+               wanted.gamma};
 }
 
-void DisplayOutput::present(GLuint texture, int width, int height, const viewer::Compositor&) const {
+void DisplayOutput::present(GLuint texture, int width, int height,
+                            const viewer::Compositor&) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, width, height);
   glDisable(GL_DEPTH_TEST);
@@ -87,11 +99,21 @@ ImageRGB DisplayOutput::encode(const ImageRGB& sceneLinear) const {
 
 #else  // the sRGB fallback
 
-bool DisplayOutput::usesOcio() const { return false; }
-std::string DisplayOutput::configSource() const { return "none (envlight::color not built: sRGB)"; }
-std::vector<std::string> DisplayOutput::displays() const { return {"sRGB"}; }
-std::vector<std::string> DisplayOutput::views(const std::string&) const { return {"sRGB transfer"}; }
-std::vector<std::string> DisplayOutput::looks() const { return {}; }
+bool DisplayOutput::usesOcio() const {
+  return false;
+}
+std::string DisplayOutput::configSource() const {
+  return "none (envlight::color not built: sRGB)";
+}
+std::vector<std::string> DisplayOutput::displays() const {
+  return {"sRGB"};
+}
+std::vector<std::string> DisplayOutput::views(const std::string&) const {
+  return {"sRGB transfer"};
+}
+std::vector<std::string> DisplayOutput::looks() const {
+  return {};
+}
 
 void DisplayOutput::configure(const DisplaySettings& s) {
   resolved_ = s;
@@ -100,7 +122,8 @@ void DisplayOutput::configure(const DisplaySettings& s) {
   resolved_.look.clear();
 }
 
-void DisplayOutput::present(GLuint texture, int width, int height, const viewer::Compositor& compositor) const {
+void DisplayOutput::present(GLuint texture, int width, int height,
+                            const viewer::Compositor& compositor) const {
   compositor.present(texture, width, height, resolved_.exposureEv, true);
 }
 

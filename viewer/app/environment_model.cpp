@@ -22,7 +22,8 @@ namespace {
 // while the brute-force integral gets (factor)^2 times cheaper.
 ImageRGB downsampleLatLong(const ImageRGB& map, int maxWidth) {
   int factor = 1;
-  while (map.width / (factor * 2) >= maxWidth && map.height % (factor * 2) == 0 && map.width % (factor * 2) == 0) {
+  while (map.width / (factor * 2) >= maxWidth && map.height % (factor * 2) == 0 &&
+         map.width % (factor * 2) == 0) {
     factor *= 2;
   }
   if (factor == 1) return map;
@@ -45,7 +46,8 @@ ImageRGB downsampleLatLong(const ImageRGB& map, int maxWidth) {
 
 }  // namespace
 
-AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path, int normals) {
+AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path,
+                                           int normals) {
   AccuracyReference ref;
   ref.path = path;
   ref.normals = sh::fibonacciSphere(normals);
@@ -91,7 +93,8 @@ EnvironmentModel buildEnvironment(const ImageRGB& map, const EnvironmentSettings
     model.accuracyNormals = int(reference.normals.size());
   }
   model.shBackground = reconstruct(unrotated, 256, 128);
-  model.buildMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  model.buildMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return model;
 }
 

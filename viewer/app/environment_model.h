@@ -14,13 +14,13 @@
 namespace envlight::view {
 
 struct EnvironmentModel {
-  EnvironmentSettings settings;  // what it was built from (order clamped to the map)
-  sh::ShRgb residual;            // un-windowed radiance coefficients, unrotated
-  std::vector<double> window;    // per-band factors (empty: none)
+  EnvironmentSettings settings;      // what it was built from (order clamped to the map)
+  sh::ShRgb residual;                // un-windowed radiance coefficients, unrotated
+  std::vector<double> window;        // per-band factors (empty: none)
   std::vector<sh::Light> extracted;  // distant sphere lights, unrotated
-  sh::IrradianceError accuracy;  // of residual + window + lights against the map itself
+  sh::IrradianceError accuracy;      // of residual + window + lights against the map itself
   int accuracyNormals = 0;
-  ImageRGB shBackground;         // lat-long reconstruction of the model (the "sh" background)
+  ImageRGB shBackground;  // lat-long reconstruction of the model (the "sh" background)
   double buildMs = 0.0;
 };
 
@@ -33,7 +33,8 @@ struct AccuracyReference {
   std::string path;
   std::vector<glm::dvec3> normals, irradiance;
 };
-AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path, int normals = 128);
+AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path,
+                                           int normals = 128);
 
 // Projects `map` (already cleaned) with `settings`. The accuracy is measured unrotated:
 // irradiance error is invariant under rotating model and map together.

@@ -16,8 +16,10 @@ std::string lastGlfwError() {
 }
 }  // namespace
 
-GlfwContext::GlfwContext(int width, int height, const std::string& title, const gl::ContextOptions& options) {
-  if (!glfwInit()) throwRuntimeError("GLFW", "cannot initialise: " + lastGlfwError() + " (is DISPLAY set?)");
+GlfwContext::GlfwContext(int width, int height, const std::string& title,
+                         const gl::ContextOptions& options) {
+  if (!glfwInit())
+    throwRuntimeError("GLFW", "cannot initialise: " + lastGlfwError() + " (is DISPLAY set?)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, options.major);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, options.minor);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -27,8 +29,8 @@ GlfwContext::GlfwContext(int width, int height, const std::string& title, const 
   if (!window_) {
     const std::string why = lastGlfwError();
     glfwTerminate();
-    throwRuntimeError("GLFW", "cannot open a window with OpenGL " + std::to_string(options.major) + "." +
-                                  std::to_string(options.minor) + " core: " + why);
+    throwRuntimeError("GLFW", "cannot open a window with OpenGL " + std::to_string(options.major) +
+                                  "." + std::to_string(options.minor) + " core: " + why);
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
@@ -47,6 +49,8 @@ GlfwContext::~GlfwContext() {
   glfwTerminate();
 }
 
-void GlfwContext::makeCurrent() { glfwMakeContextCurrent(window_); }
+void GlfwContext::makeCurrent() {
+  glfwMakeContextCurrent(window_);
+}
 
 }  // namespace envlight::view

@@ -14,7 +14,8 @@ class GlfwContext final : public gl::GlContext {
  public:
   // Opens a window with a 4.5 core context, current on return. Throws Error(Runtime)
   // with GLFW's reason (no display, no 4.5 support).
-  GlfwContext(int width, int height, const std::string& title, const gl::ContextOptions& options = {});
+  GlfwContext(int width, int height, const std::string& title,
+              const gl::ContextOptions& options = {});
   ~GlfwContext() override;
 
   void makeCurrent() override;

@@ -1,6 +1,8 @@
 #include "imgui_layer.h"
 
+// epoxy before GLFW: epoxy refuses a GL header included ahead of it.
 #include <epoxy/gl.h>
+
 #include <GLFW/glfw3.h>
 
 #include <imgui.h>
@@ -41,7 +43,11 @@ void ImGuiLayer::endFrame() {
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool ImGuiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImGuiLayer::wantsMouse() const {
+  return ImGui::GetIO().WantCaptureMouse;
+}
+bool ImGuiLayer::wantsKeyboard() const {
+  return ImGui::GetIO().WantCaptureKeyboard;
+}
 
 }  // namespace envlight::view

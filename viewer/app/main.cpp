@@ -18,26 +18,34 @@ using namespace envlight;
 using namespace envlight::view;
 
 int run(int argc, char** argv) {
-  CLI::App cli{"envlight-view: interactive environment relighting viewer (F1 in the window lists the shortcuts)",
-               "envlight-view"};
+  CLI::App cli{
+      "envlight-view: interactive environment relighting viewer (F1 in the window lists the "
+      "shortcuts)",
+      "envlight-view"};
   std::string meshPath = bundledPath("meshes/bunny.obj");
   std::string envPath = bundledPath("envmaps/studio.exr");
   std::string screenshot, scriptPath, mode, size = "1280x720";
   int frames = 3;
   float exposure = 0.0f;
   bool noSettings = false, helpScript = false;
-  cli.add_option("mesh", meshPath, "Mesh file, or a builtin scene: torus, shapes, twisting-torus, bending-tube")->capture_default_str();
-  cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")->capture_default_str();
+  cli.add_option("mesh", meshPath,
+                 "Mesh file, or a builtin scene: torus, shapes, twisting-torus, bending-tube")
+      ->capture_default_str();
+  cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")
+      ->capture_default_str();
   auto* modeOpt = cli.add_option("--mode", mode, "Shading: none, ao, aniso, reference");
-  auto* exposureOpt = cli.add_option("--exposure", exposure,
-                                     "Exposure in EV (default: the lit mesh's log-average luminance at mid-grey)")
-                          ->check(CLI::Range(-64.0f, 64.0f));
+  auto* exposureOpt =
+      cli.add_option("--exposure", exposure,
+                     "Exposure in EV (default: the lit mesh's log-average luminance at mid-grey)")
+          ->check(CLI::Range(-64.0f, 64.0f));
   bool ground = false;
   cli.add_flag("--ground", ground, "A ground under the mesh that catches its shadows");
   cli.add_option("--size", size, "Window size WxH")->capture_default_str();
   cli.add_option("--script", scriptPath, "Run the commands of FILE (see --help-script)");
-  cli.add_option("--screenshot", screenshot, "Render a few frames, save this PNG (and an EXR beside it) and exit");
-  cli.add_option("--frames", frames, "Frames rendered before --screenshot saves")->check(CLI::Range(1, 10000));
+  cli.add_option("--screenshot", screenshot,
+                 "Render a few frames, save this PNG (and an EXR beside it) and exit");
+  cli.add_option("--frames", frames, "Frames rendered before --screenshot saves")
+      ->check(CLI::Range(1, 10000));
   cli.add_flag("--no-settings", noSettings, "Neither read nor write the remembered settings");
   cli.add_flag("--help-script", helpScript, "List the script commands and exit");
   try {
@@ -53,8 +61,8 @@ int run(int argc, char** argv) {
   }
 
   AppOptions options;
-  if (std::sscanf(size.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 1 ||
-      options.height < 1 || options.width > 16384 || options.height > 16384) {
+  if (std::sscanf(size.c_str(), "%dx%d", &options.width, &options.height) != 2 ||
+      options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384) {
     throwUsageError("--size", "expected WxH, e.g. 1280x720, not '" + size + "'");
   }
 
@@ -72,13 +80,17 @@ int run(int argc, char** argv) {
   }
   if (ground) state.ground = true;
 
-  if (!scriptPath.empty() && !screenshot.empty()) throwUsageError("--script", "use --script or --screenshot, not both");
+  if (!scriptPath.empty() && !screenshot.empty())
+    throwUsageError("--script", "use --script or --screenshot, not both");
   if (!scriptPath.empty()) {
     options.script = loadScript(scriptPath, state);
   } else if (!screenshot.empty()) {
     // --screenshot is the script "frames N; screenshot PATH; quit".
-    auto line = [&](std::vector<std::string> words) { return ScriptLine{"--screenshot", 0, std::move(words)}; };
-    options.script = {line({"frames", std::to_string(frames)}), line({"screenshot", screenshot}), line({"quit"})};
+    auto line = [&](std::vector<std::string> words) {
+      return ScriptLine{"--screenshot", 0, std::move(words)};
+    };
+    options.script = {line({"frames", std::to_string(frames)}), line({"screenshot", screenshot}),
+                      line({"quit"})};
   }
   // Scripts and screenshots are automation: they leave the remembered settings alone.
   if (options.script.empty()) options.settingsPath = settingsFile;
@@ -93,8 +105,11 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const envlight::Error& e) {
-    std::cerr << "envlight-view: error: " << (e.subject().empty() ? "" : e.subject() + ": ") << e.what() << "\n";
-    return e.kind() == envlight::ErrorKind::Usage ? 1 : e.kind() == envlight::ErrorKind::Input ? 2 : 3;
+    std::cerr << "envlight-view: error: " << (e.subject().empty() ? "" : e.subject() + ": ")
+              << e.what() << "\n";
+    return e.kind() == envlight::ErrorKind::Usage   ? 1
+           : e.kind() == envlight::ErrorKind::Input ? 2
+                                                    : 3;
   } catch (const std::exception& e) {
     std::cerr << "envlight-view: error: " << e.what() << "\n";
     return 3;

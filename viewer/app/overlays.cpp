@@ -32,12 +32,13 @@ const std::vector<std::pair<std::string, std::string>>& shortcuts() {
 
 void drawStatsOverlay(const FrameStats& s, const ViewState& state) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10), ImGuiCond_Always,
-                          ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10),
+                          ImGuiCond_Always, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.55f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                 ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                 ImGuiWindowFlags_NoInputs;
   if (ImGui::Begin("##stats", nullptr, flags)) {
     ImGui::Text("%.1f fps  %.2f ms/frame", s.fps, s.frameMs);
     ImGui::Text("mode %s (%s)", viewModeName(state.mode).c_str(), s.backend.c_str());
@@ -63,11 +64,13 @@ void drawStatsOverlay(const FrameStats& s, const ViewState& state) {
 
 void drawHelpOverlay(bool& open) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowPos(
+      ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f),
+      ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("Shortcuts (F1 / H)", &open,
-                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                       ImGuiWindowFlags_NoCollapse)) {
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
       for (const auto& [key, what] : shortcuts()) {
         ImGui::TableNextRow();
@@ -84,22 +87,25 @@ void drawHelpOverlay(bool& open) {
 
 void drawErrorLegend(float scale) {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 10),
-                          ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowPos(
+      ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y - 10),
+      ImGuiCond_Always, ImVec2(0.5f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.6f);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                  ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs;
   if (ImGui::Begin("##legend", nullptr, flags)) {
     ImGui::Text("relative luminance error against the reference");
     // The ramp of compare.frag.glsl: black, blue, cyan, green, yellow, red.
-    const ImU32 stops[6] = {IM_COL32(0, 0, 0, 255),   IM_COL32(0, 0, 255, 255),   IM_COL32(0, 255, 255, 255),
-                            IM_COL32(0, 255, 0, 255), IM_COL32(255, 255, 0, 255), IM_COL32(255, 0, 0, 255)};
+    const ImU32 stops[6] = {IM_COL32(0, 0, 0, 255),     IM_COL32(0, 0, 255, 255),
+                            IM_COL32(0, 255, 255, 255), IM_COL32(0, 255, 0, 255),
+                            IM_COL32(255, 255, 0, 255), IM_COL32(255, 0, 0, 255)};
     const ImVec2 p = ImGui::GetCursorScreenPos();
     const float w = 300.0f, h = 14.0f;
     ImDrawList* dl = ImGui::GetWindowDrawList();
     for (int i = 0; i < 5; ++i) {
-      dl->AddRectFilledMultiColor(ImVec2(p.x + w * i / 5, p.y), ImVec2(p.x + w * (i + 1) / 5, p.y + h), stops[i],
-                                  stops[i + 1], stops[i + 1], stops[i]);
+      dl->AddRectFilledMultiColor(ImVec2(p.x + w * i / 5, p.y),
+                                  ImVec2(p.x + w * (i + 1) / 5, p.y + h), stops[i], stops[i + 1],
+                                  stops[i + 1], stops[i]);
     }
     ImGui::Dummy(ImVec2(w, h));
     ImGui::Text("0%%");

@@ -16,9 +16,15 @@ MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& set
   o.albedo = settings.albedo;
   o.rays = settings.rays;
   switch (mode) {
-    case ViewMode::None: o.mode = ShadingMode::None; break;
-    case ViewMode::Ao: o.mode = ShadingMode::Ao; break;
-    case ViewMode::Aniso: o.mode = ShadingMode::Aniso; break;
+    case ViewMode::None:
+      o.mode = ShadingMode::None;
+      break;
+    case ViewMode::Ao:
+      o.mode = ShadingMode::Ao;
+      break;
+    case ViewMode::Aniso:
+      o.mode = ShadingMode::Aniso;
+      break;
     case ViewMode::Reference:
       o.mode = ShadingMode::Aniso;
       o.backend = OcclusionBackend::Reference;
@@ -29,8 +35,8 @@ MeshShadingOptions shadingOptionsFor(ViewMode mode, const OcclusionSettings& set
 }
 
 namespace {
-ShadeOutput run(const Mesh& mesh, const std::vector<glm::vec3>& pose, const sh::LightingModel& lighting,
-                const MeshShadingOptions& options) {
+ShadeOutput run(const Mesh& mesh, const std::vector<glm::vec3>& pose,
+                const sh::LightingModel& lighting, const MeshShadingOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   MeshShadingResult r = shadeMesh(mesh, pose, &lighting, options);
   ShadeOutput out;
@@ -42,7 +48,8 @@ ShadeOutput run(const Mesh& mesh, const std::vector<glm::vec3>& pose, const sh::
   out.stats.nodesVisited = r.occlusion.nodesVisited;
   out.stats.receivers = r.disks.size();
   out.stats.treeNodes = r.treeNodes;
-  out.stats.totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.stats.totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 }  // namespace
@@ -57,7 +64,9 @@ RelightEngine::~RelightEngine() {
 namespace {
 // The pipeline's full occlusion dispatches: all of occlusion.comp.glsl's but the
 // light-only cone queries (a moved light's, counted apart).
-std::uint64_t fullPasses(const GpuFramePipeline& p) { return p.occlusionDispatches() - p.lightQueryDispatches(); }
+std::uint64_t fullPasses(const GpuFramePipeline& p) {
+  return p.occlusionDispatches() - p.lightQueryDispatches();
+}
 }  // namespace
 
 void RelightEngine::dropPipeline() {
@@ -69,9 +78,11 @@ std::uint64_t RelightEngine::pipelineOcclusionRuns() const {
   return pastPipelineRuns_ + (pipeline_ ? fullPasses(*pipeline_) : 0);
 }
 
-ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel& lighting, ViewMode mode,
-                                       const OcclusionSettings& settings, const PipelineRequest& request) {
-  if (mode == ViewMode::Reference) throwUsageError("mode", "the reference does not run in the GPU pipeline");
+ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel& lighting,
+                                       ViewMode mode, const OcclusionSettings& settings,
+                                       const PipelineRequest& request) {
+  if (mode == ViewMode::Reference)
+    throwUsageError("mode", "the reference does not run in the GPU pipeline");
   const auto start = std::chrono::steady_clock::now();
   bool frame = request.frame;
   const MeshShadingOptions o = shadingOptionsFor(mode, settings);
@@ -95,7 +106,8 @@ ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel
   }
   mode_ = mode;
   if (frame) {
-    pipeline_->runFrame(request.timeSeconds, request.viewProjection, request.width, request.height, settings.culling);
+    pipeline_->runFrame(request.timeSeconds, request.viewProjection, request.width, request.height,
+                        settings.culling);
   } else {
     pipeline_->reshade();
   }
@@ -107,13 +119,15 @@ ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel
   out.stats.treeMs = t.wall.refit;
   out.stats.occlusionMs = t.wall.occlusion;
   out.stats.shadeMs = t.wall.shade;
-  out.stats.gpuMs = t.gpu.deform + t.gpu.disks + t.gpu.refit + t.gpu.cull + t.gpu.occlusion + t.gpu.shade;
+  out.stats.gpuMs =
+      t.gpu.deform + t.gpu.disks + t.gpu.refit + t.gpu.cull + t.gpu.occlusion + t.gpu.shade;
   out.stats.cullMs = t.wall.cull;
   out.stats.deformMs = t.wall.deform + t.wall.disks;
   out.stats.receivers = pipeline_->receiverCount();
   out.stats.nodesVisited = pipeline_->nodesVisited();
   out.stats.treeNodes = pipeline_->nodeCount();
-  out.stats.totalMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  out.stats.totalMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
@@ -124,7 +138,8 @@ void RelightEngine::collect() {
 }
 
 void RelightEngine::startReference(std::shared_ptr<const Mesh> mesh, std::vector<glm::vec3> pose,
-                                   sh::LightingModel lighting, const OcclusionSettings& settings, std::uint64_t key) {
+                                   sh::LightingModel lighting, const OcclusionSettings& settings,
+                                   std::uint64_t key) {
   collect();
   if (job_ && job_->key == key) return;
   if (job_ && job_->future.valid()) abandoned_.push_back(std::move(job_));
@@ -132,8 +147,9 @@ void RelightEngine::startReference(std::shared_ptr<const Mesh> mesh, std::vector
   job_->key = key;
   job_->started = std::chrono::steady_clock::now();
   const MeshShadingOptions options = shadingOptionsFor(ViewMode::Reference, settings);
-  job_->future = std::async(std::launch::async, [mesh, pose = std::move(pose), lighting = std::move(lighting),
-                                                 options] { return run(*mesh, pose, lighting, options); });
+  job_->future =
+      std::async(std::launch::async, [mesh, pose = std::move(pose), lighting = std::move(lighting),
+                                      options] { return run(*mesh, pose, lighting, options); });
 }
 
 bool RelightEngine::referenceBusy() const {

@@ -69,8 +69,9 @@ class RelightEngine {
   // Starts the Embree reference for these inputs in the background, unless the one
   // running or finished was started with the same `key`. A new key abandons the
   // previous job's result (it still runs to its end: Embree has no cancellation).
-  void startReference(std::shared_ptr<const Mesh> mesh, std::vector<glm::vec3> pose, sh::LightingModel lighting,
-                      const OcclusionSettings& settings, std::uint64_t key);
+  void startReference(std::shared_ptr<const Mesh> mesh, std::vector<glm::vec3> pose,
+                      sh::LightingModel lighting, const OcclusionSettings& settings,
+                      std::uint64_t key);
   bool referenceBusy() const;
   double referenceSeconds() const;  // since the running job started
   // The result for `key`, when it is done (errors are rethrown from here once).
@@ -90,7 +91,7 @@ class RelightEngine {
   std::uint64_t pipelineKey_ = ~std::uint64_t(0), lightingKey_ = ~std::uint64_t(0);
   float albedo_ = -1.0f;
   ViewMode mode_ = ViewMode::None;
-  std::uint64_t pastPipelineRuns_ = 0;  // of the pipelines dropped
+  std::uint64_t pastPipelineRuns_ = 0;           // of the pipelines dropped
   std::vector<std::unique_ptr<Job>> abandoned_;  // still running; joined before exit
 };
 

@@ -17,7 +17,8 @@ Mesh loadSceneMesh(const std::string& pathOrScene) {
   std::error_code ec;
   if (!fs::exists(pathOrScene, ec)) {
     const std::vector<std::string> names = builtinSceneNames();
-    if (std::find(names.begin(), names.end(), pathOrScene) != names.end()) return makeBuiltinScene(pathOrScene);
+    if (std::find(names.begin(), names.end(), pathOrScene) != names.end())
+      return makeBuiltinScene(pathOrScene);
   }
   return loadMesh(pathOrScene);
 }
@@ -37,7 +38,8 @@ std::vector<std::string> bundledEnvironments() {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(bundledPath("envmaps"), ec)) {
     const std::string ext = entry.path().extension().string();
-    if (entry.is_regular_file() && (ext == ".exr" || ext == ".hdr")) maps.push_back(entry.path().string());
+    if (entry.is_regular_file() && (ext == ".exr" || ext == ".hdr"))
+      maps.push_back(entry.path().string());
   }
   std::sort(maps.begin(), maps.end());
   return maps;

@@ -25,7 +25,8 @@ std::string defaultScreenshotPath() {
   return name;
 }
 
-void writeScreenshot(const ScreenshotPaths& paths, const ImageRGB& display, const ImageRGB& linear) {
+void writeScreenshot(const ScreenshotPaths& paths, const ImageRGB& display,
+                     const ImageRGB& linear) {
   writeDisplayImage(paths.png, display);
   if (!linear.empty()) writeLinearImage(paths.exr, linear);
 }

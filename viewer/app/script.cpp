@@ -77,7 +77,10 @@ void applyLightFields(const ScriptLine& l, std::size_t first, sh::Light& light) 
     const std::string key = w.substr(0, eq), value = w.substr(eq + 1);
     if (key == "dir") {
       const glm::dvec3 d = parseDirection(value, "dir");
-      if (light.type == sh::LightType::Spot) light.spotAxis = d; else light.direction = d;
+      if (light.type == sh::LightType::Spot)
+        light.spotAxis = d;
+      else
+        light.direction = d;
     } else if (key == "pos") {
       light.position = parseVector(value, "pos");
       light.positioned = true;
@@ -90,15 +93,20 @@ void applyLightFields(const ScriptLine& l, std::size_t first, sh::Light& light) 
     } else if (key == "angle") {
       // Distant sphere: angular radius; spot: cone half angle (degrees).
       const double a = parseRange(value, "angle", 0.0, 90.0) * std::numbers::pi / 180.0;
-      if (light.type == sh::LightType::Spot) light.coneAngle = a; else light.angularRadius = a;
+      if (light.type == sh::LightType::Spot)
+        light.coneAngle = a;
+      else
+        light.angularRadius = a;
     } else if (key == "name") {
       light.name = value;
     } else {
-      throwUsageError("light", "unknown field '" + key + "' (dir, pos, color, intensity, radius, angle, name)");
+      throwUsageError(
+          "light", "unknown field '" + key + "' (dir, pos, color, intensity, radius, angle, name)");
     }
   }
   if (light.type == sh::LightType::Directional) light.positioned = false;
-  if ((light.type == sh::LightType::Point || light.type == sh::LightType::Spot) && !light.positioned) {
+  if ((light.type == sh::LightType::Point || light.type == sh::LightType::Spot) &&
+      !light.positioned) {
     throwUsageError("light", lightTypeName(light.type) + " light needs pos=x,y,z");
   }
 }
@@ -120,7 +128,8 @@ sh::Light newLight(const std::string& type) {
     light.position = glm::dvec3(0.0, 3.0, 0.0);
     light.coneAngle = std::numbers::pi / 6.0;
   } else {
-    throwUsageError("light", "unknown light type '" + type + "' (directional, point, sphere, spot)");
+    throwUsageError("light",
+                    "unknown light type '" + type + "' (directional, point, sphere, spot)");
   }
   return light;
 }
@@ -132,8 +141,10 @@ glm::dvec3 parseVector(const std::string& text, const std::string& what) {
   std::size_t start = 0;
   for (int i = 0; i < 3; ++i) {
     const std::size_t comma = text.find(',', start);
-    if ((i < 2) != (comma != std::string::npos)) throwUsageError(what, "expected x,y,z, not '" + text + "'");
-    v[i] = parseNumber(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), what);
+    if ((i < 2) != (comma != std::string::npos))
+      throwUsageError(what, "expected x,y,z, not '" + text + "'");
+    v[i] = parseNumber(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start), what);
     start = comma + 1;
   }
   return v;
@@ -154,11 +165,13 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     s.meshPath = arg(1);
   } else if (c == "env-rotate") {
     expectArgs(l, 1, 1, "env-rotate DEGREES");
-    s.envRotationDegrees = float(std::remainder(parseRange(arg(1), "env-rotate", -1e6, 1e6), 360.0));
+    s.envRotationDegrees =
+        float(std::remainder(parseRange(arg(1), "env-rotate", -1e6, 1e6), 360.0));
   } else if (c == "exposure") {
     expectArgs(l, 1, 1, "exposure EV|auto  (auto: the lit mesh's log-average at mid-grey)");
     s.display.autoExposure = arg(1) == "auto";
-    if (!s.display.autoExposure) s.display.exposureEv = float(parseRange(arg(1), "exposure", -64, 64));
+    if (!s.display.autoExposure)
+      s.display.exposureEv = float(parseRange(arg(1), "exposure", -64, 64));
   } else if (c == "ground") {
     expectArgs(l, 1, 1, "ground on|off  (a plane under the mesh that catches its shadows)");
     s.ground = parseOnOff(arg(1), "ground");
@@ -167,10 +180,13 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     s.display.gamma = float(parseRange(arg(1), "gamma", 0.1, 10));
   } else if (c == "display" || c == "view" || c == "look") {
     // OCIO names may hold blanks ("Standard (sRGB)"): the rest of the line is the name.
-    expectArgs(l, 1, 64, "display NAME | view NAME | look NAME|none (OCIO names; checked when applied)");
+    expectArgs(l, 1, 64,
+               "display NAME | view NAME | look NAME|none (OCIO names; checked when applied)");
     std::string name = arg(1);
     for (std::size_t i = 2; i < l.words.size(); ++i) name += " " + l.words[i];
-    std::string& field = c == "display" ? s.display.display : c == "view" ? s.display.view : s.display.look;
+    std::string& field = c == "display" ? s.display.display
+                         : c == "view"  ? s.display.view
+                                        : s.display.look;
     field = (c == "look" && name == "none") ? "" : name;
   } else if (c == "intensity") {
     expectArgs(l, 1, 1, "intensity X");
@@ -189,7 +205,9 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "extract N (0..4)");
     s.env.extractLights = parseInt(arg(1), "extract", 0, 4);
   } else if (c == "light") {
-    expectArgs(l, 1, 64, "light directional|point|sphere|spot key=value... (dir, pos, color, intensity, radius, angle)");
+    expectArgs(l, 1, 64,
+               "light directional|point|sphere|spot key=value... (dir, pos, color, intensity, "
+               "radius, angle)");
     sh::Light light = newLight(arg(1));
     applyLightFields(l, 2, light);
     s.lights.push_back(light);
@@ -212,7 +230,8 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     s.occlusion.lod = float(parseRange(arg(1), "lod", 0, 4));
   } else if (c == "quality") {
     expectArgs(l, 1, 1, "quality TOLERANCE|off (e.g. 2%)");
-    s.occlusion.autoTolerance = arg(1) == "off" ? 0.0f : float(parseQualityTolerance(arg(1), "quality"));
+    s.occlusion.autoTolerance =
+        arg(1) == "off" ? 0.0f : float(parseQualityTolerance(arg(1), "quality"));
   } else if (c == "combine") {
     expectArgs(l, 1, 1, "combine sides|multiply|sum|exp|bunnell");
     parseCombineMode(arg(1));
@@ -227,12 +246,14 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "culling on|off");
     s.occlusion.culling = parseOnOff(arg(1), "culling");
   } else if (c == "pipeline") {
-    expectArgs(l, 1, 1, "pipeline on|off|auto  (the per-frame GPU pipeline; auto: on a hardware GPU)");
+    expectArgs(l, 1, 1,
+               "pipeline on|off|auto  (the per-frame GPU pipeline; auto: on a hardware GPU)");
     s.occlusion.pipelineAuto = arg(1) == "auto";
     if (!s.occlusion.pipelineAuto) s.occlusion.pipeline = parseOnOff(arg(1), "pipeline");
   } else if (c == "backend") {
     expectArgs(l, 1, 1, "backend cpu|gpu");
-    if (arg(1) != "cpu" && arg(1) != "gpu") throwUsageError("backend", "expected cpu or gpu, not '" + arg(1) + "'");
+    if (arg(1) != "cpu" && arg(1) != "gpu")
+      throwUsageError("backend", "expected cpu or gpu, not '" + arg(1) + "'");
     s.occlusion.gpu = arg(1) == "gpu";
   } else if (c == "rays") {
     expectArgs(l, 1, 1, "rays N (1..4096)");
@@ -270,7 +291,8 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     if (l.words.size() == 2) s.errorScale = float(parseRange(arg(1), "error-map", 1e-6, 100));
   } else if (c == "compare") {
     expectArgs(l, 1, 1, "compare off");
-    if (arg(1) != "off") throwUsageError("compare", "use split MODE or error-map to compare; compare off ends it");
+    if (arg(1) != "off")
+      throwUsageError("compare", "use split MODE or error-map to compare; compare off ends it");
     s.compare = CompareKind::Off;
   } else if (c == "play" || c == "pause") {
     expectArgs(l, 0, 0, "play | pause");
@@ -292,11 +314,13 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "screenshot PATH.png (an .exr beside it holds the scene-linear image)");
     action = {ScriptAction::Screenshot, 0, 0, arg(1)};
   } else if (c == "window-shot") {
-    expectArgs(l, 1, 1, "window-shot PATH.png  (the next frame as the window shows it, UI included)");
+    expectArgs(l, 1, 1,
+               "window-shot PATH.png  (the next frame as the window shows it, UI included)");
     action = {ScriptAction::WindowShot, 0, 0, arg(1)};
   } else if (c == "resize") {
     expectArgs(l, 2, 2, "resize W H");
-    action = {ScriptAction::Resize, parseInt(arg(1), "resize", 1, 8192), parseInt(arg(2), "resize", 1, 8192), ""};
+    action = {ScriptAction::Resize, parseInt(arg(1), "resize", 1, 8192),
+              parseInt(arg(2), "resize", 1, 8192), ""};
   } else if (c == "wait") {
     expectArgs(l, 0, 0, "wait");
     action.kind = ScriptAction::Wait;
@@ -339,16 +363,54 @@ std::vector<ScriptLine> loadScript(const std::string& path, const ViewState& ini
 
 const std::vector<std::string>& scriptCommandHelp() {
   static const std::vector<std::string> help = {
-      "mode none|ao|aniso|reference", "env PATH|NAME", "mesh PATH|torus|shapes|twisting-torus",
-      "env-rotate DEGREES", "exposure EV|auto", "ground on|off", "gamma G", "display NAME", "view NAME", "look NAME|none",
-      "intensity X", "background map|sh|black", "order N", "window none|hann|lanczos|gauss|auto", "extract N",
-      "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R angle=DEG",
-      "light-edit INDEX key=value...", "light-remove INDEX", "light-clear", "dirs N", "lod T", "quality TOL|off",
-      "combine sides|multiply|sum|exp|bunnell", "tree auto|uv|spatial", "culling on|off", "pipeline on|off|auto", "backend cpu|gpu", "rays N",
-      "albedo A", "camera orbit AZ EL | camera zoom F | camera pan X Y | camera frame | camera reset",
-      "split MODE [POSITION]", "error-map [SCALE]", "compare off", "play", "pause", "frame K", "speed S",
-      "ui on|off", "stats on|off", "help on|off", "frames N", "screenshot PATH.png (waits for background work)", "window-shot PATH.png",
-      "resize W H", "wait (until background work is done)", "print-stats", "quit"};
+      "mode none|ao|aniso|reference",
+      "env PATH|NAME",
+      "mesh PATH|torus|shapes|twisting-torus",
+      "env-rotate DEGREES",
+      "exposure EV|auto",
+      "ground on|off",
+      "gamma G",
+      "display NAME",
+      "view NAME",
+      "look NAME|none",
+      "intensity X",
+      "background map|sh|black",
+      "order N",
+      "window none|hann|lanczos|gauss|auto",
+      "extract N",
+      "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R "
+      "angle=DEG",
+      "light-edit INDEX key=value...",
+      "light-remove INDEX",
+      "light-clear",
+      "dirs N",
+      "lod T",
+      "quality TOL|off",
+      "combine sides|multiply|sum|exp|bunnell",
+      "tree auto|uv|spatial",
+      "culling on|off",
+      "pipeline on|off|auto",
+      "backend cpu|gpu",
+      "rays N",
+      "albedo A",
+      "camera orbit AZ EL | camera zoom F | camera pan X Y | camera frame | camera reset",
+      "split MODE [POSITION]",
+      "error-map [SCALE]",
+      "compare off",
+      "play",
+      "pause",
+      "frame K",
+      "speed S",
+      "ui on|off",
+      "stats on|off",
+      "help on|off",
+      "frames N",
+      "screenshot PATH.png (waits for background work)",
+      "window-shot PATH.png",
+      "resize W H",
+      "wait (until background work is done)",
+      "print-stats",
+      "quit"};
   return help;
 }
 

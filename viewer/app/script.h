@@ -21,9 +21,9 @@ struct ScriptLine {
 // What the App must do after a command that is more than a state change.
 struct ScriptAction {
   enum Kind { None, Frames, Screenshot, WindowShot, Quit, Wait, PrintStats, Resize } kind = None;
-  int count = 0;      // Frames: how many; Resize: width
-  int height = 0;     // Resize
-  std::string path;   // Screenshot
+  int count = 0;     // Frames: how many; Resize: width
+  int height = 0;    // Resize
+  std::string path;  // Screenshot
 };
 
 // Reads and dry-runs FILE. Throws Error(Input, FILE) when it cannot be read and

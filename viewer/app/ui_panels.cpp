@@ -81,7 +81,8 @@ void lightEditor(sh::Light& l) {
       if (ImGui::SliderFloat("radius", &r, 0.0f, 2.0f)) l.radius = r;
     } else {
       float a = float(l.angularRadius * kDeg);
-      if (ImGui::SliderFloat("angular radius", &a, 0.0f, 45.0f, "%.2f deg")) l.angularRadius = a / kDeg;
+      if (ImGui::SliderFloat("angular radius", &a, 0.0f, 45.0f, "%.2f deg"))
+        l.angularRadius = a / kDeg;
     }
   }
   if (l.type == sh::LightType::Spot) {
@@ -92,7 +93,8 @@ void lightEditor(sh::Light& l) {
   float c[3] = {float(l.color.r), float(l.color.g), float(l.color.b)};
   if (ImGui::ColorEdit3("colour", c)) l.color = {c[0], c[1], c[2]};
   float i = float(l.intensity);
-  if (ImGui::SliderFloat("intensity", &i, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) l.intensity = i;
+  if (ImGui::SliderFloat("intensity", &i, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_Logarithmic))
+    l.intensity = i;
 }
 
 }  // namespace
@@ -112,7 +114,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     std::string env = s.env.path;
     if (ImGui::BeginCombo("environment", std::filesystem::path(env).filename().string().c_str())) {
       for (const std::string& path : info.envmaps) {
-        if (ImGui::Selectable(std::filesystem::path(path).filename().string().c_str(), path == s.env.path)) {
+        if (ImGui::Selectable(std::filesystem::path(path).filename().string().c_str(),
+                              path == s.env.path)) {
           s.env.path = path;
         }
       }
@@ -125,7 +128,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
   if (ImGui::CollapsingHeader("Camera")) {
     ImGui::SliderFloat("azimuth##cam", &s.camera.azimuth, -180.0f, 180.0f, "%.1f deg");
     ImGui::SliderFloat("elevation##cam", &s.camera.elevation, -89.0f, 89.0f, "%.1f deg");
-    ImGui::SliderFloat("zoom", &s.camera.distanceScale, 0.05f, 20.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("zoom", &s.camera.distanceScale, 0.05f, 20.0f, "%.2f",
+                       ImGuiSliderFlags_Logarithmic);
     if (ImGui::Button("frame mesh (F)")) req.frameMesh = true;
     ImGui::SameLine();
     if (ImGui::Button("reset (R)")) req.resetCamera = true;
@@ -133,9 +137,11 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
 
   if (ImGui::CollapsingHeader("Environment", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderFloat("rotation", &s.envRotationDegrees, -180.0f, 180.0f, "%.1f deg");
-    ImGui::SliderFloat("intensity##env", &s.envIntensity, 0.0f, 16.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("intensity##env", &s.envIntensity, 0.0f, 16.0f, "%.3f",
+                       ImGuiSliderFlags_Logarithmic);
     int bg = int(s.background);
-    if (ImGui::Combo("background", &bg, "map\0SH reconstruction\0black\0")) s.background = Background(bg);
+    if (ImGui::Combo("background", &bg, "map\0SH reconstruction\0black\0"))
+      s.background = Background(bg);
     ImGui::SliderInt("SH order", &s.env.order, 0, 8);
     static const std::vector<std::string> windows = {"none", "hann", "lanczos", "gauss", "auto"};
     comboOf("window", s.env.window, windows);
@@ -144,9 +150,10 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
       const EnvironmentModel& m = *info.env;
       ImGui::Text("irradiance error: %.2f%% mean, %.2f%% worst", 100.0 * m.accuracy.meanRelative,
                   100.0 * m.accuracy.maxOfMean);
-      ImGui::TextDisabled("(%d normals, against the brute-force integral of the map at <= 128x64)", m.accuracyNormals);
-      ImGui::Text("order %d, %zu extracted lights, built in %.0f ms", m.settings.order, m.extracted.size(),
-                  m.buildMs);
+      ImGui::TextDisabled("(%d normals, against the brute-force integral of the map at <= 128x64)",
+                          m.accuracyNormals);
+      ImGui::Text("order %d, %zu extracted lights, built in %.0f ms", m.settings.order,
+                  m.extracted.size(), m.buildMs);
     }
   }
 
@@ -156,7 +163,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     ImGui::SameLine();
     if (ImGui::Button("add")) {
       sh::Light l;
-      l.type = addType == 0 ? sh::LightType::Directional
+      l.type = addType == 0   ? sh::LightType::Directional
                : addType == 1 ? sh::LightType::Point
                : addType == 2 ? sh::LightType::Sphere
                               : sh::LightType::Spot;
@@ -194,7 +201,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     }
     if (autoQuality) {
       float percent = s.occlusion.autoTolerance * 100.0f;
-      if (ImGui::SliderFloat("AO tolerance", &percent, 0.5f, 10.0f, "%.1f %%")) s.occlusion.autoTolerance = percent / 100.0f;
+      if (ImGui::SliderFloat("AO tolerance", &percent, 0.5f, 10.0f, "%.1f %%"))
+        s.occlusion.autoTolerance = percent / 100.0f;
       ImGui::TextWrapped("chose %s", info.autoQuality.c_str());
     }
     ImGui::BeginDisabled(autoQuality);
@@ -207,7 +215,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     comboOf("tree", s.occlusion.tree, trees);
     ImGui::Checkbox("ground (catches the shadows)", &s.ground);
     if (info.visibilityBusy) ImGui::TextDisabled("occlusion: computing in the background...");
-    if (ImGui::Checkbox("per-frame GPU pipeline", &s.occlusion.pipeline)) s.occlusion.pipelineAuto = false;
+    if (ImGui::Checkbox("per-frame GPU pipeline", &s.occlusion.pipeline))
+      s.occlusion.pipelineAuto = false;
     ImGui::BeginDisabled(!s.occlusion.pipeline);
     ImGui::Checkbox("image-space culling", &s.occlusion.culling);
     ImGui::EndDisabled();
@@ -240,9 +249,11 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
       comboOf("display", s.display.display, info.displays, "(default)");
       comboOf("view", s.display.view, info.views, "(default)");
       comboOf("look", s.display.look, info.looks, "(none)");
-      ImGui::TextDisabled("in use: %s / %s", info.resolvedDisplay.display.c_str(), info.resolvedDisplay.view.c_str());
+      ImGui::TextDisabled("in use: %s / %s", info.resolvedDisplay.display.c_str(),
+                          info.resolvedDisplay.view.c_str());
     }
-    if (ImGui::SliderFloat("exposure", &s.display.exposureEv, -10.0f, 10.0f, "%.2f EV")) s.display.autoExposure = false;
+    if (ImGui::SliderFloat("exposure", &s.display.exposureEv, -10.0f, 10.0f, "%.2f EV"))
+      s.display.autoExposure = false;
     ImGui::SameLine();
     ImGui::Checkbox("auto##exposure", &s.display.autoExposure);
     ImGui::SliderFloat("gamma", &s.display.gamma, 0.2f, 5.0f, "%.2f");
@@ -251,14 +262,16 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
   if (ImGui::CollapsingHeader("Compare")) {
     int c = int(s.compare);
     if (ImGui::Combo("compare", &c, "off\0split screen\0error map vs reference\0")) {
-      if (CompareKind(c) != CompareKind::ErrorMap || info.referenceAllowed) s.compare = CompareKind(c);
+      if (CompareKind(c) != CompareKind::ErrorMap || info.referenceAllowed)
+        s.compare = CompareKind(c);
     }
     if (s.compare == CompareKind::Split) {
       modeCombo("right half", s.compareMode, info.referenceAllowed);
       ImGui::SliderFloat("split", &s.splitPosition, 0.0f, 1.0f);
     }
     if (s.compare == CompareKind::ErrorMap) {
-      ImGui::SliderFloat("scale", &s.errorScale, 0.001f, 1.0f, "%.3f", ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("scale", &s.errorScale, 0.001f, 1.0f, "%.3f",
+                         ImGuiSliderFlags_Logarithmic);
     }
   }
 
@@ -268,7 +281,8 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     ImGui::Checkbox("stats (S)", &s.showStats);
     ImGui::SameLine();
     ImGui::Checkbox("help (F1)", &s.showHelp);
-    for (std::size_t i = info.messages.size() > 4 ? info.messages.size() - 4 : 0; i < info.messages.size(); ++i) {
+    for (std::size_t i = info.messages.size() > 4 ? info.messages.size() - 4 : 0;
+         i < info.messages.size(); ++i) {
       ImGui::TextWrapped("%s", info.messages[i].c_str());
     }
   }

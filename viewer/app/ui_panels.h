@@ -15,7 +15,7 @@ namespace envlight::view {
 struct FrameStats {
   double fps = 0.0, frameMs = 0.0;
   double shadeMs = 0.0, treeMs = 0.0, occlusionMs = 0.0, lightShadeMs = 0.0;  // last shading
-  double cullMs = 0.0, deformMs = 0.0;  // GPU pipeline
+  double cullMs = 0.0, deformMs = 0.0;                                        // GPU pipeline
   double drawMs = 0.0, presentMs = 0.0, uiMs = 0.0;
   std::size_t vertices = 0, triangles = 0, receivers = 0;
   std::uint64_t nodesVisited = 0;

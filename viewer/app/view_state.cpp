@@ -19,13 +19,23 @@ const char* const kBackgrounds[] = {"map", "sh", "black"};
 const char* const kCompare[] = {"off", "split", "error"};
 }  // namespace
 
-ViewMode parseViewMode(const std::string& name) { return parseName<ViewMode>(name, kModes, "mode"); }
-std::string viewModeName(ViewMode mode) { return kModes[int(mode)]; }
+ViewMode parseViewMode(const std::string& name) {
+  return parseName<ViewMode>(name, kModes, "mode");
+}
+std::string viewModeName(ViewMode mode) {
+  return kModes[int(mode)];
+}
 Background parseBackground(const std::string& name) {
   return parseName<Background>(name, kBackgrounds, "background");
 }
-std::string backgroundName(Background background) { return kBackgrounds[int(background)]; }
-CompareKind parseCompareKind(const std::string& name) { return parseName<CompareKind>(name, kCompare, "compare"); }
-std::string compareKindName(CompareKind kind) { return kCompare[int(kind)]; }
+std::string backgroundName(Background background) {
+  return kBackgrounds[int(background)];
+}
+CompareKind parseCompareKind(const std::string& name) {
+  return parseName<CompareKind>(name, kCompare, "compare");
+}
+std::string compareKindName(CompareKind kind) {
+  return kCompare[int(kind)];
+}
 
 }  // namespace envlight::view

@@ -26,9 +26,9 @@ CompareKind parseCompareKind(const std::string& name);
 std::string compareKindName(CompareKind kind);
 
 struct OrbitPose {
-  float azimuth = 30.0f;    // degrees, 0 = from +Z
-  float elevation = 20.0f;  // degrees
-  float distanceScale = 1.0f;  // of the framing distance (zoom)
+  float azimuth = 30.0f;           // degrees, 0 = from +Z
+  float elevation = 20.0f;         // degrees
+  float distanceScale = 1.0f;      // of the framing distance (zoom)
   float panX = 0.0f, panY = 0.0f;  // in units of the mesh radius, camera right/up
   bool operator==(const OrbitPose&) const = default;
 };
@@ -48,14 +48,15 @@ struct OcclusionSettings {
   // > 0: "auto" -- lod and directions are chosen for the mesh within this AO tolerance
   // (auto_quality_setting.h); 0: as set.
   float autoTolerance = 0.0f;
-  std::string combine = combineModeName(OcclusionOptions{}.combine);  // sides|multiply|sum|exp|bunnell
-  std::string tree = "auto";         // auto|uv|spatial
+  std::string combine =
+      combineModeName(OcclusionOptions{}.combine);  // sides|multiply|sum|exp|bunnell
+  std::string tree = "auto";                        // auto|uv|spatial
   bool gpu = false;       // shadeMesh's occlusion as the OpenGL compute pass instead of the CPU
   bool pipeline = false;  // the per-frame GPU pipeline (gpu_frame_pipeline.h) instead of shadeMesh
   // The pipeline on a hardware GPU, not on software GL (as `render --backend auto`); off
   // once the pipeline is switched by hand.
   bool pipelineAuto = true;
-  bool culling = true;    // the pipeline's image-space culling (receivers: visible disks only)
+  bool culling = true;  // the pipeline's image-space culling (receivers: visible disks only)
   int rays = 32;        // reference: rays per direction cell
   float albedo = 0.8f;
   bool operator==(const OcclusionSettings&) const = default;
@@ -73,8 +74,9 @@ struct DisplaySettings {
 };
 
 struct ViewState {
-  std::string meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
-  bool ground = false;   // a shadow-catching ground under the mesh (occlusion/ground.h)
+  std::string
+      meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
+  bool ground = false;  // a shadow-catching ground under the mesh (occlusion/ground.h)
   EnvironmentSettings env;
   float envRotationDegrees = 0.0f;
   float envIntensity = 1.0f;  // scales the whole environment: lighting and background

@@ -18,8 +18,8 @@ layout(location = 0) out vec4 outColor;
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }
 
 vec3 ramp(float t) {
-  const vec3 stops[6] = vec3[6](vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 1.0, 1.0), vec3(0.0, 1.0, 0.0),
-                                vec3(1.0, 1.0, 0.0), vec3(1.0, 0.0, 0.0));
+  const vec3 stops[6] = vec3[6](vec3(0.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 1.0, 1.0),
+                                vec3(0.0, 1.0, 0.0), vec3(1.0, 1.0, 0.0), vec3(1.0, 0.0, 0.0));
   float x = clamp(t, 0.0, 1.0) * 5.0;
   int i = min(int(floor(x)), 4);
   return mix(stops[i], stops[i + 1], x - float(i));

@@ -6,7 +6,9 @@
 
 namespace envlight::viewer {
 
-glm::mat4 Camera::view() const { return glm::lookAt(eye, target, up); }
+glm::mat4 Camera::view() const {
+  return glm::lookAt(eye, target, up);
+}
 
 glm::mat4 Camera::projection(float aspect) const {
   return glm::perspective(glm::radians(fovYDegrees), aspect, nearPlane, farPlane);

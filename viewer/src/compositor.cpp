@@ -29,14 +29,15 @@ void Compositor::ensureTarget(int width, int height) {
   glTextureParameteri(target_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, target_, 0);
   if (glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throwRuntimeError("OpenGL", "comparison framebuffer " + std::to_string(width) + "x" + std::to_string(height) +
-                                    " is incomplete");
+    throwRuntimeError("OpenGL", "comparison framebuffer " + std::to_string(width) + "x" +
+                                    std::to_string(height) + " is incomplete");
   }
   width_ = width;
   height_ = height;
 }
 
-void Compositor::run(GLuint a, GLuint b, int width, int height, int mode, float split, float scale) {
+void Compositor::run(GLuint a, GLuint b, int width, int height, int mode, float split,
+                     float scale) {
   ensureTarget(width, height);
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   glViewport(0, 0, width, height);
@@ -67,15 +68,18 @@ void Compositor::errorMap(GLuint test, GLuint reference, int width, int height, 
 
 ImageRGB Compositor::readback() const {
   std::vector<glm::vec4> rgba(std::size_t(width_) * height_);
-  glGetTextureImage(target_, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)), rgba.data());
+  glGetTextureImage(target_, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)),
+                    rgba.data());
   ImageRGB image(width_, height_);
   for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) image.at(x, y) = glm::vec3(rgba[std::size_t(height_ - 1 - y) * width_ + x]);
+    for (int x = 0; x < width_; ++x)
+      image.at(x, y) = glm::vec3(rgba[std::size_t(height_ - 1 - y) * width_ + x]);
   }
   return image;
 }
 
-void Compositor::present(GLuint texture, int windowWidth, int windowHeight, float exposureEv, bool encode) const {
+void Compositor::present(GLuint texture, int windowWidth, int windowHeight, float exposureEv,
+                         bool encode) const {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, windowWidth, windowHeight);
   glDisable(GL_DEPTH_TEST);

@@ -21,8 +21,9 @@ SceneRenderer::SceneRenderer() {
   displayProgram_ =
       gl::linkProgram({{GL_VERTEX_SHADER, shaders::background_vert, "background.vert.glsl"},
                        {GL_FRAGMENT_SHADER, shaders::display_frag, "display.frag.glsl"}});
-  markerProgram_ = gl::linkProgram({{GL_VERTEX_SHADER, shaders::marker_vert, "marker.vert.glsl"},
-                                    {GL_FRAGMENT_SHADER, shaders::marker_frag, "marker.frag.glsl"}});
+  markerProgram_ =
+      gl::linkProgram({{GL_VERTEX_SHADER, shaders::marker_vert, "marker.vert.glsl"},
+                       {GL_FRAGMENT_SHADER, shaders::marker_frag, "marker.frag.glsl"}});
   glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
   glVertexArrayVertexBuffer(meshVao_, 1, radiance_, 0, sizeof(glm::vec3));
   for (GLuint a = 0; a < 2; ++a) {
@@ -33,7 +34,8 @@ SceneRenderer::SceneRenderer() {
   glVertexArrayElementBuffer(meshVao_, indices_);
   // Markers: position (vec3), colour (vec3), size (float), interleaved.
   glVertexArrayVertexBuffer(markerVao_, 0, markers_, 0, sizeof(Marker));
-  const GLuint offsets[3] = {offsetof(Marker, position), offsetof(Marker, colour), offsetof(Marker, sizePixels)};
+  const GLuint offsets[3] = {offsetof(Marker, position), offsetof(Marker, colour),
+                             offsetof(Marker, sizePixels)};
   const GLint sizes[3] = {3, 3, 1};
   for (GLuint a = 0; a < 3; ++a) {
     glEnableVertexArrayAttrib(markerVao_, a);
@@ -44,8 +46,8 @@ SceneRenderer::SceneRenderer() {
 
 void SceneRenderer::setPositions(std::span<const glm::vec3> positions) {
   if (positions.size() != vertexCount_) {
-    throwRuntimeError("SceneRenderer", "pose has " + std::to_string(positions.size()) + " positions, the mesh " +
-                                           std::to_string(vertexCount_));
+    throwRuntimeError("SceneRenderer", "pose has " + std::to_string(positions.size()) +
+                                           " positions, the mesh " + std::to_string(vertexCount_));
   }
   glNamedBufferSubData(positions_, 0, GLsizeiptr(positions.size_bytes()), positions.data());
   glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
@@ -54,8 +56,8 @@ void SceneRenderer::setPositions(std::span<const glm::vec3> positions) {
 
 void SceneRenderer::useVertexBuffers(GLuint positions, GLuint radiance, std::size_t vertexCount) {
   if (vertexCount != vertexCount_) {
-    throwRuntimeError("SceneRenderer", "buffers hold " + std::to_string(vertexCount) + " vertices, the mesh " +
-                                           std::to_string(vertexCount_));
+    throwRuntimeError("SceneRenderer", "buffers hold " + std::to_string(vertexCount) +
+                                           " vertices, the mesh " + std::to_string(vertexCount_));
   }
   // The attributes read three floats each; a vec4 stride skips the fourth.
   glVertexArrayVertexBuffer(meshVao_, 0, positions, 0, 4 * sizeof(float));
@@ -70,12 +72,15 @@ void SceneRenderer::setMarkers(std::span<const Marker> markers) {
   }
 }
 
-void SceneRenderer::setMesh(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles) {
+void SceneRenderer::setMesh(std::span<const glm::vec3> positions,
+                            std::span<const glm::uvec3> triangles) {
   // Buffers are re-specified (not resized in place) so a new mesh of any size fits.
-  glNamedBufferData(positions_, GLsizeiptr(positions.size_bytes()), positions.data(), GL_DYNAMIC_DRAW);
+  glNamedBufferData(positions_, GLsizeiptr(positions.size_bytes()), positions.data(),
+                    GL_DYNAMIC_DRAW);
   glNamedBufferData(indices_, GLsizeiptr(triangles.size_bytes()), triangles.data(), GL_STATIC_DRAW);
   std::vector<glm::vec3> grey(positions.size(), glm::vec3(0.5f));
-  glNamedBufferData(radiance_, GLsizeiptr(grey.size() * sizeof(glm::vec3)), grey.data(), GL_DYNAMIC_DRAW);
+  glNamedBufferData(radiance_, GLsizeiptr(grey.size() * sizeof(glm::vec3)), grey.data(),
+                    GL_DYNAMIC_DRAW);
   indexCount_ = GLsizei(triangles.size() * 3);
   vertexCount_ = positions.size();
   glVertexArrayVertexBuffer(meshVao_, 0, positions_, 0, sizeof(glm::vec3));
@@ -86,7 +91,8 @@ void SceneRenderer::setMesh(std::span<const glm::vec3> positions, std::span<cons
 void SceneRenderer::setVertexRadiance(std::span<const glm::vec3> radiance) {
   if (radiance.size() != vertexCount_) {
     throwRuntimeError("SceneRenderer", "radiance count " + std::to_string(radiance.size()) +
-                                           " does not match vertex count " + std::to_string(vertexCount_));
+                                           " does not match vertex count " +
+                                           std::to_string(vertexCount_));
   }
   glNamedBufferSubData(radiance_, 0, GLsizeiptr(radiance.size_bytes()), radiance.data());
   glVertexArrayVertexBuffer(meshVao_, 1, radiance_, 0, sizeof(glm::vec3));
@@ -155,8 +161,8 @@ void SceneRenderer::draw(const Camera& camera, int width, int height) {
   if (hasEnvironment_ && backgroundVisible_) {
     glUseProgram(backgroundProgram_);
     const glm::mat4 inverse = glm::inverse(viewProjection);
-    glUniformMatrix4fv(glGetUniformLocation(backgroundProgram_, "inverseViewProjection"), 1, GL_FALSE,
-                       glm::value_ptr(inverse));
+    glUniformMatrix4fv(glGetUniformLocation(backgroundProgram_, "inverseViewProjection"), 1,
+                       GL_FALSE, glm::value_ptr(inverse));
     glUniform1f(glGetUniformLocation(backgroundProgram_, "intensity"), envIntensity_);
     glUniform1f(glGetUniformLocation(backgroundProgram_, "rotation"), envRotation_);
     glBindTextureUnit(0, environment_);
@@ -172,11 +178,13 @@ void SceneRenderer::draw(const Camera& camera, int width, int height) {
 ImageRGB SceneRenderer::readback() const {
   const int width = targetWidth_, height = targetHeight_;
   std::vector<glm::vec4> rgba(std::size_t(width) * height);
-  glGetTextureImage(colour_, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)), rgba.data());
+  glGetTextureImage(colour_, 0, GL_RGBA, GL_FLOAT, GLsizei(rgba.size() * sizeof(glm::vec4)),
+                    rgba.data());
   ImageRGB image(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      image.at(x, y) = glm::vec3(rgba[std::size_t(height - 1 - y) * width + x]);  // GL rows are bottom-up
+      image.at(x, y) =
+          glm::vec3(rgba[std::size_t(height - 1 - y) * width + x]);  // GL rows are bottom-up
     }
   }
   return image;

@@ -13,7 +13,9 @@ int main() {
   mesh.normals = envlight::computeVertexNormals(mesh.positions, mesh.triangles);
   envlight::MeshShadingOptions options;
   const envlight::MeshShadingResult r = envlight::shadeMesh(mesh, mesh.positions, nullptr, options);
-  int failures = r.disks.size() == 3 && r.occlusion.visibility.size() == 3u * std::size_t(r.dirs.count) ? 0 : 1;
+  int failures =
+      r.disks.size() == 3 && r.occlusion.visibility.size() == 3u * std::size_t(r.dirs.count) ? 0
+                                                                                             : 1;
   for (float v : r.occlusion.visibility) failures += std::abs(v - 1.0f) > 1e-6f;
   for (float a : r.occlusion.ao) failures += std::abs(a - 1.0f) > 1e-6f;
   std::printf("occlusion_consumer: %s\n", failures ? "FAILED" : "a lone triangle is unoccluded");

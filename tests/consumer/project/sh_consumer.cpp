@@ -32,10 +32,12 @@ int main() {
       }
     }
   }
-  const glm::dvec3 e = envlight::sh::irradianceFromRadiance(sh).eval(glm::normalize(glm::dvec3(0.3, -0.8, 0.5)));
+  const glm::dvec3 e =
+      envlight::sh::irradianceFromRadiance(sh).eval(glm::normalize(glm::dvec3(0.3, -0.8, 0.5)));
   for (int c = 0; c < 3; ++c) {
     if (std::abs(e[c] - std::numbers::pi * radiance[c]) > 1e-9 * radiance[c]) {
-      std::printf("E[%d] = %.12g, expected pi L = %.12g\n", c, e[c], std::numbers::pi * radiance[c]);
+      std::printf("E[%d] = %.12g, expected pi L = %.12g\n", c, e[c],
+                  std::numbers::pi * radiance[c]);
       ++failures;
     }
   }

@@ -12,13 +12,15 @@ namespace envlight::color {
 // Applies exposure, the display/view (and look), then gamma; clamps to [0, 1] so the
 // result is ready for 8-bit encoding. Settings are resolved first (Error(Usage) on unknown
 // names).
-ImageRGB applyDisplayTransform(const ColorConfig& config, const ViewSettings& settings, const ImageRGB& sceneLinear);
+ImageRGB applyDisplayTransform(const ColorConfig& config, const ViewSettings& settings,
+                               const ImageRGB& sceneLinear);
 
 // The same transform kept built for a display/view/look: exposure and gamma change through
 // OCIO's dynamic properties, without building the processor again (display_processor.h).
 class CpuDisplayTransform {
  public:
-  CpuDisplayTransform(const ColorConfig& config, const ViewSettings& settings);  // Error(Usage): unknown names
+  CpuDisplayTransform(const ColorConfig& config,
+                      const ViewSettings& settings);  // Error(Usage): unknown names
   ~CpuDisplayTransform();
   CpuDisplayTransform(CpuDisplayTransform&&) noexcept;
   CpuDisplayTransform& operator=(CpuDisplayTransform&&) noexcept;

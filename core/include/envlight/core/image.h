@@ -16,10 +16,14 @@ struct ImageRGB {
 
   ImageRGB() = default;
   ImageRGB(int w, int h, glm::vec3 fill = glm::vec3(0.0f))
-      : width(w), height(h), pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
+      : width(w),
+        height(h),
+        pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), fill) {}
 
   glm::vec3& at(int x, int y) { return pixels[static_cast<std::size_t>(y) * width + x]; }
-  const glm::vec3& at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x]; }
+  const glm::vec3& at(int x, int y) const {
+    return pixels[static_cast<std::size_t>(y) * width + x];
+  }
   bool empty() const { return pixels.empty(); }
 };
 

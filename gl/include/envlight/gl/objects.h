@@ -39,27 +39,51 @@ class Object {
 
 namespace traits {
 struct Buffer {
-  static GLuint create() { GLuint n; glCreateBuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n;
+    glCreateBuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteBuffers(1, &n); }
 };
 struct Texture {
-  static GLuint create(GLenum target) { GLuint n; glCreateTextures(target, 1, &n); return n; }
+  static GLuint create(GLenum target) {
+    GLuint n;
+    glCreateTextures(target, 1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteTextures(1, &n); }
 };
 struct Framebuffer {
-  static GLuint create() { GLuint n; glCreateFramebuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n;
+    glCreateFramebuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteFramebuffers(1, &n); }
 };
 struct Renderbuffer {
-  static GLuint create() { GLuint n; glCreateRenderbuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n;
+    glCreateRenderbuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteRenderbuffers(1, &n); }
 };
 struct VertexArray {
-  static GLuint create() { GLuint n; glCreateVertexArrays(1, &n); return n; }
+  static GLuint create() {
+    GLuint n;
+    glCreateVertexArrays(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteVertexArrays(1, &n); }
 };
 struct Query {
-  static GLuint create(GLenum target) { GLuint n; glCreateQueries(target, 1, &n); return n; }
+  static GLuint create(GLenum target) {
+    GLuint n;
+    glCreateQueries(target, 1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteQueries(1, &n); }
 };
 struct Program {

@@ -37,30 +37,32 @@ struct OcclusionCandidate {
   float lod = 0.0f;
   int directions = 0;
   double meanError = 0.0, p95Error = 0.0;  // AO vs the reference, on the subsample
-  double ms = 0.0;                          // the subsample's time (min of 3)
+  double ms = 0.0;                         // the subsample's time (min of 3)
 };
 
 struct OcclusionQualityChoice {
   float lod = 0.25f;
   int directions = 16;
   double meanError = 0.0, p95Error = 0.0;  // of the choice, as above
-  double ms = 0.0;                          // subsample time of the choice
-  double estimatedFrameMs = 0.0;            // ms scaled to every receiver
+  double ms = 0.0;                         // subsample time of the choice
+  double estimatedFrameMs = 0.0;           // ms scaled to every receiver
   bool met = false;
-  std::size_t receivers = 0;                // subsample size used
+  std::size_t receivers = 0;                   // subsample size used
   std::vector<OcclusionCandidate> candidates;  // everything measured, in search order
 };
 
 // `positions` is the pose (the rest positions or a keyframe) of `mesh`. Throws
 // Error(Usage, "--quality") for a tolerance outside (0, 1), and what shadeMesh throws.
-OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh, const std::vector<glm::vec3>& positions,
-                                              double tolerance, const OcclusionQualityOptions& options = {});
+OcclusionQualityChoice chooseOcclusionQuality(const Mesh& mesh,
+                                              const std::vector<glm::vec3>& positions,
+                                              double tolerance,
+                                              const OcclusionQualityOptions& options = {});
 
 // ---- tree update frequency (animated meshes) --------------------------------------------
 
 struct UpdateIntervalChoice {
-  bool animated = false;   // false: a static mesh, shaded once (every = 1)
-  int every = 1;           // re-shade every k-th frame (1, 2, 4 or 8), reusing it in between
+  bool animated = false;    // false: a static mesh, shaded once (every = 1)
+  int every = 1;            // re-shade every k-th frame (1, 2, 4 or 8), reusing it in between
   double staleError = 0.0;  // of the choice: mean |AO(f + k - 1) - AO(f)|, worst of 4 start frames
   struct Candidate {
     int every = 1;
@@ -73,7 +75,8 @@ struct UpdateIntervalChoice {
 // occlusion of `mesh` with `quality`'s lod and directions changes by no more than
 // `tolerance` (mean absolute AO on the same receiver subsample), so the disks, tree and
 // occlusion need updating only every k frames. Throws as chooseOcclusionQuality.
-UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance, const OcclusionQualityChoice& quality,
+UpdateIntervalChoice chooseUpdateInterval(const Mesh& mesh, double tolerance,
+                                          const OcclusionQualityChoice& quality,
                                           const OcclusionQualityOptions& options = {});
 std::string describe(const UpdateIntervalChoice& choice);
 

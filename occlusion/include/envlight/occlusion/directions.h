@@ -19,10 +19,10 @@
 namespace envlight {
 
 struct HemisphereDirections {
-  int count = 0;                      // n = s * s
-  int side = 0;                       // s
-  std::vector<glm::vec3> local;       // unit, tangent space: z along the normal
-  float weight = 0.0f;                // pi / n: projected solid angle of each cell
+  int count = 0;                 // n = s * s
+  int side = 0;                  // s
+  std::vector<glm::vec3> local;  // unit, tangent space: z along the normal
+  float weight = 0.0f;           // pi / n: projected solid angle of each cell
 };
 
 // n must be a perfect square from 1 to 64 (4, 9, 16, 25, 36, 64 are the usual ones);

@@ -28,7 +28,7 @@ struct DiskRegions {
 // disks). Triangles whose corners weld to fewer than three disks are skipped, as
 // buildDisks skips them (a zero-area triangle whose corners are distinct is kept: its
 // region has no solid angle).
-DiskRegions buildDiskRegions(const std::vector<glm::uvec3>& triangles, const std::vector<std::uint32_t>& diskOfVertex,
-                             std::size_t diskCount);
+DiskRegions buildDiskRegions(const std::vector<glm::uvec3>& triangles,
+                             const std::vector<std::uint32_t>& diskOfVertex, std::size_t diskCount);
 
 }  // namespace envlight

@@ -61,7 +61,8 @@ double treeLooseness(const DiskTree& tree);
 TreeKind chooseTreeKind(const DiskSet& restDisks, const std::vector<glm::vec2>& uvs);
 // The tree `--tree name` asks for ("uv", "spatial", or "auto" as chooseTreeKind, keeping
 // the tree it built to choose); throws Error(Usage, "--tree") for another name.
-DiskTree buildNamedDiskTree(const std::string& name, const DiskSet& restDisks, const std::vector<glm::vec2>& uvs);
+DiskTree buildNamedDiskTree(const std::string& name, const DiskSet& restDisks,
+                            const std::vector<glm::vec2>& uvs);
 
 // Per-disk UVs from per-vertex UVs (the first vertex welded into each disk).
 std::vector<glm::vec2> diskUvs(const DiskSet& disks, const std::vector<glm::vec2>& vertexUvs);

@@ -14,8 +14,8 @@ namespace envlight {
 // seams share one disk, so a seam neither occludes twice nor leaks.
 struct DiskSet {
   std::vector<glm::vec3> position;
-  std::vector<glm::vec3> normal;     // unit; area-weighted over the welded vertex's faces
-  std::vector<float> area;           // a third of the incident triangles' areas
+  std::vector<glm::vec3> normal;            // unit; area-weighted over the welded vertex's faces
+  std::vector<float> area;                  // a third of the incident triangles' areas
   std::vector<std::uint32_t> diskOfVertex;  // mesh vertex -> disk
   std::size_t degenerateTriangles = 0;      // zero-area triangles, skipped
   std::size_t size() const { return position.size(); }
@@ -27,10 +27,12 @@ std::vector<std::uint32_t> weldByPosition(const std::vector<glm::vec3>& position
 
 // Disks for `positions` (any pose) with a fixed welding. Positions must be finite
 // (validateMesh); degenerate triangles contribute nothing and are counted.
-DiskSet buildDisks(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles,
+DiskSet buildDisks(const std::vector<glm::vec3>& positions,
+                   const std::vector<glm::uvec3>& triangles,
                    const std::vector<std::uint32_t>& diskOfVertex, std::size_t diskCount);
 
 // Convenience: weld by the given positions and build.
-DiskSet buildDisks(const std::vector<glm::vec3>& positions, const std::vector<glm::uvec3>& triangles);
+DiskSet buildDisks(const std::vector<glm::vec3>& positions,
+                   const std::vector<glm::uvec3>& triangles);
 
 }  // namespace envlight

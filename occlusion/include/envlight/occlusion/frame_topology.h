@@ -17,12 +17,13 @@ namespace envlight {
 // them in every pose). `representative[d]` is the vertex whose position the disk takes:
 // the last one welded into it, as buildDisks assigns.
 struct DiskAdjacency {
-  std::vector<std::uint32_t> offset;    // diskCount + 1
+  std::vector<std::uint32_t> offset;  // diskCount + 1
   std::vector<std::uint32_t> triangle;
   std::vector<std::uint32_t> representative;
 };
 
-DiskAdjacency buildDiskAdjacency(const std::vector<glm::uvec3>& triangles, const std::vector<std::uint32_t>& diskOfVertex,
+DiskAdjacency buildDiskAdjacency(const std::vector<glm::uvec3>& triangles,
+                                 const std::vector<std::uint32_t>& diskOfVertex,
                                  std::size_t diskCount);
 
 // The tree's nodes grouped by depth: level L is node[offset[L] .. offset[L + 1]). A

@@ -41,11 +41,12 @@ namespace envlight {
 constexpr unsigned kOcclusionWorkBudget = 6144;
 
 struct GpuFrameOptions {
-  int directions = 16;            // at most 64, as GpuOcclusion
+  int directions = 16;  // at most 64, as GpuOcclusion
   // bruteForce is taken as lod 0. exactNearField: the pipeline builds the disks' regions
   // (disk_regions.h) once and measures them at each frame's pose, cells and lights alike.
-  OcclusionOptions occlusion{.exactNearField = true};  // as MeshShadingOptions: the regions are built here
-  std::string tree = "auto";      // "uv", "spatial", "auto" (disk_tree.h's chooseTreeKind)
+  OcclusionOptions occlusion{.exactNearField =
+                                 true};  // as MeshShadingOptions: the regions are built here
+  std::string tree = "auto";             // "uv", "spatial", "auto" (disk_tree.h's chooseTreeKind)
   ShadingMode mode = ShadingMode::Aniso;
   float albedo = 0.8f;
   // Residual SH plus lights; copied at construction. Null: occlusion only, no shading.
@@ -70,7 +71,8 @@ struct GpuFrameOptions {
 
 // The pipeline options that run what shadeMesh would with `shading` (directions,
 // occlusion, tree, mode, albedo, radiance cube) and `lighting` (may be null).
-GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading, const sh::LightingModel* lighting);
+GpuFrameOptions frameOptionsFor(const MeshShadingOptions& shading,
+                                const sh::LightingModel* lighting);
 
 // Milliseconds per pass; 0 for a pass that did not run this frame.
 struct GpuPassTimes {
@@ -78,8 +80,8 @@ struct GpuPassTimes {
 };
 
 struct GpuFrameTimings {
-  GpuPassTimes gpu;    // GL_TIME_ELAPSED queries
-  GpuPassTimes wall;   // CPU wall time with glFinish between passes (profile only)
+  GpuPassTimes gpu;      // GL_TIME_ELAPSED queries
+  GpuPassTimes wall;     // CPU wall time with glFinish between passes (profile only)
   double frameMs = 0.0;  // wall time of runFrame, to its last glFinish (profile) or return
 };
 
@@ -97,7 +99,8 @@ class GpuFramePipeline {
   // GPU has finished the frame: it reads the passes' timer queries (a renderer that
   // wants CPU/GPU overlap would read them a frame late; not done yet). The caller's
   // framebuffer, viewport and depth state are left as they were.
-  void runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height, bool cull);
+  void runFrame(double timeSeconds, const glm::mat4& viewProjection, int width, int height,
+                bool cull);
 
   // Lighting on a live pipeline (relighting): the residual SH, the lights and the radiance
   // cube of `lighting` (copied; null: no shading) and `radianceCube` (null: the SH), as

@@ -28,8 +28,9 @@ class GpuOcclusion {
   // GPU (lod 0 gives the same answer). `regions` as computeOcclusion's: required with
   // options.exactNearField (Error(Usage, "--near-field") when missing or of other disks),
   // uploaded with the disks' positions as the pieces' corners; ignored otherwise.
-  OcclusionResult compute(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                          const OcclusionOptions& options, const DiskRegions* regions = nullptr);
+  OcclusionResult compute(const DiskSet& disks, const DiskTree& tree,
+                          const HemisphereDirections& dirs, const OcclusionOptions& options,
+                          const DiskRegions* regions = nullptr);
 
   // The timer query around the dispatch. llvmpipe answers ~0 for it (measured 1e-6 ms:
   // it runs the work later, at the read-back), so there the result's wall-clock

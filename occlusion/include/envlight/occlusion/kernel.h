@@ -135,8 +135,8 @@ struct DiskView {
 // |m . w|, the on-axis disk's solid angle times the cosine at the occluder, with no sub-disk
 // for a receiver over the disk. Both are exact on the disk's axis; off it, Bunnell scales
 // the solid angle by the cosine where step 1 scales the radius squared.
-inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3& c, const glm::vec3& m, float area,
-                         bool bunnell = false) {
+inline DiskView viewDisk(const glm::vec3& p, const glm::vec3& n, const glm::vec3& c,
+                         const glm::vec3& m, float area, bool bunnell = false) {
   // Float throughout, as occlusion.comp.glsl computes it: the CPU is the GPU's reference.
   DiskView view;
   const glm::vec3 v = c - p;
@@ -207,7 +207,8 @@ inline float touchCosine(float a, float ca, float sa, float b, float cb, float s
 
 // Coverage of a cell (unit direction `cellDir`, angular radius `cellRadius`, solid angle
 // `cellOmega`) by a disk view, in [0, 1].
-inline float coverage(const DiskView& view, const glm::vec3& cellDir, float cellRadius, float cellOmega) {
+inline float coverage(const DiskView& view, const glm::vec3& cellDir, float cellRadius,
+                      float cellOmega) {
   // The angle from the chord, 2 asin(|a - b| / 2): acos of a dot product near 1 loses
   // half its digits exactly where small caps need them.
   const float g = 2.0f * std::asin(std::min(1.0f, 0.5f * glm::length(view.direction - cellDir)));

@@ -29,18 +29,18 @@ struct MeshShadingOptions {
   float albedo = 0.8f;
   // Gpu: the per-light cone queries and shading stay on the CPU for now.
   OcclusionBackend backend = OcclusionBackend::Cpu;
-  int rays = 64;  // Reference only
+  int rays = 64;                          // Reference only
   const Cubemap* radianceCube = nullptr;  // ShadingInput::radianceCube (tree backends)
 };
 
 struct MeshShadingResult {
   HemisphereDirections dirs;
   DiskSet disks;
-  OcclusionResult occlusion;                   // per disk
+  OcclusionResult occlusion;                        // per disk
   std::vector<std::vector<float>> lightVisibility;  // per light, per disk
-  std::vector<glm::vec3> diskRadiance;         // per disk, when lighting was given
-  std::vector<glm::vec3> vertexRadiance;       // per mesh vertex, when lighting was given
-  TreeKind treeKind = TreeKind::Spatial;  // tree backends only
+  std::vector<glm::vec3> diskRadiance;              // per disk, when lighting was given
+  std::vector<glm::vec3> vertexRadiance;            // per mesh vertex, when lighting was given
+  TreeKind treeKind = TreeKind::Spatial;            // tree backends only
   int treeDepth = 0;
   std::size_t treeNodes = 0;
   std::size_t rays = 0;  // Reference only
@@ -80,7 +80,7 @@ bool castsSameShadows(const sh::Light& a, const sh::Light& b);
 // The shading sum from the kept visibility of `r` under `lighting`: fills r.diskRadiance
 // and r.vertexRadiance (and r.shadeMs). r.lightVisibility must hold one row per light of
 // `lighting`, in order (Error(Usage) otherwise). Equals shadeMesh under the same lighting.
-void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting, const MeshShadingOptions& options,
-                         MeshShadingResult& r);
+void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting,
+                         const MeshShadingOptions& options, MeshShadingResult& r);
 
 }  // namespace envlight

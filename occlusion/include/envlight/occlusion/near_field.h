@@ -79,8 +79,8 @@ struct Subtended {
 
 // The part of triangle (a, b, c) (relative to the receiver) above the tangent plane
 // dot(x, n) > 0, clipped exactly (Sutherland-Hodgman against one plane: at most a quad).
-inline void addClippedTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& n,
-                               Subtended& out) {
+inline void addClippedTriangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                               const glm::vec3& n, Subtended& out) {
   const glm::vec3 in[3] = {a, b, c};
   glm::vec3 poly[4];
   int count = 0;
@@ -102,7 +102,8 @@ inline Subtended subtendedRegion(const glm::vec3& p, const glm::vec3& n, const D
   Subtended s;
   const glm::vec3 c = disks.position[d] - p;
   for (std::uint32_t i = regions.offset[d]; i < regions.offset[d + 1]; ++i) {
-    const glm::vec3 a = disks.position[regions.others[i].x] - p, b = disks.position[regions.others[i].y] - p;
+    const glm::vec3 a = disks.position[regions.others[i].x] - p,
+                    b = disks.position[regions.others[i].y] - p;
     const glm::vec3 ma = 0.5f * (c + a), mb = 0.5f * (c + b), g = (c + a + b) / 3.0f;
     addClippedTriangle(c, ma, g, n, s);
     addClippedTriangle(c, g, mb, n, s);
@@ -113,8 +114,9 @@ inline Subtended subtendedRegion(const glm::vec3& p, const glm::vec3& n, const D
 // The view of occluding disk `d` from receiver (p, n): exact within `radii` - 1 disk radii,
 // kernel::viewDisk beyond `radii`, blended between.
 // (`bunnell`: kernel::viewDisk's, for the disk view beyond the reach.)
-inline kernel::DiskView viewDiskNearField(const glm::vec3& p, const glm::vec3& n, const DiskSet& disks,
-                                          const DiskRegions& regions, std::size_t d, float radii, bool bunnell = false) {
+inline kernel::DiskView viewDiskNearField(const glm::vec3& p, const glm::vec3& n,
+                                          const DiskSet& disks, const DiskRegions& regions,
+                                          std::size_t d, float radii, bool bunnell = false) {
   const glm::vec3 c = disks.position[d], m = disks.normal[d];
   const float area = disks.area[d];
   const float r = std::sqrt(area / kernel::kPi), dist = glm::length(c - p);

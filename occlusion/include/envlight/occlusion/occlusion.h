@@ -110,8 +110,8 @@ struct OcclusionOptions {
 
 struct OcclusionResult {
   std::vector<float> visibility;  // receivers x dirs.count, 1 = open
-  std::vector<float> ao;          // per receiver: mean of its visibilities (cells have equal weight)
-  std::uint64_t nodesVisited = 0; // occluders evaluated, over all receivers
+  std::vector<float> ao;  // per receiver: mean of its visibilities (cells have equal weight)
+  std::uint64_t nodesVisited = 0;  // occluders evaluated, over all receivers
   // The profile of the kernel's cost, over all receivers (CPU only): cells an occluder
   // touched past the cull, and of those the ones measured on the 25 sub-cells.
   std::uint64_t cellsTouched = 0, subCellCells = 0;
@@ -122,8 +122,9 @@ struct OcclusionResult {
 // Receivers are disks of `disks` (their positions and normals); each ignores its own disk.
 // `regions` (of the same disks) is required when options.exactNearField is set, and
 // ignored otherwise: Error(Usage, "--near-field") when it is missing or of another size.
-OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree, const HemisphereDirections& dirs,
-                                 const OcclusionOptions& options, const DiskRegions* regions = nullptr);
+OcclusionResult computeOcclusion(const DiskSet& disks, const DiskTree& tree,
+                                 const HemisphereDirections& dirs, const OcclusionOptions& options,
+                                 const DiskRegions* regions = nullptr);
 
 // Per node of `tree`, the area-weighted mean of `perDisk` over its subtree's disks, merged
 // child by child as refit merges positions (leaves copy their disk; inner nodes
@@ -133,13 +134,16 @@ std::vector<float> nodeMeanOfDisks(const DiskTree& tree, const std::vector<float
 
 // Visibility of one cone (unit axis, angular radius; 0 = a ray, given 0.25 degree) from
 // every receiver disk, through the same tree and kernel: the per-light shadow query.
-std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  float angularRadius, const OcclusionOptions& options,
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree,
+                                  const std::vector<glm::vec3>& axes, float angularRadius,
+                                  const OcclusionOptions& options,
                                   const DiskRegions* regions = nullptr);
 // The same with a radius per receiver (a positioned sphere light subtends a different
 // cap from each receiver).
-std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
-                                  const std::vector<float>& angularRadii, const OcclusionOptions& options,
+std::vector<float> coneVisibility(const DiskSet& disks, const DiskTree& tree,
+                                  const std::vector<glm::vec3>& axes,
+                                  const std::vector<float>& angularRadii,
+                                  const OcclusionOptions& options,
                                   const DiskRegions* regions = nullptr);
 
 // The cone a light query uses for a cap of `angularRadius`: at least 0.25 degrees (a

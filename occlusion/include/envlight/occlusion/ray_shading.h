@@ -23,20 +23,24 @@ namespace envlight {
 struct RayShadingOptions {
   int samples = 256;  // per receiver and strategy (a perfect square is stratified)
   float albedo = 0.8f;
-  int lightRays = 64;  // per analytic light (LightingModel only)
+  int lightRays = 64;        // per analytic light (LightingModel only)
   RayReferenceOptions rays;  // offset and seed; raysPerCell is not used
 };
 
 // Exit radiance per receiver under the lat-long `environment` (scene-linear, finite,
 // non-negative). Throws Error(Usage) for mismatched sizes, samples < 1, an empty map.
-std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene, const std::vector<glm::vec3>& positions,
-                                               const std::vector<glm::vec3>& normals, const ImageRGB& environment,
+std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene,
+                                               const std::vector<glm::vec3>& positions,
+                                               const std::vector<glm::vec3>& normals,
+                                               const ImageRGB& environment,
                                                const RayShadingOptions& options);
 
 // Exit radiance per receiver under `model`: its windowed SH residual (clamped at zero, as
 // envlight's shading clamps it) plus each analytic light with its traced visibility.
-std::vector<glm::vec3> traceModelShading(const RayScene& scene, const std::vector<glm::vec3>& positions,
-                                         const std::vector<glm::vec3>& normals, const sh::LightingModel& model,
+std::vector<glm::vec3> traceModelShading(const RayScene& scene,
+                                         const std::vector<glm::vec3>& positions,
+                                         const std::vector<glm::vec3>& normals,
+                                         const sh::LightingModel& model,
                                          const RayShadingOptions& options);
 
 }  // namespace envlight

@@ -53,9 +53,12 @@ struct ShadingInput {
 
 // positions/normals per receiver; visibility receivers x dirs.count; ao per receiver;
 // lightVisibility[l][receiver] for each light of the model (1 = unshadowed).
-std::vector<glm::vec3> shadeReceivers(const ShadingInput& input, const std::vector<glm::vec3>& positions,
-                                      const std::vector<glm::vec3>& normals, const HemisphereDirections& dirs,
-                                      const std::vector<float>& visibility, const std::vector<float>& ao,
+std::vector<glm::vec3> shadeReceivers(const ShadingInput& input,
+                                      const std::vector<glm::vec3>& positions,
+                                      const std::vector<glm::vec3>& normals,
+                                      const HemisphereDirections& dirs,
+                                      const std::vector<float>& visibility,
+                                      const std::vector<float>& ao,
                                       const std::vector<std::vector<float>>& lightVisibility);
 
 }  // namespace envlight

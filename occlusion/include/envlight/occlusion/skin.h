@@ -54,10 +54,11 @@ glm::mat4 nodeLocalAt(const SkeletonNode& node, double timeSeconds);
 std::vector<glm::mat4> jointMatrices(const Skin& skin, double timeSeconds);
 
 // One skinned position, the sum the GLSL pass writes (weights in slot order).
-inline glm::vec3 skinPosition(const glm::mat4* joint, const glm::uvec4& j, const glm::vec4& w, const glm::vec3& p) {
+inline glm::vec3 skinPosition(const glm::mat4* joint, const glm::uvec4& j, const glm::vec4& w,
+                              const glm::vec3& p) {
   const glm::vec4 bind(p, 1.0f);
-  const glm::vec4 s = w.x * (joint[j.x] * bind) + w.y * (joint[j.y] * bind) + w.z * (joint[j.z] * bind) +
-                      w.w * (joint[j.w] * bind);
+  const glm::vec4 s = w.x * (joint[j.x] * bind) + w.y * (joint[j.y] * bind) +
+                      w.z * (joint[j.z] * bind) + w.w * (joint[j.w] * bind);
   return glm::vec3(s);
 }
 

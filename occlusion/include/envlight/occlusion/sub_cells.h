@@ -22,7 +22,8 @@ inline constexpr int kSub = 5;
 struct SubCells {
   std::vector<glm::vec3> local;  // tangent space, kSub^2 per cell, cell-major
   std::vector<float> radius, omega;
-  std::vector<float> cellBound;  // per cell: angle from its centre direction that bounds its sub-caps
+  std::vector<float>
+      cellBound;  // per cell: angle from its centre direction that bounds its sub-caps
   // Per cell, for the cheap kernels (CoverageKernel::Cap, Adaptive): the cell as ONE cap
   // of its whole solid angle (the sum of its sub-cells') around its centre direction,
   // and cos / sin of cellBound, so that the cull costs one trig pair per occluder

@@ -18,12 +18,13 @@ std::vector<glm::dvec3> fibonacciSphere(int n);
 // E(n) = integral of L(w) max(0, n . w) dw for the piecewise-constant lat-long image,
 // directly (no SH): exact for texels off the horizon (closed-form texel integrals of w),
 // texels that straddle it split 16 x 16. O(W H) per normal, normals in parallel.
-std::vector<glm::dvec3> bruteForceIrradiance(const ImageRGB& map, const std::vector<glm::dvec3>& normals);
+std::vector<glm::dvec3> bruteForceIrradiance(const ImageRGB& map,
+                                             const std::vector<glm::dvec3>& normals);
 
 // The lighting model a bake produces: SH coefficients of what is left of the
 // environment plus analytic lights evaluated exactly, seen from `probe`.
 struct LightingModel {
-  ShRgb residual;             // radiance coefficients
+  ShRgb residual;              // radiance coefficients
   std::vector<double> window;  // per-band factors applied to `residual` (empty: none)
   std::vector<Light> lights;
   glm::dvec3 probe{0.0};

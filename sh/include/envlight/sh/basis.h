@@ -22,8 +22,12 @@
 namespace envlight::sh {
 
 // Number of coefficients of order L (bands 0..L).
-constexpr int coefficientCount(int order) { return (order + 1) * (order + 1); }
-constexpr int index(int l, int m) { return l * (l + 1) + m; }
+constexpr int coefficientCount(int order) {
+  return (order + 1) * (order + 1);
+}
+constexpr int index(int l, int m) {
+  return l * (l + 1) + m;
+}
 
 // Highest order evalBasis supports (the recurrence itself has no limit; this bounds
 // stack buffers and file sizes).

@@ -33,8 +33,8 @@ struct ExtractionOptions {
 };
 
 struct ExtractedLight {
-  Light light;                 // a distant sphere light, or a distant rect (options.shapes)
-  double solidAngle = 0.0;     // of the region cut out
+  Light light;              // a distant sphere light, or a distant rect (options.shapes)
+  double solidAngle = 0.0;  // of the region cut out
   std::size_t texels = 0;
   double peakOverMean = 0.0;
 };
@@ -44,7 +44,8 @@ struct ExtractedLight {
 // radius from the region's solid angle), and replaces the region by that background (the
 // mean of the ring of texels around it). Returns nothing, leaving the map untouched, when
 // no source qualifies. The map must be finite and non-negative.
-std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options = {});
+std::optional<ExtractedLight> extractBrightest(ImageRGB& map,
+                                               const ExtractionOptions& options = {});
 
 // One source found twice: the second extraction's caps overlap the first's (the angle
 // between their directions is below the sum of their angular radii), as when the glow
@@ -59,9 +60,11 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other);
 // sameSource (and extraction goes on, so that each call adds a distinct light), else
 // appended. Returns false when no further distinct source qualifies (merges made on the
 // way stay, in `lights` and in the map).
-bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights, const ExtractionOptions& options = {});
+bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
+                       const ExtractionOptions& options = {});
 
 // Up to `maxCount` distinct sources, brightest first (extractNextSource).
-std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount, const ExtractionOptions& options = {});
+std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount,
+                                          const ExtractionOptions& options = {});
 
 }  // namespace envlight::sh

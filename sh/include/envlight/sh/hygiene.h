@@ -21,7 +21,8 @@ struct HygieneReport {
 // unless `fixNonFinite`, which replaces each by the mean of the finite values of that
 // channel among its 8 neighbours (wrapping in u), repeated until none is left (0 where a
 // whole map channel is non-finite).
-HygieneReport sanitiseEnvironment(ImageRGB& map, const std::string& source, bool fixNonFinite = false);
+HygieneReport sanitiseEnvironment(ImageRGB& map, const std::string& source,
+                                  bool fixNonFinite = false);
 
 // "clamped N negative channel values to zero (S% of the absolute energy)" and the
 // non-finite values fixed, or empty.

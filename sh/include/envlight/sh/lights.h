@@ -37,9 +37,9 @@ struct Light {
   // Positioned sphere, point and spot.
   bool positioned = false;
   glm::dvec3 position{0.0};
-  double radius = 0.0;          // sphere radius (world units)
+  double radius = 0.0;                  // sphere radius (world units)
   glm::dvec3 spotAxis{0.0, -1.0, 0.0};  // spot: the direction it shines towards
-  double coneAngle = 0.0;       // spot: half angle, radians
+  double coneAngle = 0.0;               // spot: half angle, radians
   // Hemisphere.
   glm::dvec3 up{0.0, 1.0, 0.0};
   glm::dvec3 ground{0.0};
@@ -50,12 +50,12 @@ struct Light {
   std::vector<glm::dvec3> vertices;
   bool rect = false;
   glm::dvec3 rectAxes[2] = {glm::dvec3(0.0), glm::dvec3(0.0)};
-  std::string name;             // optional, for reports
+  std::string name;  // optional, for reports
 };
 
-// What the probe at `probe` sees of a light (not a polygon: polygonAsSeenFrom): a uniform cap of angular radius `radius`
-// around `axis` whose irradiance on a surface facing it is `irradiance` (a delta when
-// radius = 0), or for a hemisphere light its sky/ground radiances. `visible` is false
+// What the probe at `probe` sees of a light (not a polygon: polygonAsSeenFrom): a uniform cap of
+// angular radius `radius` around `axis` whose irradiance on a surface facing it is `irradiance` (a
+// delta when radius = 0), or for a hemisphere light its sky/ground radiances. `visible` is false
 // for a spot light pointing away from the probe or a light at the probe itself.
 struct CapView {
   bool visible = false;
@@ -89,7 +89,8 @@ double bandLimitedLobe(const std::vector<double>& zonal, double cosGamma);
 
 // Parses lights.json text (docs/cli.md, "lights.json"); throws Error(Input) naming `source`,
 // the field and the line. Returns the lights and sets `probe` from "probe_position".
-std::vector<Light> parseLightsJson(const std::string& text, const std::string& source, glm::dvec3& probe);
+std::vector<Light> parseLightsJson(const std::string& text, const std::string& source,
+                                   glm::dvec3& probe);
 
 // The JSON form of a light, as parseLightsJson reads it back.
 std::string lightTypeName(LightType type);

@@ -26,7 +26,7 @@ struct BakeReport {
   std::string windowName = "none";
   double windowStrength = 0.0;
   double timeMs = 0.0;
-  std::string orderChoice;         // why this order, e.g. "given" or "auto: smallest within 1%"
+  std::string orderChoice;  // why this order, e.g. "given" or "auto: smallest within 1%"
 };
 
 struct ShFile {

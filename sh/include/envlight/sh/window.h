@@ -135,7 +135,8 @@ struct ModelWindow {
 // The window of a lighting model's residual: for Auto the weakest Gaussian keeping every
 // channel >= -ringingFloor of its mean (autoWindow; of `modelMean` when given, the whole
 // model's mean radiance); for a named kind its namedWindowStrength; None all ones.
-ModelWindow windowFor(WindowKind kind, const ShRgb& residual, double ringingFloor = kDefaultRingingFloor,
+ModelWindow windowFor(WindowKind kind, const ShRgb& residual,
+                      double ringingFloor = kDefaultRingingFloor,
                       const glm::dvec3* modelMean = nullptr);
 
 }  // namespace envlight::sh

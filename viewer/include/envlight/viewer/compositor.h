@@ -26,7 +26,8 @@ class Compositor {
   // Draws `texture` (RGBA float) on the bound default framebuffer, full window:
   // exposure and sRGB encoding (the fallback display when OCIO is not in use), or, with
   // encode false, the values as they are (already display-referred).
-  void present(GLuint texture, int windowWidth, int windowHeight, float exposureEv, bool encode) const;
+  void present(GLuint texture, int windowWidth, int windowHeight, float exposureEv,
+               bool encode) const;
 
  private:
   void ensureTarget(int width, int height);
