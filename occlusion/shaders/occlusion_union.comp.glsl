@@ -264,8 +264,9 @@ void main() {
     r = receiverIndex[r];
   }
   if (r >= receiverCount) return;
-  p = receiverPosition[r].xyz;
   n = receiverNormal[r].xyz;
+  // union_occlusion.cpp's liftedReceiver.
+  p = receiverPosition[r].xyz + (exactNearField ? receiverLift(receiverPosition[r].w) : 0.0) * n;
   tangentFrame(n, tFrame, bFrame);
   int self = int(r);
   sides = combineMode == 3u;

@@ -22,7 +22,7 @@ OcclusionResult GpuOcclusion::compute(const DiskSet& disks, const DiskTree& tree
   pass_->configure(dirs, options, tree, disks.size(), regions, 0, kOcclusionWorkBudget);
   std::vector<glm::vec4> receivers(disks.size()), normals(disks.size());
   for (std::size_t r = 0; r < disks.size(); ++r) {
-    receivers[r] = glm::vec4(disks.position[r], 0.0f);
+    receivers[r] = glm::vec4(disks.position[r], disks.area[r]);
     normals[r] = glm::vec4(disks.normal[r], 0.0f);
   }
   gpu::upload(nodes_, gpu::packNodes(tree));

@@ -58,13 +58,16 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3
 
 // `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1. The occluder
 // gets (position, normal, area, weight, disk): disk is the leaf's disk index, -1 for a node.
+// The tree is walked as seen from `from`, the receiver's point (its disk's centre, or a
+// point lifted off it: union_coverage.glsl's receiverLift).
 template <typename F>
-std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
-                              const OcclusionOptions& o, const std::vector<float>* nodeWeight,
-                              const std::vector<float>* diskWeight, F&& occluder) {
+std::uint64_t forEachOccluderFrom(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
+                                  const glm::vec3& from, const OcclusionOptions& o,
+                                  const std::vector<float>* nodeWeight,
+                                  const std::vector<float>* diskWeight, F&& occluder) {
   if (!o.bruteForce)
-    return detail::traverse(tree, disks.position[receiver], disks.normal[receiver],
-                            std::int32_t(receiver), o, nodeWeight, occluder);
+    return detail::traverse(tree, from, disks.normal[receiver], std::int32_t(receiver), o,
+                            nodeWeight, occluder);
   for (std::size_t d = 0; d < disks.size(); ++d) {
     if (d != receiver) {
       occluder(disks.position[d], disks.normal[d], disks.area[d],
@@ -72,6 +75,14 @@ std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::s
     }
   }
   return disks.size() - 1;
+}
+
+template <typename F>
+std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
+                              const OcclusionOptions& o, const std::vector<float>* nodeWeight,
+                              const std::vector<float>* diskWeight, F&& occluder) {
+  return forEachOccluderFrom(disks, tree, receiver, disks.position[receiver], o, nodeWeight,
+                             diskWeight, occluder);
 }
 
 }  // namespace envlight::detail

@@ -117,6 +117,13 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
   raster.cap(view.direction, view.omega, glm::dot(m, p - c) >= 0.0f, capWeight);
 }
 
+// The point receiver r sees from: lifted off its disk with the exact near field
+// (union_coverage.glsl's receiverLift, which says why).
+glm::vec3 liftedReceiver(const DiskSet& disks, std::size_t r, bool exactNearField) {
+  const float lift = exactNearField ? union_kernel::receiverLift(disks.area[r]) : 0.0f;
+  return disks.position[r] + lift * disks.normal[r];
+}
+
 }  // namespace
 
 bool unionSides(const OcclusionOptions& o) {
@@ -159,15 +166,16 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
   const std::size_t n = std::size_t(sub.cells), total = n * std::size_t(sub.perCell);
   std::vector<float> front(total), back(total);
   for (std::size_t r = begin; r < end; ++r) {
-    const glm::vec3 p = in.disks.position[r], normal = in.disks.normal[r];
+    const glm::vec3 normal = in.disks.normal[r];
+    const glm::vec3 p = liftedReceiver(in.disks, r, in.regions != nullptr);
     Frame frame;
     tangentFrame(normal, frame.t, frame.b);
     frame.n = normal;
     std::fill(front.begin(), front.end(), 0.0f);
     std::fill(back.begin(), back.end(), 0.0f);
     Raster raster{g, frame, front.data(), back.data(), in.sides, count};
-    count.visited += forEachOccluder(
-        in.disks, in.tree, r, in.options, nullptr, nullptr,
+    count.visited += forEachOccluderFrom(
+        in.disks, in.tree, r, p, in.options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
         });
@@ -245,17 +253,19 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
   const bool sides = unionSides(options);
   std::vector<float> visibility(disks.size(), 1.0f);
   tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
-    const glm::vec3 p = disks.position[r], normal = disks.normal[r];
+    const glm::vec3 normal = disks.normal[r];
+    const glm::vec3 p = liftedReceiver(disks, r, regions != nullptr);
     const ConeSamples s = makeConeSamples(axes[r], coneQueryRadius(angularRadii[r]));
     SampleGroups g{1, kConeSamples, s.x, s.y, s.z, s.yb, s.sb, &axes[r], &s.cosBound, &s.sinBound};
     float front[kConeSamples] = {}, back[kConeSamples] = {};
     const Frame identity;
     Counters count;
     Raster raster{g, identity, front, back, sides, count};
-    forEachOccluder(disks, tree, r, options, nullptr, nullptr,
-                    [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
-                      addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
-                    });
+    forEachOccluderFrom(
+        disks, tree, r, p, options, nullptr, nullptr,
+        [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
+          addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
+        });
     visibility[r] = 1.0f - union_kernel::occludedFraction(front, back, kConeSamples, sides);
   });
   return visibility;

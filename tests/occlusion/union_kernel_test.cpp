@@ -217,6 +217,33 @@ TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
   }
 }
 
+// Two layers a hair apart, as scans and kit-bashed models have them (a part resting on
+// another, a decal over a wall): a patch 1e-6 under a plane, both facing up. The rays'
+// origins start off the surface and see the open sky above both (AO 1, the closed form
+// for a plane); at the patch's vertices themselves the plane's pieces, 1e-6 above, covered
+// the whole hemisphere (AO 0). union_coverage.glsl's receiverLift is what keeps them open.
+TEST(UnionKernel, LayersAHairApartSeeTheSkyAsTheRaysDo) {
+  Mesh m = makePlane(20, 2.0f);
+  const Mesh patch = makePlane(4, 0.4f);
+  const std::uint32_t base = std::uint32_t(m.positions.size());
+  for (const glm::vec3& p : patch.positions)
+    m.positions.push_back(p + glm::vec3(0.05f, -1e-6f, 0.05f));
+  for (const glm::uvec3& t : patch.triangles) m.triangles.push_back(t + glm::uvec3(base));
+  std::size_t count = 0;
+  const auto weld = weldByPosition(m.positions, &count);
+  const DiskSet disks = buildDisks(m.positions, m.triangles, weld, count);
+  const DiskRegions regions = buildDiskRegions(m.triangles, weld, count);
+  const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
+  ASSERT_EQ(disks.size(), m.positions.size());  // nothing welded across the layers
+  OcclusionOptions o;
+  o.exactNearField = true;
+  const OcclusionResult r =
+      computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
+  float worst = 1.0f;
+  for (float v : r.ao) worst = std::min(worst, v);
+  EXPECT_GT(worst, 0.995f);
+}
+
 TEST(UnionKernel, OtherCombinesAreUsageErrors) {
   const Scene s = receiverUnder(sphereAt(1.0f, {0, 2, 0}));
   EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::SumClamp), sphereAo(1.0f, 2.0f), 0.1f);
