@@ -269,7 +269,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
       app.add_subcommand("occlusion", "Per-vertex anisotropic occlusion (and shading) to JSON");
   cmd->add_option("--mesh", o->mesh, "Mesh file (OBJ, PLY, glTF, FBX, MD2)");
   cmd->add_option("--scene", o->scene,
-                  "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
+                  "Built-in scene: torus, shapes, room, twisting-torus, bending-tube (skinned)");
   cmd->add_option("--frame", o->frame, "Keyframe of an animated mesh")->capture_default_str();
   cmd->add_option("--env", o->env, "Environment map (lat-long): lighting, SH + extracted lights");
   cmd->add_option("--sh", o->shFile, "Baked sh.json: lighting");

@@ -283,9 +283,9 @@ void addRenderCommand(CLI::App& app, Action& action) {
       "render", "Render a mesh with anisotropic occlusion, headless, to PNG or EXR");
   auto* mesh = cmd->add_option("--mesh", options->mesh,
                                "Mesh file (OBJ, PLY, glTF, FBX, MD2); default: bundled bunny");
-  auto* scene =
-      cmd->add_option("--scene", options->scene,
-                      "Built-in scene: torus, shapes, twisting-torus, bending-tube (skinned)");
+  auto* scene = cmd->add_option(
+      "--scene", options->scene,
+      "Built-in scene: torus, shapes, room, twisting-torus, bending-tube (skinned)");
   mesh->excludes(scene);
   cmd->add_option("--env", options->env,
                   "Environment map: the lighting (baked on the spot) and the background")

@@ -268,7 +268,8 @@ void main() {
   // union_occlusion.cpp's liftedReceiver.
   p = receiverPosition[r].xyz + (exactNearField ? receiverLift(receiverPosition[r].w) : 0.0) * n;
   tangentFrame(n, tFrame, bFrame);
-  int self = int(r);
+  // Lifted, a receiver sees its own piece too (union_coverage.glsl's receiverLift).
+  int self = exactNearField ? -1 : int(r);
   sides = combineMode == 3u;
   uint cellSubs = cellCount * perCell, lightSubs = lightCount * kConeSamples;
   frontBase = receiverCount * cellCount + r * cellSubs;

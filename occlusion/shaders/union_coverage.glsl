@@ -63,14 +63,17 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
 
 // With the exact near field, a receiver is the point a hair off its disk's centre along its
 // normal: kReceiverLift of its disk radius (sqrt(area / pi)), as the ray reference starts
-// its rays a hair off the surface. At the vertex itself, geometry that passes through it
-// or within float precision of it (a T-junction, parts of a scan that touch or
-// interpenetrate, coincident faces) is seen edge-on from the wrong side as often as not,
-// and one such quad covers a whole wedge of the hemisphere: on the Wuson scan 4 % of the
-// vertices lie within 1e-5 of another part's triangle, and read AO 0 where the rays see
-// 0.8 (docs/results.md). Lifted by 1 % of the disk radius they see what the rays see. The
-// receiver's own piece stays out, as at the vertex: from the lifted point it would add the
-// wedge of a concave crease that rays, whose hits start beyond their offset, miss.
+// its rays a hair off the surface, and from there it sees its own piece of mesh too.
+//   - At the vertex itself, geometry that passes through it or within float precision of
+//     it (a T-junction, parts of a scan that touch or interpenetrate, coincident faces) is
+//     seen edge-on from the wrong side as often as not, and one such quad covers a whole
+//     wedge of the hemisphere: on the Wuson scan, vertices lying within 1e-5 of another
+//     part's triangle read AO 0 where the rays see 0.8. Lifted, they see what rays see.
+//   - At a concave crease (a room's corners and edges, the folds of a character) the
+//     vertex normal leans over the faces, and the part of its hemisphere that dives into
+//     them is occluded for the rays; at the vertex the faces are edge-on and hid nothing
+//     (a 10 x 10 room read AO MAE 0.057, p95 0.26). The receiver's own piece, seen from
+//     the lifted point, is that wedge: 0.009, p95 0.018 (docs/results.md).
 const float kReceiverLift = 0.01f;
 ENVLIGHT_FN float receiverLift(float area) {
   return kReceiverLift * sqrt(max(area, 0.0f) / 3.14159265358979f);

@@ -202,6 +202,60 @@ Mesh makeShapes() {
   return scene;
 }
 
+namespace {
+
+// One wall of a room: a grid of `cu` x `cv` cells from `origin` along `u` and `v`, facing
+// `inward`, without the cells whose centres fall in the window [w0, w1] (fractions of u, v).
+void appendWall(Mesh& m, glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec3 inward, int cu,
+                int cv, glm::vec2 w0 = glm::vec2(2.0f), glm::vec2 w1 = glm::vec2(2.0f)) {
+  const auto base = std::uint32_t(m.positions.size());
+  for (int j = 0; j <= cv; ++j) {
+    for (int i = 0; i <= cu; ++i) {
+      m.positions.push_back(origin + u * (float(i) / cu) + v * (float(j) / cv));
+      m.normals.push_back(inward);
+      m.uvs.emplace_back(float(i) / cu, float(j) / cv);
+    }
+  }
+  const bool flip = glm::dot(glm::cross(u, v), inward) < 0.0f;
+  for (int j = 0; j < cv; ++j) {
+    for (int i = 0; i < cu; ++i) {
+      const glm::vec2 c((i + 0.5f) / cu, (j + 0.5f) / cv);
+      if (c.x > w0.x && c.x < w1.x && c.y > w0.y && c.y < w1.y) continue;  // the window
+      const auto id = [&](int a, int b) { return base + std::uint32_t(b * (cu + 1) + a); };
+      const std::uint32_t a = id(i, j), b = id(i + 1, j), d = id(i + 1, j + 1), e = id(i, j + 1);
+      if (flip) {
+        m.triangles.emplace_back(a, d, b);
+        m.triangles.emplace_back(a, e, d);
+      } else {
+        m.triangles.emplace_back(a, b, d);
+        m.triangles.emplace_back(a, d, e);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Mesh makeRoom(int cellsPerMetre) {
+  Mesh m;
+  m.name = "room";
+  const float w = 4.0f, h = 2.8f, half = 0.5f * w;
+  const int cw = std::max(1, int(std::lround(w * cellsPerMetre)));
+  const int ch = std::max(1, int(std::lround(h * cellsPerMetre)));
+  const glm::vec3 x(w, 0, 0), y(0, h, 0), z(0, 0, w);
+  appendWall(m, {-half, 0, -half}, x, z, {0, 1, 0}, cw, cw);   // floor
+  appendWall(m, {-half, h, -half}, x, z, {0, -1, 0}, cw, cw);  // ceiling
+  appendWall(m, {-half, 0, -half}, z, y, {1, 0, 0}, cw, ch);   // x = -2
+  appendWall(m, {half, 0, -half}, z, y, {-1, 0, 0}, cw, ch);   // x = +2
+  appendWall(m, {-half, 0, -half}, x, y, {0, 0, 1}, cw, ch);   // z = -2
+  // z = +2, with a window 1.6 m wide and 1.2 m high, its sill at 0.9 m.
+  appendWall(m, {-half, 0, half}, x, y, {0, 0, -1}, cw, ch, {0.3f, 0.9f / h}, {0.7f, 2.1f / h});
+  // A table-sized box on the floor, casting the contact shadows rooms have.
+  appendMesh(m, makeBox(std::max(1, int(std::lround(0.8f * cellsPerMetre))), 0.8f),
+             {-0.6f, 0.4f, -0.5f});
+  return m;
+}
+
 Mesh makeTwistingTorus(int frames) {
   Mesh m = makeTorus();
   m.name = "twisting-torus";
@@ -285,12 +339,13 @@ Mesh makeBendingTube() {
 }
 
 std::vector<std::string> builtinSceneNames() {
-  return {"torus", "shapes", "twisting-torus", "bending-tube"};
+  return {"torus", "shapes", "room", "twisting-torus", "bending-tube"};
 }
 
 Mesh makeBuiltinScene(const std::string& name) {
   if (name == "torus") return makeTorus();
   if (name == "shapes") return makeShapes();
+  if (name == "room") return makeRoom();
   if (name == "twisting-torus") return makeTwistingTorus();
   if (name == "bending-tube") return makeBendingTube();
   std::string valid;

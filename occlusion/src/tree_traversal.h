@@ -58,30 +58,31 @@ std::uint64_t traverse(const DiskTree& tree, const glm::vec3& p, const glm::vec3
 
 // `nodeWeight` per tree node, `diskWeight` per disk (brute force); null: 1. The occluder
 // gets (position, normal, area, weight, disk): disk is the leaf's disk index, -1 for a node.
-// The tree is walked as seen from `from`, the receiver's point (its disk's centre, or a
-// point lifted off it: union_coverage.glsl's receiverLift).
+// The tree is walked as seen from `from`, the receiver's point: its disk's centre, where
+// its own disk is left out, or with `withSelf` a point lifted off it, which sees its own
+// piece of mesh too (union_coverage.glsl's receiverLift).
 template <typename F>
 std::uint64_t forEachOccluderFrom(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
-                                  const glm::vec3& from, const OcclusionOptions& o,
+                                  const glm::vec3& from, bool withSelf, const OcclusionOptions& o,
                                   const std::vector<float>* nodeWeight,
                                   const std::vector<float>* diskWeight, F&& occluder) {
+  const std::int32_t self = withSelf ? std::int32_t(-1) : std::int32_t(receiver);
   if (!o.bruteForce)
-    return detail::traverse(tree, from, disks.normal[receiver], std::int32_t(receiver), o,
-                            nodeWeight, occluder);
+    return detail::traverse(tree, from, disks.normal[receiver], self, o, nodeWeight, occluder);
   for (std::size_t d = 0; d < disks.size(); ++d) {
-    if (d != receiver) {
+    if (std::int32_t(d) != self) {
       occluder(disks.position[d], disks.normal[d], disks.area[d],
                diskWeight ? (*diskWeight)[d] : 1.0f, std::int32_t(d));
     }
   }
-  return disks.size() - 1;
+  return withSelf ? disks.size() : disks.size() - 1;
 }
 
 template <typename F>
 std::uint64_t forEachOccluder(const DiskSet& disks, const DiskTree& tree, std::size_t receiver,
                               const OcclusionOptions& o, const std::vector<float>* nodeWeight,
                               const std::vector<float>* diskWeight, F&& occluder) {
-  return forEachOccluderFrom(disks, tree, receiver, disks.position[receiver], o, nodeWeight,
+  return forEachOccluderFrom(disks, tree, receiver, disks.position[receiver], false, o, nodeWeight,
                              diskWeight, occluder);
 }
 

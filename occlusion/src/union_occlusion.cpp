@@ -117,8 +117,8 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
   raster.cap(view.direction, view.omega, glm::dot(m, p - c) >= 0.0f, capWeight);
 }
 
-// The point receiver r sees from: lifted off its disk with the exact near field
-// (union_coverage.glsl's receiverLift, which says why).
+// The point receiver r sees from: lifted off its disk with the exact near field, from where
+// it sees its own piece of mesh too (union_coverage.glsl's receiverLift, which says why).
 glm::vec3 liftedReceiver(const DiskSet& disks, std::size_t r, bool exactNearField) {
   const float lift = exactNearField ? union_kernel::receiverLift(disks.area[r]) : 0.0f;
   return disks.position[r] + lift * disks.normal[r];
@@ -175,7 +175,7 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
     std::fill(back.begin(), back.end(), 0.0f);
     Raster raster{g, frame, front.data(), back.data(), in.sides, count};
     count.visited += forEachOccluderFrom(
-        in.disks, in.tree, r, p, in.options, nullptr, nullptr,
+        in.disks, in.tree, r, p, in.regions != nullptr, in.options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
         });
@@ -262,7 +262,7 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
     Counters count;
     Raster raster{g, identity, front, back, sides, count};
     forEachOccluderFrom(
-        disks, tree, r, p, options, nullptr, nullptr,
+        disks, tree, r, p, regions != nullptr, options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
         });

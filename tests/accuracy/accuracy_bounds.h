@@ -28,18 +28,21 @@ inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figu
 
 // Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, the union kernel, sides,
 // the near field's mesh pieces within 8 disk radii, cellOccluded's blend from 0.5,
-// receivers lifted by receiverLift, auto tree): sydney is
-// meshes/sydney.md2 at frame 0; spider and wuson are Debian's assimp-testmodels
-// (OBJ/spider.obj, PLY/Wuson.ply), scans with thin, overlapping parts. Before the lift
-// Wuson read 0.02236 / 0.05259 (its vertices that lie on another part's triangles). The sub-cell
-// kernel this replaced read 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney).
+// receivers lifted by receiverLift and seeing their own piece, auto tree). room is
+// scenes.h's makeRoom: creases everywhere (AO 0.057 / 0.26 before receivers saw their own
+// piece). sydney is meshes/sydney.md2 at frame 0. spider and wuson are Debian's
+// assimp-testmodels (OBJ/spider.obj, PLY/Wuson.ply), scans with thin, overlapping parts;
+// before the lift Wuson read 0.02236 / 0.05259 (its vertices that lie on another part's
+// triangles). The sub-cell kernel this replaced read 0.0163 / 0.0490 (shapes), 0.0323 /
+// 0.0999 (sydney).
 inline constexpr AccuracyFigure kFigures[] = {
     {"torus", 0.00452, 0.01974},   // 1320 receivers
     {"shapes", 0.01026, 0.02967},  // 1939 receivers
-    {"bunny", 0.00709, 0.02371},   // 1839 receivers
-    {"sydney", 0.01243, 0.03959},  // 342 receivers
-    {"spider", 0.01576, 0.05246},  // 722 receivers
-    {"wuson", 0.01540, 0.04139},   // 2117 receivers
+    {"room", 0.00831, 0.01836},    // 1272 receivers
+    {"bunny", 0.00710, 0.02353},   // 1839 receivers
+    {"sydney", 0.01269, 0.03862},  // 342 receivers
+    {"spider", 0.01579, 0.05246},  // 722 receivers
+    {"wuson", 0.01671, 0.04185},   // 2117 receivers
 };
 
 inline constexpr double boundOf(double measured) {

@@ -41,6 +41,8 @@ Mesh sceneMesh(const std::string& name, std::vector<glm::vec3>& pose) {
   Mesh m;
   if (name == "torus") m = makeTorus();
   if (name == "shapes") m = makeShapes();
+  // An interior lit through a window: creases everywhere, and the near field is most of it.
+  if (name == "room") m = makeRoom();
   if (name == "bunny") m = loadMesh(sourcePath("meshes/bunny.obj"));
   if (name == "sydney") m = loadMesh(sourcePath("meshes/sydney.md2"));
   // Scans with thin, overlapping parts (the legs, the claws): where summing occluders
@@ -88,7 +90,8 @@ TEST_P(AccuracyAgainstEmbree, DefaultTreeAoWithinTheMeasuredBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree,
-                         ::testing::Values("torus", "shapes", "bunny", "sydney", "spider", "wuson"),
+                         ::testing::Values("torus", "shapes", "room", "bunny", "sydney", "spider",
+                                           "wuson"),
                          [](const ::testing::TestParamInfo<const char*>& i) {
                            return std::string(i.param);
                          });

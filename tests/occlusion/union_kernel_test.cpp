@@ -244,6 +244,54 @@ TEST(UnionKernel, LayersAHairApartSeeTheSkyAsTheRaysDo) {
   EXPECT_GT(worst, 0.995f);
 }
 
+// A vertex on the edge where a floor meets a wall (y = 0 facing +y, z = -1 facing +z):
+// its normal n leans between them, at angle phiN from +z towards +y, and the part of its
+// hemisphere that dives into either face is occluded. Everything lies in lunes about the
+// edge, so the cosine-weighted open fraction is that of the lune [a, b] of the open
+// quarter [0, 90 deg] within the hemisphere [phiN - 90, phiN + 90]:
+//   AO = (sin(b - phiN) - sin(a - phiN)) / 2, 1 / sqrt(2) for phiN = 45 deg.
+// Turned outward (a convex edge), nothing is occluded. The bound is the resolution of the
+// sub-directions: their 256 centres, point-sampled, put a lune's edges within half a row,
+// and read 0.719-0.734 for this lune as the edge turns in the tangent frame. Before the
+// receiver saw its own piece it read about 1.
+TEST(UnionKernel, CreaseVertexSeesTheWedgesItsNormalDivesInto) {
+  for (const bool concave : {true, false}) {
+    Mesh m = makePlane(16, 2.0f);
+    const Mesh wall = makePlane(16, 2.0f);
+    const auto base = std::uint32_t(m.positions.size());
+    // Rotated about x: +y to +z (concave, up from the floor) or to -z (convex, down).
+    for (const glm::vec3& p : wall.positions)
+      m.positions.push_back(concave ? glm::vec3(p.x, 1.0f - p.z, -1.0f)
+                                    : glm::vec3(p.x, -1.0f - p.z, -1.0f));
+    for (const glm::uvec3& t : wall.triangles)
+      m.triangles.push_back(concave ? t + glm::uvec3(base)
+                                    : glm::uvec3(t.x, t.z, t.y) + glm::uvec3(base));
+    std::size_t count = 0;
+    const auto weld = weldByPosition(m.positions, &count);
+    const DiskSet disks = buildDisks(m.positions, m.triangles, weld, count);
+    const DiskRegions regions = buildDiskRegions(m.triangles, weld, count);
+    const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
+    std::size_t edge = disks.size();
+    for (std::size_t i = 0; i < disks.size(); ++i)
+      if (glm::length(disks.position[i] - glm::vec3(0.0f, 0.0f, -1.0f)) < 1e-6f) edge = i;
+    ASSERT_LT(edge, disks.size());
+    OcclusionOptions o;
+    o.exactNearField = true;
+    const float ao =
+        computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions).ao[edge];
+    if (!concave) {
+      EXPECT_GT(ao, 0.99f);
+      continue;
+    }
+    const glm::vec3 n = disks.normal[edge];
+    ASSERT_NEAR(n.x, 0.0f, 1e-5f);
+    const double phiN = std::atan2(double(n.y), double(n.z));
+    const double a = std::max(0.0, phiN - kPi / 2), b = std::min(kPi / 2, phiN + kPi / 2);
+    const double expected = (std::sin(b - phiN) - std::sin(a - phiN)) / 2.0;
+    EXPECT_NEAR(ao, expected, 0.03) << "normal at " << phiN * 180.0 / kPi << " degrees";
+  }
+}
+
 TEST(UnionKernel, OtherCombinesAreUsageErrors) {
   const Scene s = receiverUnder(sphereAt(1.0f, {0, 2, 0}));
   EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::SumClamp), sphereAo(1.0f, 2.0f), 0.1f);

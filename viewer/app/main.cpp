@@ -29,7 +29,7 @@ int run(int argc, char** argv) {
   float exposure = 0.0f;
   bool noSettings = false, helpScript = false;
   cli.add_option("mesh", meshPath,
-                 "Mesh file, or a builtin scene: torus, shapes, twisting-torus, bending-tube")
+                 "Mesh file, or a builtin scene: torus, shapes, room, twisting-torus, bending-tube")
       ->capture_default_str();
   cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")
       ->capture_default_str();

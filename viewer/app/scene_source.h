@@ -10,8 +10,8 @@
 
 namespace envlight::view {
 
-// A file path as it is, or a builtin scene name (torus, shapes, twisting-torus, bending-tube) when
-// no such file exists. Throws Error(Input) for an unreadable file.
+// A file path as it is, or a builtin scene name (torus, shapes, room, twisting-torus, bending-tube)
+// when no such file exists. Throws Error(Input) for an unreadable file.
 Mesh loadSceneMesh(const std::string& pathOrScene);
 
 // An existing file as it is; otherwise a bundled map by name ("studio" or "studio.exr");

@@ -74,9 +74,9 @@ struct DisplaySettings {
 };
 
 struct ViewState {
-  std::string
-      meshPath;  // a file, or a builtin scene name (torus, shapes, twisting-torus, bending-tube)
-  bool ground = false;  // a shadow-catching ground under the mesh (occlusion/ground.h)
+  std::string meshPath;  // a file, or a builtin scene name (torus, shapes, room, twisting-torus,
+                         // bending-tube)
+  bool ground = false;   // a shadow-catching ground under the mesh (occlusion/ground.h)
   EnvironmentSettings env;
   float envRotationDegrees = 0.0f;
   float envIntensity = 1.0f;  // scales the whole environment: lighting and background

@@ -21,6 +21,13 @@ Mesh makeTorus(int ringSegments = 40, int tubeSegments = 33, float majorRadius =
 // about the size of the paper's "Shapes" scene (2072 vertices, 4136 triangles).
 Mesh makeShapes();
 
+// An interior lit through a window: a closed room 4 m x 2.8 m x 4 m (x and z in [-2, 2], y
+// in [0, 2.8]) whose faces point inward, a window 1.6 m x 1.2 m in its +z wall, and a
+// table-sized box on the floor; every face a grid of `cellsPerMetre` cells per metre
+// (4: 1,400 vertices). Its creases and the light through its window are the cases a room
+// scan or an architectural model puts to the occlusion.
+Mesh makeRoom(int cellsPerMetre = 4);
+
 // A torus standing on its rim whose cross-sections twist about the vertical axis, by up
 // to +-60 degrees at the top and bottom, over `frames` keyframes at 30 fps (one period).
 Mesh makeTwistingTorus(int frames = 60);
@@ -37,8 +44,8 @@ Mesh makeIcosphere(int levels, float radius = 1.0f);
 // A flat square grid in the XZ plane, facing +Y, `cells` x `cells` quads.
 Mesh makePlane(int cells, float size);
 
-// The built-in scene names accepted by the command line: torus, shapes, twisting-torus,
-// bending-tube.
+// The built-in scene names accepted by the command line: torus, shapes, room,
+// twisting-torus, bending-tube.
 std::vector<std::string> builtinSceneNames();
 // Throws Error(Usage) for an unknown name, listing the valid ones.
 Mesh makeBuiltinScene(const std::string& name);
