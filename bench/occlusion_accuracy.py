@@ -23,6 +23,7 @@ import tempfile
 SCENES = [
     ("torus", ["--scene", "torus"]),
     ("shapes", ["--scene", "shapes"]),
+    ("room", ["--scene", "room"]),
     ("bunny", ["--mesh", "meshes/bunny.obj"]),
     ("sydney frame 0", ["--mesh", "meshes/sydney.md2", "--frame", "0"]),
     ("sydney frame 40", ["--mesh", "meshes/sydney.md2", "--frame", "40"]),

@@ -248,6 +248,8 @@ void addOcclusionJobs(const BenchSettings& settings, std::vector<BenchJob>& jobs
   std::vector<SceneSpec> specs = {
       {"torus", "torus", [] { return makeTorus(); }, 0, false},
       {"shapes", "shapes", [] { return makeShapes(); }, 0, false},
+      // An interior lit through a window: creases everywhere, most of it near field.
+      {"room", "room", [] { return makeRoom(); }, 0, false},
       {"bunny", "bunny", [bunny] { return loadMesh(bunny); }, 0, false},
   };
   for (int frame : {0, 40, 120})

@@ -119,10 +119,10 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   settings.scenes = splitList(o.scenes);
   settings.outDir = o.outDir;
   settings.glOptions = o.glOptions;
-  const std::vector<std::string> known = {"sh",        "occlusion",  "scaling",     "city",
-                                          "furnace",   "park",       "sky",         "studio",
-                                          "torus",     "shapes",     "bunny",       "sydney",
-                                          "sydney-f0", "sydney-f40", "sydney-f120", "torus-100k"};
+  const std::vector<std::string> known = {
+      "sh",         "occlusion",   "scaling", "city",  "furnace",   "park",   "sky",
+      "studio",     "torus",       "shapes",  "room",  "bunny",     "sydney", "sydney-f0",
+      "sydney-f40", "sydney-f120", "spider",  "wuson", "torus-100k"};
   for (const std::string& s : settings.scenes) {
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       std::string list;
@@ -137,7 +137,8 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
     for (const char* n : names) settings.scenes.push_back(n);
   };
   keepGroup("sh", {"city", "furnace", "park", "sky", "studio"});
-  keepGroup("occlusion", {"torus", "shapes", "bunny", "sydney", "torus-100k"});
+  keepGroup("occlusion",
+            {"torus", "shapes", "room", "bunny", "sydney", "spider", "wuson", "torus-100k"});
   std::error_code ec;
   fs::create_directories(o.outDir, ec);
   if (ec || !fs::is_directory(o.outDir, ec))
