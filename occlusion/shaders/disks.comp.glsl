@@ -28,7 +28,8 @@ void main() {
   uint d = gl_GlobalInvocationID.x;
   if (d >= diskCount) return;
   precise dvec3 normalSum = dvec3(0.0);
-  precise double area = 0.0;
+  precise double area = 0.0, reach = 0.0;
+  dvec3 centre = dvec3(position[vertexOfDisk[d]].xyz);
   uint end = firstIncident[d + 1u];
   for (uint j = firstIncident[d]; j < end; ++j) {
     uint t = incident[j] * 3u;
@@ -41,9 +42,14 @@ void main() {
     if (twiceArea == 0.0) continue;  // degenerate in this pose: contributes nothing
     normalSum += twice;
     area += twiceArea / 6.0;  // a third of the triangle's area
+    // disks.cpp's reach: the farthest edge midpoint or centroid of its pieces.
+    precise dvec3 ma = 0.5 * (a - centre), mb = 0.5 * (b - centre), mc = 0.5 * (c - centre);
+    precise dvec3 g = (a + b + c) / 3.0 - centre;
+    reach = max(reach, max(max(sqrt(dot(ma, ma)), sqrt(dot(mb, mb))),
+                           max(sqrt(dot(mc, mc)), sqrt(dot(g, g)))));
   }
   precise double len =
       sqrt(normalSum.x * normalSum.x + normalSum.y * normalSum.y + normalSum.z * normalSum.z);
   diskPosition[d] = vec4(position[vertexOfDisk[d]].xyz, float(area));
-  diskNormal[d] = vec4(len > 0.0 ? vec3(normalSum / len) : vec3(0.0, 1.0, 0.0), 0.0);
+  diskNormal[d] = vec4(len > 0.0 ? vec3(normalSum / len) : vec3(0.0, 1.0, 0.0), float(reach));
 }

@@ -148,11 +148,13 @@ vec3 p, n, tFrame, bFrame;
 uint frontBase, backBase;          // cell accumulators: + k * perCell + q
 uint lightFrontBase, lightBackBase;  // light accumulators: + l * kConeSamples + j
 bool sides;
+vec3 probe;  // the receiver's disk centre; p is lifted off it (receiverLift)
 
 // The light's cone as the CPU's coneVisibility takes it (coneQueryRadius, capSolidAngle).
+// Seen from the receiver's disk centre, `probe`, as the CPU's callers give the cones.
 void lightCone(uint l, out vec3 axis, out float radius, out float oneMinusCos) {
   vec3 irradiance;
-  lightCap(l, p, axis, radius, irradiance);
+  lightCap(l, probe, axis, radius, irradiance);
   radius = max(radius, 0.25 * PI / 180.0);
   oneMinusCos = capSolidAngle(radius) / (2.0 * PI);
 }
@@ -265,6 +267,7 @@ void main() {
   }
   if (r >= receiverCount) return;
   n = receiverNormal[r].xyz;
+  probe = receiverPosition[r].xyz;
   // union_occlusion.cpp's liftedReceiver.
   p = receiverPosition[r].xyz + (exactNearField ? receiverLift(receiverPosition[r].w) : 0.0) * n;
   tangentFrame(n, tFrame, bFrame);
@@ -333,7 +336,8 @@ void main() {
     // union_occlusion.cpp's addOccluder: the near field's pieces within reach, blended
     // into the cap over the last disk radius; else the cap.
     vec3 c = occluderPositionArea.xyz - p;
-    float diskRadius = sqrt(occluderPositionArea.w / PI), dist = length(c);
+    // A leaf's radius is disks.h's leafRadius (refit), as union_occlusion.cpp's addOccluder.
+    float diskRadius = nodes[current].radius, dist = length(c);
     bool inNearField = exactNearField && occluderDisk >= 0 && dist < nearFieldRadii * diskRadius;
     float capWeight =
         inNearField ? clamp(dist / diskRadius - (nearFieldRadii - 1.0), 0.0, 1.0) : 1.0;

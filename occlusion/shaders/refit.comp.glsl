@@ -32,7 +32,8 @@ void main() {
     vec4 pa = diskPosition[node.disk];
     node.positionArea = pa;
     node.normalCoherence = vec4(diskNormal[node.disk].xyz, 1.0);
-    node.radius = sqrt(pa.w / PI);
+    // disks.h's leafRadius (kReachShare = 0.7); diskNormal's w is the disk's reach.
+    node.radius = max(sqrt(pa.w / PI), 0.7 * diskNormal[node.disk].w);
   } else {
     Node a = nodes[i + 1u], b = nodes[node.secondChild];
     // `precise`: no fused multiply-add, so the GPU rounds as the CPU does.

@@ -158,7 +158,7 @@ void refit(DiskTree& tree, const DiskSet& disks) {
       tree.normal[i] = disks.normal[d];
       tree.area[i] = disks.area[d];
       tree.coherence[i] = 1.0f;
-      tree.radius[i] = std::sqrt(disks.area[d] / std::numbers::pi_v<float>);
+      tree.radius[i] = leafRadius(disks, d);
       continue;
     }
     const std::size_t a = i + 1, b = tree.secondChild[i];

@@ -1,6 +1,9 @@
 #include "envlight/occlusion/disks.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <numbers>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -53,9 +56,25 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions,
       area[d] += twiceArea / 6.0;  // a third of the triangle's area
     }
   }
+  // The pieces' reach, from the disk's centre (its representative vertex, as the GPU's
+  // disks.comp.glsl measures it) to each incident triangle's edge midpoints and centroid.
+  std::vector<double> reach(diskCount, 0.0);
+  for (const glm::uvec3& t : triangles) {
+    const std::uint32_t a = diskOfVertex[t.x], b = diskOfVertex[t.y], c = diskOfVertex[t.z];
+    const glm::dvec3 pa(positions[t.x]), pb(positions[t.y]), pc(positions[t.z]);
+    if (glm::length(glm::cross(pb - pa, pc - pa)) == 0.0 || a == b || b == c || a == c) continue;
+    const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
+    for (std::uint32_t d : {a, b, c}) {
+      const glm::dvec3 p(disks.position[d]);
+      reach[d] = std::max({reach[d], 0.5 * glm::length(pa - p), 0.5 * glm::length(pb - p),
+                           0.5 * glm::length(pc - p), glm::length(centroid - p)});
+    }
+  }
   disks.normal.resize(diskCount);
   disks.area.resize(diskCount);
+  disks.reach.resize(diskCount);
   for (std::size_t d = 0; d < diskCount; ++d) {
+    disks.reach[d] = float(reach[d]);
     const double len = glm::length(normalSum[d]);
     disks.normal[d] = len > 0.0 ? glm::vec3(normalSum[d] / len) : glm::vec3(0.0f, 1.0f, 0.0f);
     disks.area[d] = float(area[d]);
@@ -68,6 +87,11 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions,
   std::size_t count = 0;
   const std::vector<std::uint32_t> weld = weldByPosition(positions, &count);
   return buildDisks(positions, triangles, weld, count);
+}
+
+float leafRadius(const DiskSet& disks, std::size_t d) {
+  const float own = std::sqrt(disks.area[d] / std::numbers::pi_v<float>);
+  return d < disks.reach.size() ? std::max(own, kReachShare * disks.reach[d]) : own;
 }
 
 }  // namespace envlight

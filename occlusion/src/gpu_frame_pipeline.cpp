@@ -670,6 +670,7 @@ DiskSet GpuFramePipeline::readDisks() const {
     d.position.push_back(glm::vec3(p[i]));
     d.normal.push_back(glm::vec3(n[i]));
     d.area.push_back(p[i].w);
+    d.reach.push_back(n[i].w);  // disks.comp.glsl keeps the reach in the normal's w
   }
   d.diskOfVertex = s_->weld;
   return d;

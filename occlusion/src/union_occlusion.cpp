@@ -96,7 +96,8 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
                  const DiskRegions* regions, const OcclusionOptions& o) {
   float capWeight = 1.0f;
   if (regions && disk >= 0) {
-    const float r = std::sqrt(area / kernel::kPi), dist = glm::length(c - p);
+    // The disk's radius as the tree bounds it: its piece's reach on a sliver (disks.h).
+    const float r = leafRadius(disks, std::size_t(disk)), dist = glm::length(c - p);
     if (dist < o.nearFieldRadii * r) {
       const float t =
           std::clamp(dist / r - (o.nearFieldRadii - 1.0f), 0.0f, 1.0f);  // 0: pieces, 1: cap

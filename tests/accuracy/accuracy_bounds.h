@@ -28,21 +28,24 @@ inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figu
 
 // Measured 2026-12-17 on the defaults (lod 0.25, 16 directions, the union kernel, sides,
 // the near field's mesh pieces within 8 disk radii, cellOccluded's blend from 0.5,
-// receivers lifted by receiverLift and seeing their own piece, auto tree). room is
+// receivers lifted by receiverLift and seeing their own piece, leaves as wide as
+// leafRadius, auto tree). room is
 // scenes.h's makeRoom: creases everywhere (AO 0.057 / 0.26 before receivers saw their own
 // piece). sydney is meshes/sydney.md2 at frame 0. spider and wuson are Debian's
 // assimp-testmodels (OBJ/spider.obj, PLY/Wuson.ply), scans with thin, overlapping parts;
 // before the lift Wuson read 0.02236 / 0.05259 (its vertices that lie on another part's
-// triangles). The sub-cell kernel this replaced read 0.0163 / 0.0490 (shapes), 0.0323 /
-// 0.0999 (sydney).
+// triangles). regr01 is assimp-testmodels' OBJ/regr01.obj, a hard-surface model: 0.0403 /
+// 0.209 before leaves were as wide as their pieces reach. The sub-cell kernel this replaced read
+// 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney).
 inline constexpr AccuracyFigure kFigures[] = {
-    {"torus", 0.00452, 0.01974},   // 1320 receivers
-    {"shapes", 0.01026, 0.02967},  // 1939 receivers
-    {"room", 0.00831, 0.01836},    // 1272 receivers
-    {"bunny", 0.00710, 0.02353},   // 1839 receivers
-    {"sydney", 0.01269, 0.03862},  // 342 receivers
-    {"spider", 0.01579, 0.05246},  // 722 receivers
-    {"wuson", 0.01671, 0.04185},   // 2117 receivers
+    {"torus", 0.00442, 0.01940},   // 1320 receivers
+    {"shapes", 0.01016, 0.02981},  // 1939 receivers
+    {"room", 0.00833, 0.01832},    // 1272 receivers
+    {"bunny", 0.00710, 0.02356},   // 1839 receivers
+    {"sydney", 0.01088, 0.03227},  // 342 receivers
+    {"spider", 0.01158, 0.03983},  // 722 receivers
+    {"wuson", 0.01604, 0.03895},   // 2117 receivers
+    {"regr01", 0.01216, 0.03125},  // 1271 receivers
 };
 
 inline constexpr double boundOf(double measured) {

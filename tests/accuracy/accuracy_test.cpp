@@ -49,6 +49,9 @@ Mesh sceneMesh(const std::string& name, std::vector<glm::vec3>& pose) {
   // per cell over-occluded (docs/design.md, "The union kernel").
   if (name == "spider") m = loadMesh(assimpModel("OBJ/spider.obj"));
   if (name == "wuson") m = loadMesh(assimpModel("PLY/Wuson.ply"));
+  // A hard-surface model (a 3ds Max export): long, thin triangles, T-junctions, parts that
+  // touch. Their pieces reach far past their disks (disks.h's leafRadius).
+  if (name == "regr01") m = loadMesh(assimpModel("OBJ/regr01.obj"));
   pose = m.keyframes.empty() ? m.positions : m.keyframes.front();  // sydney: frame 0
   return m;
 }
@@ -91,7 +94,7 @@ TEST_P(AccuracyAgainstEmbree, DefaultTreeAoWithinTheMeasuredBounds) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree,
                          ::testing::Values("torus", "shapes", "room", "bunny", "sydney", "spider",
-                                           "wuson"),
+                                           "wuson", "regr01"),
                          [](const ::testing::TestParamInfo<const char*>& i) {
                            return std::string(i.param);
                          });

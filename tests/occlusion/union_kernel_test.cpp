@@ -16,6 +16,7 @@
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/kernel.h"
 #include "envlight/occlusion/occlusion.h"
+#include "envlight/occlusion/ray_reference.h"
 #include "envlight/occlusion/scenes.h"
 #include "envlight/occlusion/sub_directions.h"
 #include "union_kernel.h"
@@ -290,6 +291,31 @@ TEST(UnionKernel, CreaseVertexSeesTheWedgesItsNormalDivesInto) {
     const double expected = (std::sin(b - phiN) - std::sin(a - phiN)) / 2.0;
     EXPECT_NEAR(ao, expected, 0.03) << "normal at " << phiN * 180.0 / kPi << " degrees";
   }
+}
+
+// A long, thin triangle (400 x 6) 0.5 above the receiver, whose corners are 100 and more
+// away: its corners' round disks (radius 11) are far-field specks from there, but their
+// pieces of the triangle pass right overhead. With leaves as wide as their pieces reach
+// (disks.h's leafRadius) the near field takes them, and the receiver sees what the rays
+// see: the sliver covering most of its sky (AO about 0.05 where the disks read about 1).
+// The bound is the sub-directions' resolution at the horizon: their lowest ring samples
+// 20.4 degrees of elevation, and the sliver's long edges stand at 18.4, so the open band
+// below them (the rays' 0.044) is not sampled.
+TEST(UnionKernel, ASliverOverheadIsSeenThoughItsCornersAreFar) {
+  Mesh sliver;
+  sliver.positions = {{-300.0f, 0.5f, -1.5f}, {100.0f, 0.5f, -1.5f}, {-100.0f, 0.5f, 4.5f}};
+  sliver.triangles = {{0, 2, 1}};
+  const Scene s = receiverUnder(sliver);
+  const std::size_t r = receiverIndex(s);
+  const float tree = ao(s, CoverageKernel::Union);
+  const RayScene rays(sliver.positions, sliver.triangles);
+  RayReferenceOptions o;
+  o.raysPerCell = 64;
+  const float truth = traceVisibility(rays, {s.disks.position[r]}, {s.disks.normal[r]},
+                                      makeHemisphereDirections(16), o)
+                          .ao[0];
+  EXPECT_LT(truth, 0.1f);
+  EXPECT_NEAR(tree, truth, 0.05f);
 }
 
 TEST(UnionKernel, OtherCombinesAreUsageErrors) {
