@@ -42,21 +42,10 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
     model.residual = sh::projectLatLong(env.image, std::min(request.order, supported));
     lit = true;
   }
-  // The occlusion shading has no visibility query over a polygon's solid angle yet: refuse
-  // polygon lights instead of shading them unshadowed (or not at all).
-  const auto refusePolygons = [](const std::vector<sh::Light>& lights, const std::string& file) {
-    for (const sh::Light& l : lights)
-      if (l.type == sh::LightType::Polygon)
-        throwUsageError(
-            file, std::string(l.rect ? "rect" : "polygon") +
-                      " lights are not supported by occlusion and render yet (sh eval reads them)");
-  };
-  refusePolygons(model.lights, request.shFile);
   if (!request.lights.empty()) {
     glm::dvec3 probe;
     const std::vector<sh::Light> given =
         sh::parseLightsJson(readTextFile(request.lights), request.lights, probe);
-    refusePolygons(given, request.lights);
     for (const sh::Light& l : given) model.lights.push_back(l);
     if (!lit) model.residual = sh::ShRgb(0);
     lit = true;

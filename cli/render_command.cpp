@@ -185,7 +185,6 @@ int runRender(const RenderOptions& o) {
       ImageRGB clean = background;  // loadEnvironment's cleaned map
       sh::QualityRequest request;  // the rule of `envlight bake --order auto --extract-lights auto`
       request.tolerance = tolerance;
-      request.shapedLights = false;  // the occlusion shading has no polygon lights yet
       const sh::QualityChoice choice = sh::chooseQuality(clean, request);
       std::vector<sh::Light> analytic = lighting.lights;  // from --lights
       lighting = choice.model;

@@ -49,6 +49,8 @@ sh::LightingModel turnedLighting(const sh::LightingModel& lighting, double degre
     l.position = R * l.position;
     l.spotAxis = R * l.spotAxis;
     l.up = R * l.up;
+    for (glm::dvec3& v : l.vertices) v = R * v;  // a polygon (an extracted rect)
+    for (glm::dvec3& a : l.rectAxes) a = R * a;
   }
   return out;
 }

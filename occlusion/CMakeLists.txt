@@ -9,6 +9,7 @@ add_library(envlight_occlusion STATIC
   src/disk_tree.cpp
   src/gpu_occlusion.cpp
   src/gpu_occlusion_pass.cpp
+  src/light_cone.cpp
   src/occlusion.cpp
   src/disks.cpp
   src/ground.cpp

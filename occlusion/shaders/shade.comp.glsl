@@ -7,8 +7,9 @@
 // with E the SH irradiance (clamped at 0) and L~ the SH radiance pre-filtered for the
 // cells, both given as coefficients. The basis is sh/basis.h's (pole +Y, azimuth
 // atan2(x, -z), no Condon-Shortley phase) by basis.cpp's recurrence. Plus each
-// analytic light's exact irradiance (sh/lights.cpp's exactIrradiance, horizon included)
-// times its cone query's visibility (1 in mode none).
+// analytic light's exact irradiance (sh/lights.cpp's exactIrradiance, horizon included;
+// a polygon's by Lambert's formula, polygonIrradiance) times its cone query's visibility
+// (1 in mode none).
 layout(local_size_x = 64) in;
 
 layout(std430, binding = 1) readonly buffer DiskPositions { vec4 diskPosition[]; };
@@ -116,8 +117,48 @@ double unitCapIrradiance(double cosTheta, double sinSigmaSqr) {
   return max(e, 0.0lf);
 }
 
+// atan2(y, x) for y >= 0: the angle between two unit vectors from |a x b| and a . b.
+double angleD(double y, double x) {
+  if (x > 0.0lf) return atanD(y / x);
+  if (x < 0.0lf) return PI_D - atanD(y / -x);
+  return 0.5lf * PI_D;
+}
+
+// A polygon's exact irradiance (sh/polygon_light.cpp's polygonIrradianceFactor, line for
+// line): its corners from the probe clipped to the horizon n . x >= 0 (Sutherland-Hodgman,
+// at most one corner more), then Lambert's sum L / 2 |sum_i theta_i (n . gamma_i)|.
+vec3 polygonIrradiance(Light light, vec3 probe, vec3 n) {
+  uint count = light.kind.z;
+  dvec3 dn = dvec3(n), c[9];
+  if (light.kind.y == 1u &&
+      !(dot(dvec3(light.spot.xyz), dvec3(probe) - dvec3(light.corners[0].xyz)) > 0.0lf))
+    return vec3(0.0);  // its back (one-sided)
+  uint m = 0u;
+  for (uint i = 0u; i < count; ++i) {
+    dvec3 a = dvec3(light.corners[i].xyz), b = dvec3(light.corners[(i + 1u) % count].xyz);
+    if (light.kind.y == 1u) {
+      a -= dvec3(probe);
+      b -= dvec3(probe);
+    }
+    double da = dot(dn, a), db = dot(dn, b);
+    if (da >= 0.0lf) c[m++] = a;
+    if ((da >= 0.0lf) != (db >= 0.0lf)) c[m++] = a + (b - a) * (da / (da - db));
+  }
+  if (m < 3u) return vec3(0.0);
+  double sum = 0.0lf;
+  for (uint i = 0u; i < m; ++i) {
+    dvec3 a = normalize(c[i]), b = normalize(c[(i + 1u) % m]);
+    dvec3 g = cross(a, b);
+    double s = length(g);
+    if (s <= 0.0lf) continue;  // a zero-length edge (a corner on the horizon, repeated)
+    sum += angleD(s, dot(a, b)) * dot(dn, g) / s;
+  }
+  return vec3(dvec3(light.power.rgb) * (0.5lf * abs(sum)));
+}
+
 vec3 lightIrradiance(uint l, vec3 probe, vec3 n) {
   Light light = lights[l];
+  if (light.kind.x == 4u) return polygonIrradiance(light, probe, n);
   dvec3 axis, irradiance = dvec3(light.power.rgb);
   double sinSigma = 0.0lf;
   if (light.kind.y == 0u) {

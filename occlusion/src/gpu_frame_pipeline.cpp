@@ -44,8 +44,24 @@ gl::Program compute(std::string_view code, const char* name) {
   return gl::linkProgram({{GL_COMPUTE_SHADER, full, name}});
 }
 
+// A polygon light packs its corners (world positions, or directions when distant) and, in
+// `spot`, the Newell normal of a positioned one's corners, the side it lights
+// (sh::polygonAsSeenFrom); more than kGpuPolygonCorners corners are refused by packLights.
 gpu::GpuLight packLight(const sh::Light& l) {
   gpu::GpuLight g{};
+  if (l.type == sh::LightType::Polygon) {
+    g.power = glm::vec4(glm::vec3(l.color * l.intensity), 0.0f);
+    glm::dvec3 newell(0.0);
+    for (std::size_t i = 0; i < l.vertices.size(); ++i) {
+      newell += glm::cross(l.vertices[i], l.vertices[(i + 1) % l.vertices.size()]);
+      g.corners[i] = glm::vec4(glm::vec3(l.vertices[i]), 0.0f);
+    }
+    g.spot = glm::vec4(glm::vec3(newell), 0.0f);
+    g.kind[0] = 4u;
+    g.kind[1] = l.positioned ? 1u : 0u;
+    g.kind[2] = std::uint32_t(l.vertices.size());
+    return g;
+  }
   g.power = glm::vec4(glm::vec3(l.color * l.intensity), float(std::sin(l.angularRadius)));
   g.direction = glm::vec4(glm::vec3(glm::normalize(l.direction)), float(l.angularRadius));
   g.position = glm::vec4(glm::vec3(l.position), float(l.radius));
@@ -59,13 +75,20 @@ gpu::GpuLight packLight(const sh::Light& l) {
 }
 
 // The lights as light_cap.glsl reads them (none without a model); hemisphere lights are
-// Error(Usage), as in shadeMesh.
+// Error(Usage), as in shadeMesh, and so are polygons of more than kGpuPolygonCorners.
 std::vector<gpu::GpuLight> packLights(const sh::LightingModel* lighting) {
   std::vector<gpu::GpuLight> lights;
   if (!lighting) return lights;
   for (const sh::Light& l : lighting->lights) {
     if (l.type == sh::LightType::Hemisphere)
       throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+    if (l.type == sh::LightType::Polygon && l.vertices.size() > std::size_t(kGpuPolygonCorners)) {
+      throwUsageError("--lights",
+                      "a polygon light of " + std::to_string(l.vertices.size()) +
+                          " corners: the GPU path takes at most " +
+                          std::to_string(kGpuPolygonCorners) +
+                          " (split it into polygons of fewer corners, or use --backend cpu)");
+    }
     lights.push_back(packLight(l));
   }
   return lights;

@@ -21,6 +21,7 @@
 #include "envlight/occlusion/disk_tree.h"
 #include "envlight/occlusion/frame_topology.h"
 #include "envlight/occlusion/gpu_frame_pipeline.h"
+#include "envlight/occlusion/light_cone.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/occlusion/sub_cells.h"
 #include "envlight/occlusion/sub_directions.h"
@@ -216,11 +217,12 @@ inline std::string withIncludes(
   return out;
 }
 
-// The std430 layout of light_cap.glsl's Light (80 bytes).
+// The std430 layout of light_cap.glsl's Light (208 bytes): a polygon's corners last.
 struct GpuLight {
   glm::vec4 power, direction, position, spot;
   std::uint32_t kind[4];
+  glm::vec4 corners[kGpuPolygonCorners];
 };
-static_assert(sizeof(GpuLight) == 80);
+static_assert(sizeof(GpuLight) == 80 + 16 * kGpuPolygonCorners);
 
 }  // namespace envlight::gpu

@@ -9,6 +9,7 @@
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/gpu_occlusion.h"
+#include "envlight/occlusion/light_cone.h"
 #include "envlight/occlusion/ray_reference.h"
 #include "envlight/sh/lights.h"
 
@@ -112,10 +113,13 @@ std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Li
   std::vector<glm::vec3> axes(r.disks.size());
   std::vector<float> radii(r.disks.size());
   for (std::size_t i = 0; i < r.disks.size(); ++i) {
-    const sh::CapView cap = sh::capAsSeenFrom(light, glm::dvec3(r.disks.position[i]));
-    axes[i] = glm::vec3(cap.axis);
-    radii[i] =
-        float(cap.radius);  // a positioned sphere subtends a cap of its own from each receiver
+    // A positioned sphere subtends a cap of its own from each receiver, and a polygon the
+    // cone that bounds its corners there (light_cone.h; docs/design.md, "Polygon lights'
+    // visibility": one query at a sphere light's cost, exact for open and fully shadowed
+    // receivers, its penumbra that of the bounding cone).
+    const LightCone cone = lightConeAsSeenFrom(light, glm::dvec3(r.disks.position[i]));
+    axes[i] = glm::vec3(cone.axis);
+    radii[i] = float(cone.radius);
   }
   return coneVisibility(r.disks, *r.tree, axes, radii, options, r.regions.get());
 }
@@ -158,7 +162,7 @@ std::vector<float> interpolatedLightVisibility(const MeshShadingResult& r, const
     const glm::vec3 n = r.disks.normal[i];
     glm::vec3 t, b;
     tangentFrame(n, t, b);
-    const glm::vec3 w(sh::capAsSeenFrom(light, glm::dvec3(r.disks.position[i])).axis);
+    const glm::vec3 w(lightConeAsSeenFrom(light, glm::dvec3(r.disks.position[i])).axis);
     glm::vec2 disk(glm::dot(w, t), glm::dot(w, b));
     if (glm::dot(w, n) <= 0.0f && glm::length(disk) > 0.0f)
       disk = glm::normalize(disk);  // at the horizon
@@ -179,7 +183,8 @@ std::vector<float> interpolatedLightVisibility(const MeshShadingResult& r, const
 bool castsSameShadows(const sh::Light& a, const sh::Light& b) {
   return a.type == b.type && a.direction == b.direction && a.angularRadius == b.angularRadius &&
          a.positioned == b.positioned && a.position == b.position && a.radius == b.radius &&
-         a.spotAxis == b.spotAxis && a.coneAngle == b.coneAngle && a.up == b.up;
+         a.spotAxis == b.spotAxis && a.coneAngle == b.coneAngle && a.up == b.up &&
+         a.vertices == b.vertices;
 }
 
 void shadeFromVisibility(const Mesh& mesh, const sh::LightingModel& lighting,

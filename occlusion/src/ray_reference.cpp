@@ -15,6 +15,8 @@
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/mesh.h"
+#include "envlight/sh/polygon_light.h"
+#include "polygon_sampling.h"
 #include "stratified_sampling.h"
 
 namespace envlight {
@@ -209,6 +211,7 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
+using sampling::PolygonSampler;
 using sampling::Rng;
 using sampling::Strata;
 
@@ -311,9 +314,38 @@ float traceCells(RTCScene rtc, glm::vec3 position, glm::vec3 normal, int side, c
   return float(sum / n);
 }
 
+// One receiver of traceLightVisibility for a polygon light: rays to points uniform by area
+// on the polygon (its gnomonic image when distant), each weighted by its share of the
+// irradiance (polygon_sampling.h). Positioned, a ray stops at its point on the light.
+float tracePolygon(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::Light& light,
+                   const Strata& strata, float offset, Rng& rng) {
+  const PolygonSampler polygon(sh::polygonAsSeenFrom(light, glm::dvec3(position)),
+                               !light.positioned);
+  if (!polygon.valid()) return 0.0f;  // its back, or edge-on: no light of this one arrives
+  normal = glm::normalize(normal);
+  const glm::vec3 origin = position + normal * offset;
+  float open = 0.0f, total = 0.0f;
+  {
+    ShadowBatch batch(rtc, &open);
+    for (int i = 0; i < strata.count; ++i) {
+      const glm::dvec3 x = polygon.point(strata.sample(i, rng));
+      const float weight = float(polygon.weight(x, glm::dvec3(normal)));
+      if (!(weight > 0.0f)) continue;  // below the horizon: no irradiance either way
+      total += weight;
+      const float distance = float(glm::length(x));
+      const float tfar = light.positioned ? std::max(offset, distance - offset) : kInfinity;
+      batch.add(origin, glm::vec3(x / double(distance)), offset, tfar, 0, weight);
+    }
+    batch.flush();
+  }
+  return total > 0.0f ? std::min(1.0f, open / total) : 0.0f;
+}
+
 // One receiver of traceLightVisibility.
 float traceLight(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::Light& light,
                  const Strata& strata, float offset, Rng& rng) {
+  if (light.type == sh::LightType::Polygon)
+    return tracePolygon(rtc, position, normal, light, strata, offset, rng);
   const sh::CapView cap = sh::capAsSeenFrom(light, glm::dvec3(position));
   if (!cap.visible) return 0.0f;  // no light of this one arrives
   normal = glm::normalize(normal);

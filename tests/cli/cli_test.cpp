@@ -268,10 +268,10 @@ TEST(Cli, ALatLongMapThatIsNot2To1IsReadWithAWarningNamingItsSize) {
   EXPECT_EQ(ok.output.find("2:1"), std::string::npos) << ok.output;
 }
 
-TEST(Cli, RectLightsAreEvaluatedBySHEvalAndRefusedByOcclusion) {
+TEST(Cli, RectLightsAreEvaluatedBySHEval) {
   // A rect of radiance 2 filling all but a sliver of the sky above a black map, facing down:
   // sh eval --exact adds its exact irradiance, pi L up to the sliver at the horizon, and 0
-  // facing away. envlight occlusion refuses it (no visibility query over a polygon yet).
+  // facing away. (occlusion and render shade rect lights: polygon_light_cli_test.cpp.)
   const auto dir = test::scratchDir();
   writeLinearImage((dir / "black.exr").string(), ImageRGB(16, 8, glm::vec3(0.0f)));
   std::ofstream((dir / "rect.json").string())
@@ -288,13 +288,6 @@ TEST(Cli, RectLightsAreEvaluatedBySHEvalAndRefusedByOcclusion) {
   EXPECT_NEAR(g, 2.0 * M_PI, 2.0 * M_PI * 2e-3);  // all but 1e-3 sr of the sky
   ASSERT_TRUE(lines >> r >> g >> b);
   EXPECT_EQ(g, 0.0);  // facing down: below the horizon
-  const CliRun o = run("occlusion --scene torus --lights " + (dir / "rect.json").string() + " -o " +
-                       (dir / "o.json").string());
-  EXPECT_EQ(o.exitCode, 1) << o.output;
-  EXPECT_NE(o.output.find("rect.json: rect lights are not supported by occlusion and render"),
-            std::string::npos)
-      << o.output;
-  EXPECT_FALSE(std::filesystem::exists(dir / "o.json"));
 }
 
 TEST(Cli, InterruptedBakeLeavesNothingAndExits130) {

@@ -2,11 +2,14 @@
 // each kind the cone query supports.
 #pragma once
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/lights.h"
+#include "envlight/sh/polygon_light.h"
 
 namespace envlight::test {
 
@@ -30,7 +33,8 @@ inline sh::LightingModel sky() {
   return model;
 }
 
-// sky() plus one light of each kind the cone query supports (docs/cli.md's lights.json).
+// sky() plus one light of each kind the cone query supports (docs/cli.md's lights.json),
+// polygons included.
 inline sh::LightingModel skyWithLights() {
   sh::LightingModel model = sky();
   sh::Light directional;
@@ -60,7 +64,24 @@ inline sh::LightingModel skyWithLights() {
   spot.spotAxis = {0.0, -1.0, 0.0};
   spot.coneAngle = 30.0 * 3.14159265358979 / 180.0;
   spot.intensity = 50.0;
-  model.lights = {directional, sun, bulb, point, spot};
+  // A positioned rect above the scenes, facing down, and a distant pentagon of directions
+  // (polygon_light.h): the polygon lights' bounding cones and Lambert's irradiance.
+  sh::Light rect;
+  rect.positioned = true;
+  rect.intensity = 30.0;
+  rect.color = {0.9, 1.0, 0.8};
+  sh::setRectCorners(rect, {0.5, 3.0, 0.3}, {0.8, 0.0, 0.0}, {0.0, 0.0, 0.5});
+  sh::Light pentagon;
+  pentagon.type = sh::LightType::Polygon;
+  pentagon.intensity = 50.0;
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(-0.5, 1.0, 0.3));
+  const glm::dvec3 t = glm::normalize(glm::cross(axis, glm::dvec3(0.0, 0.0, 1.0)));
+  const glm::dvec3 b = glm::cross(axis, t);
+  for (int i = 0; i < 5; ++i) {
+    const double a = 2.0 * 3.14159265358979 * i / 5.0;
+    pentagon.vertices.push_back(axis + 0.18 * (std::cos(a) * t + std::sin(a) * b));
+  }
+  model.lights = {directional, sun, bulb, point, spot, rect, pentagon};
   return model;
 }
 

@@ -7,6 +7,7 @@
 #include "envlight/core/error.h"
 #include "envlight/gl/context.h"
 #include "envlight/occlusion/gpu_frame_pipeline.h"
+#include "envlight/occlusion/light_cone.h"
 #include "envlight/occlusion/mesh_io.h"
 #include "envlight/occlusion/mesh_shading.h"
 #include "envlight/occlusion/scenes.h"
@@ -121,10 +122,10 @@ TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
       std::vector<glm::vec3> axes(cpu.disks.size());
       std::vector<float> radii(cpu.disks.size());
       for (std::size_t i = 0; i < axes.size(); ++i) {
-        const sh::CapView cap =
-            sh::capAsSeenFrom(model.lights[l], glm::dvec3(cpu.disks.position[i]));
-        axes[i] = glm::vec3(cap.axis);
-        radii[i] = float(cap.radius);
+        const LightCone cone =
+            lightConeAsSeenFrom(model.lights[l], glm::dvec3(cpu.disks.position[i]));
+        axes[i] = glm::vec3(cone.axis);
+        radii[i] = float(cone.radius);
       }
       const std::vector<float> ref =
           coneVisibility(cpu.disks, cpu.tree, axes, radii, options.occlusion, &regions);
@@ -166,6 +167,34 @@ TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Usage);
   }
+}
+
+TEST(GpuShading, PolygonsOfMoreCornersThanTheGpuPacksAreRefused) {
+  auto context = gl::createHeadlessContext();
+  sh::LightingModel model = sky();
+  sh::Light polygon;  // nine directions around the zenith: lights.json allows up to 64
+  polygon.type = sh::LightType::Polygon;
+  for (int i = 0; i < kGpuPolygonCorners + 1; ++i) {
+    const double a = 2.0 * 3.14159265358979 * i / (kGpuPolygonCorners + 1);
+    polygon.vertices.push_back({0.2 * std::cos(a), 1.0, -0.2 * std::sin(a)});
+  }
+  model.lights = {polygon};
+  GpuFrameOptions options;
+  options.lighting = &model;
+  try {
+    GpuFramePipeline pipeline(makeTorus(8, 6), options);
+    FAIL() << "expected Error(Usage)";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Usage);
+    EXPECT_NE(std::string(e.what()).find("a polygon light of 9 corners"), std::string::npos)
+        << e.what();
+  }
+  model.lights.back().vertices.pop_back();  // eight corners: shaded
+  GpuFramePipeline pipeline(makeTorus(8, 6), options);
+  pipeline.runFrame(0.0, test::frontCamera(), 1, 1, false);
+  float brightest = 0.0f;
+  for (const glm::vec3& c : pipeline.readVertexRadiance()) brightest = std::max(brightest, c.g);
+  EXPECT_GT(brightest, 0.0f);
 }
 
 }  // namespace

@@ -108,6 +108,8 @@ sh::LightingModel lightingFor(const EnvironmentModel& model, float rotationDegre
   const glm::dmat3 R(glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0.0, 1.0, 0.0)));
   for (sh::Light light : model.extracted) {
     light.direction = R * light.direction;
+    for (glm::dvec3& v : light.vertices) v = R * v;  // a distant polygon's directions
+    for (glm::dvec3& a : light.rectAxes) a = R * a;
     light.intensity *= double(intensity);
     lighting.lights.push_back(light);
   }

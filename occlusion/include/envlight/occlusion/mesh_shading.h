@@ -60,7 +60,8 @@ MeshShadingResult shadeMesh(const Mesh& mesh, const std::vector<glm::vec3>& posi
 
 // Relighting (paper, sec. 3: the n-direction visibility does not depend on the lighting).
 // One light's visibility per disk of `r` (a tree backend's result: r.tree is set), the
-// cone query shadeMesh runs for each light, through the kept tree and regions.
+// cone query shadeMesh runs for each light, through the kept tree and regions; a polygon
+// light's cone is the one bounding its corners from each receiver (light_cone.h).
 // Hemisphere lights: Error(Usage).
 std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Light& light,
                                         const OcclusionOptions& options);
@@ -73,8 +74,8 @@ std::vector<float> queryLightVisibility(const MeshShadingResult& r, const sh::Li
 std::vector<float> interpolatedLightVisibility(const MeshShadingResult& r, const sh::Light& light);
 
 // Whether two lights cast the same shadows: everything the cone query sees (type,
-// direction, size, position, spot axis and cone), not colour, intensity or name. A light
-// that does keeps its visibility row across a lighting change.
+// direction, size, position, spot axis and cone, a polygon's corners), not colour, intensity or
+// name. A light that does keeps its visibility row across a lighting change.
 bool castsSameShadows(const sh::Light& a, const sh::Light& b);
 
 // The shading sum from the kept visibility of `r` under `lighting`: fills r.diskRadiance

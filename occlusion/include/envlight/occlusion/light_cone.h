@@ -1,0 +1,36 @@
+// The cone a light's shadow query runs over, as one receiver sees it (the per-light query
+// of occlusion.h's coneVisibility): a cap light's own cap, and for a polygon light the cap
+// that bounds its corners as seen from the receiver (docs/design.md, "Polygon lights'
+// visibility"). light_cap.glsl computes the same cone on the GPU, in float.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "envlight/sh/lights.h"
+
+namespace envlight {
+
+// The most corners a polygon light has on the GPU path (light_cap.glsl's Light.corners);
+// lights.json allows more, which the GPU path refuses (Error(Usage, "--lights")).
+inline constexpr int kGpuPolygonCorners = 8;
+
+struct LightCone {
+  bool visible = false;  // false: the receiver sees none of the light (axis, radius unused)
+  glm::dvec3 axis{0.0, 1.0, 0.0};
+  double radius = 0.0;  // angular radius, radians (0: a delta light)
+};
+
+// A cap light's cap (sh::capAsSeenFrom); a polygon's bounding cone (polygonBoundingCone of
+// sh::polygonAsSeenFrom). Hemisphere lights are not cones: not visible.
+LightCone lightConeAsSeenFrom(const sh::Light& light, const glm::dvec3& probe);
+
+// The cap about the normalised sum of the unit corner directions of `corners` (vectors
+// from the receiver) whose radius is the largest angle to a corner: it holds the whole
+// convex polygon when that radius is at most 90 degrees (a cap that small is convex on the
+// sphere, and the polygon's edges are great arcs between its corners). Not visible for
+// fewer than three corners or corners that cancel.
+LightCone polygonBoundingCone(const std::vector<glm::dvec3>& corners);
+
+}  // namespace envlight
