@@ -58,6 +58,7 @@ add_library(envlight_view_core STATIC
   app/auto_quality_setting.cpp
   app/environment_model.cpp
   app/orbit_camera.cpp
+  app/polygon_lights.cpp
   app/relighter.cpp
   app/scene_source.cpp
   app/screenshot.cpp

@@ -23,6 +23,7 @@
 #include "envlight/occlusion/animation.h"
 #include "envlight/viewer/software_gl.h"
 #include "orbit_camera.h"
+#include "polygon_lights.h"
 #include "scene_source.h"
 #include "screenshot.h"
 #include "settings.h"
@@ -78,6 +79,17 @@ void App::drawScene(int width, int height) {
     const glm::vec3 c(l.color / std::max({l.color.r, l.color.g, l.color.b, 1e-6}));
     const glm::vec3 p =
         l.positioned ? glm::vec3(l.position) : bounds_.centre() + reach * glm::vec3(l.direction);
+    if (l.type == sh::LightType::Polygon) {
+      // Its corners, and its centre as a light's marker (polygon_lights.h).
+      const std::vector<glm::vec3> corners = polygonMarkerPoints(l, bounds_.centre(), reach);
+      glm::vec3 mid(0.0f);
+      for (const glm::vec3& q : corners) {
+        markers.push_back({q, 4.0f * c, 6.0f});
+        mid += q / float(corners.size());
+      }
+      markers.push_back({mid, 4.0f * c, 11.0f});
+      continue;
+    }
     markers.push_back({p, 4.0f * c, 11.0f});
     if (l.type == sh::LightType::Spot)
       markers.push_back({p + 0.15f * reach * glm::vec3(l.spotAxis), 4.0f * c, 6.0f});

@@ -105,7 +105,8 @@ void App::syncEnvironment() {
     lightsChanged = a.type != b.type || a.color != b.color || a.intensity != b.intensity ||
                     a.direction != b.direction || a.angularRadius != b.angularRadius ||
                     a.positioned != b.positioned || a.position != b.position ||
-                    a.radius != b.radius || a.spotAxis != b.spotAxis || a.coneAngle != b.coneAngle;
+                    a.radius != b.radius || a.spotAxis != b.spotAxis ||
+                    a.coneAngle != b.coneAngle || a.vertices != b.vertices;
   }
   if (lightsChanged || state_.envRotationDegrees != built_.envRotationDegrees ||
       state_.envIntensity != built_.envIntensity || lightingEnvGen_ != envModelGen_) {

@@ -12,6 +12,7 @@
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/occlusion.h"
 #include "envlight/sh/window.h"
+#include "polygon_lights.h"
 #include "scene_source.h"
 
 namespace envlight::view {
@@ -77,10 +78,17 @@ void applyLightFields(const ScriptLine& l, std::size_t first, sh::Light& light) 
     const std::string key = w.substr(0, eq), value = w.substr(eq + 1);
     if (key == "dir") {
       const glm::dvec3 d = parseDirection(value, "dir");
-      if (light.type == sh::LightType::Spot)
+      if (light.type == sh::LightType::Spot) {
         light.spotAxis = d;
-      else
+      } else {
         light.direction = d;
+        if (light.rect) light.positioned = false;  // a rect on the sky, centred on d
+      }
+    } else if ((key == "u" || key == "v") && light.rect) {
+      light.rectAxes[key == "u" ? 0 : 1] = parseVector(value, key);
+    } else if (key == "pos" && light.type == sh::LightType::Polygon && !light.rect) {
+      if (!light.positioned) throwUsageError("light", "a distant polygon has no position");
+      placePolygon(light, parseVector(value, "pos"));  // moved, centre to pos
     } else if (key == "pos") {
       light.position = parseVector(value, "pos");
       light.positioned = true;
@@ -100,9 +108,16 @@ void applyLightFields(const ScriptLine& l, std::size_t first, sh::Light& light) 
     } else if (key == "name") {
       light.name = value;
     } else {
-      throwUsageError(
-          "light", "unknown field '" + key + "' (dir, pos, color, intensity, radius, angle, name)");
+      throwUsageError("light",
+                      "unknown field '" + key +
+                          "' (dir, pos, color, intensity, radius, angle, name; rect: u, v)");
     }
+  }
+  if (light.rect) {
+    // A rect's corners from its centre and half axes (a distant one's centre a direction).
+    if (!(glm::length(glm::cross(light.rectAxes[0], light.rectAxes[1])) > 0.0))
+      throwUsageError("light", "a rect light needs half axes u and v that are not parallel");
+    placePolygon(light, light.positioned ? light.position : light.direction);
   }
   if (light.type == sh::LightType::Directional) light.positioned = false;
   if ((light.type == sh::LightType::Point || light.type == sh::LightType::Spot) &&
@@ -127,9 +142,11 @@ sh::Light newLight(const std::string& type) {
     light.positioned = true;
     light.position = glm::dvec3(0.0, 3.0, 0.0);
     light.coneAngle = std::numbers::pi / 6.0;
+  } else if (type == "rect") {
+    light = defaultRect();
   } else {
     throwUsageError("light",
-                    "unknown light type '" + type + "' (directional, point, sphere, spot)");
+                    "unknown light type '" + type + "' (directional, point, sphere, spot, rect)");
   }
   return light;
 }
@@ -206,8 +223,8 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     s.env.extractLights = parseInt(arg(1), "extract", 0, 4);
   } else if (c == "light") {
     expectArgs(l, 1, 64,
-               "light directional|point|sphere|spot key=value... (dir, pos, color, intensity, "
-               "radius, angle)");
+               "light directional|point|sphere|spot|rect key=value... (dir, pos, color, "
+               "intensity, radius, angle; rect: u, v, its half axes)");
     sh::Light light = newLight(arg(1));
     applyLightFields(l, 2, light);
     s.lights.push_back(light);
@@ -378,8 +395,9 @@ const std::vector<std::string>& scriptCommandHelp() {
       "order N",
       "window none|hann|lanczos|gauss|auto",
       "extract N",
-      "light directional|point|sphere|spot dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I radius=R "
-      "angle=DEG",
+      "light directional|point|sphere|spot|rect dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I "
+      "radius=R angle=DEG u=X,Y,Z v=X,Y,Z (a rect's half axes: it lights the side u x v points "
+      "to)",
       "light-edit INDEX key=value...",
       "light-remove INDEX",
       "light-clear",

@@ -42,11 +42,19 @@ glm::dvec3 vec(const json& j) {
 }
 
 json lightToJson(const sh::Light& l) {
-  return {{"type", sh::lightTypeName(l.type)}, {"color", vec(l.color)},
-          {"intensity", l.intensity},          {"direction", vec(l.direction)},
-          {"angular_radius", l.angularRadius}, {"positioned", l.positioned},
-          {"position", vec(l.position)},       {"radius", l.radius},
-          {"spot_axis", vec(l.spotAxis)},      {"cone_angle", l.coneAngle}};
+  json j = {{"type", sh::lightTypeName(l.type)}, {"color", vec(l.color)},
+            {"intensity", l.intensity},          {"direction", vec(l.direction)},
+            {"angular_radius", l.angularRadius}, {"positioned", l.positioned},
+            {"position", vec(l.position)},       {"radius", l.radius},
+            {"spot_axis", vec(l.spotAxis)},      {"cone_angle", l.coneAngle}};
+  if (l.type == sh::LightType::Polygon) {
+    json corners = json::array();
+    for (const glm::dvec3& v : l.vertices) corners.push_back(vec(v));
+    j["vertices"] = corners;
+    j["rect"] = l.rect;
+    j["rect_axes"] = json::array({vec(l.rectAxes[0]), vec(l.rectAxes[1])});
+  }
+  return j;
 }
 
 sh::Light lightFromJson(const json& j) {
@@ -60,6 +68,8 @@ sh::Light lightFromJson(const json& j) {
     l.type = sh::LightType::Point;
   else if (type == "spot")
     l.type = sh::LightType::Spot;
+  else if (type == "polygon")
+    l.type = sh::LightType::Polygon;
   else
     throw std::runtime_error("unknown light type " + type);
   l.color = vec(j.at("color"));
@@ -71,6 +81,12 @@ sh::Light lightFromJson(const json& j) {
   l.radius = j.at("radius").get<double>();
   l.spotAxis = vec(j.at("spot_axis"));
   l.coneAngle = j.at("cone_angle").get<double>();
+  if (l.type == sh::LightType::Polygon) {
+    for (const json& v : j.at("vertices")) l.vertices.push_back(vec(v));
+    if (l.vertices.size() < 3) throw std::runtime_error("a polygon light needs 3 corners");
+    l.rect = j.at("rect").get<bool>();
+    for (int a = 0; a < 2; ++a) l.rectAxes[a] = vec(j.at("rect_axes").at(a));
+  }
   return l;
 }
 

@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "polygon_lights.h"
 #include "ui_panels.h"
 
 namespace envlight::view {
@@ -60,7 +61,29 @@ bool editVec(const char* label, glm::dvec3& v, float speed, bool normalise) {
   return true;
 }
 
+// A polygon light: a rect by its centre and half axes (its corners rebuilt from them), any
+// other polygon moved by its centre (positioned) or shown by its corner count.
+void polygonEditor(sh::Light& l) {
+  glm::dvec3 centre = polygonCentre(l);
+  bool changed = false;
+  if (l.positioned) {
+    changed |= editVec("centre", centre, 0.02f, false);
+  } else if (l.rect) {
+    changed |= editVec("centre direction", centre, 0.01f, true);
+  }
+  if (l.rect) {
+    changed |= editVec("half axis u", l.rectAxes[0], 0.01f, false);
+    changed |= editVec("half axis v", l.rectAxes[1], 0.01f, false);
+    ImGui::TextDisabled("lights the side u x v points to");
+  } else {
+    ImGui::TextDisabled("%zu corners", l.vertices.size());
+  }
+  if (changed && glm::length(glm::cross(l.rectAxes[0], l.rectAxes[1])) > 0.0)
+    placePolygon(l, centre);
+}
+
 void lightEditor(sh::Light& l) {
+  if (l.type == sh::LightType::Polygon) polygonEditor(l);
   if (l.type == sh::LightType::Directional || (l.type == sh::LightType::Sphere && !l.positioned)) {
     // Direction as azimuth/elevation sliders: easier to aim than a raw vector.
     float el = float(std::asin(std::clamp(l.direction.y, -1.0, 1.0)) * kDeg);
@@ -72,7 +95,8 @@ void lightEditor(sh::Light& l) {
       l.direction = {std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)};
     }
   }
-  if (l.positioned) editVec("position", l.position, 0.02f, false);
+  if (l.positioned && l.type != sh::LightType::Polygon)
+    editVec("position", l.position, 0.02f, false);
   if (l.type == sh::LightType::Sphere) {
     bool positioned = l.positioned;
     if (ImGui::Checkbox("positioned", &positioned)) l.positioned = positioned;
@@ -159,7 +183,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
 
   if (ImGui::CollapsingHeader("Lights")) {
     static int addType = 0;
-    ImGui::Combo("##type", &addType, "directional\0point\0sphere\0spot\0");
+    ImGui::Combo("##type", &addType, "directional\0point\0sphere\0spot\0rect\0");
     ImGui::SameLine();
     if (ImGui::Button("add")) {
       sh::Light l;
@@ -176,6 +200,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
       }
       if (addType == 2) l.angularRadius = 0.05;
       if (addType == 3) l.coneAngle = std::numbers::pi / 6.0;
+      if (addType == 4) l = defaultRect();
       s.lights.push_back(l);
     }
     int remove = -1;
