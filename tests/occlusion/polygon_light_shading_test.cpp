@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "envlight/occlusion/light_cone.h"
@@ -172,6 +173,30 @@ TEST(PolygonLightShading, TheTreeAgreesWithTheReferenceInThePenumbra) {
   EXPECT_LE(rect.worst, 0.4);
   EXPECT_LE(rect.mean, sphere.mean);
   EXPECT_LE(rect.worst, sphere.worst);
+  std::printf("square: mean %.3f worst %.3f; sphere: mean %.3f worst %.3f\n", rect.mean, rect.worst,
+              sphere.mean, sphere.worst);
+}
+
+// Strips of the square's area, across and along the plate's edge: the bounding cone holds
+// ever more than the strip (docs/design.md). Measured: 4:1 0.057 / 0.077 mean, 16:1 0.084 /
+// 0.114 mean, 0.55 worst.
+TEST(PolygonLightShading, StripsErrMoreInThePenumbraAsTheirConeGrows) {
+  const Mesh mesh = floorScene(true);
+  for (double aspect : {4.0, 16.0}) {
+    const double a = kHalf * std::sqrt(aspect), b = kHalf / std::sqrt(aspect);
+    for (bool along : {false, true}) {
+      sh::Light strip;
+      strip.positioned = true;
+      sh::setRectCorners(strip, {0.55, kHeight, 0.0}, {along ? a : b, 0.0, 0.0},
+                         {0.0, 0.0, along ? b : a});
+      const VisibilityError e = treeAgainstRays(mesh, strip);
+      std::printf("%g:1 %s: mean %.3f worst %.3f\n", aspect, along ? "along x" : "along z", e.mean,
+                  e.worst);
+      EXPECT_GE(e.partial, 15);
+      EXPECT_LE(e.mean, 0.12) << aspect;
+      EXPECT_LE(e.worst, 0.6) << aspect;
+    }
+  }
 }
 
 TEST(PolygonLightShading, TheConeBoundsTheCornersAndIsTheCapForOtherLights) {
