@@ -20,21 +20,34 @@ vec3 polygonCorner(Light light, uint i, vec3 probe) {
   return light.kind.y == 1u ? light.corners[i].xyz - probe : light.corners[i].xyz;
 }
 
+// The angle between unit vectors by the chord, 2 asin(|a - b| / 2): accurate near 0.
+float chordAngle(vec3 a, vec3 b) {
+  return 2.0 * asin(min(1.0, 0.5 * length(a - b)));
+}
+
 // A polygon light's cone from the probe, occlusion/src/light_cone.cpp's polygonBoundingCone:
-// about the normalised sum of its unit corner directions, out to the farthest corner (by
-// the chord, 2 asin(|a - b| / 2)). False where the probe sees its back or lies in its plane.
+// about its solid-angle centroid (1/2) sum_i theta_i gamma_i, signed towards the corners,
+// out to the farthest corner. False where the probe sees its back or lies in its plane.
 bool polygonCone(Light light, vec3 probe, out vec3 axis, out float radius) {
   axis = vec3(0.0, 1.0, 0.0);
   radius = 0.0;
   if (light.kind.y == 1u && !(dot(light.spot.xyz, probe - light.corners[0].xyz) > 0.0))
     return false;
-  vec3 sum = vec3(0.0);
-  for (uint i = 0u; i < light.kind.z; ++i) sum += normalize(polygonCorner(light, i, probe));
-  if (!(length(sum) > 0.0)) return false;
-  axis = normalize(sum);
+  uint count = light.kind.z;
+  vec3 sum = vec3(0.0), middle = vec3(0.0);
+  for (uint i = 0u; i < count; ++i) {
+    vec3 a = normalize(polygonCorner(light, i, probe));
+    vec3 b = normalize(polygonCorner(light, (i + 1u) % count, probe));
+    vec3 g = cross(a, b);
+    float s = length(g);
+    if (s > 0.0) middle += g * (chordAngle(a, b) / s);
+    sum += a;
+  }
+  if (dot(middle, sum) < 0.0) middle = -middle;
+  if (!(length(middle) > 0.0)) return false;
+  axis = normalize(middle);
   for (uint i = 0u; i < light.kind.z; ++i) {
-    float chord = length(axis - normalize(polygonCorner(light, i, probe)));
-    radius = max(radius, 2.0 * asin(min(1.0, 0.5 * chord)));
+    radius = max(radius, chordAngle(axis, normalize(polygonCorner(light, i, probe))));
   }
   return true;
 }

@@ -1,16 +1,15 @@
-// Points on a polygon light for the ray-traced reference (ray_reference.cpp): uniform by
-// area on a plane, each with the weight that turns an average over them into the light's
-// irradiance-weighted visibility. Private to occlusion/src.
+// Directions towards a polygon light for the ray-traced reference (ray_reference.cpp):
+// uniform in solid angle over the polygon as the receiver sees it. Private to occlusion/src.
 //
-// A positioned polygon is sampled on its own plane (area sampling); a distant one, whose
-// corners are directions and whose edges are great arcs, on its gnomonic image, the plane
-// tangent to the unit sphere at the corners' mean direction m, where great arcs are straight
-// lines: q_i = p_i / (m . p_i). Either way a point x (a vector from the receiver) of area
-// element dA subtends d(omega) = |N . x^| dA / |x|^2 (N the plane's unit normal), so the
-// irradiance integral over the polygon, int V(w) max(0, n . w) d(omega), is the area
-// average of V times
-//   weight(x) = max(0, n . x^) |N . x^| / |x|^2,
-// and the visibility sum(weight V) / sum(weight) estimates E_visible / E.
+// The convex polygon (corners p_i as vectors from the receiver; a distant one's are
+// directions, its edges great arcs) is the fan of spherical triangles (p_0, p_t, p_t+1);
+// u.x picks one in proportion to its solid angle (Van Oosterom & Strackee 1983) and
+// (u.x stretched back to [0, 1), u.y) is mapped to a direction uniform in it by Arvo's
+// method (J. Arvo 1995, "Stratified sampling of spherical triangles", SIGGRAPH, fig. 3),
+// in double. Uniform in solid angle, each ray counts with max(0, n . w): the average of
+// V weighted so is E_visible / E. Sampling by area instead starves the part of a large,
+// near light that the receiver sees most of: under a 2000 x 2000 rect 1 unit up, almost
+// every point falls beyond 80 degrees.
 #pragma once
 
 #include <algorithm>
@@ -25,64 +24,69 @@ namespace envlight::sampling {
 
 class PolygonSampler {
  public:
-  // `corners`: the convex polygon as vectors from the receiver (sh::polygonAsSeenFrom);
-  // `distant`: they are directions. valid() is false for a degenerate polygon, or a distant
-  // one whose corners are not all within 90 degrees of their mean.
-  PolygonSampler(const std::vector<glm::dvec3>& corners, bool distant) : q_(corners) {
-    if (q_.size() < 3) return;
-    if (distant) {
-      glm::dvec3 m(0.0);
-      for (const glm::dvec3& c : q_) m += glm::normalize(c);
-      if (!(glm::length(m) > 0.0)) return;
-      m = glm::normalize(m);
-      for (glm::dvec3& c : q_) {
-        const double along = glm::dot(m, c);
-        if (!(along > 0.0)) return;
-        c /= along;
-      }
+  // valid() is false for fewer than three corners or a polygon of no solid angle.
+  explicit PolygonSampler(const std::vector<glm::dvec3>& corners) {
+    if (corners.size() < 3) return;
+    for (const glm::dvec3& c : corners) {
+      if (!(glm::length(c) > 0.0)) return;
+      w_.push_back(glm::normalize(c));
     }
-    glm::dvec3 newell(0.0);
-    for (std::size_t i = 0; i < q_.size(); ++i)
-      newell += glm::cross(q_[i], q_[(i + 1) % q_.size()]);
-    if (!(glm::length(newell) > 0.0)) return;
-    normal_ = glm::normalize(newell);
-    // The fan (q_0, q_t, q_t+1) and its cumulative areas, to pick a triangle by area.
     double total = 0.0;
-    for (std::size_t t = 1; t + 1 < q_.size(); ++t) {
-      total += 0.5 * glm::length(glm::cross(q_[t] - q_[0], q_[t + 1] - q_[0]));
+    for (std::size_t t = 1; t + 1 < w_.size(); ++t) {
+      total += solidAngle(w_[0], w_[t], w_[t + 1]);
       cumulative_.push_back(total);
     }
     valid_ = total > 0.0;
   }
 
   bool valid() const { return valid_; }
+  double solidAngle() const { return cumulative_.back(); }
 
-  // The point of u in [0, 1)^2, uniform by area: u.x picks the fan triangle (and is
-  // stretched back to [0, 1) within it, keeping the stratification), then the square-root
-  // map of (u.x, u.y) onto the triangle.
-  glm::dvec3 point(glm::vec2 u) const {
+  // The unit direction of u in [0, 1)^2.
+  glm::dvec3 direction(glm::vec2 u) const {
     const double total = cumulative_.back();
     double x = double(u.x) * total, lo = 0.0;
     std::size_t t = 0;
     while (t + 1 < cumulative_.size() && x >= cumulative_[t]) lo = cumulative_[t++];
-    const double span = cumulative_[t] - lo;
-    x = span > 0.0 ? std::min((x - lo) / span, 1.0) : 0.0;
-    const double s = std::sqrt(x), y = double(u.y);
-    return (1.0 - s) * q_[0] + s * (1.0 - y) * q_[t + 1] + s * y * q_[t + 2];
-  }
-
-  // weight(x) above for the receiver's unit normal n (0 below its horizon).
-  double weight(const glm::dvec3& x, const glm::dvec3& n) const {
-    const double d2 = glm::dot(x, x);
-    if (!(d2 > 0.0)) return 0.0;
-    const glm::dvec3 w = x / std::sqrt(d2);
-    return std::max(0.0, glm::dot(n, w)) * std::abs(glm::dot(normal_, w)) / d2;
+    const double area = cumulative_[t] - lo;
+    x = area > 0.0 ? std::clamp((x - lo) / area, 0.0, 1.0) : 0.0;
+    return arvo(w_[0], w_[t + 1], w_[t + 2], area, x, double(u.y));
   }
 
  private:
-  std::vector<glm::dvec3> q_;
+  static double solidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    const double num = std::abs(glm::dot(a, glm::cross(b, c)));
+    return 2.0 * std::atan2(num, 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
+  }
+
+  // The unit component of v orthogonal to unit a (v itself when it is a's multiple: unused).
+  static glm::dvec3 orthogonal(const glm::dvec3& v, const glm::dvec3& a) {
+    const glm::dvec3 o = v - glm::dot(v, a) * a;
+    const double length = glm::length(o);
+    return length > 0.0 ? o / length : o;
+  }
+
+  // Arvo's map of (u1, u2) to the spherical triangle (a, b, c) of solid angle `area`: the
+  // sub-triangle (a, b, c') of area u1 * area, then a point on the arc b c' by u2.
+  static glm::dvec3 arvo(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double area,
+                         double u1, double u2) {
+    // The triangle's angle at a, between the great circles a b and a c.
+    const glm::dvec3 nb = glm::cross(a, b), nc = glm::cross(a, c);
+    const double alpha = std::atan2(glm::length(glm::cross(nb, nc)), glm::dot(nb, nc));
+    const double sub = u1 * area;
+    const double s = std::sin(sub - alpha), t = std::cos(sub - alpha);
+    const double u = t - std::cos(alpha);
+    const double v = s + std::sin(alpha) * glm::dot(a, b);
+    const double den = (v * s + u * t) * std::sin(alpha);
+    const double q =
+        den != 0.0 ? std::clamp(((v * t - u * s) * std::cos(alpha) - v) / den, -1.0, 1.0) : 1.0;
+    const glm::dvec3 cSub = q * a + std::sqrt(std::max(0.0, 1.0 - q * q)) * orthogonal(c, a);
+    const double z = 1.0 - u2 * (1.0 - glm::dot(cSub, b));
+    return glm::normalize(z * b + std::sqrt(std::max(0.0, 1.0 - z * z)) * orthogonal(cSub, b));
+  }
+
+  std::vector<glm::dvec3> w_;
   std::vector<double> cumulative_;
-  glm::dvec3 normal_{0.0};
   bool valid_ = false;
 };
 

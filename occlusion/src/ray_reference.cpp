@@ -314,27 +314,35 @@ float traceCells(RTCScene rtc, glm::vec3 position, glm::vec3 normal, int side, c
   return float(sum / n);
 }
 
-// One receiver of traceLightVisibility for a polygon light: rays to points uniform by area
-// on the polygon (its gnomonic image when distant), each weighted by its share of the
-// irradiance (polygon_sampling.h). Positioned, a ray stops at its point on the light.
+// One receiver of traceLightVisibility for a polygon light: rays uniform in solid angle
+// over the polygon as the receiver sees it (polygon_sampling.h), each weighted by
+// max(0, n . w). Positioned, a ray stops at the light's plane.
 float tracePolygon(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::Light& light,
                    const Strata& strata, float offset, Rng& rng) {
-  const PolygonSampler polygon(sh::polygonAsSeenFrom(light, glm::dvec3(position)),
-                               !light.positioned);
+  const std::vector<glm::dvec3> corners = sh::polygonAsSeenFrom(light, glm::dvec3(position));
+  const PolygonSampler polygon(corners);
   if (!polygon.valid()) return 0.0f;  // its back, or edge-on: no light of this one arrives
   normal = glm::normalize(normal);
   const glm::vec3 origin = position + normal * offset;
+  // The plane's unit normal (Newell's) and distance, for a positioned light's ray length.
+  glm::dvec3 plane(0.0);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    plane += glm::cross(corners[i], corners[(i + 1) % corners.size()]);
+  plane = glm::normalize(plane);
+  const double height = glm::dot(plane, corners[0]);
   float open = 0.0f, total = 0.0f;
   {
     ShadowBatch batch(rtc, &open);
     for (int i = 0; i < strata.count; ++i) {
-      const glm::dvec3 x = polygon.point(strata.sample(i, rng));
-      const float weight = float(polygon.weight(x, glm::dvec3(normal)));
+      const glm::dvec3 w = polygon.direction(strata.sample(i, rng));
+      const float weight = float(glm::dot(glm::dvec3(normal), w));
       if (!(weight > 0.0f)) continue;  // below the horizon: no irradiance either way
       total += weight;
-      const float distance = float(glm::length(x));
-      const float tfar = light.positioned ? std::max(offset, distance - offset) : kInfinity;
-      batch.add(origin, glm::vec3(x / double(distance)), offset, tfar, 0, weight);
+      const double along = glm::dot(plane, w);
+      const float tfar = light.positioned && along * height > 0.0
+                             ? std::max(offset, float(height / along) - offset)
+                             : kInfinity;
+      batch.add(origin, glm::vec3(w), offset, tfar, 0, weight);
     }
     batch.flush();
   }

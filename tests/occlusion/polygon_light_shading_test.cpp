@@ -15,6 +15,8 @@
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/lights.h"
 #include "envlight/sh/polygon_light.h"
+#include "polygon_sampling.h"
+#include "stratified_sampling.h"
 
 namespace envlight {
 namespace {
@@ -157,7 +159,7 @@ VisibilityError treeAgainstRays(const Mesh& mesh, const sh::Light& light) {
 // the same for a sphere light of the square's solid angle at its centre, whose cone is its
 // own: the disks' error in the penumbra (a plate edge's disks reach past it), which the
 // polygon's bounding cone (pi / 2 times the square's solid angle) must not make worse.
-// Measured: the rect 0.046 mean, 0.37 worst; the sphere 0.050, 0.47.
+// Measured: the rect 0.044 mean, 0.37 worst; the sphere 0.050, 0.47.
 TEST(PolygonLightShading, TheTreeAgreesWithTheReferenceInThePenumbra) {
   const Mesh mesh = floorScene(true);
   const glm::dvec3 centre(0.55, kHeight, 0.0);
@@ -178,8 +180,8 @@ TEST(PolygonLightShading, TheTreeAgreesWithTheReferenceInThePenumbra) {
 }
 
 // Strips of the square's area, across and along the plate's edge: the bounding cone holds
-// ever more than the strip (docs/design.md). Measured: 4:1 0.057 / 0.077 mean, 16:1 0.084 /
-// 0.114 mean, 0.55 worst.
+// ever more than the strip (docs/design.md). Measured: 4:1 0.050 / 0.078 mean, 16:1 0.085 /
+// 0.110 mean, 0.55 worst.
 TEST(PolygonLightShading, StripsErrMoreInThePenumbraAsTheirConeGrows) {
   const Mesh mesh = floorScene(true);
   for (double aspect : {4.0, 16.0}) {
@@ -196,6 +198,52 @@ TEST(PolygonLightShading, StripsErrMoreInThePenumbraAsTheirConeGrows) {
       EXPECT_LE(e.mean, 0.12) << aspect;
       EXPECT_LE(e.worst, 0.6) << aspect;
     }
+  }
+}
+
+// Whether unit w passes through the convex polygon with corners `p`: on the same side of
+// every edge's great circle (sh::insidePolygon tests against the corners' mean direction,
+// which cancels under a polygon that fills the hemisphere).
+bool inside(const std::vector<glm::dvec3>& p, const glm::dvec3& w) {
+  int positive = 0, negative = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double side = glm::dot(w, glm::normalize(glm::cross(p[i], p[(i + 1) % p.size()])));
+    positive += side > -1e-12;
+    negative += side < 1e-12;
+  }
+  return positive == int(p.size()) || negative == int(p.size());
+}
+
+// The reference's directions are uniform in solid angle: the solid angle times the mean
+// cosine of 4096 stratified ones is Lambert's exact E / L, for a small square, a square
+// of 2000 x 2000 one unit away (area sampling would put almost every ray past 80 degrees)
+// and a distant pentagon low on the sky, its horizon crossing it.
+TEST(PolygonLightShading, TheReferencesDirectionsAreUniformOverThePolygon) {
+  sh::Light huge, pentagon;
+  huge.positioned = true;
+  sh::setRectCorners(huge, {0.3, 1.0, -0.2}, {1000.0, 0.0, 0.0}, {0.0, 0.0, 1000.0});
+  pentagon.type = sh::LightType::Polygon;
+  for (int i = 0; i < 5; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 5.0;
+    pentagon.vertices.push_back({std::cos(a) * 0.4, 0.1 + 0.4 * std::sin(a), 1.0});
+  }
+  const glm::dvec3 n = glm::normalize(glm::dvec3(0.2, 1.0, 0.1));
+  for (const sh::Light& light : {squareLight(), huge, pentagon}) {
+    const std::vector<glm::dvec3> corners = sh::polygonAsSeenFrom(light, glm::dvec3(0.0));
+    const sampling::PolygonSampler sampler(corners);
+    ASSERT_TRUE(sampler.valid());
+    EXPECT_NEAR(sampler.solidAngle(), sh::polygonSolidAngle(corners), 1e-12);
+    sampling::Rng rng(1, 0, 0);
+    const sampling::Strata strata(4096);
+    double sum = 0.0;
+    for (int i = 0; i < strata.count; ++i) {
+      const glm::dvec3 w = sampler.direction(strata.sample(i, rng));
+      ASSERT_TRUE(inside(corners, w)) << i;
+      sum += std::max(0.0, glm::dot(n, w));
+    }
+    const double exact = sh::polygonIrradianceFactor(corners, n);
+    EXPECT_NEAR(sampler.solidAngle() * sum / strata.count, exact, 2e-3 * exact)
+        << light.vertices[0].x;
   }
 }
 

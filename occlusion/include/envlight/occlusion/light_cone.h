@@ -26,11 +26,11 @@ struct LightCone {
 // sh::polygonAsSeenFrom). Hemisphere lights are not cones: not visible.
 LightCone lightConeAsSeenFrom(const sh::Light& light, const glm::dvec3& probe);
 
-// The cap about the normalised sum of the unit corner directions of `corners` (vectors
-// from the receiver) whose radius is the largest angle to a corner: it holds the whole
-// convex polygon when that radius is at most 90 degrees (a cap that small is convex on the
+// The cap about the solid-angle centroid of the convex polygon with corners `corners`
+// (vectors from the receiver) whose radius is the largest angle to a corner: it holds the
+// whole polygon when that radius is at most 90 degrees (a cap that small is convex on the
 // sphere, and the polygon's edges are great arcs between its corners). Not visible for
-// fewer than three corners or corners that cancel.
+// fewer than three corners or a degenerate polygon.
 LightCone polygonBoundingCone(const std::vector<glm::dvec3>& corners);
 
 }  // namespace envlight

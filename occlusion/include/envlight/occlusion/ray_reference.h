@@ -119,10 +119,10 @@ RayReferenceResult traceVisibility(const RayScene& scene, const std::vector<glm:
 // the distance to the light's position for point and spot lights, and the distance to the
 // near surface of the sphere for a positioned sphere light (each less the offset), so
 // geometry beyond the light does not shadow.
-// A polygon light (sh/polygon_light.h) is sampled by `rays` points uniform by area on its
-// plane (a distant one's on its gnomonic image), each ray weighted by its point's share of
-// the receiver's irradiance, max(0, n . w) |N . w| / d^2; a positioned one's rays stop at
-// the light (polygon_sampling.h). A receiver that sees its back gets 0.
+// A polygon light (sh/polygon_light.h) is sampled by `rays` directions uniform in its
+// solid angle as the receiver sees it (Arvo's spherical-triangle sampling of its fan,
+// stratified; polygon_sampling.h), weighted by max(0, n . w) as a cap's are; a positioned
+// one's rays stop at its plane. A receiver that sees its back gets 0.
 // A receiver that does not see the light (capAsSeenFrom's visible false: a spot light
 // pointing away, a receiver inside a sphere light) or whose horizon hides the whole cap
 // gets 0: no light of this one arrives there.
