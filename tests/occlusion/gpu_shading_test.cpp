@@ -14,6 +14,7 @@
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/lights.h"
+#include "envlight/sh/polygon_light.h"
 #include "tests/occlusion/frame_reference.h"
 #include "tests/occlusion/gpu_lighting_models.h"
 #include "tests/test_paths.h"
@@ -167,6 +168,49 @@ TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Usage);
   }
+}
+
+// A rect that fills the sky, one unit above the torus: its corners are nearly opposite as
+// each receiver sees them, where the cone's axis (the solid-angle centroid, light_cone.h)
+// must not swing with rounding. The GPU's float cone query and shading against the CPU.
+TEST(GpuShading, AHugeRectsConeAndShadingEqualTheCpu) {
+  auto context = gl::createHeadlessContext();
+  sh::LightingModel model;
+  model.residual = sh::ShRgb(0);
+  sh::Light rect;
+  rect.positioned = true;
+  rect.intensity = 2.0;
+  sh::setRectCorners(rect, {0.0, 1.0, 0.0}, {1000.0, 0.0, 0.0}, {0.0, 0.0, 1000.0});
+  model.lights = {rect};
+  const Mesh torus = makeTorus(24, 12);
+  GpuFrameOptions options;
+  options.lighting = &model;
+  GpuFramePipeline pipeline(torus, options);
+  pipeline.runFrame(0.0, test::frontCamera(), 1, 1, false);
+  const test::CpuFrame cpu = test::cpuFrame(torus, 0.0);
+  const DiskRegions regions =
+      buildDiskRegions(torus.triangles, cpu.disks.diskOfVertex, cpu.disks.size());
+  std::vector<glm::vec3> axes(cpu.disks.size());
+  std::vector<float> radii(cpu.disks.size());
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const LightCone cone = lightConeAsSeenFrom(rect, glm::dvec3(cpu.disks.position[i]));
+    axes[i] = glm::vec3(cone.axis);
+    radii[i] = float(cone.radius);
+  }
+  const std::vector<float> ref =
+      coneVisibility(cpu.disks, cpu.tree, axes, radii, options.occlusion, &regions);
+  const std::vector<float> gpu = pipeline.readLightVisibility()[0];
+  float lowest = 1.0f;
+  for (std::size_t r = 0; r < ref.size(); ++r) {
+    ASSERT_NEAR(gpu[r], ref[r], 1e-3f) << "disk " << r;
+    lowest = std::min(lowest, ref[r]);
+  }
+  EXPECT_LT(lowest, 0.9f);  // the torus shadows itself from it
+  MeshShadingOptions cpuOptions;
+  const MeshShadingResult whole = shadeMesh(torus, torus.positions, &model, cpuOptions);
+  EXPECT_LE(worstRelative(pipeline.readVertexRadiance(), whole.vertexRadiance,
+                          0.05f * meanOf(whole.vertexRadiance)),
+            1e-3f);
 }
 
 TEST(GpuShading, PolygonsOfMoreCornersThanTheGpuPacksAreRefused) {
