@@ -15,6 +15,8 @@
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/occlusion/mesh.h"
+#include "envlight/sh/polygon_light.h"
+#include "polygon_sampling.h"
 #include "stratified_sampling.h"
 
 namespace envlight {
@@ -209,6 +211,7 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
+using sampling::PolygonSampler;
 using sampling::Rng;
 using sampling::Strata;
 
@@ -311,9 +314,46 @@ float traceCells(RTCScene rtc, glm::vec3 position, glm::vec3 normal, int side, c
   return float(sum / n);
 }
 
+// One receiver of traceLightVisibility for a polygon light: rays uniform in solid angle
+// over the polygon as the receiver sees it (polygon_sampling.h), each weighted by
+// max(0, n . w). Positioned, a ray stops at the light's plane.
+float tracePolygon(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::Light& light,
+                   const Strata& strata, float offset, Rng& rng) {
+  const std::vector<glm::dvec3> corners = sh::polygonAsSeenFrom(light, glm::dvec3(position));
+  const PolygonSampler polygon(corners);
+  if (!polygon.valid()) return 0.0f;  // its back, or edge-on: no light of this one arrives
+  normal = glm::normalize(normal);
+  const glm::vec3 origin = position + normal * offset;
+  // The plane's unit normal (Newell's) and distance, for a positioned light's ray length.
+  glm::dvec3 plane(0.0);
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    plane += glm::cross(corners[i], corners[(i + 1) % corners.size()]);
+  plane = glm::normalize(plane);
+  const double height = glm::dot(plane, corners[0]);
+  float open = 0.0f, total = 0.0f;
+  {
+    ShadowBatch batch(rtc, &open);
+    for (int i = 0; i < strata.count; ++i) {
+      const glm::dvec3 w = polygon.direction(strata.sample(i, rng));
+      const float weight = float(glm::dot(glm::dvec3(normal), w));
+      if (!(weight > 0.0f)) continue;  // below the horizon: no irradiance either way
+      total += weight;
+      const double along = glm::dot(plane, w);
+      const float tfar = light.positioned && along * height > 0.0
+                             ? std::max(offset, float(height / along) - offset)
+                             : kInfinity;
+      batch.add(origin, glm::vec3(w), offset, tfar, 0, weight);
+    }
+    batch.flush();
+  }
+  return total > 0.0f ? std::min(1.0f, open / total) : 0.0f;
+}
+
 // One receiver of traceLightVisibility.
 float traceLight(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::Light& light,
                  const Strata& strata, float offset, Rng& rng) {
+  if (light.type == sh::LightType::Polygon)
+    return tracePolygon(rtc, position, normal, light, strata, offset, rng);
   const sh::CapView cap = sh::capAsSeenFrom(light, glm::dvec3(position));
   if (!cap.visible) return 0.0f;  // no light of this one arrives
   normal = glm::normalize(normal);
