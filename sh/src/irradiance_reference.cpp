@@ -21,17 +21,21 @@ namespace {
 
 using std::numbers::pi;
 
-// Budget of the horizon-crossing texels kept unsplit: each may err by up to its luminous
-// flux times twice the sine of its bounding radius; it is split while that exceeds
-// kStraddleBudget * flux / width. About 2 W texels cross a horizon, so the sum of the
-// bounds stays near 4e-5 of the flux, 1.6e-4 of the mean irradiance (flux / 4), and the
-// errors themselves are several times smaller than their bounds.
-constexpr double kStraddleBudget = 2e-5;
+// Budget of the horizon-crossing texels and blocks kept whole: each may err by up to its
+// luminous flux times twice the sine of its bounding radius; a texel is split while that
+// exceeds kStraddleBudget * flux / width, a block of side s texels opened while it exceeds
+// s times that. About 2 W texels (2 W / s blocks) cross a horizon, so the sum of the bounds
+// stays near 1.6e-4 of the flux, 6.4e-4 of the mean irradiance (flux / 4); the errors
+// themselves are far smaller (below 1e-5 of the mean irradiance against the brute force on
+// the bundled maps at 512 x 256 and 2048 x 1024, tests/sh/reference_test.cpp), and a
+// uniform region is taken in blocks of about W / 200 texels a side (8 x 8 at 2048 x 1024),
+// so the cost per normal hardly grows with the map.
+constexpr double kStraddleBudget = 8e-5;
 constexpr int kMaxSplitDepth = 8;
-// The finest stored level has blocks of 2^level texels a side: 4 x 4, or 8 x 8 where that
-// would exceed kMaxFineBlocks blocks (memory: 104 bytes a block).
-constexpr int kMinFineLevel = 3;
-constexpr std::size_t kMaxFineBlocks = std::size_t(1) << 20;
+// The finest stored level has blocks of 2^level texels a side: 2 x 2, or larger where that
+// would exceed kMaxFineBlocks blocks (memory: 112 bytes a block; 4 x 4 at 2048 x 1024).
+constexpr int kMinFineLevel = 1;
+constexpr std::size_t kMaxFineBlocks = std::size_t(1) << 17;
 // Normals per progress report.
 constexpr std::size_t kProgressBatch = 64;
 
@@ -118,6 +122,7 @@ class Pyramid {
                std::size_t((j & (side - 1)) * side + (i & (side - 1)))] = map.at(i, j);
     cones_.resize(std::size_t(top_ + 1));
     sums_.resize(std::size_t(top_ + 1));
+    flux_.resize(std::size_t(top_ + 1));
     buildFine();
     for (int k = fine_ + 1; k <= top_; ++k) buildCoarse(k);
   }
@@ -143,6 +148,18 @@ class Pyramid {
         continue;
       }
       if (c <= -cone.sinRadius) continue;
+      // A straddling block errs by at most its luminous flux times 2 sin r if taken as
+      // max(0, n . S_b) (the integrand is n . w above the horizon and within sin r of 0
+      // below it): kept whole while that is within the budget of the horizon texels it
+      // stands for, one per texel of its side (~2 W texels cross a horizon, ~2 W / side
+      // such blocks), so the bound on the sum stays that of the texels'.
+      if (flux_[it.level][at] * 2.0 * std::min(cone.sinRadius, 1.0) <=
+          straddleBudget_ * double(1 << it.level)) {
+        const BlockSum& b = sums_[it.level][at];
+        sum += glm::max(glm::dvec3(glm::dot(n, b[0]), glm::dot(n, b[1]), glm::dot(n, b[2])),
+                        glm::dvec3(0.0));
+        continue;
+      }
       if (it.level == fine_) {
         sum += texels(n, it.bi << fine_, it.bj << fine_);
         continue;
@@ -176,11 +193,13 @@ class Pyramid {
     const int k = fine_, cols = colsAt(k);
     cones_[k].resize(blocksAt(k));
     sums_[k].resize(blocksAt(k));
+    flux_[k].resize(blocksAt(k));
     tbb::parallel_for(0, rowsAt(k), [&](int bj) {
       for (int bi = 0; bi < cols; ++bi) {
         cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
         BlockSum& b = sums_[k][std::size_t(bj) * cols + bi];
         b = {};
+        double flux = 0.0;
         const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
         for (int j = bj << k; j < j1; ++j)
           for (int i = bi << k; i < i1; ++i) {
@@ -189,7 +208,9 @@ class Pyramid {
             b[0] += double(l.r) * v;
             b[1] += double(l.g) * v;
             b[2] += double(l.b) * v;
+            flux += luminance(glm::dvec3(l)) * rowOmega_[j];
           }
+        flux_[k][std::size_t(bj) * cols + bi] = flux;
       }
     });
   }
@@ -198,6 +219,7 @@ class Pyramid {
     const int cols = colsAt(k), fineCols = colsAt(k - 1), fineRows = rowsAt(k - 1);
     cones_[k].resize(blocksAt(k));
     sums_[k].resize(blocksAt(k));
+    flux_[k].assign(blocksAt(k), 0.0);
     for (int bj = 0; bj < rowsAt(k); ++bj)
       for (int bi = 0; bi < cols; ++bi) {
         cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
@@ -209,6 +231,7 @@ class Pyramid {
             if (ci >= fineCols || cj >= fineRows) continue;
             const BlockSum& c = sums_[k - 1][std::size_t(cj) * fineCols + ci];
             for (int ch = 0; ch < 3; ++ch) b[ch] += c[ch];
+            flux_[k][std::size_t(bj) * cols + bi] += flux_[k - 1][std::size_t(cj) * fineCols + ci];
           }
       }
   }
@@ -284,6 +307,7 @@ class Pyramid {
   std::vector<glm::vec3> tiles_;          // the map's texels, fine block by fine block
   std::vector<std::vector<Cone>> cones_;  // per level, row-major blocks
   std::vector<std::vector<BlockSum>> sums_;
+  std::vector<std::vector<double>> flux_;  // luminous flux of each block, per level
 };
 
 }  // namespace

@@ -75,6 +75,18 @@ TEST(FastReference, MatchesTheBruteForceOnTheBundledMaps) {
   }
 }
 
+TEST(FastReference, MatchesTheBruteForceOnALargeMap) {
+  // studio at 2048 x 1024 (each texel 4 x 4): there the pyramid takes whole blocks across
+  // the horizon (irradiance_reference.h), which at 512 x 256 it hardly does.
+  const std::string path = test::sourcePath("envmaps/studio.exr");
+  ImageRGB small = loadImage(path).image;
+  sanitiseEnvironment(small, path);
+  ImageRGB map(4 * small.width, 4 * small.height);
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i) map.at(i, j) = small.at(i / 4, j / 4);
+  expectMatchesBruteForce(map, fibonacciSphere(32), 5e-5);
+}
+
 TEST(FastReference, MatchesTheBruteForceUnderASunOnTheHorizon) {
   // A 2-degree sun of radiance 2000 on a background of 0.5 (most of the flux in the sun),
   // and normals whose horizon passes through the sun: the texels the horizon crosses are

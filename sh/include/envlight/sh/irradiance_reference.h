@@ -5,17 +5,19 @@
 // Why it can be fast and still exact: on texels entirely above a receiver's horizon the
 // integrand is linear in w, so a block of such texels contributes n . S_b with
 // S_b = sum over its texels of L_t V_t (V_t the texel's closed-form direction integral,
-// accuracy.cpp). A pyramid of blocks (4x4 or 8x8 texels up to a few blocks across the map)
-// stores S_b and a bounding cone; each normal walks it, taking whole blocks above the
-// horizon as one dot product, dropping those below, and opening only those the horizon
-// crosses: O(W) blocks per normal instead of O(W H) texels. Texels the horizon crosses are
-// split (2 x 2, recursively) while their luminous flux times the cosine's range over them
-// can move E by more than a budget (kStraddleBudget of the map's flux over its width,
-// summed over the ~2 W such texels); below it the texel keeps max(0, n . V), which errs by
-// at most that bound and only low. So the result matches bruteForceIrradiance (which
-// splits every such texel 16 x 16) to well within 1e-4 of the mean irradiance, at a cost
-// of milliseconds per thousand normals for a 2048 x 1024 map (tests/sh/reference_test.cpp
-// holds it to the brute force on the bundled maps and on a sun).
+// accuracy.cpp). A pyramid of blocks (2 x 2 texels or more, up to a few blocks across the
+// map) stores S_b, its luminous flux and a bounding cone; each normal walks it, taking
+// whole blocks above the horizon as one dot product, dropping those below, and opening
+// those the horizon crosses while their flux times the cosine's range over them could move
+// E by more than a budget (kStraddleBudget of the map's flux over its width per texel of
+// the block's side, summed over the ~2 W horizon texels). Below it a block or texel keeps
+// max(0, n . S), which errs by at most that bound and only low; texels still over it are
+// split (2 x 2, recursively). At most O(W) blocks per normal instead of O(W H) texels, and
+// about constant for smooth maps. So the result matches bruteForceIrradiance (which
+// splits every horizon texel 16 x 16) to within 1e-5 of the mean irradiance on the
+// bundled maps, at a cost of a few hundred milliseconds per thousand normals for a
+// 2048 x 1024 map (tests/sh/reference_test.cpp holds it to the brute force on the bundled
+// maps, a 2048 x 1024 one and a sun).
 #pragma once
 
 #include <functional>
