@@ -27,7 +27,14 @@ namespace envlight::sh {
 // O(H L^2) for the rows, instead of O(W H L^2) for per-texel basis evaluation, and a
 // constant map projects onto L00 = sqrt(4 pi) and zero elsewhere exactly.
 ShRgb projectLatLong(const ImageRGB& map, int order) {
+  return projectLatLongRows(map, order, 0, map.height);
+}
+
+ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEnd) {
   const int n = coefficientCount(order), w = map.width, h = map.height;
+  rowBegin = std::max(rowBegin, 0);
+  rowEnd = std::min(rowEnd, h);
+  if (rowBegin >= rowEnd) return ShRgb(order);
   const double pi = std::numbers::pi;
 
   // Column factors: cosine and sine integrals of each texel column, m = 0..order.
@@ -47,7 +54,7 @@ ShRgb projectLatLong(const ImageRGB& map, int order) {
 
   using Acc = std::vector<glm::dvec3>;
   Acc total = tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, h), Acc(n, glm::dvec3(0.0)),
+      tbb::blocked_range<int>(rowBegin, rowEnd), Acc(n, glm::dvec3(0.0)),
       [&](const tbb::blocked_range<int>& rows, Acc acc) {
         std::vector<double> theta(n), lambda(n);
         std::vector<glm::dvec3> colCos(order + 1), colSin(order + 1);

@@ -1,5 +1,7 @@
 #include "envlight/sh/quality.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,10 +85,41 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
 
   // Extraction levels: level k has the k brightest distinct sources cut out as lights.
+  // Each level's residual differs from the last projected one only in the rows its cuts
+  // touched, so it is projected as the last one's coefficients minus those rows' old
+  // projection plus their new one (projectLatLongRows): exact by linearity, a few rows
+  // instead of the whole map. `projected` holds the map as last projected.
   std::vector<Level> levels;
   ImageRGB residual = map;
   std::vector<ExtractedLight> extracted;
   double projectMs = 0.0;
+  ImageRGB projected;
+  ShRgb projectedSh(maxOrder);
+  const auto projectResidual = [&] {
+    const Stopwatch projectTime;
+    const std::size_t w = std::size_t(residual.width);
+    int first = residual.height, last = -1;
+    if (!projected.empty()) {
+      for (int j = 0; j < residual.height; ++j) {
+        if (!std::equal(&residual.pixels[j * w], &residual.pixels[j * w] + w,
+                        &projected.pixels[j * w]))
+          first = std::min(first, j), last = j;
+      }
+    }
+    if (projected.empty() || (last - first + 1) * 2 > residual.height) {
+      projectedSh = projectLatLong(residual, maxOrder);
+      projected = residual;
+    } else if (last >= first) {
+      const ShRgb before = projectLatLongRows(projected, maxOrder, first, last + 1);
+      const ShRgb after = projectLatLongRows(residual, maxOrder, first, last + 1);
+      for (std::size_t c = 0; c < projectedSh.coeffs.size(); ++c)
+        projectedSh.coeffs[c] += after.coeffs[c] - before.coeffs[c];
+      std::copy(&residual.pixels[first * w], &residual.pixels[(last + 1) * w],
+                &projected.pixels[first * w]);
+    }
+    projectMs += projectTime.milliseconds();
+    return projectedSh;
+  };
   for (int k = 0; k <= maxLights; ++k) {
     if (k > 0) {
       const std::size_t cutBefore = cutTexels(extracted);
@@ -95,11 +128,8 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       if (!extractNextSource(residual, extracted, extraction)) {
         // No further distinct source, but what was found on the way merged into the lights
         // (the glow of a source already cut): the last level becomes that, its lights whole.
-        if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore) {
-          const Stopwatch projectTime;
-          levels.back() = {extracted, projectLatLong(residual, maxOrder)};
-          projectMs += projectTime.milliseconds();
-        }
+        if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore)
+          levels.back() = {extracted, projectResidual()};
         break;
       }
       const ExtractedLight& e = extracted.back();
@@ -107,57 +137,65 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
            " texels, peak " + std::to_string(int(e.peakOverMean)) + "x the mean");
     }
     if (!autoLights && k < maxLights) continue;  // a given count: only its level is baked
-    const Stopwatch projectTime;
-    levels.push_back({extracted, k == 0 && r.cube ? projectCubemap(*r.cube, maxOrder)
-                                                  : projectLatLong(residual, maxOrder)});
-    projectMs += projectTime.milliseconds();
+    if (k == 0 && r.cube) {
+      const Stopwatch projectTime;
+      levels.push_back({extracted, projectCubemap(*r.cube, maxOrder)});
+      projectMs += projectTime.milliseconds();
+    } else {
+      levels.push_back({extracted, projectResidual()});
+    }
   }
-  if (levels.empty()) {  // a given count larger than the sources found: bake what was found
-    const Stopwatch projectTime;
-    levels.push_back({extracted, projectLatLong(residual, maxOrder)});
-    projectMs += projectTime.milliseconds();
-  }
+  if (levels.empty())  // a given count larger than the sources found: bake what was found
+    levels.push_back({extracted, projectResidual()});
 
+  // The candidates, smallest order first; at each order every level is tried at once (in
+  // parallel: each is windowed and measured on its own) and the fewest lights that meet
+  // the tolerance win. Nothing above the first order that meets it is tried.
+  const auto evaluate = [&](const Level& level, int l) {
+    QualityChoice c;
+    c.order = l;
+    c.extractedLights = int(level.extracted.size());
+    c.extracted = level.extracted;
+    c.model.residual = truncated(level.full, l);
+    c.model.probe = r.probe;
+    c.model.lights = r.given;
+    for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
+    // The floor is relative to the whole model's mean radiance: the residual's plus the
+    // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
+    glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+    for (const Light& light : c.model.lights)
+      mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+    const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
+    c.model.window = w.factors;
+    c.windowStrength = w.strength;
+    c.minimumRadiance = w.minimum;
+    c.error = irradianceError(c.model, normals, reference);
+    c.met = meetsTolerance(c.error, r.tolerance);
+    return c;
+  };
   QualityChoice chosen;
   bool found = false, any = false;
   int tried = 0;
-  for (const Level& level : levels) {
-    const int lo = autoOrder ? 0 : r.order;
-    for (int l = lo; l <= maxOrder; ++l) {
-      if (found && l >= chosen.order) break;  // cannot beat the choice
-      QualityChoice c;
-      c.order = l;
-      c.extractedLights = int(level.extracted.size());
-      c.extracted = level.extracted;
-      c.model.residual = truncated(level.full, l);
-      c.model.probe = r.probe;
-      c.model.lights = r.given;
-      for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
-      // The floor is relative to the whole model's mean radiance: the residual's plus the
-      // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
-      glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
-      for (const Light& light : c.model.lights)
-        mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
-      const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
-      c.model.window = w.factors;
-      c.windowStrength = w.strength;
-      c.minimumRadiance = w.minimum;
-      c.error = irradianceError(c.model, normals, reference);
+  const int lo = autoOrder ? 0 : r.order;
+  for (int l = lo; l <= maxOrder && !found; ++l) {
+    std::vector<QualityChoice> atOrder(levels.size());
+    tbb::parallel_for(std::size_t(0), levels.size(),
+                      [&](std::size_t k) { atOrder[k] = evaluate(levels[k], l); });
+    for (QualityChoice& c : atOrder) {
       ++tried;
       note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) +
            " extracted lights: mean error " + percent(c.error.meanRelative) + ", max " +
            percent(c.error.maxOfMean) + " of the mean");
-      if (meetsTolerance(c.error, r.tolerance)) {
-        c.met = true;
+      if (found) continue;
+      if (c.met) {
         chosen = std::move(c);
         found = true;
-        break;
-      }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative))
+      } else if (!any || c.error.meanRelative < chosen.error.meanRelative) {
         chosen = std::move(c);
+      }
       any = true;
-      if (!autoOrder) break;
     }
+    if (!autoOrder) break;
   }
   if (std::isnan(chosen.minimumRadiance))
     chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());

@@ -72,6 +72,33 @@ TEST(Projection, RecoversAnOrder2Function) {
   for (int k : {1, 3, 5, 6, 7, 8, 9, 12, 15}) EXPECT_NEAR(c.coeffs[k].r, 0.0, 1e-4) << k;
 }
 
+TEST(Projection, RowsSumToTheWholeAndAChangeInRowsIsItsRowsOnly) {
+  // projectLatLongRows is the projection's sum over a band of rows: the bands add up to the
+  // whole, and a map changed in rows 40..59 projects onto the old coefficients minus those
+  // rows' old projection plus their new one (what the bake's extraction levels use).
+  ImageRGB map(128, 64);
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 128; ++i) map.at(i, j) = glm::vec3(0.1f * (i % 7) + 0.01f * j, 1.0f, 0.5f);
+  const ShRgb whole = projectLatLong(map, 8);
+  const ShRgb top = projectLatLongRows(map, 8, -5, 20), bottom = projectLatLongRows(map, 8, 20, 99);
+  ImageRGB changed = map;
+  for (int j = 40; j < 60; ++j)
+    for (int i = 30; i < 50; ++i) changed.at(i, j) = glm::vec3(50.0f, 0.0f, 3.0f);
+  const ShRgb direct = projectLatLong(changed, 8);
+  const ShRgb before = projectLatLongRows(map, 8, 40, 60),
+              after = projectLatLongRows(changed, 8, 40, 60);
+  for (std::size_t k = 0; k < whole.coeffs.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(top.coeffs[k][c] + bottom.coeffs[k][c], whole.coeffs[k][c], 1e-12) << k;
+      EXPECT_NEAR(whole.coeffs[k][c] - before.coeffs[k][c] + after.coeffs[k][c],
+                  direct.coeffs[k][c], 1e-12)
+          << k;
+    }
+  }
+  for (const glm::dvec3& c : projectLatLongRows(map, 8, 30, 30).coeffs)
+    EXPECT_EQ(c, glm::dvec3(0.0));
+}
+
 TEST(BruteForce, MatchesAnIndependentSupersampledSum) {
   // An independent integral of max(0, n . w) L(w): every texel split 64 x 64 into
   // sub-cells with their own exact solid angles and centre directions, no shared code

@@ -13,6 +13,11 @@ namespace envlight::sh {
 // non-empty; its pixels are used as they are (callers clean negatives and NaNs first).
 ShRgb projectLatLong(const ImageRGB& map, int order);
 
+// The same sum over the rows rowBegin..rowEnd - 1 only (clamped to the map): by linearity,
+// a map changed only in those rows projects onto the old coefficients minus the old rows'
+// plus the new rows' (the bake's extraction levels, quality.cpp). Empty range: zeros.
+ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEnd);
+
 // The highest order a width x height lat-long map resolves: band L needs more than 2L
 // texels around (azimuthal frequency m <= L) and more than L rows, so
 // min(height - 1, (width - 1) / 2), capped at kMaxOrder. A 4x2 map supports order 1.
