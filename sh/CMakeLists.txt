@@ -14,6 +14,7 @@ add_library(envlight_sh STATIC
   src/sphere_minimum.cpp
   src/window.cpp
   src/cubemap_projection.cpp
+  src/dering.cpp
   src/polygon_light.cpp
   src/project.cpp
   src/quality.cpp)

@@ -99,14 +99,6 @@ class Pyramid {
       colSin_[i] = std::sin(pc);
       colCos_[i] = std::cos(pc);
     }
-    double flux = 0.0;
-    for (int j = 0; j < h_; ++j) {
-      double row = 0.0;
-      for (int i = 0; i < w_; ++i) row += double(luminance(map.at(i, j)));
-      flux += row * rowOmega_[j];
-    }
-    straddleBudget_ = kStraddleBudget * flux / w_;
-
     fine_ = kMinFineLevel;
     while (blocksAt(fine_) > kMaxFineBlocks) ++fine_;
     top_ = fine_;
@@ -116,15 +108,14 @@ class Pyramid {
     // walk wait on memory (a cache miss per texel row of every such block).
     const int side = 1 << fine_;
     tiles_.assign(blocksAt(fine_) * std::size_t(side * side), glm::vec3(0.0f));
-    for (int j = 0; j < h_; ++j)
-      for (int i = 0; i < w_; ++i)
-        tiles_[tileOffset(i >> fine_, j >> fine_) +
-               std::size_t((j & (side - 1)) * side + (i & (side - 1)))] = map.at(i, j);
     cones_.resize(std::size_t(top_ + 1));
     sums_.resize(std::size_t(top_ + 1));
     flux_.resize(std::size_t(top_ + 1));
-    buildFine();
+    buildFine();  // fills tiles_ too
     for (int k = fine_ + 1; k <= top_; ++k) buildCoarse(k);
+    double flux = 0.0;
+    for (double f : flux_[top_]) flux += f;
+    straddleBudget_ = kStraddleBudget * flux / w_;
   }
 
   glm::dvec3 irradiance(const glm::dvec3& n) const {
@@ -201,10 +192,12 @@ class Pyramid {
         b = {};
         double flux = 0.0;
         const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
+        glm::vec3* tile = &tiles_[tileOffset(bi, bj)];
         for (int j = bj << k; j < j1; ++j)
           for (int i = bi << k; i < i1; ++i) {
             const glm::dvec3 v = cellVector(rows_[j], cols_[i]);
             const glm::vec3 l = map_.at(i, j);
+            tile[((j - (bj << k)) << k) + (i - (bi << k))] = l;
             b[0] += double(l.r) * v;
             b[1] += double(l.g) * v;
             b[2] += double(l.b) * v;

@@ -5,13 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/cubemap_projection.h"
+#include "envlight/sh/dering.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
 
@@ -151,7 +154,16 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // The candidates, smallest order first; at each order every level is tried at once (in
   // parallel: each is windowed and measured on its own) and the fewest lights that meet
   // the tolerance win. Nothing above the first order that meets it is tried.
-  const auto evaluate = [&](const Level& level, int l) {
+  //
+  // With the automatic window a candidate is windowed only where its raw projection meets
+  // the tolerance: a window or deringing moves the model away from the projection, which
+  // the error of every bundled map's candidates only ever grows by, so a candidate whose
+  // projection misses cannot meet it windowed (and the automatic window, a search over the
+  // sphere, is most of a candidate's cost). Then the weakest Gaussian window; where that
+  // misses the tolerance (it scales bands 1 and 2, which carry the irradiance), deringing
+  // that keeps bands 0..4, 0..2 or 0..1 exactly (dering.h; band 3 carries no irradiance,
+  // A_3 = 0), the first that reaches the floor, if more accurate than the window.
+  const auto baseModel = [&](const Level& level, int l) {
     QualityChoice c;
     c.order = l;
     c.extractedLights = int(level.extracted.size());
@@ -160,42 +172,101 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     c.model.probe = r.probe;
     c.model.lights = r.given;
     for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
+    c.model.window.assign(std::size_t(l + 1), 1.0);
+    return c;
+  };
+  const auto modelMean = [&](const QualityChoice& c) {
     // The floor is relative to the whole model's mean radiance: the residual's plus the
     // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
     glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
     for (const Light& light : c.model.lights)
       mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+    return mean;
+  };
+  const auto windowed = [&](QualityChoice c) {
+    const glm::dvec3 mean = modelMean(c);
     const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
     c.model.window = w.factors;
     c.windowStrength = w.strength;
     c.minimumRadiance = w.minimum;
     c.error = irradianceError(c.model, normals, reference);
     c.met = meetsTolerance(c.error, r.tolerance);
+    if (r.window != WindowKind::Auto || c.met || c.order < 3) return c;
+    // Fewer kept bands are easier to reach the floor with (any model keeping bands 0..4
+    // keeps 0..2): 0..2 first, then 0..4 where it worked (more accurate), else 0..1.
+    const auto tryDering = [&](int k) {
+      glm::dvec3 lowest(0.0);
+      const std::optional<ShRgb> deringed =
+          deringKeepingLowBands(c.model.residual, k, r.ringingFloor * mean, &lowest);
+      if (!deringed) return false;
+      QualityChoice d = c;
+      d.model.residual = *deringed;
+      d.model.window.assign(std::size_t(c.order + 1), 1.0);
+      d.windowStrength = 0.0;
+      d.deringedAbove = k;
+      d.minimumRadiance = std::min({lowest.r, lowest.g, lowest.b});
+      d.error = irradianceError(d.model, normals, reference);
+      d.met = meetsTolerance(d.error, r.tolerance);
+      if (d.error.meanRelative < c.error.meanRelative) c = std::move(d);
+      return true;
+    };
+    if (tryDering(2)) {
+      if (!c.met && c.order >= 6) tryDering(4);
+    } else {
+      tryDering(1);
+    }
+    return c;
+  };
+  struct Candidate {
+    QualityChoice choice;
+    bool windowed = false;  // the model as it will be written (else the raw projection)
+  };
+  const auto evaluate = [&](const Level& level, int l) {
+    Candidate c{baseModel(level, l)};
+    c.choice.error = irradianceError(c.choice.model, normals, reference);
+    c.choice.met = meetsTolerance(c.choice.error, r.tolerance);
+    if (r.window == WindowKind::None) {
+      c.choice.minimumRadiance = std::numeric_limits<double>::quiet_NaN();
+      c.windowed = true;
+    } else if (r.window != WindowKind::Auto || c.choice.met) {
+      c.choice = windowed(std::move(c.choice));
+      c.windowed = true;
+    }
     return c;
   };
   QualityChoice chosen;
-  bool found = false, any = false;
+  bool found = false;
   int tried = 0;
+  std::vector<Candidate> all;
   const int lo = autoOrder ? 0 : r.order;
   for (int l = lo; l <= maxOrder && !found; ++l) {
-    std::vector<QualityChoice> atOrder(levels.size());
+    std::vector<Candidate> atOrder(levels.size());
     tbb::parallel_for(std::size_t(0), levels.size(),
                       [&](std::size_t k) { atOrder[k] = evaluate(levels[k], l); });
-    for (QualityChoice& c : atOrder) {
+    for (Candidate& c : atOrder) {
       ++tried;
-      note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) +
-           " extracted lights: mean error " + percent(c.error.meanRelative) + ", max " +
-           percent(c.error.maxOfMean) + " of the mean");
-      if (found) continue;
-      if (c.met) {
-        chosen = std::move(c);
+      note("order " + std::to_string(l) + ", " + std::to_string(c.choice.extractedLights) +
+           " extracted lights: mean error " + percent(c.choice.error.meanRelative) + ", max " +
+           percent(c.choice.error.maxOfMean) + " of the mean" +
+           (c.windowed ? "" : " (raw projection: not windowed)"));
+      if (!found && c.windowed && c.choice.met) {
+        chosen = std::move(c.choice);
         found = true;
-      } else if (!any || c.error.meanRelative < chosen.error.meanRelative) {
-        chosen = std::move(c);
+      } else if (!found) {
+        all.push_back(std::move(c));
       }
-      any = true;
     }
     if (!autoOrder) break;
+  }
+  if (!found) {
+    // Nothing met it: the most accurate windowed candidate, or where none was windowed
+    // (no projection met the tolerance), the most accurate projection, windowed.
+    const auto better = [](const Candidate& a, const Candidate& b) {
+      if (a.windowed != b.windowed) return a.windowed;
+      return a.choice.error.meanRelative < b.choice.error.meanRelative;
+    };
+    Candidate& best = *std::min_element(all.begin(), all.end(), better);
+    chosen = best.windowed ? std::move(best.choice) : windowed(std::move(best.choice));
   }
   if (std::isnan(chosen.minimumRadiance))
     chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());

@@ -55,6 +55,10 @@ struct QualityChoice {
   IrradianceError error;  // of the windowed model
   bool met = false;
   double windowStrength = 0.0;
+  // >= 0: the window was 'auto' and the weakest Gaussian missed the tolerance, so the
+  // residual's bands above this one were deringed instead (dering.h); the window is then
+  // all ones and model.residual the deringed coefficients.
+  int deringedAbove = -1;
   double minimumRadiance = 0.0;  // of the windowed residual over the sphere
   int candidatesTried = 0;
   double projectMs = 0.0;  // time spent in projections

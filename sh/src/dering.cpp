@@ -1,0 +1,146 @@
+#include "envlight/sh/dering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "envlight/core/error.h"
+#include "envlight/sh/basis.h"
+#include "envlight/sh/quadrature.h"
+#include "envlight/sh/sphere_minimum.h"
+
+namespace envlight::sh {
+
+namespace {
+
+// The grid: 2 (L + 1) Gauss-Legendre rows and 4 (L + 1) columns, twice what exactness for
+// two order-L functions needs (L + 1 and 2 L + 1), so that a negative lobe, about
+// pi / (L + 1) across, spans a few samples.
+constexpr int kRowsPerBand = 4;
+constexpr int kColumnsPerBand = 8;
+// Alternating projections converge linearly; the limit bounds the work where the
+// intersection is empty or thin (the caller keeps a window then).
+constexpr int kMaxIterations = 400;
+// Given up as stalled when a window of iterations closes less than this share of the gap
+// between the grid's minimum and its target.
+constexpr int kStallWindow = 25;
+constexpr double kStallGain = 0.1;
+// The grid's minimum at which the exact minimum is checked, as a fraction of the floor:
+// between samples a band-limited function dips a little lower than at them.
+constexpr double kGridMargin = 0.5;
+// Rounds of lifting the grid's target where the exact minimum still misses the floor.
+constexpr int kMaxRounds = 6;
+
+class Grid {
+ public:
+  explicit Grid(int order) : n_(coefficientCount(order)) {
+    const QuadratureRule rule = gaussLegendre(kRowsPerBand * (order + 1));
+    const int columns = kColumnsPerBand * (order + 1);
+    std::vector<double> y(static_cast<std::size_t>(n_));
+    for (std::size_t r = 0; r < rule.nodes.size(); ++r) {
+      const double z = rule.nodes[r], s = std::sqrt(std::max(0.0, 1.0 - z * z));
+      for (int c = 0; c < columns; ++c) {
+        const double phi = 2.0 * std::numbers::pi * (c + 0.5) / columns;
+        evalBasis(order, {s * std::cos(phi), z, s * std::sin(phi)}, y);
+        bySample_.insert(bySample_.end(), y.begin(), y.end());
+        weights_.push_back(rule.weights[r] * 2.0 * std::numbers::pi / columns);
+      }
+    }
+    byCoefficient_.resize(bySample_.size());
+    for (std::size_t p = 0; p < size(); ++p)
+      for (int k = 0; k < n_; ++k) byCoefficient_[k * size() + p] = bySample_[p * n_ + k];
+  }
+  std::size_t size() const { return weights_.size(); }
+
+  // Both as sums of scaled rows (which vectorise), the basis stored both ways round.
+  void synthesise(const std::vector<double>& c, std::vector<double>& values) const {
+    values.assign(size(), 0.0);
+    for (int k = 0; k < n_; ++k) {
+      const double* y = &byCoefficient_[k * size()];
+      const double ck = c[k];
+      for (std::size_t p = 0; p < size(); ++p) values[p] += ck * y[p];
+    }
+  }
+  void analyse(const std::vector<double>& values, std::vector<double>& c) const {
+    c.assign(std::size_t(n_), 0.0);
+    for (std::size_t p = 0; p < size(); ++p) {
+      const double* y = &bySample_[p * n_];
+      const double v = weights_[p] * values[p];
+      for (int k = 0; k < n_; ++k) c[k] += v * y[k];
+    }
+  }
+
+ private:
+  int n_;
+  std::vector<double> bySample_;       // [sample * n + k]
+  std::vector<double> byCoefficient_;  // [k * samples + sample]
+  std::vector<double> weights_;
+};
+
+// One channel: bands 0..kept held at `kept`, alternating projections onto the grid values
+// >= `lift` until the grid is within the margin of it. False when the limit is reached
+// first.
+bool deringChannel(const Grid& grid, std::vector<double>& c, const std::vector<double>& kept,
+                   double lift, double floor) {
+  std::vector<double> values;
+  double checkpoint = -std::numeric_limits<double>::infinity();
+  for (int it = 0; it < kMaxIterations; ++it) {
+    grid.synthesise(c, values);
+    const double lowest = *std::min_element(values.begin(), values.end());
+    if (lowest >= lift - kGridMargin * floor) return true;
+    // Stalled: the sets do not meet (or hardly), so more iterations will not get there.
+    if (it % kStallWindow == 0) {
+      if (it > 0 && lowest - checkpoint < kStallGain * (lift - kGridMargin * floor - checkpoint))
+        return false;
+      checkpoint = lowest;
+    }
+    for (double& v : values) v = std::max(v, lift);  // onto B
+    grid.analyse(values, c);                         // and back onto A: band-limited ...
+    std::copy(kept.begin(), kept.end(), c.begin());  // ... with the kept bands
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
+                                           const glm::dvec3& floor, glm::dvec3* minimum) {
+  if (keptOrder < 0 || radiance.order < 0 || radiance.order > kMaxOrder) {
+    throw Error(ErrorKind::Usage, "--window",
+                "deringing needs 0 <= kept order, order <= " + std::to_string(kMaxOrder));
+  }
+  const glm::dvec3 before = minimumPerChannel(radiance);
+  if (minimum) *minimum = before;
+  if (before.r >= -floor.r && before.g >= -floor.g && before.b >= -floor.b) return radiance;
+  if (keptOrder >= radiance.order) return std::nullopt;  // nothing left to change
+  const Grid grid(radiance.order);
+  const int keptCount = coefficientCount(keptOrder);
+  ShRgb out = radiance;
+  glm::dvec3 lift(0.0), after = before;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    bool done = true;
+    for (int ch = 0; ch < 3; ++ch) {
+      if (!(floor[ch] > 0.0) || after[ch] >= -floor[ch]) continue;
+      done = false;
+      // Between the samples the function dips below them: lift the grid's target by what
+      // the exact minimum missed, plus the margin (none the first time).
+      if (round > 0) lift[ch] += -after[ch] - (1.0 - kGridMargin) * floor[ch];
+      std::vector<double> c(out.coeffs.size()), kept(static_cast<std::size_t>(keptCount));
+      for (std::size_t k = 0; k < c.size(); ++k) c[k] = out.coeffs[k][ch];
+      for (int k = 0; k < keptCount; ++k) kept[k] = radiance.coeffs[k][ch];
+      if (!deringChannel(grid, c, kept, lift[ch], floor[ch])) return std::nullopt;
+      for (std::size_t k = 0; k < c.size(); ++k) out.coeffs[k][ch] = c[k];
+    }
+    if (done) return out;
+    after = minimumPerChannel(out);
+    if (minimum) *minimum = after;
+  }
+  for (int ch = 0; ch < 3; ++ch)
+    if (floor[ch] > 0.0 && after[ch] < -floor[ch]) return std::nullopt;
+  return out;
+}
+
+}  // namespace envlight::sh
