@@ -103,15 +103,10 @@ class Pyramid {
     while (blocksAt(fine_) > kMaxFineBlocks) ++fine_;
     top_ = fine_;
     while ((w_ >> top_) > 8) ++top_;  // a top level of at most 8 x 4 blocks
-    // The fine blocks' texels contiguous, block by block: the texels of a block the horizon
-    // crosses are read together, and reading them along the image's rows instead made the
-    // walk wait on memory (a cache miss per texel row of every such block).
-    const int side = 1 << fine_;
-    tiles_.assign(blocksAt(fine_) * std::size_t(side * side), glm::vec3(0.0f));
     cones_.resize(std::size_t(top_ + 1));
     sums_.resize(std::size_t(top_ + 1));
     flux_.resize(std::size_t(top_ + 1));
-    buildFine();  // fills tiles_ too
+    buildFine();
     for (int k = fine_ + 1; k <= top_; ++k) buildCoarse(k);
     double flux = 0.0;
     for (double f : flux_[top_]) flux += f;
@@ -170,9 +165,6 @@ class Pyramid {
   double phi(int i) const { return 2.0 * pi * i / w_ - pi; }  // u = 0.5 + phi / (2 pi)
   int colsAt(int k) const { return (w_ + (1 << k) - 1) >> k; }
   int rowsAt(int k) const { return (h_ + (1 << k) - 1) >> k; }
-  std::size_t tileOffset(int bi, int bj) const {
-    return (std::size_t(bj) * std::size_t(colsAt(fine_)) + std::size_t(bi)) << (2 * fine_);
-  }
   std::size_t blocksAt(int k) const { return std::size_t(colsAt(k)) * std::size_t(rowsAt(k)); }
 
   Cone blockCone(int k, int bi, int bj) const {
@@ -192,12 +184,10 @@ class Pyramid {
         b = {};
         double flux = 0.0;
         const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
-        glm::vec3* tile = &tiles_[tileOffset(bi, bj)];
         for (int j = bj << k; j < j1; ++j)
           for (int i = bi << k; i < i1; ++i) {
             const glm::dvec3 v = cellVector(rows_[j], cols_[i]);
             const glm::vec3 l = map_.at(i, j);
-            tile[((j - (bj << k)) << k) + (i - (bi << k))] = l;
             b[0] += double(l.r) * v;
             b[1] += double(l.g) * v;
             b[2] += double(l.b) * v;
@@ -234,9 +224,11 @@ class Pyramid {
     glm::dvec3 sum(0.0);
     const int side = 1 << fine_;
     const int i1 = std::min(w_, i0 + side), j1 = std::min(h_, j0 + side);
-    const glm::vec3* tile = &tiles_[tileOffset(i0 >> fine_, j0 >> fine_)];
     for (int j = j0; j < j1; ++j) {
-      const glm::vec3* row = tile + std::size_t((j - j0) * side - i0);
+      // Read from the map: a fine block's rows are a few texels each, and the walk takes
+      // smooth regions in whole blocks, so a copy laid out block by block no longer paid
+      // for its 12 bytes a texel.
+      const glm::vec3* row = &map_.pixels[std::size_t(j) * w_];
       // The row's cone about phi = 0 turned to each column: axis (s sin pc, y, -s cos pc).
       const RowCone& rc = rowCone_[j];
       const double ny = n.y * rc.y, nx = n.x * rc.s, nz = n.z * rc.s;
@@ -297,7 +289,6 @@ class Pyramid {
   std::vector<double> colSin_, colCos_;
   double straddleBudget_ = 0.0;
   int fine_ = kMinFineLevel, top_ = kMinFineLevel;
-  std::vector<glm::vec3> tiles_;          // the map's texels, fine block by fine block
   std::vector<std::vector<Cone>> cones_;  // per level, row-major blocks
   std::vector<std::vector<BlockSum>> sums_;
   std::vector<std::vector<double>> flux_;  // luminous flux of each block, per level

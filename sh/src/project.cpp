@@ -26,16 +26,14 @@ namespace envlight::sh {
 // [0, pi] row (a 1-row map). The cost is O(W H L) for the column sums plus
 // O(H L^2) for the rows, instead of O(W H L^2) for per-texel basis evaluation, and a
 // constant map projects onto L00 = sqrt(4 pi) and zero elsewhere exactly.
-ShRgb projectLatLong(const ImageRGB& map, int order) {
-  return projectLatLongRows(map, order, 0, map.height);
-}
+namespace {
 
-ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEnd) {
-  const int n = coefficientCount(order), w = map.width, h = map.height;
-  rowBegin = std::max(rowBegin, 0);
-  rowEnd = std::min(rowEnd, h);
-  if (rowBegin >= rowEnd) return ShRgb(order);
+// Rows rowBegin..rowEnd - 1 of a w x h map whose row j starts at rowOf(j).
+template <typename RowOf>
+ShRgb projectRows(const RowOf& rowOf, int w, int h, int order, int rowBegin, int rowEnd) {
+  const int n = coefficientCount(order);
   const double pi = std::numbers::pi;
+  if (rowBegin >= rowEnd) return ShRgb(order);
 
   // Column factors: cosine and sine integrals of each texel column, m = 0..order.
   std::vector<double> phiCos(std::size_t(order + 1) * w), phiSin(std::size_t(order + 1) * w);
@@ -71,7 +69,7 @@ ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEn
               for (int m = 0; m <= l; ++m) theta[index(l, m)] += weight * lambda[index(l, m)];
           }
           // Column sums of the row against each azimuthal frequency (the inner loop).
-          const glm::vec3* row = &map.pixels[std::size_t(j) * w];
+          const glm::vec3* row = rowOf(j);
           for (int m = 0; m <= order; ++m) {
             const double* c = &phiCos[std::size_t(m) * w];
             const double* sn = &phiSin[std::size_t(m) * w];
@@ -104,6 +102,23 @@ ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEn
   ShRgb result(order);
   result.coeffs = std::move(total);
   return result;
+}
+
+}  // namespace
+
+ShRgb projectLatLong(const ImageRGB& map, int order) {
+  return projectLatLongRows(map, order, 0, map.height);
+}
+
+ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEnd) {
+  const auto rowOf = [&](int j) { return &map.pixels[std::size_t(j) * map.width]; };
+  return projectRows(rowOf, map.width, map.height, order, std::max(rowBegin, 0),
+                     std::min(rowEnd, map.height));
+}
+
+ShRgb projectLatLongBand(const ImageRGB& band, int height, int rowBegin, int order) {
+  const auto rowOf = [&](int j) { return &band.pixels[std::size_t(j - rowBegin) * band.width]; };
+  return projectRows(rowOf, band.width, height, order, rowBegin, rowBegin + band.height);
 }
 
 int maxSupportedOrder(int width, int height) {

@@ -91,35 +91,41 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // Each level's residual differs from the last projected one only in the rows its cuts
   // touched, so it is projected as the last one's coefficients minus those rows' old
   // projection plus their new one (projectLatLongRows): exact by linearity, a few rows
-  // instead of the whole map. `projected` holds the map as last projected.
+  // instead of the whole map. The image as last projected is `map` with the rows in
+  // `projectedRows` (those cut so far, as they were then) over it: no second whole copy.
   std::vector<Level> levels;
   ImageRGB residual = map;
   std::vector<ExtractedLight> extracted;
   double projectMs = 0.0;
-  ImageRGB projected;
+  std::vector<std::vector<glm::vec3>> projectedRows(std::size_t(map.height));
+  bool projectedAny = false;
   ShRgb projectedSh(maxOrder);
+  const std::size_t width = std::size_t(map.width);
+  const auto rowOf = [&](const ImageRGB& image, int j) { return &image.pixels[j * width]; };
+  const auto lastProjected = [&](int j) {
+    return projectedRows[j].empty() ? rowOf(map, j) : projectedRows[j].data();
+  };
   const auto projectResidual = [&] {
     const Stopwatch projectTime;
-    const std::size_t w = std::size_t(residual.width);
     int first = residual.height, last = -1;
-    if (!projected.empty()) {
-      for (int j = 0; j < residual.height; ++j) {
-        if (!std::equal(&residual.pixels[j * w], &residual.pixels[j * w] + w,
-                        &projected.pixels[j * w]))
-          first = std::min(first, j), last = j;
-      }
+    for (int j = 0; j < residual.height; ++j) {
+      if (!std::equal(rowOf(residual, j), rowOf(residual, j) + width, lastProjected(j)))
+        first = std::min(first, j), last = j;
     }
-    if (projected.empty() || (last - first + 1) * 2 > residual.height) {
+    if (!projectedAny || (last - first + 1) * 2 > residual.height) {
       projectedSh = projectLatLong(residual, maxOrder);
-      projected = residual;
+      projectedAny = true;
     } else if (last >= first) {
-      const ShRgb before = projectLatLongRows(projected, maxOrder, first, last + 1);
-      const ShRgb after = projectLatLongRows(residual, maxOrder, first, last + 1);
+      ImageRGB before(map.width, last - first + 1);
+      for (int j = first; j <= last; ++j)
+        std::copy(lastProjected(j), lastProjected(j) + width, &before.pixels[(j - first) * width]);
+      const ShRgb old = projectLatLongBand(before, map.height, first, maxOrder);
+      const ShRgb now = projectLatLongRows(residual, maxOrder, first, last + 1);
       for (std::size_t c = 0; c < projectedSh.coeffs.size(); ++c)
-        projectedSh.coeffs[c] += after.coeffs[c] - before.coeffs[c];
-      std::copy(&residual.pixels[first * w], &residual.pixels[(last + 1) * w],
-                &projected.pixels[first * w]);
+        projectedSh.coeffs[c] += now.coeffs[c] - old.coeffs[c];
     }
+    for (int j = first; j <= last; ++j)
+      projectedRows[j].assign(rowOf(residual, j), rowOf(residual, j) + width);
     projectMs += projectTime.milliseconds();
     return projectedSh;
   };

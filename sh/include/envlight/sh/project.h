@@ -18,6 +18,11 @@ ShRgb projectLatLong(const ImageRGB& map, int order);
 // plus the new rows' (the bake's extraction levels, quality.cpp). Empty range: zeros.
 ShRgb projectLatLongRows(const ImageRGB& map, int order, int rowBegin, int rowEnd);
 
+// The same for rows rowBegin..rowBegin + band.height - 1 of a map `height` rows high,
+// given as `band` alone (those rows, band.width texels each). 0 <= rowBegin and
+// rowBegin + band.height <= height.
+ShRgb projectLatLongBand(const ImageRGB& band, int height, int rowBegin, int order);
+
 // The highest order a width x height lat-long map resolves: band L needs more than 2L
 // texels around (azimuthal frequency m <= L) and more than L rows, so
 // min(height - 1, (width - 1) / 2), capped at kMaxOrder. A 4x2 map supports order 1.
