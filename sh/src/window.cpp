@@ -34,9 +34,10 @@ constexpr double kRoundingGuard = 256.0;
 
 // autoWindow: Hann / Lanczos strengths scanned before the bisection (their minimum is not
 // monotone in the strength, window.h), and the bisection's final bracket relative to the
-// strength.
+// strength: 1e-3 changes a model's irradiance by ~1e-3 of what the window takes from it,
+// far below what the bake reports (and each halving is a search over the sphere).
 constexpr int kScanSteps = 64;
-constexpr double kBisectionTolerance = 1e-6;
+constexpr double kBisectionTolerance = 1e-3;
 // Gaussian: the scan doubles lambda from 1 / ((L + 1)(L + 2)) (band L attenuated by 1/e)
 // up to this, where exp(-2 lambda) underflows and only band 0 is left.
 constexpr double kMaxGaussianLambda = 400.0;

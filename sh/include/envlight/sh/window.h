@@ -91,7 +91,7 @@ struct AutoWindowResult {
 // the strength brackets the first non-negative window (Gaussian: lambda doubling from
 // 1 / ((L + 1)(L + 2)); Hann, Lanczos: 64 equal steps up to L + 1, so for these
 // non-monotone families "weakest" holds to that resolution), a bisection narrows the
-// bracket to 1e-6 of the strength, and a final full search (minimumAfter) confirms the
+// bracket to 1e-3 of the strength, and a final full search (minimumAfter) confirms the
 // result, re-bisecting above it should it find what a step missed. Every search also
 // restarts Newton from where the earlier ones ended, since minima move continuously with
 // the strength. Non-negative means >= -1e-10 times the brightest channel's mean (or the
