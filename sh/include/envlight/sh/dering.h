@@ -10,17 +10,19 @@
 // carry the ringing but hardly any irradiance, so they are where it can be removed.
 //
 // How. The functions with bands 0..keptOrder fixed and no band above the order form an
-// affine set A; those at or above the floor a convex set B. Alternating projections
+// affine set A; those at or above a target a convex set B. Alternating projections
 // between them (von Neumann / POCS: Bregman 1965; Youla & Webb 1982, "Image restoration by
 // the method of convex projections") reach a point of their intersection when it has one
 // inside: on a product grid (Gauss-Legendre in the polar angle, uniform in azimuth, exact
 // for the products of two band-limited functions, so projecting onto A is one synthesis
-// and one analysis), the values below zero are clamped to zero (onto B, with a margin
-// below the floor), and the result projected back onto A. It stops once the grid's
-// minimum is within half the floor, then checks the exact minimum over the sphere
-// (sphere_minimum.h). Returns nothing where that fails within the iteration limit (the
-// floor may be out of reach with these bands fixed: an order-2 model of a sun): the
-// caller then keeps a window.
+// and one analysis), the values below the target are raised to it (over-relaxed), and the
+// result projected back onto A. The target starts at zero, a margin above the floor; once
+// the grid is within half the floor of it, the exact minimum over the sphere
+// (sphere_minimum.h) is checked, and where the function dips between the samples below
+// the floor, the target is raised by what it missed and the iteration goes on. Returns
+// nothing where the iteration stalls (the floor may be out of reach with these bands
+// fixed: an order-2 model of a sun, a dark room's walls beside a bright floor): the caller
+// then keeps a window.
 #pragma once
 
 #include <optional>
