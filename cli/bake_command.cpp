@@ -173,6 +173,7 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   file.report.errorNormals = o.normals;
   file.report.windowName = std::string(sh::windowKindName(s.window));
   file.report.windowStrength = chosen.windowStrength;
+  file.report.deringedAbove = chosen.deringedAbove;
   file.report.minimumRadiance = chosen.minimumRadiance;
   file.report.orderChoice = orderChoice;
   const sh::ShRgb windowed = file.model.windowedResidual();
@@ -217,11 +218,16 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   const int l = summary.order;
   std::printf("wrote %s/sh.json and radiance, irradiance maps (%s, %d px)\n", out.c_str(),
               o.format.c_str(), o.size);
+  char window[96];
+  if (chosen.deringedAbove >= 0)
+    std::snprintf(window, sizeof window, "deringed above band %d, bands 0-%d kept",
+                  chosen.deringedAbove, chosen.deringedAbove);
+  else
+    std::snprintf(window, sizeof window, "strength %.4g", chosen.windowStrength);
   std::printf(
-      "order %d (%d coefficients; %s), window %s (strength %.4g), %zu analytic lights (%zu "
-      "extracted)\n",
-      l, sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(),
-      chosen.windowStrength, file.model.lights.size(), file.model.lights.size() - s.lights.size());
+      "order %d (%d coefficients; %s), window %s (%s), %zu analytic lights (%zu extracted)\n", l,
+      sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(), window,
+      file.model.lights.size(), file.model.lights.size() - s.lights.size());
   std::printf(
       "irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the "
       "mean irradiance\n",

@@ -282,13 +282,18 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
 }
 
 std::string describe(const QualityChoice& c) {
+  char window[64];
+  if (c.deringedAbove >= 0)
+    std::snprintf(window, sizeof window, "deringed above band %d", c.deringedAbove);
+  else
+    std::snprintf(window, sizeof window, "window strength %.4g", c.windowStrength);
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "SH order %d (%d coefficients), %d extracted light%s, window strength %.4g: "
+                "SH order %d (%d coefficients), %d extracted light%s, %s: "
                 "irradiance error %.3f%% "
                 "mean, %.3f%% max (%s)",
                 c.order, coefficientCount(c.order), c.extractedLights,
-                c.extractedLights == 1 ? "" : "s", c.windowStrength, 100.0 * c.error.meanRelative,
+                c.extractedLights == 1 ? "" : "s", window, 100.0 * c.error.meanRelative,
                 100.0 * c.error.maxOfMean,
                 c.met ? "meets the tolerance" : "nothing met it: the most accurate");
   return buf;

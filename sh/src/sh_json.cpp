@@ -119,6 +119,10 @@ std::string toShJson(const ShFile& file) {
                  {"factors", file.model.window.empty()
                                  ? std::vector<double>(std::size_t(combined.order) + 1, 1.0)
                                  : file.model.window}};
+  // The automatic window's other form: the residual's bands above this one changed to
+  // remove the ringing, those up to it kept (sh/dering.h); the factors are then all ones.
+  if (file.report.deringedAbove >= 0)
+    j["window"]["deringed_above_band"] = file.report.deringedAbove;
   j["report"] = {
       {"band_energy", file.report.bandEnergy},
       {"minimum_radiance", file.report.minimumRadiance},

@@ -12,6 +12,7 @@
 #include "envlight/core/image_io.h"
 #include "envlight/core/latlong.h"
 #include "envlight/core/luminance.h"
+#include "envlight/sh/basis.h"
 #include "envlight/sh/hygiene.h"
 #include "envlight/sh/lights.h"
 #include "envlight/sh/project.h"
@@ -68,10 +69,10 @@ TEST(Quality, OrderAndLightsFollowTheMap) {
 // The default choice's windowed residual (what radiance.exr holds) is >= -1 % of the
 // model's mean radiance (residual and lights, per channel) everywhere, and its error was
 // measured on that windowed model.
-void expectNoRinging(const ImageRGB& map, const std::string& name) {
+QualityChoice expectNoRinging(const ImageRGB& map, const std::string& name, int normals = 256) {
   SCOPED_TRACE(name);
   QualityRequest request;
-  request.normals = 256;
+  request.normals = normals;
   const QualityChoice c = chooseQuality(map, request);
   const ShRgb windowed = c.model.windowedResidual();
   glm::dvec3 mean = windowed.coeffs[0] / std::sqrt(4.0 * pi);
@@ -80,15 +81,32 @@ void expectNoRinging(const ImageRGB& map, const std::string& name) {
   const glm::dvec3 minimum = minimumPerChannel(windowed);
   for (int ch = 0; ch < 3; ++ch) EXPECT_GE(minimum[ch], -0.01 * mean[ch]) << "channel " << ch;
   EXPECT_NEAR(c.minimumRadiance, std::min({minimum.r, minimum.g, minimum.b}), 1e-9 * mean.g);
-  const IrradianceError again = irradianceError(c.model, fibonacciSphere(256),
-                                                hierarchicalIrradiance(map, fibonacciSphere(256)));
+  const IrradianceError again = irradianceError(
+      c.model, fibonacciSphere(normals), hierarchicalIrradiance(map, fibonacciSphere(normals)));
   EXPECT_DOUBLE_EQ(again.meanRelative, c.error.meanRelative);
+  return c;
 }
 
 TEST(Quality, DefaultChoiceDoesNotRing) {
-  for (const char* name : {"city", "park", "sky", "studio"})
-    expectNoRinging(bundledMap(name), name);
+  // The bundled maps: DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients.
   expectNoRinging(sunMap(), "sun");
+}
+
+TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
+  // The target (mean <= 1 %, max <= 5 %, <= 25 coefficients, <= 4 lights) with the
+  // default window, at the bake's 1024 normals. The Gaussian window alone misses it on city
+  // (1.99 % mean) and park (1.50 %): deringing above band 2 (dering.h) keeps the irradiance.
+  // studio misses it (docs/results.md: 1.92 % mean at order 8; its dark walls beside the lit
+  // floor ring below -1 % whenever bands 0..2 are kept); it is held to the floor only.
+  for (const char* name : {"city", "park", "sky", "studio"}) {
+    const QualityChoice c = expectNoRinging(bundledMap(name), name, 1024);
+    if (std::string(name) == "studio") continue;
+    EXPECT_TRUE(c.met) << name;
+    EXPECT_LE(c.error.meanRelative, 0.01) << name;
+    EXPECT_LE(c.error.maxOfMean, 0.05) << name;
+    EXPECT_LE(coefficientCount(c.order), 25) << name;
+    EXPECT_LE(c.extractedLights, 4) << name;
+  }
 }
 
 TEST(Quality, WindowNoneIsTheRawProjection) {

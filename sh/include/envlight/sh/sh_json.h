@@ -25,6 +25,7 @@ struct BakeReport {
   int errorNormals = 0;
   std::string windowName = "none";
   double windowStrength = 0.0;
+  int deringedAbove = -1;  // >= 0: bands above it deringed instead of a window (dering.h)
   double timeMs = 0.0;
   std::string orderChoice;  // why this order, e.g. "given" or "auto: smallest within 1%"
 };

@@ -1,0 +1,106 @@
+#include "envlight/sh/dering.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include "envlight/core/error.h"
+#include "envlight/core/latlong.h"
+#include "envlight/sh/accuracy.h"
+#include "envlight/sh/basis.h"
+#include "envlight/sh/project.h"
+#include "envlight/sh/sphere_minimum.h"
+
+namespace envlight::sh {
+namespace {
+
+using std::numbers::pi;
+
+// Directions the floor is checked at, apart from the library's own minimum search.
+constexpr int kCheckDirections = 20000;
+
+// A bright half-sky over a dark ground with a bright strip on it: the step edges of an
+// interior lit through a window, which ring at any order.
+ImageRGB edgeMap() {
+  ImageRGB map(256, 128, glm::vec3(0.02f));
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i) {
+      const glm::dvec3 d = latlong::pixelCentreDirection(i, j, map.width, map.height);
+      if (d.y > 0.1) map.at(i, j) = glm::vec3(2.0f, 2.5f, 3.0f);
+      if (std::abs(d.x) < 0.15 && d.y < -0.2) map.at(i, j) = glm::vec3(4.0f, 3.0f, 2.0f);
+    }
+  return map;
+}
+
+glm::dvec3 meanOf(const ShRgb& sh) {
+  return sh.coeffs[0] / std::sqrt(4.0 * pi);
+}
+
+glm::dvec3 sampledMinimum(const ShRgb& sh) {
+  glm::dvec3 m(INFINITY);
+  for (const glm::dvec3& d : fibonacciSphere(kCheckDirections)) m = glm::min(m, sh.eval(d));
+  return m;
+}
+
+TEST(Dering, KeepsTheLowBandsExactlyAndLiftsTheRingingToTheFloor) {
+  for (int order : {4, 6, 8}) {
+    SCOPED_TRACE(order);
+    const ShRgb raw = projectLatLong(edgeMap(), order);
+    const glm::dvec3 floor = 0.01 * meanOf(raw);
+    const glm::dvec3 before = minimumPerChannel(raw);
+    ASSERT_LT(std::min({before.r + floor.r, before.g + floor.g, before.b + floor.b}), 0.0)
+        << "the edges must ring below the floor unwindowed";
+    glm::dvec3 reported(0.0);
+    const std::optional<ShRgb> d = deringKeepingLowBands(raw, 2, floor, &reported);
+    ASSERT_TRUE(d.has_value());
+    for (int k = 0; k < coefficientCount(2); ++k) EXPECT_EQ(d->coeffs[k], raw.coeffs[k]) << k;
+    const glm::dvec3 exact = minimumPerChannel(*d), sampled = sampledMinimum(*d);
+    for (int ch = 0; ch < 3; ++ch) {
+      EXPECT_GE(exact[ch], -floor[ch]) << ch;
+      EXPECT_GE(sampled[ch], -floor[ch]) << ch;
+      EXPECT_EQ(reported[ch], exact[ch]) << ch;
+    }
+    // So the irradiance through bands 0..2 is the raw projection's: only bands >= 3 moved,
+    // whose clamped-cosine factors are zero (odd) or at most pi / 24 (l = 4).
+    const ShRgb eRaw = irradianceFromRadiance(raw), eDering = irradianceFromRadiance(*d);
+    for (int k = 0; k < coefficientCount(2); ++k) EXPECT_EQ(eDering.coeffs[k], eRaw.coeffs[k]);
+    for (int l = 3; l <= order; l += 2)
+      for (int m = -l; m <= l; ++m) EXPECT_EQ(eDering.coeffs[index(l, m)], glm::dvec3(0.0));
+  }
+}
+
+TEST(Dering, LeavesAFunctionAtItsFloorAlone) {
+  ShRgb sh(4);
+  sh.coeffs[0] = glm::dvec3(std::sqrt(4.0 * pi));  // radiance 1 everywhere
+  sh.coeffs[index(3, 1)] = glm::dvec3(0.05);       // a ripple that stays far above -1 %
+  glm::dvec3 reported(0.0);
+  const std::optional<ShRgb> d = deringKeepingLowBands(sh, 2, glm::dvec3(0.01), &reported);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->coeffs, sh.coeffs);
+  EXPECT_EQ(reported, minimumPerChannel(sh));
+}
+
+TEST(Dering, SaysSoWhereTheFloorIsOutOfReach) {
+  // Nothing above the kept bands to change: an order-2 model of a small bright cap rings
+  // (its minimum is about -0.1 of the peak's projection) and keeping bands 0..2 leaves it so.
+  ImageRGB map(128, 64, glm::vec3(0.0f));
+  map.at(40, 20) = glm::vec3(1000.0f);
+  const ShRgb raw = projectLatLong(map, 2);
+  EXPECT_FALSE(deringKeepingLowBands(raw, 2, 0.01 * meanOf(raw)).has_value());
+  // A point source at order 6 with bands 0..4 kept: the kept part alone is far below the
+  // floor and two bands cannot lift it everywhere (the iteration stalls).
+  const ShRgb point = projectLatLong(map, 6);
+  EXPECT_FALSE(deringKeepingLowBands(point, 4, 0.01 * meanOf(point)).has_value());
+}
+
+TEST(Dering, BadArgumentsAreUsageErrors) {
+  EXPECT_THROW(deringKeepingLowBands(ShRgb(4), -1, glm::dvec3(0.01)), Error);
+}
+
+}  // namespace
+}  // namespace envlight::sh
