@@ -1,6 +1,7 @@
 #include "envlight/sh/dering.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -126,7 +127,11 @@ std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
   glm::dvec3 lift(0.0), after = before;
   for (int round = 0; round < kMaxRounds; ++round) {
     bool done = true;
-    for (int ch = 0; ch < 3; ++ch) {
+    // The channel furthest below its floor first: where one stalls, the others are moot.
+    std::array<int, 3> channels = {0, 1, 2};
+    std::sort(channels.begin(), channels.end(),
+              [&](int a, int b) { return after[a] + floor[a] < after[b] + floor[b]; });
+    for (int ch : channels) {
       if (!(floor[ch] > 0.0) || after[ch] >= -floor[ch]) continue;
       done = false;
       // Between the samples the function dips below them: lift the grid's target by what

@@ -197,7 +197,8 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     c.minimumRadiance = w.minimum;
     c.error = irradianceError(c.model, normals, reference);
     c.met = meetsTolerance(c.error, r.tolerance);
-    if (r.window != WindowKind::Auto || c.met || c.order < 3) return c;
+    // (Strength 0: the projection was within the floor already, nothing to dering.)
+    if (r.window != WindowKind::Auto || c.met || c.order < 3 || c.windowStrength == 0.0) return c;
     // Fewer kept bands are easier to reach the floor with (any model keeping bands 0..4
     // keeps 0..2): 0..2 first, then 0..4 where it worked (more accurate), else 0..1.
     const auto tryDering = [&](int k) {
