@@ -17,13 +17,14 @@ namespace envlight::sh {
 
 namespace {
 
-// The grid: 2 (L + 1) Gauss-Legendre rows and 4 (L + 1) columns, twice what exactness for
-// two order-L functions needs (L + 1 and 2 L + 1), so that a negative lobe, about
-// pi / (L + 1) across, spans a few samples.
+// The grid: 4 (L + 1) Gauss-Legendre rows and 8 (L + 1) columns, four times what exactness
+// for two order-L functions needs (L + 1 and 2 L + 1), so that a negative lobe, about
+// pi / (L + 1) across, spans several samples (half that made the lifted target cost 0.1
+// percentage points of error more on park).
 constexpr int kRowsPerBand = 4;
 constexpr int kColumnsPerBand = 8;
-// Alternating projections converge linearly; the limit bounds the work where the
-// intersection is empty or thin (the caller keeps a window then).
+// Alternating projections converge linearly; the limit (per channel, all rounds together)
+// bounds the work where the intersection is empty or thin (the caller keeps a window then).
 constexpr int kMaxIterations = 400;
 // Given up as stalled when a window of iterations closes less than this share of the gap
 // between the grid's minimum and its target.
@@ -86,13 +87,13 @@ class Grid {
 };
 
 // One channel: bands 0..kept held at `kept`, alternating projections onto the grid values
-// >= `lift` until the grid is within the margin of it. False when the limit is reached
-// first.
+// >= `lift` until the grid is within the margin of it. False when it stalls or `budget`
+// (iterations left, counted down) runs out first.
 bool deringChannel(const Grid& grid, std::vector<double>& c, const std::vector<double>& kept,
-                   double lift, double floor) {
+                   double lift, double floor, int& budget) {
   std::vector<double> values;
   double checkpoint = -std::numeric_limits<double>::infinity();
-  for (int it = 0; it < kMaxIterations; ++it) {
+  for (int it = 0; budget > 0; ++it, --budget) {
     grid.synthesise(c, values);
     const double lowest = *std::min_element(values.begin(), values.end());
     if (lowest >= lift - kGridMargin * floor) return true;
@@ -125,6 +126,7 @@ std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
   const int keptCount = coefficientCount(keptOrder);
   ShRgb out = radiance;
   glm::dvec3 lift(0.0), after = before;
+  std::array<int, 3> budget = {kMaxIterations, kMaxIterations, kMaxIterations};
   for (int round = 0; round < kMaxRounds; ++round) {
     bool done = true;
     // The channel furthest below its floor first: where one stalls, the others are moot.
@@ -140,7 +142,7 @@ std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
       std::vector<double> c(out.coeffs.size()), kept(static_cast<std::size_t>(keptCount));
       for (std::size_t k = 0; k < c.size(); ++k) c[k] = out.coeffs[k][ch];
       for (int k = 0; k < keptCount; ++k) kept[k] = radiance.coeffs[k][ch];
-      if (!deringChannel(grid, c, kept, lift[ch], floor[ch])) return std::nullopt;
+      if (!deringChannel(grid, c, kept, lift[ch], floor[ch], budget[ch])) return std::nullopt;
       for (std::size_t k = 0; k < c.size(); ++k) out.coeffs[k][ch] = c[k];
     }
     if (done) return out;
