@@ -3,9 +3,13 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
+#include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/irradiance_reference.h"
 #include "envlight/sh/project.h"
+#include "envlight/sh/quality.h"
 
 namespace {
 
@@ -50,5 +54,33 @@ BENCHMARK(BM_ReferenceIrradiance)
     ->Arg(8192)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The auto bake's search (sh/quality.h: reference irradiance at 1024 normals, extraction,
+// projections, windows or deringing; the bake minus loading and writing) on a 2048 x 1024
+// studio-like map: a dark room, a lit floor, a rectangular softbox and a small bright
+// lamp, the edges and sources that make every candidate work. Compare with
+// BM_ProjectLatLong/2048/8 of the same run (docs/results.md, "Bake time").
+void BM_AutoQuality(benchmark::State& state) {
+  const int width = int(state.range(0)), height = width / 2;
+  envlight::ImageRGB map(width, height, glm::vec3(0.02f));
+  const glm::dvec3 lamp = glm::normalize(glm::dvec3(-0.7, 0.65, 0.1));
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      const glm::dvec3 d = envlight::latlong::pixelCentreDirection(i, j, width, height);
+      glm::vec3& t = map.at(i, j);
+      if (d.y < -0.25) t = glm::vec3(0.8f, 0.8f, 0.75f);  // the lit floor
+      if (std::abs(d.y) < 0.2 && d.x > 0.85 && std::abs(d.z) < 0.3) t = glm::vec3(40.0f);
+      if (glm::dot(d, lamp) > std::cos(0.05)) t = glm::vec3(2000.0f, 2300.0f, 2600.0f);
+    }
+  }
+  envlight::sh::QualityRequest request;  // the bake's defaults: 1 %, auto window, 1024 normals
+  envlight::sh::QualityChoice choice;
+  for (auto _ : state) benchmark::DoNotOptimize(choice = envlight::sh::chooseQuality(map, request));
+  state.counters["order"] = choice.order;
+  state.counters["lights"] = choice.extractedLights;
+  state.counters["deringed"] = choice.deringedAbove >= 0;
+  state.counters["mean_error_pct"] = 100.0 * choice.error.meanRelative;
+}
+BENCHMARK(BM_AutoQuality)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
