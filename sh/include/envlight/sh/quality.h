@@ -3,15 +3,18 @@
 // "model no more than the map needs".
 //
 // The rule. The window is part of the model: every candidate (order L, k extracted lights)
-// is windowed as the bake will write it (WindowKind::Auto: the weakest Gaussian keeping
-// the residual's radiance >= -ringingFloor of the model's mean radiance, lights included,
-// per channel, window.h), and its irradiance error is
-// measured on that windowed model against the exact integral of the map
-// (irradiance_reference.h) plus the given lights' exact irradiance. A candidate meets the
-// tolerance P when its mean relative error is within P and its worst error within 5 P of
-// the mean irradiance. The choice is the smallest order, then the fewest extracted lights,
-// that meets it (with a given order or count, only that axis is searched); when nothing
-// does, the most accurate candidate (lowest mean error) is kept and `met` is false.
+// is windowed as the bake will write it and its irradiance error is measured on that
+// windowed model against the exact integral of the map (irradiance_reference.h) plus the
+// given lights' exact irradiance. With WindowKind::Auto that is the weakest Gaussian
+// keeping the residual's radiance >= -ringingFloor of the model's mean radiance, lights
+// included, per channel (window.h), or, where that misses the tolerance, the residual
+// deringed above band 2 (or 4, or 1) to the same floor (dering.h), if more accurate; and a
+// candidate is windowed only where its raw projection meets the tolerance (quality.cpp).
+// A candidate meets the tolerance P when its mean relative error is within P and its worst
+// error within 5 P of the mean irradiance. The choice is the smallest order, then the
+// fewest extracted lights, that meets it (with a given order or count, only that axis is
+// searched); when nothing does, the most accurate windowed candidate (lowest mean error)
+// is kept and `met` is false.
 #pragma once
 
 #include <functional>
