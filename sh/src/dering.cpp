@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,50 +41,81 @@ constexpr int kMaxRounds = 6;
 // plain one on the bundled maps, with the same errors to 0.01 percentage points.
 constexpr double kRelaxation = 1.9;
 
+// The grid in the basis' own angles (basis.h: Y_l^m = sqrt(2) Lambda_l^m(theta) cos(m phi),
+// Y_l^-m the same with sin, Y_l^0 = Lambda_l^0), so that both transforms separate: per row
+// the Legendre sums (L^2), then per sample a Fourier sum over m (2 L + 1 terms), instead
+// of all (L + 1)^2 basis functions at every sample.
 class Grid {
  public:
-  explicit Grid(int order) : n_(coefficientCount(order)) {
+  explicit Grid(int order) : order_(order), n_(coefficientCount(order)) {
     const QuadratureRule rule = gaussLegendre(kRowsPerBand * (order + 1));
-    const int columns = kColumnsPerBand * (order + 1);
-    std::vector<double> y(static_cast<std::size_t>(n_));
-    for (std::size_t r = 0; r < rule.nodes.size(); ++r) {
-      const double z = rule.nodes[r], s = std::sqrt(std::max(0.0, 1.0 - z * z));
-      for (int c = 0; c < columns; ++c) {
-        const double phi = 2.0 * std::numbers::pi * (c + 0.5) / columns;
-        evalBasis(order, {s * std::cos(phi), z, s * std::sin(phi)}, y);
-        bySample_.insert(bySample_.end(), y.begin(), y.end());
-        weights_.push_back(rule.weights[r] * 2.0 * std::numbers::pi / columns);
+    rows_ = int(rule.nodes.size());
+    columns_ = kColumnsPerBand * (order + 1);
+    legendre_.resize(std::size_t(rows_) * n_);
+    for (int r = 0; r < rows_; ++r) {
+      const double z = rule.nodes[r];
+      evalLegendre(order, z, std::sqrt(std::max(0.0, 1.0 - z * z)),
+                   std::span<double>(&legendre_[std::size_t(r) * n_], std::size_t(n_)));
+      rowWeights_.push_back(rule.weights[r] * 2.0 * std::numbers::pi / columns_);
+    }
+    cos_.resize(std::size_t(order + 1) * columns_);
+    sin_.resize(std::size_t(order + 1) * columns_);
+    for (int m = 0; m <= order; ++m) {
+      const double scale = m == 0 ? 1.0 : std::numbers::sqrt2;
+      for (int c = 0; c < columns_; ++c) {
+        const double phi = 2.0 * std::numbers::pi * (c + 0.5) / columns_;
+        cos_[std::size_t(m) * columns_ + c] = scale * std::cos(m * phi);
+        sin_[std::size_t(m) * columns_ + c] = scale * std::sin(m * phi);
       }
     }
-    byCoefficient_.resize(bySample_.size());
-    for (std::size_t p = 0; p < size(); ++p)
-      for (int k = 0; k < n_; ++k) byCoefficient_[k * size() + p] = bySample_[p * n_ + k];
   }
-  std::size_t size() const { return weights_.size(); }
+  std::size_t size() const { return std::size_t(rows_) * columns_; }
 
-  // Both as sums of scaled rows (which vectorise), the basis stored both ways round.
-  void synthesise(const std::vector<double>& c, std::vector<double>& values) const {
+  void synthesise(const std::vector<double>& coeffs, std::vector<double>& values) const {
     values.assign(size(), 0.0);
-    for (int k = 0; k < n_; ++k) {
-      const double* y = &byCoefficient_[k * size()];
-      const double ck = c[k];
-      for (std::size_t p = 0; p < size(); ++p) values[p] += ck * y[p];
+    for (int r = 0; r < rows_; ++r) {
+      const double* lambda = &legendre_[std::size_t(r) * n_];
+      double* row = &values[std::size_t(r) * columns_];
+      for (int m = 0; m <= order_; ++m) {
+        double a = 0.0, b = 0.0;  // sum over l of c_lm Lambda_l^m, and of c_l-m
+        for (int l = m; l <= order_; ++l) {
+          a += coeffs[index(l, m)] * lambda[index(l, m)];
+          if (m > 0) b += coeffs[index(l, -m)] * lambda[index(l, m)];
+        }
+        const double* cm = &cos_[std::size_t(m) * columns_];
+        const double* sm = &sin_[std::size_t(m) * columns_];
+        for (int c = 0; c < columns_; ++c) row[c] += a * cm[c] + b * sm[c];
+      }
     }
   }
-  void analyse(const std::vector<double>& values, std::vector<double>& c) const {
-    c.assign(std::size_t(n_), 0.0);
-    for (std::size_t p = 0; p < size(); ++p) {
-      const double* y = &bySample_[p * n_];
-      const double v = weights_[p] * values[p];
-      for (int k = 0; k < n_; ++k) c[k] += v * y[k];
+  void analyse(const std::vector<double>& values, std::vector<double>& coeffs) const {
+    coeffs.assign(std::size_t(n_), 0.0);
+    for (int r = 0; r < rows_; ++r) {
+      const double* lambda = &legendre_[std::size_t(r) * n_];
+      const double* row = &values[std::size_t(r) * columns_];
+      for (int m = 0; m <= order_; ++m) {
+        const double* cm = &cos_[std::size_t(m) * columns_];
+        const double* sm = &sin_[std::size_t(m) * columns_];
+        double a = 0.0, b = 0.0;
+        for (int c = 0; c < columns_; ++c) {
+          a += row[c] * cm[c];
+          b += row[c] * sm[c];
+        }
+        a *= rowWeights_[r];
+        b *= rowWeights_[r];
+        for (int l = m; l <= order_; ++l) {
+          coeffs[index(l, m)] += a * lambda[index(l, m)];
+          if (m > 0) coeffs[index(l, -m)] += b * lambda[index(l, m)];
+        }
+      }
     }
   }
 
  private:
-  int n_;
-  std::vector<double> bySample_;       // [sample * n + k]
-  std::vector<double> byCoefficient_;  // [k * samples + sample]
-  std::vector<double> weights_;
+  int order_, n_, rows_ = 0, columns_ = 0;
+  std::vector<double> legendre_;    // [row * n + index(l, m)], m >= 0
+  std::vector<double> rowWeights_;  // Gauss-Legendre weight times the column spacing
+  std::vector<double> cos_, sin_;   // [m * columns + c], with the sqrt(2) of m > 0
 };
 
 // One channel: bands 0..kept held at `kept`, alternating projections onto the grid values
