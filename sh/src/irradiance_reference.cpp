@@ -21,17 +21,21 @@ namespace {
 
 using std::numbers::pi;
 
-// Budget of the horizon-crossing texels kept unsplit: each may err by up to its luminous
-// flux times twice the sine of its bounding radius; it is split while that exceeds
-// kStraddleBudget * flux / width. About 2 W texels cross a horizon, so the sum of the
-// bounds stays near 4e-5 of the flux, 1.6e-4 of the mean irradiance (flux / 4), and the
-// errors themselves are several times smaller than their bounds.
-constexpr double kStraddleBudget = 2e-5;
+// Budget of the horizon-crossing texels and blocks kept whole: each may err by up to its
+// luminous flux times twice the sine of its bounding radius; a texel is split while that
+// exceeds kStraddleBudget * flux / width, a block of side s texels opened while it exceeds
+// s times that. About 2 W texels (2 W / s blocks) cross a horizon, so the sum of the bounds
+// stays near 1.6e-4 of the flux, 6.4e-4 of the mean irradiance (flux / 4); the errors
+// themselves are far smaller (below 1e-5 of the mean irradiance against the brute force on
+// the bundled maps at 512 x 256 and 2048 x 1024, tests/sh/reference_test.cpp), and a
+// uniform region is taken in blocks of about W / 200 texels a side (8 x 8 at 2048 x 1024),
+// so the cost per normal hardly grows with the map.
+constexpr double kStraddleBudget = 8e-5;
 constexpr int kMaxSplitDepth = 8;
-// The finest stored level has blocks of 2^level texels a side: 4 x 4, or 8 x 8 where that
-// would exceed kMaxFineBlocks blocks (memory: 104 bytes a block).
-constexpr int kMinFineLevel = 3;
-constexpr std::size_t kMaxFineBlocks = std::size_t(1) << 20;
+// The finest stored level has blocks of 2^level texels a side: 2 x 2, or larger where that
+// would exceed kMaxFineBlocks blocks (memory: 112 bytes a block; 4 x 4 at 2048 x 1024).
+constexpr int kMinFineLevel = 1;
+constexpr std::size_t kMaxFineBlocks = std::size_t(1) << 17;
 // Normals per progress report.
 constexpr std::size_t kProgressBatch = 64;
 
@@ -95,31 +99,18 @@ class Pyramid {
       colSin_[i] = std::sin(pc);
       colCos_[i] = std::cos(pc);
     }
-    double flux = 0.0;
-    for (int j = 0; j < h_; ++j) {
-      double row = 0.0;
-      for (int i = 0; i < w_; ++i) row += double(luminance(map.at(i, j)));
-      flux += row * rowOmega_[j];
-    }
-    straddleBudget_ = kStraddleBudget * flux / w_;
-
     fine_ = kMinFineLevel;
     while (blocksAt(fine_) > kMaxFineBlocks) ++fine_;
     top_ = fine_;
     while ((w_ >> top_) > 8) ++top_;  // a top level of at most 8 x 4 blocks
-    // The fine blocks' texels contiguous, block by block: the texels of a block the horizon
-    // crosses are read together, and reading them along the image's rows instead made the
-    // walk wait on memory (a cache miss per texel row of every such block).
-    const int side = 1 << fine_;
-    tiles_.assign(blocksAt(fine_) * std::size_t(side * side), glm::vec3(0.0f));
-    for (int j = 0; j < h_; ++j)
-      for (int i = 0; i < w_; ++i)
-        tiles_[tileOffset(i >> fine_, j >> fine_) +
-               std::size_t((j & (side - 1)) * side + (i & (side - 1)))] = map.at(i, j);
     cones_.resize(std::size_t(top_ + 1));
     sums_.resize(std::size_t(top_ + 1));
+    flux_.resize(std::size_t(top_ + 1));
     buildFine();
     for (int k = fine_ + 1; k <= top_; ++k) buildCoarse(k);
+    double flux = 0.0;
+    for (double f : flux_[top_]) flux += f;
+    straddleBudget_ = kStraddleBudget * flux / w_;
   }
 
   glm::dvec3 irradiance(const glm::dvec3& n) const {
@@ -143,6 +134,18 @@ class Pyramid {
         continue;
       }
       if (c <= -cone.sinRadius) continue;
+      // A straddling block errs by at most its luminous flux times 2 sin r if taken as
+      // max(0, n . S_b) (the integrand is n . w above the horizon and within sin r of 0
+      // below it): kept whole while that is within the budget of the horizon texels it
+      // stands for, one per texel of its side (~2 W texels cross a horizon, ~2 W / side
+      // such blocks), so the bound on the sum stays that of the texels'.
+      if (flux_[it.level][at] * 2.0 * std::min(cone.sinRadius, 1.0) <=
+          straddleBudget_ * double(1 << it.level)) {
+        const BlockSum& b = sums_[it.level][at];
+        sum += glm::max(glm::dvec3(glm::dot(n, b[0]), glm::dot(n, b[1]), glm::dot(n, b[2])),
+                        glm::dvec3(0.0));
+        continue;
+      }
       if (it.level == fine_) {
         sum += texels(n, it.bi << fine_, it.bj << fine_);
         continue;
@@ -162,9 +165,6 @@ class Pyramid {
   double phi(int i) const { return 2.0 * pi * i / w_ - pi; }  // u = 0.5 + phi / (2 pi)
   int colsAt(int k) const { return (w_ + (1 << k) - 1) >> k; }
   int rowsAt(int k) const { return (h_ + (1 << k) - 1) >> k; }
-  std::size_t tileOffset(int bi, int bj) const {
-    return (std::size_t(bj) * std::size_t(colsAt(fine_)) + std::size_t(bi)) << (2 * fine_);
-  }
   std::size_t blocksAt(int k) const { return std::size_t(colsAt(k)) * std::size_t(rowsAt(k)); }
 
   Cone blockCone(int k, int bi, int bj) const {
@@ -176,11 +176,13 @@ class Pyramid {
     const int k = fine_, cols = colsAt(k);
     cones_[k].resize(blocksAt(k));
     sums_[k].resize(blocksAt(k));
+    flux_[k].resize(blocksAt(k));
     tbb::parallel_for(0, rowsAt(k), [&](int bj) {
       for (int bi = 0; bi < cols; ++bi) {
         cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
         BlockSum& b = sums_[k][std::size_t(bj) * cols + bi];
         b = {};
+        double flux = 0.0;
         const int i1 = std::min(w_, (bi + 1) << k), j1 = std::min(h_, (bj + 1) << k);
         for (int j = bj << k; j < j1; ++j)
           for (int i = bi << k; i < i1; ++i) {
@@ -189,7 +191,9 @@ class Pyramid {
             b[0] += double(l.r) * v;
             b[1] += double(l.g) * v;
             b[2] += double(l.b) * v;
+            flux += luminance(glm::dvec3(l)) * rowOmega_[j];
           }
+        flux_[k][std::size_t(bj) * cols + bi] = flux;
       }
     });
   }
@@ -198,6 +202,7 @@ class Pyramid {
     const int cols = colsAt(k), fineCols = colsAt(k - 1), fineRows = rowsAt(k - 1);
     cones_[k].resize(blocksAt(k));
     sums_[k].resize(blocksAt(k));
+    flux_[k].assign(blocksAt(k), 0.0);
     for (int bj = 0; bj < rowsAt(k); ++bj)
       for (int bi = 0; bi < cols; ++bi) {
         cones_[k][std::size_t(bj) * cols + bi] = blockCone(k, bi, bj);
@@ -209,6 +214,7 @@ class Pyramid {
             if (ci >= fineCols || cj >= fineRows) continue;
             const BlockSum& c = sums_[k - 1][std::size_t(cj) * fineCols + ci];
             for (int ch = 0; ch < 3; ++ch) b[ch] += c[ch];
+            flux_[k][std::size_t(bj) * cols + bi] += flux_[k - 1][std::size_t(cj) * fineCols + ci];
           }
       }
   }
@@ -218,9 +224,11 @@ class Pyramid {
     glm::dvec3 sum(0.0);
     const int side = 1 << fine_;
     const int i1 = std::min(w_, i0 + side), j1 = std::min(h_, j0 + side);
-    const glm::vec3* tile = &tiles_[tileOffset(i0 >> fine_, j0 >> fine_)];
     for (int j = j0; j < j1; ++j) {
-      const glm::vec3* row = tile + std::size_t((j - j0) * side - i0);
+      // Read from the map: a fine block's rows are a few texels each, and the walk takes
+      // smooth regions in whole blocks, so a copy laid out block by block no longer paid
+      // for its 12 bytes a texel.
+      const glm::vec3* row = &map_.pixels[std::size_t(j) * w_];
       // The row's cone about phi = 0 turned to each column: axis (s sin pc, y, -s cos pc).
       const RowCone& rc = rowCone_[j];
       const double ny = n.y * rc.y, nx = n.x * rc.s, nz = n.z * rc.s;
@@ -281,9 +289,9 @@ class Pyramid {
   std::vector<double> colSin_, colCos_;
   double straddleBudget_ = 0.0;
   int fine_ = kMinFineLevel, top_ = kMinFineLevel;
-  std::vector<glm::vec3> tiles_;          // the map's texels, fine block by fine block
   std::vector<std::vector<Cone>> cones_;  // per level, row-major blocks
   std::vector<std::vector<BlockSum>> sums_;
+  std::vector<std::vector<double>> flux_;  // luminous flux of each block, per level
 };
 
 }  // namespace

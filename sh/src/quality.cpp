@@ -1,15 +1,20 @@
 #include "envlight/sh/quality.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "envlight/core/error.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/cubemap_projection.h"
+#include "envlight/sh/dering.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
 
@@ -83,10 +88,47 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
 
   // Extraction levels: level k has the k brightest distinct sources cut out as lights.
+  // Each level's residual differs from the last projected one only in the rows its cuts
+  // touched, so it is projected as the last one's coefficients minus those rows' old
+  // projection plus their new one (projectLatLongRows): exact by linearity, a few rows
+  // instead of the whole map. The image as last projected is `map` with the rows in
+  // `projectedRows` (those cut so far, as they were then) over it: no second whole copy.
   std::vector<Level> levels;
   ImageRGB residual = map;
   std::vector<ExtractedLight> extracted;
   double projectMs = 0.0;
+  std::vector<std::vector<glm::vec3>> projectedRows(std::size_t(map.height));
+  bool projectedAny = false;
+  ShRgb projectedSh(maxOrder);
+  const std::size_t width = std::size_t(map.width);
+  const auto rowOf = [&](const ImageRGB& image, int j) { return &image.pixels[j * width]; };
+  const auto lastProjected = [&](int j) {
+    return projectedRows[j].empty() ? rowOf(map, j) : projectedRows[j].data();
+  };
+  const auto projectResidual = [&] {
+    const Stopwatch projectTime;
+    int first = residual.height, last = -1;
+    for (int j = 0; j < residual.height; ++j) {
+      if (!std::equal(rowOf(residual, j), rowOf(residual, j) + width, lastProjected(j)))
+        first = std::min(first, j), last = j;
+    }
+    if (!projectedAny || (last - first + 1) * 2 > residual.height) {
+      projectedSh = projectLatLong(residual, maxOrder);
+      projectedAny = true;
+    } else if (last >= first) {
+      ImageRGB before(map.width, last - first + 1);
+      for (int j = first; j <= last; ++j)
+        std::copy(lastProjected(j), lastProjected(j) + width, &before.pixels[(j - first) * width]);
+      const ShRgb old = projectLatLongBand(before, map.height, first, maxOrder);
+      const ShRgb now = projectLatLongRows(residual, maxOrder, first, last + 1);
+      for (std::size_t c = 0; c < projectedSh.coeffs.size(); ++c)
+        projectedSh.coeffs[c] += now.coeffs[c] - old.coeffs[c];
+    }
+    for (int j = first; j <= last; ++j)
+      projectedRows[j].assign(rowOf(residual, j), rowOf(residual, j) + width);
+    projectMs += projectTime.milliseconds();
+    return projectedSh;
+  };
   for (int k = 0; k <= maxLights; ++k) {
     if (k > 0) {
       const std::size_t cutBefore = cutTexels(extracted);
@@ -95,11 +137,8 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       if (!extractNextSource(residual, extracted, extraction)) {
         // No further distinct source, but what was found on the way merged into the lights
         // (the glow of a source already cut): the last level becomes that, its lights whole.
-        if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore) {
-          const Stopwatch projectTime;
-          levels.back() = {extracted, projectLatLong(residual, maxOrder)};
-          projectMs += projectTime.milliseconds();
-        }
+        if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore)
+          levels.back() = {extracted, projectResidual()};
         break;
       }
       const ExtractedLight& e = extracted.back();
@@ -107,57 +146,134 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
            " texels, peak " + std::to_string(int(e.peakOverMean)) + "x the mean");
     }
     if (!autoLights && k < maxLights) continue;  // a given count: only its level is baked
-    const Stopwatch projectTime;
-    levels.push_back({extracted, k == 0 && r.cube ? projectCubemap(*r.cube, maxOrder)
-                                                  : projectLatLong(residual, maxOrder)});
-    projectMs += projectTime.milliseconds();
-  }
-  if (levels.empty()) {  // a given count larger than the sources found: bake what was found
-    const Stopwatch projectTime;
-    levels.push_back({extracted, projectLatLong(residual, maxOrder)});
-    projectMs += projectTime.milliseconds();
-  }
-
-  QualityChoice chosen;
-  bool found = false, any = false;
-  int tried = 0;
-  for (const Level& level : levels) {
-    const int lo = autoOrder ? 0 : r.order;
-    for (int l = lo; l <= maxOrder; ++l) {
-      if (found && l >= chosen.order) break;  // cannot beat the choice
-      QualityChoice c;
-      c.order = l;
-      c.extractedLights = int(level.extracted.size());
-      c.extracted = level.extracted;
-      c.model.residual = truncated(level.full, l);
-      c.model.probe = r.probe;
-      c.model.lights = r.given;
-      for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
-      // The floor is relative to the whole model's mean radiance: the residual's plus the
-      // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
-      glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
-      for (const Light& light : c.model.lights)
-        mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
-      const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
-      c.model.window = w.factors;
-      c.windowStrength = w.strength;
-      c.minimumRadiance = w.minimum;
-      c.error = irradianceError(c.model, normals, reference);
-      ++tried;
-      note("order " + std::to_string(l) + ", " + std::to_string(c.extractedLights) +
-           " extracted lights: mean error " + percent(c.error.meanRelative) + ", max " +
-           percent(c.error.maxOfMean) + " of the mean");
-      if (meetsTolerance(c.error, r.tolerance)) {
-        c.met = true;
-        chosen = std::move(c);
-        found = true;
-        break;
-      }
-      if (!found && (!any || c.error.meanRelative < chosen.error.meanRelative))
-        chosen = std::move(c);
-      any = true;
-      if (!autoOrder) break;
+    if (k == 0 && r.cube) {
+      const Stopwatch projectTime;
+      levels.push_back({extracted, projectCubemap(*r.cube, maxOrder)});
+      projectMs += projectTime.milliseconds();
+    } else {
+      levels.push_back({extracted, projectResidual()});
     }
+  }
+  if (levels.empty())  // a given count larger than the sources found: bake what was found
+    levels.push_back({extracted, projectResidual()});
+
+  // The candidates, smallest order first; at each order every level is tried at once (in
+  // parallel: each is windowed and measured on its own) and the fewest lights that meet
+  // the tolerance win. Nothing above the first order that meets it is tried.
+  //
+  // With the automatic window a candidate is windowed only where its raw projection meets
+  // the tolerance: a window or deringing moves the model away from the projection, which
+  // the error of every bundled map's candidates only ever grows by, so a candidate whose
+  // projection misses cannot meet it windowed (and the automatic window, a search over the
+  // sphere, is most of a candidate's cost). Then the weakest Gaussian window; where that
+  // misses the tolerance (it scales bands 1 and 2, which carry the irradiance), deringing
+  // that keeps bands 0..4, 0..2 or 0..1 exactly (dering.h; band 3 carries no irradiance,
+  // A_3 = 0), the first that reaches the floor, if more accurate than the window.
+  const auto baseModel = [&](const Level& level, int l) {
+    QualityChoice c;
+    c.order = l;
+    c.extractedLights = int(level.extracted.size());
+    c.extracted = level.extracted;
+    c.model.residual = truncated(level.full, l);
+    c.model.probe = r.probe;
+    c.model.lights = r.given;
+    for (const ExtractedLight& e : level.extracted) c.model.lights.push_back(e.light);
+    c.model.window.assign(std::size_t(l + 1), 1.0);
+    return c;
+  };
+  const auto modelMean = [&](const QualityChoice& c) {
+    // The floor is relative to the whole model's mean radiance: the residual's plus the
+    // lights' (their L00 / sqrt(4 pi)), the level the shading sees the ringing against.
+    glm::dvec3 mean = c.model.residual.coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+    for (const Light& light : c.model.lights)
+      mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
+    return mean;
+  };
+  const auto windowed = [&](QualityChoice c) {
+    const glm::dvec3 mean = modelMean(c);
+    const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
+    c.model.window = w.factors;
+    c.windowStrength = w.strength;
+    c.minimumRadiance = w.minimum;
+    c.error = irradianceError(c.model, normals, reference);
+    c.met = meetsTolerance(c.error, r.tolerance);
+    // (Strength 0: the projection was within the floor already, nothing to dering.)
+    if (r.window != WindowKind::Auto || c.met || c.order < 3 || c.windowStrength == 0.0) return c;
+    // Fewer kept bands are easier to reach the floor with (any model keeping bands 0..4
+    // keeps 0..2): 0..2 first, then 0..4 where it worked (more accurate), else 0..1.
+    const auto tryDering = [&](int k) {
+      glm::dvec3 lowest(0.0);
+      const std::optional<ShRgb> deringed =
+          deringKeepingLowBands(c.model.residual, k, r.ringingFloor * mean, &lowest);
+      if (!deringed) return false;
+      QualityChoice d = c;
+      d.model.residual = *deringed;
+      d.model.window.assign(std::size_t(c.order + 1), 1.0);
+      d.windowStrength = 0.0;
+      d.deringedAbove = k;
+      d.minimumRadiance = std::min({lowest.r, lowest.g, lowest.b});
+      d.error = irradianceError(d.model, normals, reference);
+      d.met = meetsTolerance(d.error, r.tolerance);
+      if (d.error.meanRelative < c.error.meanRelative) c = std::move(d);
+      return true;
+    };
+    if (tryDering(2)) {
+      if (!c.met && c.order >= 6) tryDering(4);
+    } else {
+      tryDering(1);
+    }
+    return c;
+  };
+  struct Candidate {
+    QualityChoice choice;
+    bool windowed = false;  // the model as it will be written (else the raw projection)
+  };
+  const auto evaluate = [&](const Level& level, int l) {
+    Candidate c{baseModel(level, l)};
+    c.choice.error = irradianceError(c.choice.model, normals, reference);
+    c.choice.met = meetsTolerance(c.choice.error, r.tolerance);
+    if (r.window == WindowKind::None) {
+      c.choice.minimumRadiance = std::numeric_limits<double>::quiet_NaN();
+      c.windowed = true;
+    } else if (r.window != WindowKind::Auto || c.choice.met) {
+      c.choice = windowed(std::move(c.choice));
+      c.windowed = true;
+    }
+    return c;
+  };
+  QualityChoice chosen;
+  bool found = false;
+  int tried = 0;
+  std::vector<Candidate> all;
+  const int lo = autoOrder ? 0 : r.order;
+  for (int l = lo; l <= maxOrder && !found; ++l) {
+    std::vector<Candidate> atOrder(levels.size());
+    tbb::parallel_for(std::size_t(0), levels.size(),
+                      [&](std::size_t k) { atOrder[k] = evaluate(levels[k], l); });
+    for (Candidate& c : atOrder) {
+      ++tried;
+      note("order " + std::to_string(l) + ", " + std::to_string(c.choice.extractedLights) +
+           " extracted lights: mean error " + percent(c.choice.error.meanRelative) + ", max " +
+           percent(c.choice.error.maxOfMean) + " of the mean" +
+           (c.windowed ? "" : " (raw projection: not windowed)"));
+      if (!found && c.windowed && c.choice.met) {
+        chosen = std::move(c.choice);
+        found = true;
+      } else if (!found) {
+        all.push_back(std::move(c));
+      }
+    }
+    if (!autoOrder) break;
+  }
+  if (!found) {
+    // Nothing met it: the most accurate windowed candidate, or where none was windowed
+    // (no projection met the tolerance), the most accurate projection, windowed.
+    const auto better = [](const Candidate& a, const Candidate& b) {
+      if (a.windowed != b.windowed) return a.windowed;
+      return a.choice.error.meanRelative < b.choice.error.meanRelative;
+    };
+    Candidate& best = *std::min_element(all.begin(), all.end(), better);
+    chosen = best.windowed ? std::move(best.choice) : windowed(std::move(best.choice));
   }
   if (std::isnan(chosen.minimumRadiance))
     chosen.minimumRadiance = minimumOverSphere(chosen.model.windowedResidual());
@@ -167,13 +283,18 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
 }
 
 std::string describe(const QualityChoice& c) {
+  char window[64];
+  if (c.deringedAbove >= 0)
+    std::snprintf(window, sizeof window, "deringed above band %d", c.deringedAbove);
+  else
+    std::snprintf(window, sizeof window, "window strength %.4g", c.windowStrength);
   char buf[320];
   std::snprintf(buf, sizeof buf,
-                "SH order %d (%d coefficients), %d extracted light%s, window strength %.4g: "
+                "SH order %d (%d coefficients), %d extracted light%s, %s: "
                 "irradiance error %.3f%% "
                 "mean, %.3f%% max (%s)",
                 c.order, coefficientCount(c.order), c.extractedLights,
-                c.extractedLights == 1 ? "" : "s", c.windowStrength, 100.0 * c.error.meanRelative,
+                c.extractedLights == 1 ? "" : "s", window, 100.0 * c.error.meanRelative,
                 100.0 * c.error.maxOfMean,
                 c.met ? "meets the tolerance" : "nothing met it: the most accurate");
   return buf;
