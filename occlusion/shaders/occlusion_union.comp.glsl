@@ -201,7 +201,8 @@ void addCap(vec3 dirWorld, float omega, bool facing, float weight, inout uint wo
 
 // union_kernel.h's viewQuad and rasterQuad, for the cells and the queried lights. Corners
 // relative to the receiver, world frame.
-void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, inout uint work) {
+// `lights`: false for the receiver's own piece, which only the cells see (receiverLift).
+void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, bool lights, inout uint work) {
   if (dot(a, n) <= 0.0 && dot(b, n) <= 0.0 && dot(c, n) <= 0.0 && dot(d, n) <= 0.0) return;
   float la = length(a), lb = length(b), lc = length(c), ld = length(d);
   if (!(la > 0.0 && lb > 0.0 && lc > 0.0 && ld > 0.0)) return;
@@ -238,7 +239,7 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, inout uint work) {
       work += perCell + 1u;
     }
   }
-  for (uint l = 0u; l < lightCount; ++l) {
+  for (uint l = 0u; l < (lights ? lightCount : 0u); ++l) {
     if (!queried(l)) continue;
     vec3 lightAxis;
     float radius, oneMinusCos;
@@ -271,7 +272,7 @@ void main() {
   // union_occlusion.cpp's liftedReceiver.
   p = receiverPosition[r].xyz + (exactNearField ? receiverLift(receiverPosition[r].w) : 0.0) * n;
   tangentFrame(n, tFrame, bFrame);
-  // Lifted, a receiver sees its own piece too (union_coverage.glsl's receiverLift).
+  // Lifted, a receiver's cells see its own piece too (union_coverage.glsl's receiverLift).
   int self = exactNearField ? -1 : int(r);
   sides = combineMode == 3u;
   uint cellSubs = cellCount * perCell, lightSubs = lightCount * kConeSamples;
@@ -351,7 +352,8 @@ void main() {
       if (j != first && work >= workBudget) break;
       vec3 qa = receiverPosition[regions[j]].xyz - p,
            qb = receiverPosition[regions[j + 1u]].xyz - p;
-      addQuad(c, 0.5 * (c + qa), (c + qa + qb) / 3.0, 0.5 * (c + qb), 1.0 - capWeight, work);
+      addQuad(c, 0.5 * (c + qa), (c + qa + qb) / 3.0, 0.5 * (c + qb), 1.0 - capWeight,
+              occluderDisk != int(r), work);
     }
     if (j < end) {
       regionNext = j;

@@ -73,7 +73,10 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
 //     vertex normal leans over the faces, and the part of its hemisphere that dives into
 //     them is occluded for the rays; at the vertex the faces are edge-on and hid nothing
 //     (a 10 x 10 room read AO MAE 0.057, p95 0.26). The receiver's own piece, seen from
-//     the lifted point, is that wedge: 0.009, p95 0.018 (docs/results.md).
+//     the lifted point, is that wedge: 0.009, p95 0.018 (docs/results.md). Only the cells
+//     see it: through a light's 16 cone samples the GPU and the CPU read it up to 4.6e-3
+//     apart on an animated torus (not understood), and a light that low on the horizon
+//     carries little irradiance.
 const float kReceiverLift = 0.01f;
 ENVLIGHT_FN float receiverLift(float area) {
   return kReceiverLift * sqrt(max(area, 0.0f) / 3.14159265358979f);

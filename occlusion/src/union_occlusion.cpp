@@ -119,7 +119,8 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
 }
 
 // The point receiver r sees from: lifted off its disk with the exact near field, from where
-// it sees its own piece of mesh too (union_coverage.glsl's receiverLift, which says why).
+// its cells see its own piece of mesh too (union_coverage.glsl's receiverLift, which says
+// why); its light cones do not.
 glm::vec3 liftedReceiver(const DiskSet& disks, std::size_t r, bool exactNearField) {
   const float lift = exactNearField ? union_kernel::receiverLift(disks.area[r]) : 0.0f;
   return disks.position[r] + lift * disks.normal[r];
@@ -263,7 +264,7 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
     Counters count;
     Raster raster{g, identity, front, back, sides, count};
     forEachOccluderFrom(
-        disks, tree, r, p, regions != nullptr, options, nullptr, nullptr,
+        disks, tree, r, p, false, options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
         });

@@ -96,19 +96,31 @@ struct Scene {
   DiskRegions regions;
 };
 
-Scene receiverUnder(const Mesh& occluders) {
+// A mesh's disks, their regions and a spatial tree.
+Scene sceneOf(const Mesh& m) {
   Scene s;
-  Mesh m = occluders;
-  // The receiver: a tiny triangle at the origin, facing +Y, its own disks' region.
-  const std::uint32_t base = std::uint32_t(m.positions.size());
-  m.positions.insert(m.positions.end(), {{0, 0, 0}, {1e-4f, 0, 0}, {0, 0, -1e-4f}});
-  m.triangles.push_back({base, base + 1, base + 2});
   std::size_t count = 0;
   const auto weld = weldByPosition(m.positions, &count);
   s.disks = buildDisks(m.positions, m.triangles, weld, count);
   s.regions = buildDiskRegions(m.triangles, weld, count);
   s.tree = buildDiskTree(s.disks, TreeKind::Spatial);
   return s;
+}
+
+// The defaults' AO of every receiver, with the exact near field.
+std::vector<float> defaultAo(const Scene& s) {
+  OcclusionOptions o;
+  o.exactNearField = true;
+  return computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o, &s.regions).ao;
+}
+
+Scene receiverUnder(const Mesh& occluders) {
+  Mesh m = occluders;
+  // The receiver: a tiny triangle at the origin, facing +Y, its own disks' region.
+  const std::uint32_t base = std::uint32_t(m.positions.size());
+  m.positions.insert(m.positions.end(), {{0, 0, 0}, {1e-4f, 0, 0}, {0, 0, -1e-4f}});
+  m.triangles.push_back({base, base + 1, base + 2});
+  return sceneOf(m);
 }
 
 std::size_t receiverIndex(const Scene& s) {
@@ -203,17 +215,8 @@ TEST(UnionKernel, OneDiskIsExactWhicheverWayItFaces) {
 TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
   const Mesh plane = makePlane(20, 2.0f), sphere = makeIcosphere(3, 1.0f);
   for (const Mesh* m : {&plane, &sphere}) {
-    std::size_t count = 0;
-    const auto weld = weldByPosition(m->positions, &count);
-    const DiskSet disks = buildDisks(m->positions, m->triangles, weld, count);
-    const DiskRegions regions = buildDiskRegions(m->triangles, weld, count);
-    const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
-    OcclusionOptions o;
-    o.exactNearField = true;
-    const OcclusionResult r =
-        computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
     float worst = 1.0f;
-    for (float v : r.ao) worst = std::min(worst, v);
+    for (float v : defaultAo(sceneOf(*m))) worst = std::min(worst, v);
     EXPECT_GT(worst, 0.995f) << (m == &plane ? "plane" : "sphere");
   }
 }
@@ -230,18 +233,10 @@ TEST(UnionKernel, LayersAHairApartSeeTheSkyAsTheRaysDo) {
   for (const glm::vec3& p : patch.positions)
     m.positions.push_back(p + glm::vec3(0.05f, -1e-6f, 0.05f));
   for (const glm::uvec3& t : patch.triangles) m.triangles.push_back(t + glm::uvec3(base));
-  std::size_t count = 0;
-  const auto weld = weldByPosition(m.positions, &count);
-  const DiskSet disks = buildDisks(m.positions, m.triangles, weld, count);
-  const DiskRegions regions = buildDiskRegions(m.triangles, weld, count);
-  const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
-  ASSERT_EQ(disks.size(), m.positions.size());  // nothing welded across the layers
-  OcclusionOptions o;
-  o.exactNearField = true;
-  const OcclusionResult r =
-      computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions);
+  const Scene s = sceneOf(m);
+  ASSERT_EQ(s.disks.size(), m.positions.size());  // nothing welded across the layers
   float worst = 1.0f;
-  for (float v : r.ao) worst = std::min(worst, v);
+  for (float v : defaultAo(s)) worst = std::min(worst, v);
   EXPECT_GT(worst, 0.995f);
 }
 
@@ -267,24 +262,17 @@ TEST(UnionKernel, CreaseVertexSeesTheWedgesItsNormalDivesInto) {
     for (const glm::uvec3& t : wall.triangles)
       m.triangles.push_back(concave ? t + glm::uvec3(base)
                                     : glm::uvec3(t.x, t.z, t.y) + glm::uvec3(base));
-    std::size_t count = 0;
-    const auto weld = weldByPosition(m.positions, &count);
-    const DiskSet disks = buildDisks(m.positions, m.triangles, weld, count);
-    const DiskRegions regions = buildDiskRegions(m.triangles, weld, count);
-    const DiskTree tree = buildDiskTree(disks, TreeKind::Spatial);
-    std::size_t edge = disks.size();
-    for (std::size_t i = 0; i < disks.size(); ++i)
-      if (glm::length(disks.position[i] - glm::vec3(0.0f, 0.0f, -1.0f)) < 1e-6f) edge = i;
-    ASSERT_LT(edge, disks.size());
-    OcclusionOptions o;
-    o.exactNearField = true;
-    const float ao =
-        computeOcclusion(disks, tree, makeHemisphereDirections(16), o, &regions).ao[edge];
+    const Scene s = sceneOf(m);
+    std::size_t edge = s.disks.size();
+    for (std::size_t i = 0; i < s.disks.size(); ++i)
+      if (glm::length(s.disks.position[i] - glm::vec3(0.0f, 0.0f, -1.0f)) < 1e-6f) edge = i;
+    ASSERT_LT(edge, s.disks.size());
+    const float ao = defaultAo(s)[edge];
     if (!concave) {
       EXPECT_GT(ao, 0.99f);
       continue;
     }
-    const glm::vec3 n = disks.normal[edge];
+    const glm::vec3 n = s.disks.normal[edge];
     ASSERT_NEAR(n.x, 0.0f, 1e-5f);
     const double phiN = std::atan2(double(n.y), double(n.z));
     const double a = std::max(0.0, phiN - kPi / 2), b = std::min(kPi / 2, phiN + kPi / 2);
