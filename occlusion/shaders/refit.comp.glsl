@@ -19,6 +19,7 @@ layout(std430, binding = 2) readonly buffer DiskNormals { vec4 diskNormal[]; };
 layout(std430, binding = 3) readonly buffer LevelNodes { uint levelNode[]; };
 
 uniform uint levelFirst;
+uniform float reachShare;  // disks.h's kReachShare, set by the host
 uniform uint levelCount;
 
 const float PI = 3.14159265358979323846;
@@ -32,8 +33,8 @@ void main() {
     vec4 pa = diskPosition[node.disk];
     node.positionArea = pa;
     node.normalCoherence = vec4(diskNormal[node.disk].xyz, 1.0);
-    // disks.h's leafRadius (kReachShare = 0.7); diskNormal's w is the disk's reach.
-    node.radius = max(sqrt(pa.w / PI), 0.7 * diskNormal[node.disk].w);
+    // disks.h's leafRadius; diskNormal's w is the disk's reach.
+    node.radius = max(sqrt(pa.w / PI), reachShare * diskNormal[node.disk].w);
   } else {
     Node a = nodes[i + 1u], b = nodes[node.secondChild];
     // `precise`: no fused multiply-add, so the GPU rounds as the CPU does.

@@ -41,6 +41,9 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions,
   disks.position.assign(diskCount, glm::vec3(0.0f));
   std::vector<glm::dvec3> normalSum(diskCount, glm::dvec3(0.0));
   std::vector<double> area(diskCount, 0.0);
+  // The pieces' reach, from the disk's centre (its representative vertex, as the GPU's
+  // disks.comp.glsl measures it) to each incident triangle's edge midpoints and centroid.
+  std::vector<double> reach(diskCount, 0.0);
   for (std::size_t v = 0; v < positions.size(); ++v) disks.position[diskOfVertex[v]] = positions[v];
   for (const glm::uvec3& t : triangles) {
     const std::uint32_t a = diskOfVertex[t.x], b = diskOfVertex[t.y], c = diskOfVertex[t.z];
@@ -51,20 +54,10 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions,
       ++disks.degenerateTriangles;
       continue;
     }
+    const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
     for (std::uint32_t d : {a, b, c}) {
       normalSum[d] += cross;
       area[d] += twiceArea / 6.0;  // a third of the triangle's area
-    }
-  }
-  // The pieces' reach, from the disk's centre (its representative vertex, as the GPU's
-  // disks.comp.glsl measures it) to each incident triangle's edge midpoints and centroid.
-  std::vector<double> reach(diskCount, 0.0);
-  for (const glm::uvec3& t : triangles) {
-    const std::uint32_t a = diskOfVertex[t.x], b = diskOfVertex[t.y], c = diskOfVertex[t.z];
-    const glm::dvec3 pa(positions[t.x]), pb(positions[t.y]), pc(positions[t.z]);
-    if (glm::length(glm::cross(pb - pa, pc - pa)) == 0.0 || a == b || b == c || a == c) continue;
-    const glm::dvec3 centroid = (pa + pb + pc) / 3.0;
-    for (std::uint32_t d : {a, b, c}) {
       const glm::dvec3 p(disks.position[d]);
       reach[d] = std::max({reach[d], 0.5 * glm::length(pa - p), 0.5 * glm::length(pb - p),
                            0.5 * glm::length(pc - p), glm::length(centroid - p)});

@@ -15,6 +15,7 @@
 #include "envlight/core/stopwatch.h"
 #include "envlight/gl/program.h"
 #include "envlight/occlusion/animation.h"
+#include "envlight/occlusion/disks.h"
 #include "envlight/occlusion/frame_topology.h"
 #include "envlight/occlusion/skin.h"
 #include "envlight/occlusion/sub_cells.h"
@@ -486,6 +487,7 @@ void GpuFramePipeline::runFrame(double timeSeconds, const glm::mat4& viewProject
       bind(1, s.diskPosition);
       bind(2, s.diskNormal);
       bind(3, s.levelNodes);
+      setFloat(s.refit, "reachShare", kReachShare);
       const GLint first = glGetUniformLocation(s.refit, "levelFirst"),
                   count = glGetUniformLocation(s.refit, "levelCount");
       for (std::size_t l = s.levels.levels(); l-- > 0;) {  // deepest first: children before parents

@@ -155,11 +155,8 @@ TEST(GpuShading, LightsConeQueriesAndShadingEqualTheCpu) {
   }
 }
 
-TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
-  auto context = gl::createHeadlessContext();
-  sh::LightingModel model = sky();
-  model.lights.emplace_back();
-  model.lights.back().type = sh::LightType::Hemisphere;
+// The pipeline refuses `model`'s lights with Error(Usage), saying `what`.
+void expectRefused(const sh::LightingModel& model, const std::string& what) {
   GpuFrameOptions options;
   options.lighting = &model;
   try {
@@ -167,7 +164,16 @@ TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
     FAIL() << "expected Error(Usage)";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Usage);
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
   }
+}
+
+TEST(GpuShading, HemisphereLightsAreRefusedAsOnTheCpu) {
+  auto context = gl::createHeadlessContext();
+  sh::LightingModel model = sky();
+  model.lights.emplace_back();
+  model.lights.back().type = sh::LightType::Hemisphere;
+  expectRefused(model, "");
 }
 
 // A rect that fills the sky, one unit above the torus: its corners are nearly opposite as
@@ -223,17 +229,10 @@ TEST(GpuShading, PolygonsOfMoreCornersThanTheGpuPacksAreRefused) {
     polygon.vertices.push_back({0.2 * std::cos(a), 1.0, -0.2 * std::sin(a)});
   }
   model.lights = {polygon};
+  expectRefused(model, "a polygon light of 9 corners");
+  model.lights.back().vertices.pop_back();  // eight corners: shaded
   GpuFrameOptions options;
   options.lighting = &model;
-  try {
-    GpuFramePipeline pipeline(makeTorus(8, 6), options);
-    FAIL() << "expected Error(Usage)";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.kind(), ErrorKind::Usage);
-    EXPECT_NE(std::string(e.what()).find("a polygon light of 9 corners"), std::string::npos)
-        << e.what();
-  }
-  model.lights.back().vertices.pop_back();  // eight corners: shaded
   GpuFramePipeline pipeline(makeTorus(8, 6), options);
   pipeline.runFrame(0.0, test::frontCamera(), 1, 1, false);
   float brightest = 0.0f;

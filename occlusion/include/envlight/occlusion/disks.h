@@ -46,7 +46,8 @@ DiskSet buildDisks(const std::vector<glm::vec3>& positions,
 // sliver's disk, whose piece runs far past its round disk, is opened and rasterised when
 // a receiver comes near the piece rather than its centre. A share rather than the whole
 // reach leaves a regular mesh (reach about 1.1 radii) as it was; docs/design.md, "The
-// union kernel", gives the measurements. refit.comp.glsl holds the same rule.
+// union kernel", gives the measurements. refit.comp.glsl holds the same rule, given this
+// share as a uniform.
 inline constexpr float kReachShare = 0.7f;
 float leafRadius(const DiskSet& disks, std::size_t d);
 
