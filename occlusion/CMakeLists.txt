@@ -33,6 +33,12 @@ target_include_directories(envlight_occlusion PRIVATE $<BUILD_INTERFACE:${CMAKE_
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
   PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
+# The union kernel's loops over sub-directions (union_kernel.h) clamp and take minima; under
+# the default -ftrapping-math GCC will not if-convert a float comparison that could raise
+# an exception, and leaves every such loop scalar ("control flow in loop"). The library
+# never reads the floating-point exception flags, so letting comparisons be speculated
+# changes no result, and the loops vectorise.
+target_compile_options(envlight_occlusion PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
   shaders/occlusion_union.comp.glsl

@@ -81,7 +81,7 @@ bool queried(uint l) {
 
 const uint kConeSamples = 16u;  // union_occlusion.h
 
-// union_kernel.h's coneTouches.
+// union_kernel.h's coneReaches, for a cone's axis u and a cell's centre.
 bool coneTouches(vec3 u, float ca, float sa, vec3 cellDir, float cb, float sb) {
   if (ca <= -cb) return true;
   return dot(u, cellDir) > ca * cb - sa * sb;

@@ -42,13 +42,12 @@ struct SampleSpan {
   int count;
 };
 
-// Whether a cone (unit axis u, cos / sin of its angular radius) can reach a cell whose
-// sub-caps lie within `bound` (cos / sin) of its centre `cellDir`: their angle is below
-// the sum of the radii. When the sum reaches pi every cell is reached (cos a <= -cos b).
-inline bool coneTouches(const vec3& u, float ca, float sa, const vec3& cellDir, float cb,
-                        float sb) {
-  if (ca <= -cb) return true;
-  return dot(u, cellDir) > ca * cb - sa * sb;
+// Whether a cone (cos / sin of its angular radius, its axis at cosine d with a cell's
+// centre) can reach a cell whose sub-caps lie within `bound` (cos / sin) of that centre:
+// their angle is below the sum of the radii. When the sum reaches pi every cell is
+// reached (cos a <= -cos b). Branch-free, so the cull tests all cells in one loop.
+inline bool coneReaches(float d, float ca, float sa, float cb, float sb) {
+  return (ca <= -cb) | (d > ca * cb - sa * sb);
 }
 
 // acc[j] += weight * (coverage of sample j by the cap about w of 1 - cos a = ya, sin a = sa).

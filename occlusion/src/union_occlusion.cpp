@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "envlight/core/error.h"
@@ -20,15 +22,46 @@ namespace {
 using union_kernel::SampleSpan;
 
 // The samples of one query grouped for the cull: `groups` runs of `per` samples, each run
-// bounded by a cone about groupDir (sub_directions.h's cells, or one light's cone).
+// bounded by a cone about its centre direction (sub_directions.h's cells, or one light's
+// cone), the centres and bounds structure of arrays so that the cull tests every group at
+// once.
+constexpr int kMaxGroups = 64;  // the GPU pass's limit too (gpu_occlusion_pass.h)
 struct SampleGroups {
   int groups = 0, per = 0;
   const float *x, *y, *z, *yb, *sb;
-  const glm::vec3* groupDir;
-  const float *cosBound, *sinBound;
+  float dirX[kMaxGroups], dirY[kMaxGroups], dirZ[kMaxGroups];
+  float cosBound[kMaxGroups], sinBound[kMaxGroups];
+
+  SampleGroups(int groupCount, int perGroup, const float* sx, const float* sy, const float* sz,
+               const float* syb, const float* ssb, const glm::vec3* groupDir, const float* groupCos,
+               const float* groupSin)
+      : groups(groupCount), per(perGroup), x(sx), y(sy), z(sz), yb(syb), sb(ssb) {
+    if (groups > kMaxGroups)
+      throwUsageError("--dirs", "the union kernel supports at most 64 directions");
+    for (int k = 0; k < groups; ++k) {
+      dirX[k] = groupDir[k].x;
+      dirY[k] = groupDir[k].y;
+      dirZ[k] = groupDir[k].z;
+      cosBound[k] = groupCos[k];
+      sinBound[k] = groupSin[k];
+    }
+  }
   SampleSpan span(int k) const {
     const int o = k * per;
     return {x + o, y + o, z + o, yb + o, sb + o, per};
+  }
+  // Bit k: whether the cone (unit axis u, cos / sin of its angular radius) reaches group
+  // k (union_kernel.h's coneReaches), for all groups in one branch-free loop: the cull's
+  // branches, one per group and occluder, were as hard to predict as the geometry.
+  std::uint64_t touched(const glm::vec3& u, float ca, float sa) const {
+    bool hit[kMaxGroups];
+    for (int k = 0; k < groups; ++k) {
+      const float d = u.x * dirX[k] + u.y * dirY[k] + u.z * dirZ[k];
+      hit[k] = union_kernel::coneReaches(d, ca, sa, cosBound[k], sinBound[k]);
+    }
+    std::uint64_t mask = 0;
+    for (int k = 0; k < groups; ++k) mask |= std::uint64_t(hit[k]) << k;
+    return mask;
   }
 };
 
@@ -60,9 +93,8 @@ struct Raster {
     const float ya = std::min(2.0f, omega / (2.0f * std::numbers::pi_v<float>));
     const float sa = union_kernel::capSine(omega), ca = 1.0f - ya;
     float* acc = side(facing);
-    for (int k = 0; k < g.groups; ++k) {
-      if (!union_kernel::coneTouches(w, ca, sa, g.groupDir[k], g.cosBound[k], g.sinBound[k]))
-        continue;
+    for (std::uint64_t m = g.touched(w, ca, sa); m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
       ++count.touched;
       union_kernel::splatCap(g.span(k), acc + k * g.per, w, ya, sa, weight);
     }
@@ -79,12 +111,9 @@ struct Raster {
     if (!q.visible) return;
     ++count.quads;
     float* acc = side(q.facing);
-    for (int k = 0; k < g.groups; ++k) {
-      if (!union_kernel::coneTouches(q.axis, q.cosSpread, q.sinSpread, g.groupDir[k], g.cosBound[k],
-                                     g.sinBound[k]))
-        continue;
-      union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, weight);
-    }
+    for (std::uint64_t m = g.touched(q.axis, q.cosSpread, q.sinSpread); m != 0; m &= m - 1)
+      union_kernel::rasterQuad(g.span(std::countr_zero(m)), acc + std::countr_zero(m) * g.per, q,
+                               weight);
   }
 };
 
@@ -137,11 +166,14 @@ bool unionSides(const OcclusionOptions& o) {
 
 // Function multiversioning (GCC's target_clones, resolved once at load time): the loops
 // over sub-directions are vectorised for AVX-512 (16 lanes: one cell of 16 sub-directions
-// per instruction), AVX2 and the x86-64 baseline, and run at the widest the CPU has.
+// per instruction), AVX2 and the x86-64 baseline, and run at the widest the CPU has. A
+// clone is compiled for its ISA with what is inlined into it only, so `flatten` inlines
+// the traversal and the per-occluder work (addOccluder, Raster): left outside, they ran
+// at the baseline's 4 lanes (Wuson: 127 -> 107 ms on one core).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
 #define ENVLIGHT_VECTOR_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten))
 #else
 #define ENVLIGHT_VECTOR_CLONES
 #endif
@@ -162,9 +194,9 @@ ENVLIGHT_VECTOR_CLONES
 void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
                      OcclusionResult& result, Counters& count) {
   const SubDirections& sub = in.sub;
-  const SampleGroups g{sub.cells,           sub.perCell,        sub.x.data(),  sub.y.data(),
-                       sub.z.data(),        sub.yb.data(),      sub.sb.data(), sub.cellDir.data(),
-                       sub.cosBound.data(), sub.sinBound.data()};
+  const SampleGroups g(sub.cells, sub.perCell, sub.x.data(), sub.y.data(), sub.z.data(),
+                       sub.yb.data(), sub.sb.data(), sub.cellDir.data(), sub.cosBound.data(),
+                       sub.sinBound.data());
   const std::size_t n = std::size_t(sub.cells), total = n * std::size_t(sub.perCell);
   std::vector<float> front(total), back(total);
   for (std::size_t r = begin; r < end; ++r) {
@@ -258,7 +290,8 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
     const glm::vec3 normal = disks.normal[r];
     const glm::vec3 p = liftedReceiver(disks, r, regions != nullptr);
     const ConeSamples s = makeConeSamples(axes[r], coneQueryRadius(angularRadii[r]));
-    SampleGroups g{1, kConeSamples, s.x, s.y, s.z, s.yb, s.sb, &axes[r], &s.cosBound, &s.sinBound};
+    const SampleGroups g(1, kConeSamples, s.x, s.y, s.z, s.yb, s.sb, &axes[r], &s.cosBound,
+                         &s.sinBound);
     float front[kConeSamples] = {}, back[kConeSamples] = {};
     const Frame identity;
     Counters count;
