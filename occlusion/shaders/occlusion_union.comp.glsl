@@ -215,9 +215,10 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, bool lights, inout ui
   vec3 ua = a / la, ub = b / lb, uc = c / lc, ud = d / ld;
   vec3 sum = ua + ub + uc + ud;
   float ls = length(sum);
-  if (!(ls > 0.0)) return;
-  vec3 axis = sum / ls;
-  float cs = min(min(dot(axis, ua), dot(axis, ub)), min(dot(axis, uc), dot(axis, ud)));
+  vec3 axis = ls > 0.0 ? sum / ls : vec3(0.0, 0.0, 1.0);
+  float leastCos =
+      ls > 0.0 ? min(min(dot(axis, ua), dot(axis, ub)), min(dot(axis, uc), dot(axis, ud))) : 1.0;
+  float cs = polygonSpread(ls, leastCos);
   float ss = sqrt(max(0.0, 1.0 - cs * cs));
   if (!lightsOnly) {
     // Into the tangent frame, as the CPU's Frame does to the corners.

@@ -61,6 +61,17 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
   return clamp(0.5f + minEdgeDistance / kQuadEdgeWidth, 0.0f, 1.0f);
 }
 
+// The cosine of a near-field polygon's bounding cone for the cell cull, from the least
+// cosine of its corners' directions to its axis (their normalised sum, `sumLength` long
+// before normalising). A cap that holds the corners holds the polygon only while the cap
+// is convex, no wider than a hemisphere. A polygon passing right over the receiver is
+// wider (its corners lie around it and their directions sum to almost nothing): -1, every
+// cell (UnionKernel.QuadsWiderThanAHemisphereReachEveryCellTheyCover: the cap through the
+// corners missed cells such a quad covers).
+ENVLIGHT_FN float polygonSpread(float sumLength, float leastCos) {
+  return sumLength > 0.0f && leastCos >= 1e-3f ? leastCos : -1.0f;
+}
+
 // With the exact near field, a receiver is the point a hair off its disk's centre along its
 // normal: kReceiverLift of its disk radius (sqrt(area / pi)), as the ray reference starts
 // its rays a hair off the surface, and from there it sees its own piece of mesh too.

@@ -89,9 +89,11 @@ inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3
   const vec3 ua = a / la, ub = b / lb, uc = c / lc, ud = d / ld;
   const vec3 sum = ua + ub + uc + ud;
   const float ls = glm::length(sum);
-  if (!(ls > 0.0f)) return q;
-  q.axis = sum / ls;
-  q.cosSpread = std::min({dot(q.axis, ua), dot(q.axis, ub), dot(q.axis, uc), dot(q.axis, ud)});
+  q.axis = ls > 0.0f ? sum / ls : vec3(0.0f, 0.0f, 1.0f);
+  const float leastCos =
+      ls > 0.0f ? std::min({dot(q.axis, ua), dot(q.axis, ub), dot(q.axis, uc), dot(q.axis, ud)})
+                : 1.0f;
+  q.cosSpread = polygonSpread(ls, leastCos);
   q.sinSpread = std::sqrt(std::max(0.0f, 1.0f - q.cosSpread * q.cosSpread));
   q.visible = true;
   return q;

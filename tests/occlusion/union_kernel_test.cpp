@@ -306,6 +306,44 @@ TEST(UnionKernel, ASliverOverheadIsSeenThoughItsCornersAreFar) {
   EXPECT_NEAR(tree, truth, 0.05f);
 }
 
+// The cell cull keeps every cell a near-field quad covers, however wide it looks: a square
+// just over the receiver fills nearly its whole sky, so its corners lie more than 90
+// degrees from their mean direction (or sum to nothing), where a cap through them is no
+// longer convex and need not hold the quad. Every sample the quad covers must lie in a
+// cell the cull reaches (union_coverage.glsl's polygonSpread).
+TEST(UnionKernel, QuadsWiderThanAHemisphereReachEveryCellTheyCover) {
+  const SubDirections sub = makeSubDirections(makeHemisphereDirections(16));
+  int wide = 0, covered = 0;
+  for (float h : {1e-3f, 0.01f, 0.05f, 0.2f}) {
+    for (float sx : {0.0f, 0.3f, 0.7f, 0.95f}) {
+      for (float sy : {0.0f, 0.5f, 0.9f}) {
+        // Corners of a square of half-side 1 at height h, offset by (sx, sy), in turn.
+        const glm::vec3 a(-1 - sx, -1 - sy, h), b(1 - sx, -1 - sy, h), c(1 - sx, 1 - sy, h),
+            d(-1 - sx, 1 - sy, h);
+        const union_kernel::QuadView q = union_kernel::viewQuad(a, b, c, d);
+        ASSERT_TRUE(q.visible);
+        wide += q.cosSpread < 0.0f;
+        for (int k = 0; k < sub.cells; ++k) {
+          const bool reached =
+              union_kernel::coneReaches(glm::dot(q.axis, sub.cellDir[k]), q.cosSpread, q.sinSpread,
+                                        sub.cosBound[k], sub.sinBound[k]);
+          for (int j = k * sub.perCell; j < (k + 1) * sub.perCell; ++j) {
+            const glm::vec3 v(sub.x[j], sub.y[j], sub.z[j]);
+            float e = 1.0f;
+            for (const glm::vec3& edge : q.edge) e = std::min(e, glm::dot(edge, v));
+            const bool inside = union_kernel::quadSubCoverage(e) > 0.0f;
+            covered += inside;
+            EXPECT_TRUE(reached || !inside)
+                << "h " << h << " offset " << sx << ", " << sy << " cell " << k << " sample " << j;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(wide, 0);  // the case this is about occurred
+  EXPECT_GT(covered, 0);
+}
+
 TEST(UnionKernel, OtherCombinesAreUsageErrors) {
   const Scene s = receiverUnder(sphereAt(1.0f, {0, 2, 0}));
   EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::SumClamp), sphereAo(1.0f, 2.0f), 0.1f);
