@@ -29,8 +29,8 @@ constexpr int kMaxGroups = 64;  // the GPU pass's limit too (gpu_occlusion_pass.
 struct SampleGroups {
   int groups = 0, per = 0;
   const float *x, *y, *z, *yb, *sb;
-  float dirX[kMaxGroups], dirY[kMaxGroups], dirZ[kMaxGroups];
-  float cosBound[kMaxGroups], sinBound[kMaxGroups];
+  float dirX[kMaxGroups] = {}, dirY[kMaxGroups] = {}, dirZ[kMaxGroups] = {};
+  float cosBound[kMaxGroups] = {}, sinBound[kMaxGroups] = {};
 
   SampleGroups(int groupCount, int perGroup, const float* sx, const float* sy, const float* sz,
                const float* syb, const float* ssb, const glm::vec3* groupDir, const float* groupCos,
@@ -279,14 +279,16 @@ ConeSamples makeConeSamples(const glm::vec3& axis, float radius) {
   return s;
 }
 
-std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree,
-                                       const std::vector<glm::vec3>& axes,
-                                       const std::vector<float>& angularRadii,
-                                       const OcclusionOptions& options,
-                                       const DiskRegions* regions) {
-  const bool sides = unionSides(options);
-  std::vector<float> visibility(disks.size(), 1.0f);
-  tbb::parallel_for(std::size_t(0), disks.size(), [&](std::size_t r) {
+namespace {
+
+// Receivers [begin, end): the visibility of each one's cone (axes[r], angularRadii[r]),
+// vectorised as rasterReceivers.
+ENVLIGHT_VECTOR_CLONES
+void coneReceivers(const DiskSet& disks, const DiskTree& tree, const std::vector<glm::vec3>& axes,
+                   const std::vector<float>& angularRadii, const OcclusionOptions& options,
+                   const DiskRegions* regions, bool sides, std::size_t begin, std::size_t end,
+                   std::vector<float>& visibility) {
+  for (std::size_t r = begin; r < end; ++r) {
     const glm::vec3 normal = disks.normal[r];
     const glm::vec3 p = liftedReceiver(disks, r, regions != nullptr);
     const ConeSamples s = makeConeSamples(axes[r], coneQueryRadius(angularRadii[r]));
@@ -302,7 +304,23 @@ std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tre
           addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
         });
     visibility[r] = 1.0f - union_kernel::occludedFraction(front, back, kConeSamples, sides);
-  });
+  }
+}
+
+}  // namespace
+
+std::vector<float> unionConeVisibility(const DiskSet& disks, const DiskTree& tree,
+                                       const std::vector<glm::vec3>& axes,
+                                       const std::vector<float>& angularRadii,
+                                       const OcclusionOptions& options,
+                                       const DiskRegions* regions) {
+  const bool sides = unionSides(options);
+  std::vector<float> visibility(disks.size(), 1.0f);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, disks.size(), 16),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      coneReceivers(disks, tree, axes, angularRadii, options, regions, sides,
+                                    range.begin(), range.end(), visibility);
+                    });
   return visibility;
 }
 
