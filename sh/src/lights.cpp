@@ -156,7 +156,7 @@ glm::dvec3 exactRadiance(const Light& light, const glm::dvec3& probe, const glm:
     return glm::dot(d, light.up) > 0.0 ? light.color * light.intensity : light.ground;
   }
   if (light.type == LightType::Polygon) {
-    const std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
+    const std::vector<glm::dvec3> p = orientedPolygon(light, probe);
     return insidePolygon(p, d) ? light.color * light.intensity : glm::dvec3(0.0);
   }
   const CapView cap = capAsSeenFrom(light, probe);

@@ -36,6 +36,34 @@ double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::d
   return 2.0 * std::atan2(num, den);
 }
 
+// The same, signed: positive when a, b, c run counter-clockwise as seen from the centre
+// (the orientation orientedPolygon gives), negative the other way round. In (-2 pi, 2 pi).
+double signedTriangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 x = glm::normalize(a), y = glm::normalize(b), z = glm::normalize(c);
+  const double num = -glm::dot(x, glm::cross(y, z));
+  const double den = 1.0 + glm::dot(x, y) + glm::dot(y, z) + glm::dot(z, x);
+  return 2.0 * std::atan2(num, den);
+}
+
+// The signed fan of triangles (apex, p_i, p_i+1) over every edge. The fan's triangles add
+// up to the polygon's inside plus a whole number of spheres, and no triangle holds the
+// apex's antipode, so the sum is the solid angle A less 4 pi when the antipode is inside:
+// A - 4 pi w(-apex), w the polygon's indicator (its winding number).
+double signedFan(const std::vector<glm::dvec3>& p, const glm::dvec3& apex) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    sum += signedTriangleSolidAngle(apex, p[i], p[(i + 1) % p.size()]);
+  return sum;
+}
+
+// The solid angle of the simple polygon on the left of its edges (counter-clockwise as
+// seen from the centre), in (0, 4 pi): the fan from corner 0 (its first and last
+// triangles empty) is A, or A - 4 pi when the corner's antipode is inside.
+double orientedSolidAngle(const std::vector<glm::dvec3>& p) {
+  const double fan = signedFan(p, p[0]);
+  return fan > 0.0 ? fan : fan + 4.0 * std::numbers::pi;
+}
+
 }  // namespace
 
 std::vector<glm::dvec3> polygonAsSeenFrom(const Light& light, const glm::dvec3& probe) {
@@ -46,6 +74,15 @@ std::vector<glm::dvec3> polygonAsSeenFrom(const Light& light, const glm::dvec3& 
   for (const glm::dvec3& v : light.vertices) p.push_back(v - probe);
   // One-sided: lit towards Newell's normal of the world-space corners.
   if (!(glm::dot(newellNormal(light.vertices), -p[0]) > 0.0)) return {};
+  return p;
+}
+
+std::vector<glm::dvec3> orientedPolygon(const Light& light, const glm::dvec3& probe) {
+  std::vector<glm::dvec3> p = polygonAsSeenFrom(light, probe);
+  // A distant polygon is the smaller of the two regions its corners bound (lights.json
+  // holds it within a hemisphere), whichever way they are listed.
+  if (!light.positioned && orientedSolidAngle(p) > 2.0 * std::numbers::pi)
+    std::reverse(p.begin(), p.end());
   return p;
 }
 
@@ -79,15 +116,10 @@ double polygonSolidAngle(const std::vector<glm::dvec3>& p) {
 
 bool insidePolygon(const std::vector<glm::dvec3>& p, const glm::dvec3& d) {
   if (p.size() < 3) return false;
-  glm::dvec3 centre(0.0);
-  for (const glm::dvec3& v : p) centre += glm::normalize(v);
-  if (!(glm::dot(d, centre) > 0.0)) return false;
-  // Convex: d is on the inner side of every edge's great circle, the side the centre is on.
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const glm::dvec3 g = glm::cross(p[i], p[(i + 1) % p.size()]);
-    if (glm::dot(d, g) * glm::dot(centre, g) < 0.0) return false;
-  }
-  return true;
+  // The fan from -d is A - 4 pi when d is inside and A when it is not: decided half-way.
+  // No reference direction is needed, nor convexity: the corners' mean direction, a
+  // convex test's natural reference, cancels under a polygon that fills the hemisphere.
+  return signedFan(p, -d) < orientedSolidAngle(p) - 2.0 * std::numbers::pi;
 }
 
 void addPolygonProjection(ShRgb& sh, const std::vector<glm::dvec3>& p, const glm::dvec3& radiance) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -156,6 +157,99 @@ TEST(PolygonLight, LightsJsonReadsRectsAndPolygonsAndSaysWhatIsWrong) {
         "convex");
   fails(R"({"type": "polygon", "distant": "yes", "vertices": [[0, 1, 0], [1, 0, 0], [0, 0, 1]]})",
         "true or false");
+}
+
+// Solid angle of the rect [0, a] x [0, b] seen from height h above its corner (0, 0):
+// atan(a b / (h sqrt(h^2 + a^2 + b^2))), signed with a and b. A rect seen from any foot
+// point is four of them added and subtracted.
+double cornerRectSolidAngle(double a, double b, double h) {
+  return std::atan(a * b / (h * std::sqrt(h * h + a * a + b * b)));
+}
+
+// A 2 x 2 rect 1e-3 above the probe, the probe 0.1 inside one edge: it fills nearly the
+// whole upper hemisphere, its corners nearly on the horizon and their mean
+// direction nearly horizontal (-x), away from much of what it covers. Whether a direction
+// passes through it is where its ray meets the rect's plane.
+TEST(PolygonLight, InsideANearHemisphereRectIsWhereTheRayMeetsIt) {
+  const double h = 1e-3, fx = 0.9, fz = 0.3;  // the probe's foot on the rect: (fx, fz)
+  const Light l = rectLight({0.0, h, 0.0}, {1.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, 1.0);  // facing -y
+  const glm::dvec3 probe(fx, 0.0, fz);
+  const std::vector<glm::dvec3> p = polygonAsSeenFrom(l, probe);
+  ASSERT_EQ(p.size(), 4u);
+  const auto hits = [&](const glm::dvec3& w, double margin) {  // 1: in, 0: out, -1: too close
+    if (!(w.y > 0.0)) return 0;
+    const double x = fx + h * w.x / w.y, z = fz + h * w.z / w.y;
+    const double edge = std::min(1.0 - std::abs(x), 1.0 - std::abs(z));
+    return edge > margin ? 1 : edge < -margin ? 0 : -1;
+  };
+  // Towards +x, past the near edge's corners' mean: in; just under the horizon: out.
+  EXPECT_TRUE(insidePolygon(p, glm::normalize(glm::dvec3(0.5, 1.0, 0.0))));
+  EXPECT_TRUE(insidePolygon(p, glm::normalize(glm::dvec3(0.05, 1e-3, 0.0))));
+  EXPECT_FALSE(insidePolygon(p, glm::normalize(glm::dvec3(0.2, 1e-3, 0.0))));
+  EXPECT_FALSE(insidePolygon(p, glm::normalize(glm::dvec3(-1.0, -1e-4, 0.0))));
+  const std::vector<glm::dvec3> dirs = fibonacciSphere(200000);
+  int in = 0, checked = 0;
+  for (const glm::dvec3& w : dirs) {
+    const bool inside = insidePolygon(p, w);
+    in += inside;
+    const int expected = hits(w, 1e-9);
+    if (expected < 0) continue;
+    ++checked;
+    ASSERT_EQ(inside, expected == 1) << w.x << " " << w.y << " " << w.z;
+  }
+  EXPECT_GT(checked, 199000);
+  // The indicator's mean over the sphere is the rect's solid angle.
+  const double exact =
+      cornerRectSolidAngle(1.0 - fx, 1.0 - fz, h) + cornerRectSolidAngle(1.0 + fx, 1.0 - fz, h) +
+      cornerRectSolidAngle(1.0 - fx, 1.0 + fz, h) + cornerRectSolidAngle(1.0 + fx, 1.0 + fz, h);
+  EXPECT_GT(exact, 0.99 * 2.0 * pi);
+  EXPECT_NEAR(polygonSolidAngle(p), exact, 1e-9);
+  EXPECT_NEAR(4.0 * pi * in / double(dirs.size()), exact, 2e-3 * exact);
+}
+
+// An octagon about the pole +y with its corners 20 degrees below the equator, counter-
+// clockwise as seen from the centre looking up at the pole (clockwise seen from above): it holds
+// the whole upper hemisphere and more, 8 times the triangle (pole, c_0, c_1) (Van Oosterom &
+// Strackee), 1.34 x 2 pi. Listed the other way round it is the rest of the sphere, about -y.
+TEST(PolygonLight, APolygonOfMoreThanAHemisphereHoldsWhatItsCornersEncircle) {
+  const int n = 8;
+  const double theta = 110.0 * pi / 180.0;
+  std::vector<glm::dvec3> big;
+  for (int i = 0; i < n; ++i) {
+    const double phi = 2.0 * pi * i / n;  // counter-clockwise looking up from the centre
+    big.push_back(
+        {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)});
+  }
+  const glm::dvec3 pole(0.0, 1.0, 0.0);
+  const glm::dvec3 &a = big[0], &b = big[1];
+  const double triangle =
+      2.0 * std::atan2(std::abs(glm::dot(pole, glm::cross(a, b))),
+                       1.0 + glm::dot(pole, a) + glm::dot(a, b) + glm::dot(b, pole));
+  const double exact = n * triangle;
+  ASSERT_GT(exact, 1.3 * 2.0 * pi);
+  std::vector<glm::dvec3> small(big.rbegin(), big.rend());
+  EXPECT_TRUE(insidePolygon(big, pole));
+  EXPECT_TRUE(insidePolygon(big, glm::normalize(glm::dvec3(1.0, -0.1, 0.0))));
+  EXPECT_FALSE(insidePolygon(big, -pole));
+  EXPECT_FALSE(insidePolygon(small, pole));
+  EXPECT_TRUE(insidePolygon(small, -pole));
+  // Monte Carlo of the indicator (a Fibonacci lattice): the solid angle, and each direction
+  // is in exactly one of the two.
+  const std::vector<glm::dvec3> dirs = fibonacciSphere(200000);
+  int in = 0;
+  for (const glm::dvec3& w : dirs) {
+    const bool inside = insidePolygon(big, w);
+    in += inside;
+    ASSERT_NE(inside, insidePolygon(small, w)) << w.x << " " << w.y << " " << w.z;
+  }
+  EXPECT_NEAR(4.0 * pi * in / double(dirs.size()), exact, 1e-3 * exact);
+  // A distant polygon is the smaller region whichever way its corners are listed.
+  Light reversed = poleTriangle(5.0);
+  std::reverse(reversed.vertices.begin(), reversed.vertices.end());
+  EXPECT_EQ(exactRadiance(reversed, glm::dvec3(0.0), glm::normalize(glm::dvec3(0.2, 0.5, -1))).g,
+            5.0);
+  EXPECT_EQ(exactRadiance(reversed, glm::dvec3(0.0), glm::normalize(glm::dvec3(0.2, -0.5, -1))).g,
+            0.0);
 }
 
 }  // namespace

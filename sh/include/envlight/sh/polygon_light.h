@@ -23,16 +23,25 @@ namespace envlight::sh {
 
 // The polygon's corners as vectors from `probe` (for a distant polygon, its directions),
 // or nothing when the probe sees its back (positioned, one-sided) or lies in its plane.
+// A positioned polygon's run counter-clockwise as the probe sees them; a distant one's as
+// listed, either way round.
 std::vector<glm::dvec3> polygonAsSeenFrom(const Light& light, const glm::dvec3& probe);
+
+// The same, counter-clockwise as the probe sees them (the polygon's inside on the left of
+// each edge, seen from the sphere's centre): the orientation that insidePolygon reads.
+std::vector<glm::dvec3> orientedPolygon(const Light& light, const glm::dvec3& probe);
 
 // E / L of a convex polygon with corners `p` (vectors from the receiver) on a receiver of
 // unit normal n, horizon included; 0 when it lies below the horizon.
 double polygonIrradianceFactor(const std::vector<glm::dvec3>& p, const glm::dvec3& n);
 
-// Solid angle of the convex polygon with corners `p` (vectors from the viewer).
+// Solid angle of the convex polygon with corners `p` (vectors from the viewer), listed
+// either way round.
 double polygonSolidAngle(const std::vector<glm::dvec3>& p);
 
-// Whether unit direction d passes through the convex polygon with corners `p`.
+// Whether unit direction d passes through the simple spherical polygon with corners `p`
+// (counter-clockwise as seen from the centre: orientedPolygon), convex or not, of any
+// solid angle: listed the other way round, the corners bound the rest of the sphere.
 bool insidePolygon(const std::vector<glm::dvec3>& p, const glm::dvec3& d);
 
 // Adds the SH projection of radiance `radiance` over the polygon `p` to `sh`.
