@@ -1,11 +1,13 @@
 #include "lighting_input.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "environment_input.h"
 #include "envlight/core/error.h"
+#include "envlight/occlusion/light_cone.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sh_json.h"
@@ -14,7 +16,8 @@
 namespace envlight::cli {
 
 bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
-                  std::vector<std::string>& notes) {
+                  std::vector<std::string>& notes, std::size_t* fileLights) {
+  if (fileLights) *fileLights = 0;
   if (!request.env.empty() && !request.shFile.empty())
     throwUsageError("--env", "give --env or --sh, not both");
   bool lit = false;
@@ -47,10 +50,27 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
     const std::vector<sh::Light> given =
         sh::parseLightsJson(readTextFile(request.lights), request.lights, probe);
     for (const sh::Light& l : given) model.lights.push_back(l);
+    if (fileLights) *fileLights = given.size();
     if (!lit) model.residual = sh::ShRgb(0);
     lit = true;
   }
   return lit;
+}
+
+void requireGpuShadable(const std::string& file, const std::vector<sh::Light>& lights,
+                        std::size_t fileLights) {
+  const std::size_t first = lights.size() - std::min(fileLights, lights.size());
+  for (std::size_t i = first; i < lights.size(); ++i) {
+    const sh::Light& l = lights[i];
+    if (l.type != sh::LightType::Polygon || l.vertices.size() <= std::size_t(kGpuPolygonCorners))
+      continue;
+    // The GPU packs a fixed number of corners per light (occlusion/src/gpu_layout.h).
+    throwUsageError(file, "lights[" + std::to_string(i - first) + "]: a polygon light of " +
+                              std::to_string(l.vertices.size()) +
+                              " corners: the GPU shading path takes at most " +
+                              std::to_string(kGpuPolygonCorners) +
+                              " (split it into polygons of fewer corners, or use --backend cpu)");
+  }
 }
 
 }  // namespace envlight::cli

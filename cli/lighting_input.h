@@ -3,6 +3,7 @@
 // analytic lights from lights.json.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,16 @@ struct LightingRequest {
 };
 
 // Returns false (and leaves `model` empty) when the request names no lighting at all.
-// Notes for the user (clamped pixels, extracted lights) are appended to `notes`.
+// Notes for the user (clamped pixels, extracted lights) are appended to `notes`. The
+// lights read from request.lights come last in model.lights, `fileLights` of them.
 bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
-                  std::vector<std::string>& notes);
+                  std::vector<std::string>& notes, std::size_t* fileLights = nullptr);
+
+// Refuses, before the GPU pipeline runs, a light of lights.json `file` that the GPU shading path
+// cannot take (a polygon of more than kGpuPolygonCorners corners): Error(Usage) naming the
+// file, the light's index in it, the problem and the way out (--backend cpu). The file's
+// lights are the last `fileLights` of `lights`, in its order.
+void requireGpuShadable(const std::string& file, const std::vector<sh::Light>& lights,
+                        std::size_t fileLights);
 
 }  // namespace envlight::cli

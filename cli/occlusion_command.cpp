@@ -99,7 +99,9 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   const Mesh& mesh = input.mesh;
   sh::LightingModel lighting;
   std::vector<std::string> notes;
-  const bool lit = loadLighting({o.env, o.shFile, o.lights, o.order, 4}, lighting, notes);
+  std::size_t fileLights = 0;
+  const bool lit =
+      loadLighting({o.env, o.shFile, o.lights, o.order, 4}, lighting, notes, &fileLights);
   for (const std::string& note : notes) std::cerr << "envlight: note: " << note << "\n";
   const double loadMs = loadTime.milliseconds();
 
@@ -150,6 +152,7 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   // of `render --backend gpu` runs.
   std::optional<GpuOcclusionFrame> gpuFrame;
   if (context) {
+    requireGpuShadable(o.lights, lighting.lights, fileLights);
     gpuFrame = runGpuOcclusionFrame(mesh, input.frame, lit ? &lighting : nullptr, shading);
     for (const std::string& line : gpuFrameMessages(*gpuFrame))
       std::cerr << "envlight: " << line << "\n";

@@ -170,9 +170,10 @@ int runRender(const RenderOptions& o) {
   // turntable turns the first kind only.
   loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, "", 4, 4}, lighting, notes);
   if (envRotation) envRotation->turnedLights = lighting.lights.size();
+  std::size_t fileLights = 0;  // the last lights of the model, whatever the quality adds
   if (!o.lights.empty()) {
     sh::LightingModel analytic;
-    loadLighting({"", "", o.lights, 4, 4}, analytic, notes);
+    loadLighting({"", "", o.lights, 4, 4}, analytic, notes, &fileLights);
     lighting.lights.insert(lighting.lights.end(), analytic.lights.begin(), analytic.lights.end());
   }
   const ImageRGB background = backgroundImage(o, lighting);
@@ -230,6 +231,7 @@ int runRender(const RenderOptions& o) {
 
   const std::size_t keyframes = frameCount(mesh);
   const bool onPipeline = shading.backend == OcclusionBackend::Gpu;
+  if (onPipeline) requireGpuShadable(o.lights, lighting.lights, fileLights);
   if (shadeEvery > 1 && onPipeline) {
     std::cerr << "envlight: note: the GPU pipeline shades every frame; the update interval applies "
                  "to --backend cpu\n";

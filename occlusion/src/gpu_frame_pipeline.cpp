@@ -80,15 +80,18 @@ gpu::GpuLight packLight(const sh::Light& l) {
 std::vector<gpu::GpuLight> packLights(const sh::LightingModel* lighting) {
   std::vector<gpu::GpuLight> lights;
   if (!lighting) return lights;
-  for (const sh::Light& l : lighting->lights) {
+  for (std::size_t i = 0; i < lighting->lights.size(); ++i) {
+    const sh::Light& l = lighting->lights[i];
     if (l.type == sh::LightType::Hemisphere)
       throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
+    // The lighting's own index: this library does not know which file a light came from
+    // (the CLI refuses a lights.json's first, naming it: cli/lighting_input.h).
     if (l.type == sh::LightType::Polygon && l.vertices.size() > std::size_t(kGpuPolygonCorners)) {
-      throwUsageError("--lights",
-                      "a polygon light of " + std::to_string(l.vertices.size()) +
-                          " corners: the GPU path takes at most " +
-                          std::to_string(kGpuPolygonCorners) +
-                          " (split it into polygons of fewer corners, or use --backend cpu)");
+      throwUsageError("", "light " + std::to_string(i) + " of the lighting: a polygon light of " +
+                              std::to_string(l.vertices.size()) +
+                              " corners: the GPU path takes at most " +
+                              std::to_string(kGpuPolygonCorners) +
+                              " (split it into polygons of fewer corners, or use --backend cpu)");
     }
     lights.push_back(packLight(l));
   }

@@ -119,5 +119,44 @@ TEST(PolygonLightCli, RenderDrawsTheFloorUnderARectLightAtItsExactRadiance) {
   }
 }
 
+// The GPU packs 8 corners a polygon: a lights.json holding a 9-corner one is refused on
+// --backend gpu naming the file, the light and the way out, and writes nothing; the same
+// file shades on --backend cpu.
+TEST(PolygonLightCli, TheGpuPathRefusesANineCornerPolygonNamingTheFileAndTheLight) {
+  const auto dir = test::scratchDir();
+  const std::string lights = (dir / "nine.json").string();
+  {
+    std::ofstream out(lights);
+    out << R"({"lights": [{"type": "rect", "center": [0, 2, 0],)"
+           R"( "axes": [[0.25, 0, 0], [0, 0, 0.25]], "intensity": 3},)"
+           R"( {"type": "polygon", "intensity": 2, "vertices": [)";
+    for (int i = 0; i < 9; ++i) {  // a regular nonagon at y = 2, facing down
+      const double a = -2.0 * std::numbers::pi * i / 9.0;
+      out << (i ? ", " : "") << "[" << 0.3 * std::cos(a) << ", 2, " << 0.3 * std::sin(a) << "]";
+    }
+    out << "]}]}";
+  }
+  const std::string floor = writeScene(dir, false);
+  const std::string gpuOut = (dir / "gpu.json").string(), exr = (dir / "gpu.exr").string();
+  for (const std::string& command :
+       {"occlusion --mesh " + floor + " --backend gpu --lights " + lights + " -o " + gpuOut,
+        "render --mesh " + floor + " --backend gpu --lights " + lights +
+            " --size 32x32 --exposure 0 -o " + exr}) {
+    const test::CliRun r = runCli(command);
+    EXPECT_EQ(r.exitCode, 1) << r.output;  // a usage error
+    const std::string parts[] = {lights + ": lights[1]: a polygon light of 9 corners", "at most 8",
+                                 "--backend cpu"};
+    for (const std::string& part : parts)
+      EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(gpuOut));
+  EXPECT_FALSE(std::filesystem::exists(exr));
+  const std::string cpuOut = (dir / "cpu.json").string();
+  const test::CliRun r =
+      runCli("occlusion --mesh " + floor + " --backend cpu --lights " + lights + " -o " + cpuOut);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(cpuOut));
+}
+
 }  // namespace
 }  // namespace envlight
