@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -90,7 +92,13 @@ double sourceError(const Light& light, const std::vector<RegionTexel>& texels) {
 
 }  // namespace
 
-std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options) {
+namespace {
+
+// The texels a cut overwrote, with their values before it, to undo it.
+using CutLog = std::vector<std::pair<std::size_t, glm::vec3>>;
+
+std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptions& options,
+                                            CutLog* log) {
   const int w = map.width, h = map.height;
   if (w < 2 || h < 2) return std::nullopt;
   // Mean luminance over the sphere (solid-angle weighted) and the peak texel.
@@ -141,21 +149,43 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   }
   if (!compact) return std::nullopt;
 
-  // Background: the mean of the ring of texels just outside the region.
-  glm::dvec3 background(0.0);
-  double ringWeight = 0.0;
-  std::vector<char> inRing(map.pixels.size(), 0);
-  for (std::size_t p : region) {
-    forNeighbours(int(p % w), int(p / w), w, h, [&](int ii, int jj) {
-      const std::size_t q = std::size_t(jj) * w + ii;
-      if (inRegion[q] || inRing[q]) return;
-      inRing[q] = 1;
-      const double dOmega = latlong::rowTexelSolidAngle(jj, w, h);
-      background += glm::dvec3(map.pixels[q]) * dOmega;
-      ringWeight += dOmega;
-    });
+  // Background: the mean of the ring of texels just outside the region. Grown (options
+  // .growToFalloff), the cut takes ring after ring while each is darker than the last: the
+  // source's own falloff (a softbox's rim, a ring light's halo) down to its surroundings,
+  // whose level is then the background. Cut at the core's edge instead, the rest of the
+  // source stays in the residual as a bright plateau, its edge a step the SH rings on
+  // (docs/design.md, "Baking"). The light keeps the core's shape.
+  const std::size_t core = region.size();
+  enum : char { kOut = 0, kIn = 1, kRing = 2, kNext = 3 };
+  const auto ringOutside = [&](const std::vector<std::size_t>& from, char mark,
+                               std::vector<std::size_t>& ring) {
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    ring.clear();
+    for (std::size_t p : from) {
+      forNeighbours(int(p % w), int(p / w), w, h, [&](int ii, int jj) {
+        const std::size_t q = std::size_t(jj) * w + ii;
+        if (inRegion[q] != kOut) return;
+        inRegion[q] = mark;
+        ring.push_back(q);
+        const double dOmega = latlong::rowTexelSolidAngle(jj, w, h);
+        sum += glm::dvec3(map.pixels[q]) * dOmega;
+        weight += dOmega;
+      });
+    }
+    return weight > 0.0 ? sum / weight : glm::dvec3(0.0);
+  };
+  std::vector<std::size_t> ring, next;
+  glm::dvec3 background = ringOutside(region, kRing, ring);
+  while (options.growToFalloff && !ring.empty()) {
+    const glm::dvec3 outer = ringOutside(ring, kNext, next);
+    if (next.empty() || !(luminance(outer) < luminance(background))) break;
+    for (std::size_t q : ring) inRegion[q] = kIn;
+    for (std::size_t q : next) inRegion[q] = kRing;
+    region.insert(region.end(), ring.begin(), ring.end());
+    background = outer;
+    std::swap(ring, next);
   }
-  background = ringWeight > 0.0 ? background / ringWeight : glm::dvec3(0.0);
 
   // Flux above the background and its direction; then cut the region out.
   glm::dvec3 flux(0.0), centroid(0.0);
@@ -170,6 +200,7 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
     const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
     centroid += lum * dOmega * d;
     texels.push_back({d, excess * dOmega});
+    if (log) log->emplace_back(p, map.pixels[p]);
     map.pixels[p] = glm::vec3(background);
   }
   ExtractedLight result;
@@ -190,13 +221,20 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
   light.name = "extracted";
   if (options.shapes) {
     const std::optional<Light> rect =
-        fitRect(texels, light.direction, flux, std::sqrt(solidAngle / region.size()));
+        fitRect(std::vector<RegionTexel>(texels.begin(), texels.begin() + std::ptrdiff_t(core)),
+                light.direction, flux, std::sqrt(solidAngle / double(core)));
     if (rect && sourceError(*rect, texels) < sourceError(light, texels)) {
       light = *rect;
       light.name = "extracted";
     }
   }
   return result;
+}
+
+}  // namespace
+
+std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options) {
+  return extractLogged(map, options, nullptr);
 }
 
 namespace {
@@ -238,11 +276,23 @@ bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
                        const ExtractionOptions& options) {
   // Each merge cuts texels out of the map, so this ends; the bound is for safety only.
   for (int attempt = 0; attempt < 64; ++attempt) {
-    auto next = extractBrightest(map, options);
+    // A source found again (the glow around one already cut) merges into it cut at its
+    // own edge, not grown: growing it would pour the surrounding sky into the light.
+    CutLog cut;
+    auto next = extractLogged(map, options, options.growToFalloff ? &cut : nullptr);
     if (!next) return false;
-    auto same = std::find_if(lights.begin(), lights.end(), [&](const ExtractedLight& l) {
+    const auto sameAsNext = [&](const ExtractedLight& l) {
       return sameSource(l.light, next->light);
-    });
+    };
+    auto same = std::find_if(lights.begin(), lights.end(), sameAsNext);
+    if (same != lights.end() && options.growToFalloff) {
+      for (const auto& [p, value] : cut) map.pixels[p] = value;
+      ExtractionOptions atItsEdge = options;
+      atItsEdge.growToFalloff = false;
+      next = extractBrightest(map, atItsEdge);
+      if (!next) return false;
+      same = std::find_if(lights.begin(), lights.end(), sameAsNext);
+    }
     if (same == lights.end()) {
       lights.push_back(*next);
       return true;

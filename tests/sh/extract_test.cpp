@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -67,6 +68,48 @@ TEST(Extraction, MakesNineCoefficientsAccurateUnderASun) {
   EXPECT_GT(before.meanRelative, 0.05);  // a sun rings badly at order 2
   EXPECT_LT(after.meanRelative, 0.01);
   EXPECT_LT(after.maxOfMean, 0.05);
+}
+
+// A softbox in a dark room (0.01): 20 x 20 degrees of radiance 100 (in azimuth and
+// elevation about azimuth 40, elevation 20 degrees), its rim falling linearly to the room's
+// level over 4 degrees, from 5: below 8x the map's mean, so out of the source's core. The
+// cut grows through the rim (its square rings are the texel rings the region grows by) down
+// to the room, which is then all that is left, and the light carries the whole softbox's
+// flux above it; cut at the core's edge, the rim stays in the residual.
+TEST(Extraction, TheCutGrowsThroughASoftboxsRimToTheRoom) {
+  const int w = 512, h = 256;
+  const double room = 0.01, deg = pi / 180.0;
+  ImageRGB map(w, h, glm::vec3(float(room)));
+  double excess = 0.0, core = 0.0;  // the softbox's flux above the room; the core's solid angle
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
+      const double az = std::atan2(d.x, -d.z), el = std::asin(d.y);
+      const double out = std::max(std::abs(az - 40 * deg), std::abs(el - 20 * deg)) - 10 * deg;
+      double l = room;
+      if (out < 0.0)
+        l = 100.0;
+      else if (out < 4 * deg)
+        l = room + (5.0 - room) * (1.0 - out / (4 * deg));
+      map.at(i, j) = glm::vec3(float(l));
+      const double omega = latlong::rowTexelSolidAngle(j, w, h);
+      excess += (double(map.at(i, j).g) - double(float(room))) * omega;
+      if (out < 0.0) core += omega;
+    }
+  ImageRGB grown = map, atTheEdge = map;
+  const auto light = extractBrightest(grown);
+  ASSERT_TRUE(light.has_value());
+  for (const glm::vec3& p : grown.pixels) ASSERT_NEAR(p.g, room, 1e-6);
+  const double flux = light->light.color.g * 2.0 / (1.0 + std::cos(light->light.angularRadius));
+  EXPECT_NEAR(flux, excess, 1e-6 * excess);
+  // The light keeps the core's shape: a cap of the core's solid angle.
+  EXPECT_NEAR(2.0 * pi * (1.0 - std::cos(light->light.angularRadius)), core, 1e-9);
+  ExtractionOptions plain;
+  plain.growToFalloff = false;
+  ASSERT_TRUE(extractBrightest(atTheEdge, plain).has_value());
+  float rim = 0.0f;
+  for (const glm::vec3& p : atTheEdge.pixels) rim = std::max(rim, p.g);
+  EXPECT_GT(rim, 4.0f);
 }
 
 TEST(Extraction, LeavesMapsWithoutCompactSourcesAlone) {

@@ -96,11 +96,10 @@ TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
   // The target (mean <= 1 %, max <= 5 %, <= 25 coefficients, <= 4 lights) with the
   // default window, at the bake's 1024 normals. The Gaussian window alone misses it on city
   // (1.99 % mean) and park (1.50 %): deringing above band 2 (dering.h) keeps the irradiance.
-  // studio misses it (docs/results.md: 1.92 % mean at order 8; its dark walls beside the lit
-  // floor ring below -1 % whenever bands 0..2 are kept); it is held to the floor only.
+  // studio met it once its softboxes were cut down to the dark room around them
+  // (ExtractionOptions::growToFalloff: 1.92 % at 81 coefficients before, docs/results.md).
   for (const char* name : {"city", "park", "sky", "studio"}) {
     const QualityChoice c = expectNoRinging(bundledMap(name), name, 1024);
-    if (std::string(name) == "studio") continue;
     EXPECT_TRUE(c.met) << name;
     EXPECT_LE(c.error.meanRelative, 0.01) << name;
     EXPECT_LE(c.error.maxOfMean, 0.05) << name;

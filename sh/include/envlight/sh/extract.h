@@ -30,6 +30,12 @@ struct ExtractionOptions {
   // irradiance better (the largest error over 128 normals). Off: caps only, for consumers
   // without polygon lights.
   bool shapes = false;
+  // Cut the source down to its surroundings: the region grows ring by ring (8-connected)
+  // while each ring's mean luminance is below the last one's, and the background is the
+  // ring where that stops. The light keeps the core region's shape (its solid angle and
+  // second moments) and takes the excess flux of the whole cut. Off: cut at the core's
+  // edge, where a softbox's rim and a ring light's halo stay in the residual.
+  bool growToFalloff = true;
 };
 
 struct ExtractedLight {
@@ -42,8 +48,8 @@ struct ExtractedLight {
 // Finds the brightest compact source of `map`, fits it as a sphere light conserving its
 // flux above the surrounding background (direction = flux-weighted centroid, angular
 // radius from the region's solid angle), and replaces the region by that background (the
-// mean of the ring of texels around it). Returns nothing, leaving the map untouched, when
-// no source qualifies. The map must be finite and non-negative.
+// mean of the ring of texels around it; the region grown to it: growToFalloff). Returns nothing,
+// leaving the map untouched, when no source qualifies. The map must be finite and non-negative.
 std::optional<ExtractedLight> extractBrightest(ImageRGB& map,
                                                const ExtractionOptions& options = {});
 
@@ -57,9 +63,9 @@ bool sameSource(const Light& a, const Light& b);
 void mergeSources(ExtractedLight& into, const ExtractedLight& other);
 
 // Extracts one more source and adds it to `lights`: merged into an earlier one when
-// sameSource (and extraction goes on, so that each call adds a distinct light), else
-// appended. Returns false when no further distinct source qualifies (merges made on the
-// way stay, in `lights` and in the map).
+// sameSource (cut at its core's edge, not grown: the glow of a source already cut; and
+// extraction goes on, so that each call adds a distinct light), else appended. Returns false when
+// no further distinct source qualifies (merges made on the way stay, in `lights` and in the map).
 bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
                        const ExtractionOptions& options = {});
 
