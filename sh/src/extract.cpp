@@ -158,9 +158,9 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
   const std::size_t core = region.size();
   enum : char { kOut = 0, kIn = 1, kRing = 2, kNext = 3 };
   const auto ringOutside = [&](const std::vector<std::size_t>& from, char mark,
-                               std::vector<std::size_t>& ring) {
+                               std::vector<std::size_t>& ring, double& weight) {
     glm::dvec3 sum(0.0);
-    double weight = 0.0;
+    weight = 0.0;
     ring.clear();
     for (std::size_t p : from) {
       forNeighbours(int(p % w), int(p / w), w, h, [&](int ii, int jj) {
@@ -175,11 +175,17 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
     }
     return weight > 0.0 ? sum / weight : glm::dvec3(0.0);
   };
+  // A cut past a hemisphere is no compact source, whatever the map falls off like.
   std::vector<std::size_t> ring, next;
-  glm::dvec3 background = ringOutside(region, kRing, ring);
+  double ringAngle = 0.0, nextAngle = 0.0, cutAngle = solidAngle;
+  glm::dvec3 background = ringOutside(region, kRing, ring, ringAngle);
   while (options.growToFalloff && !ring.empty()) {
-    const glm::dvec3 outer = ringOutside(ring, kNext, next);
-    if (next.empty() || !(luminance(outer) < luminance(background))) break;
+    const glm::dvec3 outer = ringOutside(ring, kNext, next, nextAngle);
+    if (next.empty() || !(luminance(outer) < luminance(background)) ||
+        cutAngle + ringAngle > 2.0 * std::numbers::pi)
+      break;
+    cutAngle += ringAngle;
+    ringAngle = nextAngle;
     for (std::size_t q : ring) inRegion[q] = kIn;
     for (std::size_t q : next) inRegion[q] = kRing;
     region.insert(region.end(), ring.begin(), ring.end());

@@ -112,6 +112,33 @@ TEST(Extraction, TheCutGrowsThroughASoftboxsRimToTheRoom) {
   EXPECT_GT(rim, 4.0f);
 }
 
+// A sun in a sky that falls off from it all the way round (radiance 1 + 10^4 / (1 + (g /
+// 1 degree)^2) at angle g from it): each ring is darker than the last to the antisolar
+// point, but the cut stops before it passes a hemisphere's solid angle (its rings are
+// squares of texels, not circles), leaving the far side as it was.
+TEST(Extraction, TheCutStopsShortOfAHemisphere) {
+  const int w = 256, h = 128;
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(0.2, 0.6, -0.5));
+  ImageRGB map(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
+      const double g = std::acos(std::clamp(glm::dot(d, axis), -1.0, 1.0)) * 180.0 / pi;
+      map.at(i, j) = glm::vec3(float(1.0 + 1e4 / (1.0 + g * g)));
+    }
+  ImageRGB cut = map;
+  ASSERT_TRUE(extractBrightest(cut).has_value());
+  double changed = 0.0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      if (cut.at(i, j).g == map.at(i, j).g) continue;
+      changed += latlong::rowTexelSolidAngle(j, w, h);
+      EXPECT_GT(glm::dot(latlong::pixelCentreDirection(i, j, w, h), axis), -0.5) << i << " " << j;
+    }
+  EXPECT_GT(changed, 0.5 * pi);  // it did grow, far past the core
+  EXPECT_LE(changed, 2.0 * pi);
+}
+
 TEST(Extraction, LeavesMapsWithoutCompactSourcesAlone) {
   ImageRGB flat(64, 32, glm::vec3(1.0f));
   EXPECT_FALSE(extractBrightest(flat).has_value());

@@ -32,9 +32,10 @@ struct ExtractionOptions {
   bool shapes = false;
   // Cut the source down to its surroundings: the region grows ring by ring (8-connected)
   // while each ring's mean luminance is below the last one's, and the background is the
-  // ring where that stops. The light keeps the core region's shape (its solid angle and
-  // second moments) and takes the excess flux of the whole cut. Off: cut at the core's
-  // edge, where a softbox's rim and a ring light's halo stay in the residual.
+  // ring where that stops (or before the cut would pass a hemisphere). The light keeps the core
+  // region's shape (its solid angle and second moments) and takes the excess flux of the whole cut.
+  // Off: cut at the core's edge, where a softbox's rim and a ring light's halo stay in the
+  // residual.
   bool growToFalloff = true;
 };
 
