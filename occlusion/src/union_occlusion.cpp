@@ -169,7 +169,7 @@ bool unionSides(const OcclusionOptions& o) {
 // per instruction), AVX2 and the x86-64 baseline, and run at the widest the CPU has. A
 // clone is compiled for its ISA with what is inlined into it only, so `flatten` inlines
 // the traversal and the per-occluder work (addOccluder, Raster): left outside, they ran
-// at the baseline's 4 lanes (Wuson: 127 -> 107 ms on one core).
+// at the baseline's 4 lanes.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
 #define ENVLIGHT_VECTOR_CLONES \
