@@ -202,8 +202,8 @@ TEST(PolygonLightShading, StripsErrMoreInThePenumbraAsTheirConeGrows) {
 }
 
 // Whether unit w passes through the convex polygon with corners `p`: on the same side of
-// every edge's great circle (sh::insidePolygon tests against the corners' mean direction,
-// which cancels under a polygon that fills the hemisphere).
+// every edge's great circle. The test's own reference, independent of sh::insidePolygon
+// (which must also hold polygons that are not convex).
 bool inside(const std::vector<glm::dvec3>& p, const glm::dvec3& w) {
   int positive = 0, negative = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
