@@ -301,7 +301,7 @@ float traceCells(RTCScene rtc, glm::vec3 position, glm::vec3 normal, int side, c
         const glm::vec2 u = (cell + strata.sample(s, rng)) / float(side);
         const glm::vec3 l = liftToHemisphere(concentricSquareToDisk(u));
         const glm::vec3 dir = glm::normalize(l.x * t + l.y * b + l.z * normal);
-        batch.add(origin, dir, offset, kInfinity, k, 1.0f);
+        batch.add(origin, dir, kRayStartShare * offset, kInfinity, k, 1.0f);
       }
     }
     batch.flush();
@@ -342,7 +342,7 @@ float tracePolygon(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh:
       const float tfar = light.positioned && along * height > 0.0
                              ? std::max(offset, float(height / along) - offset)
                              : kInfinity;
-      batch.add(origin, glm::vec3(w), offset, tfar, 0, weight);
+      batch.add(origin, glm::vec3(w), kRayStartShare * offset, tfar, 0, weight);
     }
     batch.flush();
   }
@@ -396,7 +396,7 @@ float traceLight(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh::L
         }
         tfar = std::max(offset, distance - offset);
       }
-      batch.add(origin, dir, offset, tfar, 0, weight);
+      batch.add(origin, dir, kRayStartShare * offset, tfar, 0, weight);
     }
     batch.flush();
   }

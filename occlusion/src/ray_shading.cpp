@@ -135,7 +135,8 @@ std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene,
         const double c = glm::dot(n, w);
         glm::vec3 l;
         const double pm = map.pdf(w, l);
-        if (c > 0.0 && luminance(l) > 0.0 && !scene.occluded(origin, w, offset, INFINITY)) {
+        if (c > 0.0 && luminance(l) > 0.0 &&
+            !scene.occluded(origin, w, kRayStartShare * offset, INFINITY)) {
           sum += glm::dvec3(l) * c / (c / kPi + pm);
         }
       }
@@ -145,7 +146,7 @@ std::vector<glm::vec3> traceEnvironmentShading(const RayScene& scene,
         double pm = 0.0;
         const glm::vec3 w = map.sample(strata.sample(s, mapRng), l, pm);
         const double c = glm::dot(n, w);
-        if (c > 0.0 && !scene.occluded(origin, w, offset, INFINITY))
+        if (c > 0.0 && !scene.occluded(origin, w, kRayStartShare * offset, INFINITY))
           sum += glm::dvec3(l) * c / (c / kPi + pm);
       }
     }
@@ -172,7 +173,7 @@ std::vector<glm::vec3> traceModelShading(const RayScene& scene,
     glm::dvec3 sum(0.0);
     for (int s = 0; s < options.samples; ++s) {
       const glm::vec3 w = cosineDirection(strata.sample(s, rng), n);
-      if (scene.occluded(origin, w, offset, INFINITY)) continue;
+      if (scene.occluded(origin, w, kRayStartShare * offset, INFINITY)) continue;
       sum += glm::max(radiance.eval(glm::dvec3(w)), glm::dvec3(0.0));
       // Hemisphere lights are radiance over the whole sphere, not caps: sampled here.
       for (const sh::Light& light : model.lights) {

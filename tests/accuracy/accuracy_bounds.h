@@ -36,16 +36,19 @@ inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figu
 // before the lift Wuson read 0.02236 / 0.05259 (its vertices that lie on another part's
 // triangles). regr01 is assimp-testmodels' OBJ/regr01.obj, a hard-surface model: 0.0403 /
 // 0.209 before leaves were as wide as their pieces reach. The sub-cell kernel this replaced read
-// 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney).
+// 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney). Measured again against the
+// reference that no longer lets rays through the walls beside a concave corner
+// (ray_reference.h's kRayStartShare): room 0.00833 -> 0.00731, sydney 0.01088 -> 0.01003,
+// Wuson 0.01604 -> 0.01557, regr01 0.01216 -> 0.01032; the others as before.
 inline constexpr AccuracyFigure kFigures[] = {
     {"torus", 0.00442, 0.01940},   // 1320 receivers
     {"shapes", 0.01016, 0.02981},  // 1939 receivers
-    {"room", 0.00833, 0.01832},    // 1272 receivers
-    {"bunny", 0.00710, 0.02356},   // 1839 receivers
-    {"sydney", 0.01088, 0.03227},  // 342 receivers
-    {"spider", 0.01158, 0.03983},  // 722 receivers
-    {"wuson", 0.01604, 0.03895},   // 2117 receivers
-    {"regr01", 0.01216, 0.03125},  // 1271 receivers
+    {"room", 0.00731, 0.01812},    // 1272 receivers
+    {"bunny", 0.00710, 0.02355},   // 1839 receivers
+    {"sydney", 0.01003, 0.03125},  // 342 receivers
+    {"spider", 0.01155, 0.03983},  // 722 receivers
+    {"wuson", 0.01557, 0.03816},   // 2117 receivers
+    {"regr01", 0.01032, 0.02734},  // 1271 receivers
 };
 
 inline constexpr double boundOf(double measured) {

@@ -90,6 +90,28 @@ TEST(RayReference, ConvexIcosphereIsUnoccluded) {
   expectUnoccluded(makeIcosphere(3));
 }
 
+// --- Exactly occluded --------------------------------------------------------------
+
+// Every ray from inside a closed cube meets a wall, from its corners too, where the walls
+// lie a third of the way round the normal: a receiver's rays begin past its own offset
+// only by a share of it (ray_reference.h's kRayStartShare), so they cannot skip the walls
+// beside it (rays that started the whole offset out read AO 0.18 there).
+TEST(RayReference, TheCornersInsideAClosedCubeSeeNothing) {
+  std::vector<glm::vec3> corners, normals;
+  for (int i = 0; i < 8; ++i) {
+    corners.emplace_back(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+    normals.push_back(-glm::normalize(corners.back()));
+  }
+  // Two triangles per face; which way they wind does not matter to a ray.
+  const std::vector<glm::uvec3> triangles = {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5},
+                                             {0, 4, 5}, {0, 5, 1}, {2, 3, 7}, {2, 7, 6},
+                                             {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}};
+  const RayScene scene(corners, triangles);
+  const RayReferenceResult r =
+      traceVisibility(scene, corners, normals, makeHemisphereDirections(16), optionsWith(16));
+  for (std::size_t i = 0; i < corners.size(); ++i) EXPECT_EQ(r.ao[i], 0.0f) << "corner " << i;
+}
+
 TEST(RayReference, EmptySceneOccludesNothing) {
   // Zero triangles are legal: Embree commits an empty scene.
   const Mesh plane = makePlane(4, 1.0f);

@@ -68,13 +68,23 @@ class RayScene {
   std::unique_ptr<Impl> impl_;
 };
 
+// Where a reference ray starts, as a share of the origin's offset along the normal: rays
+// begin a quarter of the offset out from the offset origin. The offset keeps a ray off its
+// own triangles; the start skips surfaces the origin lies on or within rounding of (a box
+// standing on a floor: its base vertices lie in the floor's plane). A start of the whole
+// offset let rays skip the walls beside a concave corner too, and escape through them: the
+// walls of a room's corner lie offset / sqrt(3) from the origin, so a ray meeting one at
+// more than 35 degrees passed it (AO 0.18 where the closed room's corner sees nothing). A
+// quarter keeps every wall of a corner whose walls lean up to 75 degrees from the normal.
+constexpr float kRayStartShare = 0.25f;
+
 struct RayReferenceOptions {
   // S, rays per direction cell (per light for traceLightVisibility's own count): a
   // sqrt(S) x sqrt(S) jittered grid when S is a perfect square, else S uniform samples.
   int raysPerCell = 64;
-  // The ray origin is p + n * offset and tnear = offset, with offset = offsetScale times
-  // the scene's bounding radius, so that results do not change when the scene and the
-  // receivers are scaled together. Must be >= 0.
+  // The ray origin is p + n * offset, with offset = offsetScale times the scene's bounding
+  // radius, so that results do not change when the scene and the receivers are scaled
+  // together; rays start kRayStartShare of the offset out from there. Must be >= 0.
   float offsetScale = 1e-4f;
   // Receiver i draws from its own generator seeded by (seed, i): results are the same for
   // any thread count and schedule.
