@@ -217,6 +217,7 @@ void appendWall(Mesh& m, glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec3 i
     }
   }
   const bool flip = glm::dot(glm::cross(u, v), inward) < 0.0f;
+  const std::size_t firstTriangle = m.triangles.size();
   for (int j = 0; j < cv; ++j) {
     for (int i = 0; i < cu; ++i) {
       const glm::vec2 c((i + 0.5f) / cu, (j + 0.5f) / cv);
@@ -232,6 +233,25 @@ void appendWall(Mesh& m, glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec3 i
       }
     }
   }
+  // Drop the grid's vertices inside the window, which no triangle uses: they would be
+  // receivers on no surface.
+  std::vector<std::uint32_t> index(m.positions.size() - base, ~std::uint32_t(0));
+  for (std::size_t t = firstTriangle; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) index[m.triangles[t][k] - base] = 0;
+  std::uint32_t kept = base;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (index[i] != 0) continue;
+    index[i] = kept;
+    m.positions[kept] = m.positions[base + i];
+    m.normals[kept] = m.normals[base + i];
+    m.uvs[kept] = m.uvs[base + i];
+    ++kept;
+  }
+  m.positions.resize(kept);
+  m.normals.resize(kept);
+  m.uvs.resize(kept);
+  for (std::size_t t = firstTriangle; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) m.triangles[t][k] = index[m.triangles[t][k] - base];
 }
 
 }  // namespace

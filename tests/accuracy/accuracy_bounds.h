@@ -43,7 +43,7 @@ inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figu
 inline constexpr AccuracyFigure kFigures[] = {
     {"torus", 0.00442, 0.01940},   // 1320 receivers
     {"shapes", 0.01016, 0.02981},  // 1939 receivers
-    {"room", 0.00731, 0.01812},    // 1272 receivers
+    {"room", 0.00732, 0.01792},    // 1257 receivers
     {"bunny", 0.00710, 0.02355},   // 1839 receivers
     {"sydney", 0.01003, 0.03125},  // 342 receivers
     {"spider", 0.01155, 0.03983},  // 722 receivers
