@@ -81,10 +81,9 @@ bool queried(uint l) {
 
 const uint kConeSamples = 16u;  // union_occlusion.h
 
-// union_kernel.h's coneReaches, for a cone's axis u and a cell's centre.
+// union_coverage.glsl's coneReaches, for a cone's axis u and a cell's centre.
 bool coneTouches(vec3 u, float ca, float sa, vec3 cellDir, float cb, float sb) {
-  if (ca <= -cb) return true;
-  return dot(u, cellDir) > ca * cb - sa * sb;
+  return coneReaches(dot(u, cellDir), ca, sa, cb, sb);
 }
 
 // directions.cpp's tangentFrame.

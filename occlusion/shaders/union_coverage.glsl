@@ -61,6 +61,16 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
   return clamp(0.5f + minEdgeDistance / kQuadEdgeWidth, 0.0f, 1.0f);
 }
 
+// Whether a cone (cos / sin of its angular radius, its axis at cosine d with a cell's
+// centre) can reach a cell whose sub-caps lie within `bound` (cos / sin) of that centre:
+// their angle is below the sum of the radii. When the sum reaches pi every cell is
+// reached (cos a <= -cos b; the least cosine is then below any d). Branch-free (a
+// selection, not `||`), so the CPU's cull tests all cells in one vectorised loop.
+ENVLIGHT_FN bool coneReaches(float d, float ca, float sa, float cb, float sb) {
+  float least = ca <= -cb ? -2.0f : ca * cb - sa * sb;
+  return d > least;
+}
+
 // The cosine of a near-field polygon's bounding cone for the cell cull, from the least
 // cosine of its corners' directions to its axis (their normalised sum, `sumLength` long
 // before normalising). A cap that holds the corners holds the polygon only while the cap

@@ -42,14 +42,6 @@ struct SampleSpan {
   int count;
 };
 
-// Whether a cone (cos / sin of its angular radius, its axis at cosine d with a cell's
-// centre) can reach a cell whose sub-caps lie within `bound` (cos / sin) of that centre:
-// their angle is below the sum of the radii. When the sum reaches pi every cell is
-// reached (cos a <= -cos b). Branch-free, so the cull tests all cells in one loop.
-inline bool coneReaches(float d, float ca, float sa, float cb, float sb) {
-  return (ca <= -cb) | (d > ca * cb - sa * sb);
-}
-
 // acc[j] += weight * (coverage of sample j by the cap about w of 1 - cos a = ya, sin a = sa).
 inline void splatCap(const SampleSpan& s, float* __restrict acc, const vec3& w, float ya, float sa,
                      float weight) {

@@ -51,7 +51,7 @@ struct SampleGroups {
     return {x + o, y + o, z + o, yb + o, sb + o, per};
   }
   // Bit k: whether the cone (unit axis u, cos / sin of its angular radius) reaches group
-  // k (union_kernel.h's coneReaches), for all groups in one branch-free loop: the cull's
+  // k (union_coverage.glsl's coneReaches), for all groups in one branch-free loop: the cull's
   // branches, one per group and occluder, were as hard to predict as the geometry.
   std::uint64_t touched(const glm::vec3& u, float ca, float sa) const {
     bool hit[kMaxGroups];
@@ -111,9 +111,10 @@ struct Raster {
     if (!q.visible) return;
     ++count.quads;
     float* acc = side(q.facing);
-    for (std::uint64_t m = g.touched(q.axis, q.cosSpread, q.sinSpread); m != 0; m &= m - 1)
-      union_kernel::rasterQuad(g.span(std::countr_zero(m)), acc + std::countr_zero(m) * g.per, q,
-                               weight);
+    for (std::uint64_t m = g.touched(q.axis, q.cosSpread, q.sinSpread); m != 0; m &= m - 1) {
+      const int k = std::countr_zero(m);
+      union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, weight);
+    }
   }
 };
 
