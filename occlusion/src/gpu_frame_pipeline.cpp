@@ -22,6 +22,7 @@
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/coefficients.h"
 #include "envlight/sh/lights.h"
+#include "envlight/sh/polygon_light.h"
 #include "envlight_occlusion_embedded.h"
 #include "gpu_layout.h"
 #include "gpu_occlusion_pass.h"
@@ -52,12 +53,9 @@ gpu::GpuLight packLight(const sh::Light& l) {
   gpu::GpuLight g{};
   if (l.type == sh::LightType::Polygon) {
     g.power = glm::vec4(glm::vec3(l.color * l.intensity), 0.0f);
-    glm::dvec3 newell(0.0);
-    for (std::size_t i = 0; i < l.vertices.size(); ++i) {
-      newell += glm::cross(l.vertices[i], l.vertices[(i + 1) % l.vertices.size()]);
+    for (std::size_t i = 0; i < l.vertices.size(); ++i)
       g.corners[i] = glm::vec4(glm::vec3(l.vertices[i]), 0.0f);
-    }
-    g.spot = glm::vec4(glm::vec3(newell), 0.0f);
+    g.spot = glm::vec4(glm::vec3(sh::newellNormal(l.vertices)), 0.0f);
     g.kind[0] = 4u;
     g.kind[1] = l.positioned ? 1u : 0u;
     g.kind[2] = std::uint32_t(l.vertices.size());

@@ -325,10 +325,7 @@ float tracePolygon(RTCScene rtc, glm::vec3 position, glm::vec3 normal, const sh:
   normal = glm::normalize(normal);
   const glm::vec3 origin = position + normal * offset;
   // The plane's unit normal (Newell's) and distance, for a positioned light's ray length.
-  glm::dvec3 plane(0.0);
-  for (std::size_t i = 0; i < corners.size(); ++i)
-    plane += glm::cross(corners[i], corners[(i + 1) % corners.size()]);
-  plane = glm::normalize(plane);
+  const glm::dvec3 plane = glm::normalize(sh::newellNormal(corners));
   const double height = glm::dot(plane, corners[0]);
   float open = 0.0f, total = 0.0f;
   {

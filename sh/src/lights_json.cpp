@@ -150,9 +150,7 @@ Light parseLight(const Json& j, const std::string& at, const Reader& r) {
             r.vec3(vs[k], at + ".vertices[" + std::to_string(k) + "]", -kHuge, kHuge));
       allowed.insert("vertices");
       // Flat and convex, corners in order: every corner turns the same way about the normal.
-      glm::dvec3 normal(0.0);
-      for (std::size_t k = 0; k < light.vertices.size(); ++k)
-        normal += glm::cross(light.vertices[k], light.vertices[(k + 1) % light.vertices.size()]);
+      glm::dvec3 normal = newellNormal(light.vertices);
       double extent = 0.0;
       for (const glm::dvec3& v : light.vertices)
         extent = std::max(extent, glm::length(v - light.vertices[0]));

@@ -20,29 +20,19 @@ namespace {
 constexpr double kSplitPerBandRadian = 8.0;
 constexpr int kMaxSplit = 256;
 
-// Newell's normal of a polygon (not normalised): its direction follows the right-hand
-// rule about the corners' order, and it is well defined for any planar polygon.
-glm::dvec3 newellNormal(const std::vector<glm::dvec3>& v) {
-  glm::dvec3 n(0.0);
-  for (std::size_t i = 0; i < v.size(); ++i) n += glm::cross(v[i], v[(i + 1) % v.size()]);
-  return n;
-}
-
-// Solid angle of the spherical triangle of directions a, b, c (Van Oosterom & Strackee).
-double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  const glm::dvec3 x = glm::normalize(a), y = glm::normalize(b), z = glm::normalize(c);
-  const double num = std::abs(glm::dot(x, glm::cross(y, z)));
-  const double den = 1.0 + glm::dot(x, y) + glm::dot(y, z) + glm::dot(z, x);
-  return 2.0 * std::atan2(num, den);
-}
-
-// The same, signed: positive when a, b, c run counter-clockwise as seen from the centre
-// (the orientation orientedPolygon gives), negative the other way round. In (-2 pi, 2 pi).
+// Solid angle of the spherical triangle of directions a, b, c (Van Oosterom & Strackee),
+// signed: positive when a, b, c run counter-clockwise as seen from the centre (the
+// orientation orientedPolygon gives), negative the other way round. In (-2 pi, 2 pi).
 double signedTriangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 x = glm::normalize(a), y = glm::normalize(b), z = glm::normalize(c);
   const double num = -glm::dot(x, glm::cross(y, z));
   const double den = 1.0 + glm::dot(x, y) + glm::dot(y, z) + glm::dot(z, x);
   return 2.0 * std::atan2(num, den);
+}
+
+// The same, unsigned.
+double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return std::abs(signedTriangleSolidAngle(a, b, c));
 }
 
 // The signed fan of triangles (apex, p_i, p_i+1) over every edge. The fan's triangles add
@@ -65,6 +55,12 @@ double orientedSolidAngle(const std::vector<glm::dvec3>& p) {
 }
 
 }  // namespace
+
+glm::dvec3 newellNormal(const std::vector<glm::dvec3>& v) {
+  glm::dvec3 n(0.0);
+  for (std::size_t i = 0; i < v.size(); ++i) n += glm::cross(v[i], v[(i + 1) % v.size()]);
+  return n;
+}
 
 std::vector<glm::dvec3> polygonAsSeenFrom(const Light& light, const glm::dvec3& probe) {
   if (light.type != LightType::Polygon || light.vertices.size() < 3) return {};
@@ -116,10 +112,12 @@ double polygonSolidAngle(const std::vector<glm::dvec3>& p) {
 
 bool insidePolygon(const std::vector<glm::dvec3>& p, const glm::dvec3& d) {
   if (p.size() < 3) return false;
-  // The fan from -d is A - 4 pi when d is inside and A when it is not: decided half-way.
-  // No reference direction is needed, nor convexity: the corners' mean direction, a
-  // convex test's natural reference, cancels under a polygon that fills the hemisphere.
-  return signedFan(p, -d) < orientedSolidAngle(p) - 2.0 * std::numbers::pi;
+  // The fan from -d is A - 4 pi when d is inside and A when it is not, and the solid angle
+  // A lies in (0, 4 pi): the sign decides, with a margin of the smaller of A and 4 pi - A
+  // (rounding is about 1e-15 of pi; a light of 0.01 degrees is 3e-8 sr). No reference
+  // direction is needed, nor convexity: the corners' mean direction, a convex test's
+  // natural reference, cancels under a polygon that fills the hemisphere.
+  return signedFan(p, -d) < 0.0;
 }
 
 void addPolygonProjection(ShRgb& sh, const std::vector<glm::dvec3>& p, const glm::dvec3& radiance) {

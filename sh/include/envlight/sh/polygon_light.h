@@ -21,6 +21,10 @@
 
 namespace envlight::sh {
 
+// Newell's normal of a polygon (not normalised): its direction follows the right-hand rule
+// about the corners' order, and it is well defined for any planar polygon.
+glm::dvec3 newellNormal(const std::vector<glm::dvec3>& corners);
+
 // The polygon's corners as vectors from `probe` (for a distant polygon, its directions),
 // or nothing when the probe sees its back (positioned, one-sided) or lies in its plane.
 // A positioned polygon's run counter-clockwise as the probe sees them; a distant one's as
