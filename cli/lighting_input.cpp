@@ -61,15 +61,8 @@ void requireGpuShadable(const std::string& file, const std::vector<sh::Light>& l
                         std::size_t fileLights) {
   const std::size_t first = lights.size() - std::min(fileLights, lights.size());
   for (std::size_t i = first; i < lights.size(); ++i) {
-    const sh::Light& l = lights[i];
-    if (l.type != sh::LightType::Polygon || l.vertices.size() <= std::size_t(kGpuPolygonCorners))
-      continue;
-    // The GPU packs a fixed number of corners per light (occlusion/src/gpu_layout.h).
-    throwUsageError(file, "lights[" + std::to_string(i - first) + "]: a polygon light of " +
-                              std::to_string(l.vertices.size()) +
-                              " corners: the GPU shading path takes at most " +
-                              std::to_string(kGpuPolygonCorners) +
-                              " (split it into polygons of fewer corners, or use --backend cpu)");
+    if (const std::string limit = gpuLightLimit(lights[i]); !limit.empty())
+      throwUsageError(file, "lights[" + std::to_string(i - first) + "]: " + limit);
   }
 }
 

@@ -84,13 +84,8 @@ std::vector<gpu::GpuLight> packLights(const sh::LightingModel* lighting) {
       throwUsageError("--lights", "hemisphere lights are not supported by occlusion yet");
     // The lighting's own index: this library does not know which file a light came from
     // (the CLI refuses a lights.json's first, naming it: cli/lighting_input.h).
-    if (l.type == sh::LightType::Polygon && l.vertices.size() > std::size_t(kGpuPolygonCorners)) {
-      throwUsageError("", "light " + std::to_string(i) + " of the lighting: a polygon light of " +
-                              std::to_string(l.vertices.size()) +
-                              " corners: the GPU path takes at most " +
-                              std::to_string(kGpuPolygonCorners) +
-                              " (split it into polygons of fewer corners, or use --backend cpu)");
-    }
+    if (const std::string limit = gpuLightLimit(l); !limit.empty())
+      throwUsageError("", "light " + std::to_string(i) + " of the lighting: " + limit);
     lights.push_back(packLight(l));
   }
   return lights;

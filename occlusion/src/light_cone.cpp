@@ -9,6 +9,15 @@
 
 namespace envlight {
 
+std::string gpuLightLimit(const sh::Light& light) {
+  if (light.type != sh::LightType::Polygon ||
+      light.vertices.size() <= std::size_t(kGpuPolygonCorners))
+    return {};
+  return "a polygon light of " + std::to_string(light.vertices.size()) +
+         " corners: the GPU shading path takes at most " + std::to_string(kGpuPolygonCorners) +
+         " (split it into polygons of fewer corners, or use --backend cpu)";
+}
+
 LightCone lightConeAsSeenFrom(const sh::Light& light, const glm::dvec3& probe) {
   LightCone cone;
   if (light.type == sh::LightType::Polygon)

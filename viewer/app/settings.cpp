@@ -84,9 +84,9 @@ sh::Light lightFromJson(const json& j) {
   l.coneAngle = j.at("cone_angle").get<double>();
   if (l.type == sh::LightType::Polygon) {
     for (const json& v : j.at("vertices")) l.vertices.push_back(vec(v));
+    if (l.vertices.size() < 3) throw std::runtime_error("a polygon light needs 3 corners or more");
     // The viewer's GPU pipeline packs at most kGpuPolygonCorners (light_cone.h).
-    if (l.vertices.size() < 3 || l.vertices.size() > std::size_t(kGpuPolygonCorners))
-      throw std::runtime_error("a polygon light needs 3 to 8 corners");
+    if (const std::string limit = gpuLightLimit(l); !limit.empty()) throw std::runtime_error(limit);
     l.rect = j.at("rect").get<bool>();
     for (int a = 0; a < 2; ++a) l.rectAxes[a] = vec(j.at("rect_axes").at(a));
   }

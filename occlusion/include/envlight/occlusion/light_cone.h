@@ -4,6 +4,7 @@
 // visibility"). light_cap.glsl computes the same cone on the GPU, in float.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -13,8 +14,14 @@
 namespace envlight {
 
 // The most corners a polygon light has on the GPU path (light_cap.glsl's Light.corners);
-// lights.json allows more, which the GPU path refuses (Error(Usage, "--lights")).
+// lights.json allows more, which the GPU path refuses (gpuLightLimit).
 inline constexpr int kGpuPolygonCorners = 8;
+
+// Why the GPU shading path cannot take `light`, or empty when it can: a polygon of more
+// than kGpuPolygonCorners corners, with the way out. One wording for the pipeline's refusal
+// (gpu_frame_pipeline.cpp, which knows the light's index in the lighting) and its callers'
+// (cli/lighting_input.h names the lights file, the viewer its settings).
+std::string gpuLightLimit(const sh::Light& light);
 
 struct LightCone {
   bool visible = false;  // false: the receiver sees none of the light (axis, radius unused)
