@@ -205,24 +205,30 @@ Mesh makeShapes() {
 namespace {
 
 // One wall of a room: a grid of `cu` x `cv` cells from `origin` along `u` and `v`, facing
-// `inward`, without the cells whose centres fall in the window [w0, w1] (fractions of u, v).
+// `inward`, without the cells whose centres fall in the window [w0, w1] (fractions of u, v),
+// and without the grid points no kept cell uses (receivers on no surface).
 void appendWall(Mesh& m, glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec3 inward, int cu,
                 int cv, glm::vec2 w0 = glm::vec2(2.0f), glm::vec2 w1 = glm::vec2(2.0f)) {
-  const auto base = std::uint32_t(m.positions.size());
+  const auto kept = [&](int i, int j) {
+    if (i < 0 || j < 0 || i >= cu || j >= cv) return false;
+    const glm::vec2 c((i + 0.5f) / cu, (j + 0.5f) / cv);
+    return !(c.x > w0.x && c.x < w1.x && c.y > w0.y && c.y < w1.y);
+  };
+  std::vector<std::uint32_t> index(std::size_t(cu + 1) * std::size_t(cv + 1));
   for (int j = 0; j <= cv; ++j) {
     for (int i = 0; i <= cu; ++i) {
+      if (!kept(i - 1, j - 1) && !kept(i, j - 1) && !kept(i - 1, j) && !kept(i, j)) continue;
+      index[std::size_t(j) * (cu + 1) + i] = std::uint32_t(m.positions.size());
       m.positions.push_back(origin + u * (float(i) / cu) + v * (float(j) / cv));
       m.normals.push_back(inward);
       m.uvs.emplace_back(float(i) / cu, float(j) / cv);
     }
   }
   const bool flip = glm::dot(glm::cross(u, v), inward) < 0.0f;
-  const std::size_t firstTriangle = m.triangles.size();
+  const auto id = [&](int i, int j) { return index[std::size_t(j) * (cu + 1) + i]; };
   for (int j = 0; j < cv; ++j) {
     for (int i = 0; i < cu; ++i) {
-      const glm::vec2 c((i + 0.5f) / cu, (j + 0.5f) / cv);
-      if (c.x > w0.x && c.x < w1.x && c.y > w0.y && c.y < w1.y) continue;  // the window
-      const auto id = [&](int a, int b) { return base + std::uint32_t(b * (cu + 1) + a); };
+      if (!kept(i, j)) continue;  // the window
       const std::uint32_t a = id(i, j), b = id(i + 1, j), d = id(i + 1, j + 1), e = id(i, j + 1);
       if (flip) {
         m.triangles.emplace_back(a, d, b);
@@ -233,25 +239,6 @@ void appendWall(Mesh& m, glm::vec3 origin, glm::vec3 u, glm::vec3 v, glm::vec3 i
       }
     }
   }
-  // Drop the grid's vertices inside the window, which no triangle uses: they would be
-  // receivers on no surface.
-  std::vector<std::uint32_t> index(m.positions.size() - base, ~std::uint32_t(0));
-  for (std::size_t t = firstTriangle; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) index[m.triangles[t][k] - base] = 0;
-  std::uint32_t kept = base;
-  for (std::size_t i = 0; i < index.size(); ++i) {
-    if (index[i] != 0) continue;
-    index[i] = kept;
-    m.positions[kept] = m.positions[base + i];
-    m.normals[kept] = m.normals[base + i];
-    m.uvs[kept] = m.uvs[base + i];
-    ++kept;
-  }
-  m.positions.resize(kept);
-  m.normals.resize(kept);
-  m.uvs.resize(kept);
-  for (std::size_t t = firstTriangle; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) m.triangles[t][k] = index[m.triangles[t][k] - base];
 }
 
 }  // namespace
