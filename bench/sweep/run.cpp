@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/data_paths.h"
@@ -119,10 +121,18 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
   settings.scenes = splitList(o.scenes);
   settings.outDir = o.outDir;
   settings.glOptions = o.glOptions;
-  const std::vector<std::string> known = {
-      "sh",         "occlusion",   "scaling", "city",  "furnace",   "park",   "sky",
-      "studio",     "torus",       "shapes",  "room",  "bunny",     "sydney", "sydney-f0",
-      "sydney-f40", "sydney-f120", "spider",  "wuson", "torus-100k"};
+  // The groups and their scenes, the one list of what --scenes accepts.
+  const std::vector<std::pair<std::string, std::vector<std::string>>> groups = {
+      {"sh", {"city", "furnace", "park", "sky", "studio"}},
+      {"occlusion",
+       {"torus", "shapes", "room", "bunny", "sydney", "spider", "wuson", "torus-100k"}},
+      {"scaling", {}}};
+  std::vector<std::string> known;
+  for (const auto& [group, names] : groups) {
+    known.push_back(group);
+    known.insert(known.end(), names.begin(), names.end());
+  }
+  for (const char* frame : {"sydney-f0", "sydney-f40", "sydney-f120"}) known.push_back(frame);
   for (const std::string& s : settings.scenes) {
     if (std::find(known.begin(), known.end(), s) == known.end()) {
       std::string list;
@@ -131,14 +141,10 @@ SweepSummary runSweep(const SweepRequest& o, const SweepHooks& hooks) {
     }
   }
   // A group name keeps the whole group: expand it to the scene names the sweeps match.
-  auto keepGroup = [&](const std::string& group, std::initializer_list<const char*> names) {
-    if (std::find(settings.scenes.begin(), settings.scenes.end(), group) == settings.scenes.end())
-      return;
-    for (const char* n : names) settings.scenes.push_back(n);
-  };
-  keepGroup("sh", {"city", "furnace", "park", "sky", "studio"});
-  keepGroup("occlusion",
-            {"torus", "shapes", "room", "bunny", "sydney", "spider", "wuson", "torus-100k"});
+  for (const auto& [group, names] : groups) {
+    if (std::find(settings.scenes.begin(), settings.scenes.end(), group) != settings.scenes.end())
+      settings.scenes.insert(settings.scenes.end(), names.begin(), names.end());
+  }
   std::error_code ec;
   fs::create_directories(o.outDir, ec);
   if (ec || !fs::is_directory(o.outDir, ec))
