@@ -20,6 +20,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "envlight/sh/polygon_light.h"
+
 namespace envlight::sampling {
 
 class PolygonSampler {
@@ -33,7 +35,7 @@ class PolygonSampler {
     }
     double total = 0.0;
     for (std::size_t t = 1; t + 1 < w_.size(); ++t) {
-      total += solidAngle(w_[0], w_[t], w_[t + 1]);
+      total += sh::triangleSolidAngle(w_[0], w_[t], w_[t + 1]);
       cumulative_.push_back(total);
     }
     valid_ = total > 0.0;
@@ -54,11 +56,6 @@ class PolygonSampler {
   }
 
  private:
-  static double solidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-    const double num = std::abs(glm::dot(a, glm::cross(b, c)));
-    return 2.0 * std::atan2(num, 1.0 + glm::dot(a, b) + glm::dot(b, c) + glm::dot(c, a));
-  }
-
   // The unit component of v orthogonal to unit a (v itself when it is a's multiple: unused).
   static glm::dvec3 orthogonal(const glm::dvec3& v, const glm::dvec3& a) {
     const glm::dvec3 o = v - glm::dot(v, a) * a;

@@ -30,11 +30,6 @@ double signedTriangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const 
   return 2.0 * std::atan2(num, den);
 }
 
-// The same, unsigned.
-double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
-  return std::abs(signedTriangleSolidAngle(a, b, c));
-}
-
 // The signed fan of triangles (apex, p_i, p_i+1) over every edge. The fan's triangles add
 // up to the polygon's inside plus a whole number of spheres, and no triangle holds the
 // apex's antipode, so the sum is the solid angle A less 4 pi when the antipode is inside:
@@ -55,6 +50,10 @@ double orientedSolidAngle(const std::vector<glm::dvec3>& p) {
 }
 
 }  // namespace
+
+double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  return std::abs(signedTriangleSolidAngle(a, b, c));
+}
 
 glm::dvec3 newellNormal(const std::vector<glm::dvec3>& v) {
   glm::dvec3 n(0.0);

@@ -21,6 +21,10 @@
 
 namespace envlight::sh {
 
+// Solid angle of the spherical triangle of directions a, b, c, any length (Van Oosterom &
+// Strackee 1983).
+double triangleSolidAngle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
 // Newell's normal of a polygon (not normalised): its direction follows the right-hand rule
 // about the corners' order, and it is well defined for any planar polygon.
 glm::dvec3 newellNormal(const std::vector<glm::dvec3>& corners);
