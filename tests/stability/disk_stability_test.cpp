@@ -141,10 +141,11 @@ TEST(StabilityDisks, SelfIntersectingDeformationIsBounded) {
   EXPECT_LT(test::meanAbsDiff(r.occlusion.ao, ref), 0.15);
 }
 
-// A 1M-vertex plane (1000 x 1000) in bounded time and memory, and unoccluded. lod 1 and
-// 4 directions keep it within the suite's budget; the default settings at 1M vertices
-// are timed by `envlight bench` (scaling group) instead.
-TEST(StabilityDisks, MillionVertexPlaneFitsTimeAndMemory) {
+// A 1M-vertex plane (1000 x 1000) in bounded memory, and unoccluded. lod 1 and 4
+// directions keep it within the suite's budget. Its time is recorded, not asserted: a
+// sanitised build on a loaded machine runs several times slower, and speed is the
+// benchmarks' job (`envlight bench`, scaling group, times 1M vertices at the defaults).
+TEST(StabilityDisks, MillionVertexPlaneFitsMemory) {
   const Mesh plane = makePlane(999, 10.0f);
   ASSERT_EQ(plane.vertexCount(), 1000000u);
   const Stopwatch sw;
@@ -157,7 +158,6 @@ TEST(StabilityDisks, MillionVertexPlaneFitsTimeAndMemory) {
   std::printf("1M-vertex plane: %.1f s, max RSS %ld MiB\n", seconds, long(usage.ru_maxrss / 1024));
   ASSERT_TRUE(finiteIn01(r.occlusion.ao));
   EXPECT_GE(minOf(r.occlusion.ao), 0.999f);
-  EXPECT_LT(seconds, 30.0);
   EXPECT_LT(usage.ru_maxrss / 1024, 2048);
 }
 
