@@ -26,6 +26,7 @@ using union_kernel::SampleSpan;
 // cone), the centres and bounds structure of arrays so that the cull tests every group at
 // once.
 constexpr int kMaxGroups = 64;  // the GPU pass's limit too (gpu_occlusion_pass.h)
+constexpr int kCullWidth = 16;  // groups culled per step; kMaxGroups is a multiple
 struct SampleGroups {
   int groups = 0, per = 0;
   const float *x, *y, *z, *yb, *sb;
@@ -51,17 +52,23 @@ struct SampleGroups {
     return {x + o, y + o, z + o, yb + o, sb + o, per};
   }
   // Bit k: whether the cone (unit axis u, cos / sin of its angular radius) reaches group
-  // k (union_coverage.glsl's coneReaches), for all groups in one branch-free loop: the cull's
-  // branches, one per group and occluder, were as hard to predict as the geometry.
+  // k (union_coverage.glsl's coneReaches), for all groups in branch-free loops: the cull's
+  // branches, one per group and occluder, were as hard to predict as the geometry. The
+  // inner loop has a fixed 16 trips (one AVX-512 register, the default 16 cells): over
+  // `groups` trips GCC vectorised it 32 wide and ran 16 cells in its scalar remainder.
   std::uint64_t touched(const glm::vec3& u, float ca, float sa) const {
-    bool hit[kMaxGroups];
-    for (int k = 0; k < groups; ++k) {
-      const float d = u.x * dirX[k] + u.y * dirY[k] + u.z * dirZ[k];
-      hit[k] = union_kernel::coneReaches(d, ca, sa, cosBound[k], sinBound[k]);
-    }
     std::uint64_t mask = 0;
-    for (int k = 0; k < groups; ++k) mask |= std::uint64_t(hit[k]) << k;
-    return mask;
+    for (int base = 0; base < groups; base += kCullWidth) {
+      std::uint32_t bits = 0;
+      for (int j = 0; j < kCullWidth; ++j) {
+        const int k = base + j;
+        const float d = u.x * dirX[k] + u.y * dirY[k] + u.z * dirZ[k];
+        bits |= std::uint32_t(union_kernel::coneReaches(d, ca, sa, cosBound[k], sinBound[k])) << j;
+      }
+      mask |= std::uint64_t(bits) << base;
+    }
+    // The groups past the last (zeros) are not cells.
+    return groups >= kMaxGroups ? mask : mask & ((std::uint64_t(1) << groups) - 1);
   }
 };
 
