@@ -37,8 +37,11 @@ target_link_libraries(envlight_occlusion
 # the default -ftrapping-math GCC will not if-convert a float comparison that could raise
 # an exception, and leaves every such loop scalar ("control flow in loop"). The library
 # never reads the floating-point exception flags, so letting comparisons be speculated
-# changes no result, and the loops vectorise.
-target_compile_options(envlight_occlusion PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math>)
+# changes no result, and the loops vectorise. Likewise -fno-math-errno: a square root that
+# may set errno is a call behind a branch, which kept the batched quad set-up (viewQuads)
+# scalar; the library never reads errno after a math function.
+target_compile_options(envlight_occlusion
+  PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-trapping-math -fno-math-errno>)
 envlight_embed_files(envlight_occlusion NAMESPACE envlight::shaders FILES
   shaders/occlusion.comp.glsl
   shaders/occlusion_union.comp.glsl

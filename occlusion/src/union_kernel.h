@@ -62,33 +62,101 @@ struct QuadView {
   bool visible = false;
 };
 
-// Corners a, b, c, d in order around the quad. A quad in a plane through the receiver is
-// seen edge-on and covers nothing (a receiver's own triangles; near_field.h's rule).
-inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3& d) {
+// A batch of quads for viewQuads: corners a, b, c, d (index 0-3) relative to the receiver,
+// in the samples' frame, structure of arrays.
+constexpr int kQuadBatch = 16;
+struct QuadCorners {
+  float x[4][kQuadBatch], y[4][kQuadBatch], z[4][kQuadBatch];
+};
+// viewQuad's results for a batch, structure of arrays.
+struct QuadViews {
+  float ex[4][kQuadBatch], ey[4][kQuadBatch], ez[4][kQuadBatch];
+  float axisX[kQuadBatch], axisY[kQuadBatch], axisZ[kQuadBatch];
+  float cosSpread[kQuadBatch], sinSpread[kQuadBatch];
+  int facing[kQuadBatch], visible[kQuadBatch];
+};
+
+// viewQuad for quads [0, n) of a batch, in one loop that the compiler vectorises across
+// quads: no branch, only selections (quads set up one at a time spent 16 % of a scan's
+// frame in scalar square roots and divisions; docs/design.md, "Cost").
+// Corners in order around the quad. A quad in a plane through the receiver is seen edge-on
+// and covers nothing (a receiver's own triangles; near_field.h's rule).
+inline void viewQuads(const QuadCorners& in, int n, QuadViews& out) {
+  for (int i = 0; i < n; ++i) {
+    float l[4], ux[4], uy[4], uz[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) {
+      const float x = in.x[k][i], y = in.y[k][i], z = in.z[k][i];
+      l[k] = std::sqrt(x * x + y * y + z * z);
+      ux[k] = x / l[k];
+      uy[k] = y / l[k];
+      uz[k] = z / l[k];
+    }
+    // det(a, b, c) = a . (b x c) < 0: the receiver is on the side the quad's winding faces.
+    const float bcx = in.y[1][i] * in.z[2][i] - in.z[1][i] * in.y[2][i];
+    const float bcy = in.z[1][i] * in.x[2][i] - in.x[1][i] * in.z[2][i];
+    const float bcz = in.x[1][i] * in.y[2][i] - in.y[1][i] * in.x[2][i];
+    const float det = in.x[0][i] * bcx + in.y[0][i] * bcy + in.z[0][i] * bcz;
+    const bool lengths = (l[0] > 0.0f) & (l[1] > 0.0f) & (l[2] > 0.0f) & (l[3] > 0.0f);
+    out.visible[i] = lengths & (std::abs(det) > 1e-6f * l[0] * l[1] * l[2]);
+    out.facing[i] = det < 0.0f;
+    const float sign = det < 0.0f ? -1.0f : 1.0f;
+    // The edges' planes through the receiver, unit inward normals: quadSubCoverage reads
+    // distances to them.
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) {
+      const int m = (k + 1) & 3;
+      const float cx = in.y[k][i] * in.z[m][i] - in.z[k][i] * in.y[m][i];
+      const float cy = in.z[k][i] * in.x[m][i] - in.x[k][i] * in.z[m][i];
+      const float cz = in.x[k][i] * in.y[m][i] - in.y[k][i] * in.x[m][i];
+      const float s = sign / std::sqrt(cx * cx + cy * cy + cz * cz);
+      out.ex[k][i] = s * cx;
+      out.ey[k][i] = s * cy;
+      out.ez[k][i] = s * cz;
+    }
+    // The bounding cone for the cell cull: the corners' mean direction and least cosine.
+    const float sx = ux[0] + ux[1] + ux[2] + ux[3], sy = uy[0] + uy[1] + uy[2] + uy[3],
+                sz = uz[0] + uz[1] + uz[2] + uz[3];
+    const float ls = std::sqrt(sx * sx + sy * sy + sz * sz);
+    const bool hasAxis = ls > 0.0f;
+    const float ax = hasAxis ? sx / ls : 0.0f, ay = hasAxis ? sy / ls : 0.0f,
+                az = hasAxis ? sz / ls : 1.0f;
+    float least = 1.0f;
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) least = min(least, ax * ux[k] + ay * uy[k] + az * uz[k]);
+    out.axisX[i] = ax;
+    out.axisY[i] = ay;
+    out.axisZ[i] = az;
+    const float cs = polygonSpread(ls, hasAxis ? least : 1.0f);
+    out.cosSpread[i] = cs;
+    out.sinSpread[i] = std::sqrt(std::max(0.0f, 1.0f - cs * cs));
+  }
+}
+
+// Quad i of a batch's views.
+inline QuadView quadView(const QuadViews& v, int i) {
   QuadView q;
-  const float la = glm::length(a), lb = glm::length(b), lc = glm::length(c), ld = glm::length(d);
-  if (!(la > 0.0f && lb > 0.0f && lc > 0.0f && ld > 0.0f)) return q;
-  const float det = dot(a, glm::cross(b, c));
-  if (!(std::abs(det) > 1e-6f * la * lb * lc)) return q;
-  // det(a, b, c) < 0: the receiver is on the side the quad's winding faces (its front).
-  q.facing = det < 0.0f;
-  const float sign = det < 0.0f ? -1.0f : 1.0f;
-  // Unit normals: quadSubCoverage reads distances to the planes.
-  q.edge[0] = sign * glm::normalize(glm::cross(a, b));
-  q.edge[1] = sign * glm::normalize(glm::cross(b, c));
-  q.edge[2] = sign * glm::normalize(glm::cross(c, d));
-  q.edge[3] = sign * glm::normalize(glm::cross(d, a));
-  const vec3 ua = a / la, ub = b / lb, uc = c / lc, ud = d / ld;
-  const vec3 sum = ua + ub + uc + ud;
-  const float ls = glm::length(sum);
-  q.axis = ls > 0.0f ? sum / ls : vec3(0.0f, 0.0f, 1.0f);
-  const float leastCos =
-      ls > 0.0f ? std::min({dot(q.axis, ua), dot(q.axis, ub), dot(q.axis, uc), dot(q.axis, ud)})
-                : 1.0f;
-  q.cosSpread = polygonSpread(ls, leastCos);
-  q.sinSpread = std::sqrt(std::max(0.0f, 1.0f - q.cosSpread * q.cosSpread));
-  q.visible = true;
+  for (int k = 0; k < 4; ++k) q.edge[k] = vec3(v.ex[k][i], v.ey[k][i], v.ez[k][i]);
+  q.axis = vec3(v.axisX[i], v.axisY[i], v.axisZ[i]);
+  q.cosSpread = v.cosSpread[i];
+  q.sinSpread = v.sinSpread[i];
+  q.facing = v.facing[i] != 0;
+  q.visible = v.visible[i] != 0;
   return q;
+}
+
+// One quad (a batch of one): corners a, b, c, d in the samples' frame.
+inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3& d) {
+  QuadCorners in;
+  const vec3* corner[4] = {&a, &b, &c, &d};
+  for (int k = 0; k < 4; ++k) {
+    in.x[k][0] = corner[k]->x;
+    in.y[k][0] = corner[k]->y;
+    in.z[k][0] = corner[k]->z;
+  }
+  QuadViews out;
+  viewQuads(in, 1, out);
+  return quadView(out, 0);
 }
 
 // acc[j] += weight where sample j lies inside the quad (quadSubCoverage's soft edge).

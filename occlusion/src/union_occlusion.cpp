@@ -84,14 +84,24 @@ struct Counters {
   std::uint64_t visited = 0, touched = 0, quads = 0;
 };
 
+// Near-field quads waiting to be set up together (union_kernel.h's viewQuads): corners
+// relative to the receiver, world frame.
+struct QuadBatch {
+  glm::vec3 corner[4][union_kernel::kQuadBatch];
+  float weight[union_kernel::kQuadBatch];
+  int count = 0;
+};
+
 // One receiver's accumulators and what it needs to mark them.
 struct Raster {
   const SampleGroups& g;
   const Frame& frame;
+  glm::vec3 normal;  // the receiver's, world frame
   float* front;
   float* back;
   bool sides;
   Counters& count;
+  QuadBatch quads{};
 
   float* side(bool facing) const { return (facing || !sides) ? front : back; }
 
@@ -107,20 +117,48 @@ struct Raster {
     }
   }
 
-  // Corners relative to the receiver (world frame); `n` the receiver's normal.
+  // Corners relative to the receiver (world frame), in order around the quad. Marked when
+  // the batch is full or flushed.
   void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
-            const glm::vec3& n, float weight) {
-    // Wholly below the tangent plane: hidden by the receiver's own surface.
-    if (glm::dot(a, n) <= 0.0f && glm::dot(b, n) <= 0.0f && glm::dot(c, n) <= 0.0f &&
-        glm::dot(d, n) <= 0.0f)
-      return;
-    const union_kernel::QuadView q = union_kernel::viewQuad(frame(a), frame(b), frame(c), frame(d));
-    if (!q.visible) return;
-    ++count.quads;
-    float* acc = side(q.facing);
-    for (std::uint64_t m = g.touched(q.axis, q.cosSpread, q.sinSpread); m != 0; m &= m - 1) {
-      const int k = std::countr_zero(m);
-      union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, weight);
+            float weight) {
+    const int i = quads.count++;
+    quads.corner[0][i] = a;
+    quads.corner[1][i] = b;
+    quads.corner[2][i] = c;
+    quads.corner[3][i] = d;
+    quads.weight[i] = weight;
+    if (quads.count == union_kernel::kQuadBatch) flushQuads();
+  }
+
+  // Sets up the waiting quads at once, then rasterises each into the cells it reaches.
+  void flushQuads() {
+    const int n = quads.count;
+    union_kernel::QuadCorners corners;
+    bool above[union_kernel::kQuadBatch];
+    for (int i = 0; i < n; ++i) {
+      bool any = false;
+      for (int k = 0; k < 4; ++k) {
+        const glm::vec3 v = frame(quads.corner[k][i]);
+        corners.x[k][i] = v.x;
+        corners.y[k][i] = v.y;
+        corners.z[k][i] = v.z;
+        any = any || glm::dot(quads.corner[k][i], normal) > 0.0f;
+      }
+      // Wholly below the tangent plane: hidden by the receiver's own surface.
+      above[i] = any;
+    }
+    union_kernel::QuadViews views;
+    union_kernel::viewQuads(corners, n, views);
+    quads.count = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!above[i] || !views.visible[i]) continue;
+      ++count.quads;
+      const union_kernel::QuadView q = union_kernel::quadView(views, i);
+      float* acc = side(q.facing);
+      for (std::uint64_t m = g.touched(q.axis, q.cosSpread, q.sinSpread); m != 0; m &= m - 1) {
+        const int k = std::countr_zero(m);
+        union_kernel::rasterQuad(g.span(k), acc + k * g.per, q, quads.weight[i]);
+      }
     }
   }
 };
@@ -143,7 +181,7 @@ void addOccluder(Raster& raster, const glm::vec3& p, const glm::vec3& n, const g
       for (std::uint32_t i = regions->offset[d]; i < regions->offset[d + 1]; ++i) {
         const glm::vec3 a = disks.position[regions->others[i].x] - p,
                         b = disks.position[regions->others[i].y] - p;
-        raster.quad(cc, 0.5f * (cc + a), (cc + a + b) / 3.0f, 0.5f * (cc + b), n, 1.0f - t);
+        raster.quad(cc, 0.5f * (cc + a), (cc + a + b) / 3.0f, 0.5f * (cc + b), 1.0f - t);
       }
       if (!(t > 0.0f)) return;
       capWeight = t;
@@ -215,12 +253,13 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
     frame.n = normal;
     std::fill(front.begin(), front.end(), 0.0f);
     std::fill(back.begin(), back.end(), 0.0f);
-    Raster raster{g, frame, front.data(), back.data(), in.sides, count};
+    Raster raster{g, frame, normal, front.data(), back.data(), in.sides, count};
     count.visited += forEachOccluderFrom(
         in.disks, in.tree, r, p, in.regions != nullptr, in.options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
         });
+    raster.flushQuads();
     float sum = 0.0f;
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t o = k * std::size_t(sub.perCell);
@@ -305,12 +344,13 @@ void coneReceivers(const DiskSet& disks, const DiskTree& tree, const std::vector
     float front[kConeSamples] = {}, back[kConeSamples] = {};
     const Frame identity;
     Counters count;
-    Raster raster{g, identity, front, back, sides, count};
+    Raster raster{g, identity, normal, front, back, sides, count};
     forEachOccluderFrom(
         disks, tree, r, p, false, options, nullptr, nullptr,
         [&](const glm::vec3& c, const glm::vec3& m, float a, float, std::int32_t disk) {
           addOccluder(raster, p, normal, c, m, a, disk, disks, regions, options);
         });
+    raster.flushQuads();
     visibility[r] = 1.0f - union_kernel::occludedFraction(front, back, kConeSamples, sides);
   }
 }
