@@ -344,6 +344,67 @@ TEST(UnionKernel, QuadsWiderThanAHemisphereReachEveryCellTheyCover) {
   EXPECT_GT(covered, 0);
 }
 
+// The quads of the near field are set up in batches (viewQuads, vectorised across quads):
+// every lane must give what that quad gives alone, whatever its neighbours are, and what
+// its geometry says -- each edge's plane passes through the receiver and the edge's two
+// corners and faces the quad's inside, the winding decides the side, and a quad with a
+// corner at the receiver or in a plane through it is not visible.
+TEST(UnionKernel, ABatchOfQuadsSetsUpEachAsAloneAndAsItsGeometrySays) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  union_kernel::QuadCorners in;
+  glm::vec3 corners[union_kernel::kQuadBatch][4];
+  for (int i = 0; i < union_kernel::kQuadBatch; ++i) {
+    // A planar convex quad: a square of random size and orientation, away from the receiver.
+    const glm::vec3 centre(u(rng), u(rng), 1.5f + u(rng));
+    const glm::vec3 s = glm::normalize(glm::vec3(u(rng), u(rng), u(rng)));
+    const glm::vec3 t = glm::normalize(glm::cross(s, glm::vec3(u(rng), u(rng), u(rng))));
+    const float h = 0.1f + 0.2f * (u(rng) + 1.0f);
+    const glm::vec3 q[4] = {centre - h * s - h * t, centre + h * s - h * t, centre + h * s + h * t,
+                            centre - h * s + h * t};
+    for (int k = 0; k < 4; ++k) corners[i][k] = q[k];
+  }
+  corners[3][2] = glm::vec3(0.0f);  // a corner at the receiver
+  for (int k = 0; k < 4; ++k)       // a quad in the plane z = 0, through the receiver
+    corners[9][k] = glm::vec3(std::cos(1.6f * float(k)), std::sin(1.6f * float(k)), 0.0f) + 0.1f;
+  for (int k = 0; k < 4; ++k) corners[9][k].z = 0.0f;
+  for (int i = 0; i < union_kernel::kQuadBatch; ++i)
+    for (int k = 0; k < 4; ++k) {
+      in.x[k][i] = corners[i][k].x;
+      in.y[k][i] = corners[i][k].y;
+      in.z[k][i] = corners[i][k].z;
+    }
+  union_kernel::QuadViews views;
+  union_kernel::viewQuads(in, union_kernel::kQuadBatch, views);
+  int visible = 0;
+  for (int i = 0; i < union_kernel::kQuadBatch; ++i) {
+    const glm::vec3* c = corners[i];
+    const union_kernel::QuadView alone = union_kernel::viewQuad(c[0], c[1], c[2], c[3]);
+    const union_kernel::QuadView q = union_kernel::quadView(views, i);
+    ASSERT_EQ(q.visible, alone.visible) << "quad " << i;
+    if (i == 3 || i == 9) {
+      EXPECT_FALSE(q.visible) << "quad " << i;
+      continue;
+    }
+    ASSERT_TRUE(q.visible) << "quad " << i;
+    ++visible;
+    EXPECT_EQ(q.facing, glm::dot(c[0], glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0f);
+    const glm::vec3 inside = 0.25f * (c[0] + c[1] + c[2] + c[3]);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(q.edge[k], alone.edge[k]) << "quad " << i << " edge " << k;
+      EXPECT_NEAR(glm::length(q.edge[k]), 1.0f, 1e-5f);
+      EXPECT_NEAR(glm::dot(q.edge[k], glm::normalize(c[k])), 0.0f, 1e-5f);
+      EXPECT_NEAR(glm::dot(q.edge[k], glm::normalize(c[(k + 1) % 4])), 0.0f, 1e-5f);
+      EXPECT_GT(glm::dot(q.edge[k], inside), 0.0f);
+      // The bounding cone holds every corner.
+      EXPECT_GE(glm::dot(q.axis, glm::normalize(c[k])), q.cosSpread - 1e-5f);
+    }
+    EXPECT_EQ(q.axis, alone.axis);
+    EXPECT_EQ(q.cosSpread, alone.cosSpread);
+  }
+  EXPECT_EQ(visible, union_kernel::kQuadBatch - 2);
+}
+
 TEST(UnionKernel, OtherCombinesAreUsageErrors) {
   const Scene s = receiverUnder(sphereAt(1.0f, {0, 2, 0}));
   EXPECT_NEAR(ao(s, CoverageKernel::Union, CombineMode::SumClamp), sphereAo(1.0f, 2.0f), 0.1f);
