@@ -121,6 +121,11 @@ struct Raster {
   // the batch is full or flushed.
   void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
             float weight) {
+    // Wholly below the tangent plane: hidden by the receiver's own surface. Tested before
+    // the batch: on a convex surface most near quads end here.
+    if (glm::dot(a, normal) <= 0.0f && glm::dot(b, normal) <= 0.0f && glm::dot(c, normal) <= 0.0f &&
+        glm::dot(d, normal) <= 0.0f)
+      return;
     const int i = quads.count++;
     quads.corner[0][i] = a;
     quads.corner[1][i] = b;
@@ -134,24 +139,19 @@ struct Raster {
   void flushQuads() {
     const int n = quads.count;
     union_kernel::QuadCorners corners;
-    bool above[union_kernel::kQuadBatch];
     for (int i = 0; i < n; ++i) {
-      bool any = false;
       for (int k = 0; k < 4; ++k) {
         const glm::vec3 v = frame(quads.corner[k][i]);
         corners.x[k][i] = v.x;
         corners.y[k][i] = v.y;
         corners.z[k][i] = v.z;
-        any = any || glm::dot(quads.corner[k][i], normal) > 0.0f;
       }
-      // Wholly below the tangent plane: hidden by the receiver's own surface.
-      above[i] = any;
     }
     union_kernel::QuadViews views;
     union_kernel::viewQuads(corners, n, views);
     quads.count = 0;
     for (int i = 0; i < n; ++i) {
-      if (!above[i] || !views.visible[i]) continue;
+      if (!views.visible[i]) continue;
       ++count.quads;
       const union_kernel::QuadView q = union_kernel::quadView(views, i);
       float* acc = side(q.facing);
