@@ -129,18 +129,35 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     projectMs += projectTime.milliseconds();
     return projectedSh;
   };
+  // Choosing the lights, sources are first sought as for a given count (a peak at least
+  // ExtractionOptions::minPeakOverMean times the mean); once none is left, any region bright
+  // enough to be cut (overMean) is a candidate too, since the measured error decides whether
+  // it is worth a light: windows and strips of them, a few tens of times the mean, would
+  // otherwise never be (a walkway lit through strips of windows took 36 coefficients and no
+  // light; Quality.StripsOfWindowsTakeALight). The sources the first search finds, and so
+  // every choice it made, stay as they were.
+  bool anyBrightRegion = false;
   for (int k = 0; k <= maxLights; ++k) {
     if (k > 0) {
-      const std::size_t cutBefore = cutTexels(extracted);
       ExtractionOptions extraction;
       extraction.shapes = r.shapedLights;
-      if (!extractNextSource(residual, extracted, extraction)) {
-        // No further distinct source, but what was found on the way merged into the lights
-        // (the glow of a source already cut): the last level becomes that, its lights whole.
+      bool found = false;
+      while (true) {
+        if (anyBrightRegion) extraction.minPeakOverMean = extraction.overMean;
+        const std::size_t cutBefore = cutTexels(extracted);
+        found = extractNextSource(residual, extracted, extraction);
+        if (found) break;
+        // No further distinct source, but what was found on the way merged into the
+        // lights (the glow of a source already cut): that is one more candidate of as many
+        // lights, tried first, its lights whole. The level before stays a candidate: what
+        // merged may be a distinct source beside the first (a parallel strip of windows),
+        // which the merged light, keeping the first's shape, would misplace.
         if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore)
-          levels.back() = {extracted, projectResidual()};
-        break;
+          levels.insert(levels.end() - 1, {extracted, projectResidual()});
+        if (!autoLights || anyBrightRegion) break;
+        anyBrightRegion = true;
       }
+      if (!found) break;
       const ExtractedLight& e = extracted.back();
       note("extracted light " + std::to_string(k) + ": " + std::to_string(e.texels) +
            " texels, peak " + std::to_string(int(e.peakOverMean)) + "x the mean");

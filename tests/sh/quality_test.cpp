@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -106,6 +107,35 @@ TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
     EXPECT_LE(coefficientCount(c.order), 25) << name;
     EXPECT_LE(c.extractedLights, 4) << name;
   }
+}
+
+// A covered walkway lit through strips of windows: four strips 3.5 degrees tall on each of
+// two facing walls, 100 times a dim interior, the ground outside below them: no compact
+// source, its peak under 20 times the map's mean. With the lights chosen by the measured
+// error it meets the target with <= 25 coefficients and <= 4 lights (before: no region
+// qualified as a source, and it took 36 coefficients).
+TEST(Quality, StripsOfWindowsTakeALight) {
+  ImageRGB map(512, 256, glm::vec3(0.03f, 0.025f, 0.02f));
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i) {
+      const glm::dvec3 d = latlong::pixelCentreDirection(i, j, map.width, map.height);
+      const double elevation = std::asin(std::clamp(d.y, -1.0, 1.0)) * 180.0 / pi;
+      const bool wall = std::abs(d.x) >= std::cos(40.0 * pi / 180.0) * std::hypot(d.x, d.z);
+      if (!wall) continue;
+      if (elevation < -5.0) map.at(i, j) = glm::vec3(0.3f, 0.28f, 0.25f);
+      for (int k = 0; k < 4; ++k)
+        if (elevation >= 5.0 + 9.0 * k && elevation <= 8.5 + 9.0 * k)
+          map.at(i, j) = glm::vec3(2.4f, 2.8f, 3.6f);
+    }
+  QualityRequest request;
+  request.normals = 1024;
+  const QualityChoice c = chooseQuality(map, request);
+  EXPECT_TRUE(c.met);
+  EXPECT_LE(c.error.meanRelative, 0.01);
+  EXPECT_LE(c.error.maxOfMean, 0.05);
+  EXPECT_LE(coefficientCount(c.order), 25);
+  EXPECT_GE(c.extractedLights, 1);
+  EXPECT_LE(c.extractedLights, 4);
 }
 
 TEST(Quality, WindowNoneIsTheRawProjection) {

@@ -18,7 +18,8 @@ struct ExtractionOptions {
   double peakFraction = 0.02;
   double overMean = 8.0;
   // No source is extracted unless its peak is `minPeakOverMean` times the map's mean:
-  // below that the map has no compact source worth a light.
+  // below that the map has no compact source worth a light, for a given count of lights.
+  // Chosen by the measured error (quality.h), a second search lowers it to `overMean`.
   double minPeakOverMean = 50.0;
   // Regions larger than this are not compact (a bright sky, a wall): the threshold is
   // doubled, up to half the peak, until the region around the peak is this small.
