@@ -254,7 +254,23 @@ glm::dvec3 capFlux(const Light& l) {
 
 }  // namespace
 
+namespace {
+
+// Whether direction d falls within a light's extent: a polygon's own corners, a cap's cone.
+bool holds(const Light& l, const glm::dvec3& d) {
+  if (l.type == LightType::Polygon) return insidePolygon(orientedPolygon(l, glm::dvec3(0.0)), d);
+  return std::acos(std::clamp(glm::dot(l.direction, d), -1.0, 1.0)) < l.angularRadius;
+}
+
+}  // namespace
+
 bool sameSource(const Light& a, const Light& b) {
+  // With a rect, one must hold the other's centre (the glow about a softbox, the source
+  // found again): their bounding cones overlap for rects side by side too (parallel strips
+  // of windows, rows of tubes), which are distinct sources, and a rect merged with its
+  // neighbour keeps its own shape, misplacing the other's flux.
+  if (a.type == LightType::Polygon || b.type == LightType::Polygon)
+    return holds(a, b.direction) || holds(b, a.direction);
   const double angle = std::acos(std::clamp(glm::dot(a.direction, b.direction), -1.0, 1.0));
   return angle < a.angularRadius + b.angularRadius;
 }

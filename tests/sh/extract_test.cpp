@@ -10,6 +10,7 @@
 
 #include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
+#include "envlight/sh/polygon_light.h"
 #include "envlight/sh/project.h"
 
 namespace envlight::sh {
@@ -137,6 +138,31 @@ TEST(Extraction, TheCutStopsShortOfAHemisphere) {
     }
   EXPECT_GT(changed, 0.5 * pi);  // it did grow, far past the core
   EXPECT_LE(changed, 2.0 * pi);
+}
+
+// Rects side by side (strips of windows, rows of tubes) have bounding cones that overlap
+// though neither holds the other: distinct sources, not merged. A rect and a glow about its
+// centre, or the same rect found again, are one source.
+TEST(Extraction, RectsSideBySideAreDistinctSources) {
+  const auto rect = [](const glm::dvec3& centre) {
+    Light l;
+    l.type = LightType::Polygon;
+    l.positioned = false;
+    setRectCorners(l, centre, glm::dvec3(0.0, 0.0, 0.5), glm::dvec3(0.0, 0.04, 0.0));
+    return l;
+  };
+  const Light a = rect(glm::dvec3(1.0, 0.3, 0.0)), b = rect(glm::dvec3(1.0, 0.45, 0.0));
+  const double angle = std::acos(glm::dot(a.direction, b.direction));
+  ASSERT_LT(angle, a.angularRadius + b.angularRadius);  // the cones overlap
+  EXPECT_FALSE(sameSource(a, b));
+  EXPECT_FALSE(sameSource(b, a));
+  EXPECT_TRUE(sameSource(a, rect(glm::dvec3(1.0, 0.31, 0.02))));
+  Light glow;
+  glow.type = LightType::Directional;
+  glow.direction = glm::normalize(glm::dvec3(1.0, 0.3, 0.1));
+  glow.angularRadius = 0.05;
+  EXPECT_TRUE(sameSource(a, glow));
+  EXPECT_TRUE(sameSource(glow, a));
 }
 
 TEST(Extraction, LeavesMapsWithoutCompactSourcesAlone) {
