@@ -23,5 +23,5 @@ add_executable(envlight
 target_link_libraries(envlight PRIVATE
   envlight::bench_sweep envlight_cli_environment envlight::viewer envlight::color envlight::occlusion envlight::sh
   envlight::gl envlight::core
-  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::OIIO PkgConfig::OCIO embree assimp::assimp TBB::tbb
+  CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::OCIO embree assimp::assimp TBB::tbb
   envlight::warnings)

@@ -1,6 +1,5 @@
 // `envlight info`: the OpenGL context and library versions this build runs with.
 #include <OpenColorIO/OpenColorIO.h>
-#include <OpenImageIO/imageio.h>
 #include <assimp/version.h>
 #include <embree3/rtcore.h>
 #include <tbb/info.h>
@@ -10,6 +9,8 @@
 #include "commands.h"
 #include "envlight/color/color_config.h"
 #include "envlight/core/atomic_file.h"
+#include "envlight/core/error.h"
+#include "envlight/core/image_io.h"
 #include "envlight/core/version.h"
 #include "envlight/gl/context.h"
 #include "gl_options.h"
@@ -32,8 +33,14 @@ void addInfoCommand(CLI::App& app, Action& action) {
         return 0;
       }
       std::cout << "envlight " << versionString() << "\n";
-      std::cout << "OpenImageIO " << OIIO_VERSION_STRING << "\n"
-                << "OpenColorIO " << OCIO_NAMESPACE::GetVersion() << "\n"
+      // Non-EXR images go through the OpenImageIO module: loading it here also shows
+      // whether this installation has it.
+      try {
+        std::cout << "OpenImageIO " << openImageIoVersion() << "\n";
+      } catch (const Error& e) {
+        std::cout << "OpenImageIO not available (" << e.what() << ")\n";
+      }
+      std::cout << "OpenColorIO " << OCIO_NAMESPACE::GetVersion() << "\n"
                 << "Embree " << RTC_VERSION_STRING << "\n"
                 << "assimp " << aiGetVersionMajor() << "." << aiGetVersionMinor() << "."
                 << aiGetVersionPatch() << "\n"

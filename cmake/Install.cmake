@@ -46,6 +46,9 @@ foreach(component core sh occlusion)
 endforeach()
 
 install(TARGETS envlight envlight-view RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# The OpenImageIO module core dlopen()s for non-EXR images (core/CMakeLists.txt): where
+# core/src/oiio_module.cpp looks for it, beside the installed executables' lib/ folder.
+install(TARGETS envlight_oiio LIBRARY DESTINATION "${ENVLIGHT_OIIO_MODULE_DIR}")
 
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/envlightConfig.cmake.in"
   "${PROJECT_BINARY_DIR}/envlightConfig.cmake" INSTALL_DESTINATION "${ENVLIGHT_INSTALL_CMAKEDIR}")

@@ -1,7 +1,5 @@
 #include "envlight/core/cubemap_io.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -13,6 +11,8 @@
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
+#include "exr_file.h"
+#include "image_file.h"
 
 namespace envlight {
 
@@ -111,21 +111,14 @@ struct Header {
 
 Header readHeader(const std::string& path) {
   requireFile(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string msg = OIIO::geterror();
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-    throwInputError(path, "cannot read image: " + (msg.empty() ? "unknown error" : msg));
-  }
-  const OIIO::ImageSpec& spec = in->spec();
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(path, ec);
+  if (!ec) detail::checkExrHeader(path, fileSize);
+  const detail::ImageHeader spec = detail::openImage(path)->header();
   Header h;
   h.width = spec.width;
   h.height = spec.height;
-  // OIIO's OpenEXR reader translates the envmap attribute into "textureformat".
-  const std::string format = spec.get_string_attribute("textureformat");
-  if (format == "CubeFace Environment") h.envmap = EnvmapAttribute::Cube;
-  if (format == "LatLong Environment") h.envmap = EnvmapAttribute::LatLong;
-  in->close();
+  h.envmap = spec.envmap;
   return h;
 }
 
@@ -146,23 +139,8 @@ std::string describeDefect(const Cubemap& cube) {
 // Writes half RGB to the temporary of `file`; marks OpenEXR output as a cube envmap.
 void writeHalf(const AtomicFile& file, const ImageRGB& image, bool cubeEnvmap) {
   const std::string& target = file.target();
-  auto out = OIIO::ImageOutput::create(target);
-  if (!out) {
-    throwRuntimeError(target, "no image writer for this file extension: " + OIIO::geterror());
-  }
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::HALF);
-  if (cubeEnvmap && std::string(out->format_name()) == "openexr") {
-    // OIIO's OpenEXR writer inserts envmap = ENVMAP_CUBE for this textureformat. It also
-    // defaults environment maps to MIPMAP_LEVELS, and OIIO 2.4 then closes a scanline file
-    // with zero bytes and no error, so ask for a single level (Imf::ONE_LEVEL = 0).
-    spec.attribute("textureformat", "CubeFace Environment");
-    spec.attribute("openexr:levelmode", 0);
-  }
-  if (!out->open(file.tempPath(), spec)) throwRuntimeError(target, out->geterror());
-  if (!out->write_image(OIIO::TypeDesc::FLOAT, &image.pixels[0].x)) {
-    throwRuntimeError(target, out->geterror());
-  }
-  if (!out->close()) throwRuntimeError(target, out->geterror());
+  detail::writeImage(file.tempPath(), target, image.width, image.height, detail::SampleType::Half,
+                     &image.pixels[0].x, cubeEnvmap);
   std::error_code ec;
   if (fs::file_size(file.tempPath(), ec) == 0 || ec) {
     throwRuntimeError(target, "the image writer produced an empty file");

@@ -1,6 +1,9 @@
-// Reading and writing images through OpenImageIO (EXR, HDR, PNG and every other
-// format OIIO reads). Outputs are written atomically: to a temporary name beside the
-// target, renamed on success, so a failure never leaves a half-written file.
+// Reading and writing images: OpenEXR files through OpenEXR, every other format OpenImageIO
+// reads (HDR, PNG, JPEG, TIFF, ...) through envlight's OpenImageIO module, loaded only when
+// such a file is met (docs/design.md, "Image I/O and start-up"). Files are told apart by
+// their content when read (an EXR named .png is still read) and by their extension when
+// written. Outputs are written atomically: to a temporary name beside the target, renamed
+// on success, so a failure never leaves a half-written file.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +28,8 @@ constexpr std::size_t kMaxImagePixels = std::size_t(16384) * 8192;
 // Reads any OIIO image as scene-linear RGB: one channel is replicated to grey, alpha and
 // extra channels are dropped, 8/16-bit sRGB data is linearised (with a warning).
 // Throws Error(Input) naming `path` when the file is missing, unreadable, truncated or
-// too large. Non-finite pixels are passed through; callers decide their policy.
+// too large, Error(Runtime) when it is not OpenEXR and the OpenImageIO module cannot be
+// loaded. Non-finite pixels are passed through; callers decide their policy.
 LoadedImage loadImage(const std::string& path);
 
 // Writes scene-linear RGB as 16-bit half EXR (or any float-capable format by extension).
@@ -34,5 +38,9 @@ void writeLinearImage(const std::string& path, const ImageRGB& image);
 // Writes display-referred 8-bit RGB (values already encoded for the display, [0, 1]),
 // e.g. PNG. Values are clamped and rounded.
 void writeDisplayImage(const std::string& path, const ImageRGB& encoded);
+
+// The version of OpenImageIO the module was built with (loading the module). Throws
+// Error(Runtime) saying why when the module cannot be loaded.
+std::string openImageIoVersion();
 
 }  // namespace envlight

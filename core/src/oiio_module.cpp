@@ -1,0 +1,93 @@
+#include "oiio_module.h"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "envlight/core/error.h"
+
+namespace envlight::detail {
+
+namespace {
+
+// Where the module may be, in order (core/CMakeLists.txt defines the macros):
+//   $ENVLIGHT_OIIO_MODULE, when set: that file only;
+//   beside the executable or library holding this code, and at the installed layout's
+//   place relative to it (bin/ -> lib/envlight/), so a relocated install finds its own;
+//   the configured install location;
+//   the build tree (tests, fuzzers and the CLI run from the build folder).
+std::vector<std::string> candidates() {
+  const char* override = std::getenv("ENVLIGHT_OIIO_MODULE");
+  if (override && *override) return {override};
+  std::vector<std::string> paths;
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&oiioModule), &info) && info.dli_fname && *info.dli_fname) {
+    const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();
+    paths.push_back((dir / ENVLIGHT_OIIO_MODULE_NAME).string());
+    paths.push_back((dir / ENVLIGHT_OIIO_MODULE_FROM_BINDIR / ENVLIGHT_OIIO_MODULE_NAME)
+                        .lexically_normal()
+                        .string());
+  }
+  paths.push_back(ENVLIGHT_OIIO_MODULE_INSTALLED);
+  paths.push_back(ENVLIGHT_OIIO_MODULE_BUILT);
+  return paths;
+}
+
+struct Loaded {
+  OiioModule module;
+  std::string failure;  // empty when loaded
+};
+
+Loaded load() {
+  Loaded result;
+  std::string tried;
+  for (const std::string& path : candidates()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      tried += "\n  " + path + " (absent)";
+      continue;
+    }
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* why = dlerror();
+      tried += "\n  " + path + " (" + (why ? why : "dlopen failed") + ")";
+      continue;
+    }
+    OiioModule& m = result.module;
+    std::string missing;
+#define ENVLIGHT_OIIO_LOOKUP(type, name)                 \
+  m.name = reinterpret_cast<type>(dlsym(handle, #name)); \
+  if (!m.name) missing += std::string(missing.empty() ? "" : ", ") + #name;
+    ENVLIGHT_OIIO_SYMBOLS(ENVLIGHT_OIIO_LOOKUP)
+#undef ENVLIGHT_OIIO_LOOKUP
+    if (missing.empty() && m.envlight_oiio_abi_version() != ENVLIGHT_OIIO_ABI_VERSION) {
+      missing = "interface version " + std::to_string(m.envlight_oiio_abi_version()) +
+                " instead of " + std::to_string(ENVLIGHT_OIIO_ABI_VERSION);
+    }
+    if (!missing.empty()) {
+      tried += "\n  " + path + " (not this envlight's module: " + missing + ")";
+      dlclose(handle);
+      m = OiioModule{};
+      continue;
+    }
+    m.path = path;
+    return result;  // the handle stays open for the life of the process
+  }
+  result.failure =
+      "reading or writing this format needs envlight's OpenImageIO module (" +
+      std::string(ENVLIGHT_OIIO_MODULE_NAME) +
+      "), which cannot be loaded; set ENVLIGHT_OIIO_MODULE to its path. Looked for:" + tried;
+  return result;
+}
+
+}  // namespace
+
+const OiioModule& oiioModule(const std::string& file) {
+  static const Loaded loaded = load();  // thread-safe, once
+  if (!loaded.failure.empty()) throwRuntimeError(file, loaded.failure);
+  return loaded.module;
+}
+
+}  // namespace envlight::detail
