@@ -36,7 +36,8 @@ void addInfoCommand(CLI::App& app, Action& action) {
       // Non-EXR images go through the OpenImageIO module: loading it here also shows
       // whether this installation has it.
       try {
-        std::cout << "OpenImageIO " << openImageIoVersion() << "\n";
+        const OpenImageIoModule oiio = openImageIoModule();
+        std::cout << "OpenImageIO " << oiio.version << " (" << oiio.path << ")\n";
       } catch (const Error& e) {
         std::cout << "OpenImageIO not available (" << e.what() << ")\n";
       }

@@ -90,8 +90,9 @@ void writeDisplayImage(const std::string& path, const ImageRGB& encoded) {
   writeAtomically(path, encoded, detail::SampleType::UInt8, clamped.data());
 }
 
-std::string openImageIoVersion() {
-  return detail::oiioModule("OpenImageIO").envlight_oiio_version();
+OpenImageIoModule openImageIoModule() {
+  const detail::OiioModule& module = detail::oiioModule("OpenImageIO");
+  return {module.envlight_oiio_version(), module.path};
 }
 
 }  // namespace envlight

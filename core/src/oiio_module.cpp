@@ -21,10 +21,20 @@ namespace {
 std::vector<std::string> candidates() {
   const char* override = std::getenv("ENVLIGHT_OIIO_MODULE");
   if (override && *override) return {override};
-  std::vector<std::string> paths;
+  // The running executable (/proc/self/exe: absolute, whatever the working folder), and
+  // the shared object holding this code when it is not the executable (the Python module).
+  std::vector<std::filesystem::path> homes;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) homes.push_back(exe.parent_path());
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&oiioModule), &info) && info.dli_fname && *info.dli_fname) {
-    const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();
+    const std::filesystem::path dir =
+        std::filesystem::absolute(info.dli_fname, ec).parent_path().lexically_normal();
+    if (!ec && (homes.empty() || dir != homes.front())) homes.push_back(dir);
+  }
+  std::vector<std::string> paths;
+  for (const std::filesystem::path& dir : homes) {
     paths.push_back((dir / ENVLIGHT_OIIO_MODULE_NAME).string());
     paths.push_back((dir / ENVLIGHT_OIIO_MODULE_FROM_BINDIR / ENVLIGHT_OIIO_MODULE_NAME)
                         .lexically_normal()

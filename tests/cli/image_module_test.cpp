@@ -56,7 +56,9 @@ TEST(ImageModule, AMissingModuleFailsWritingAPngAndLeavesNoFile) {
 TEST(ImageModule, InfoSaysWhenTheModuleIsMissing) {
   const test::CliRun with = test::runCli("info", true);
   EXPECT_EQ(with.exitCode, 0) << with.output;
-  EXPECT_NE(with.output.find("OpenImageIO " + openImageIoVersion()), std::string::npos)
+  const OpenImageIoModule oiio = openImageIoModule();
+  EXPECT_NE(with.output.find("OpenImageIO " + oiio.version + " (" + oiio.path + ")"),
+            std::string::npos)
       << with.output;
   const test::CliRun without = test::runCli("info", true, kNoModule);
   EXPECT_EQ(without.exitCode, 0) << without.output;

@@ -2,7 +2,8 @@
 # find_package (cmake/envlightConfig.cmake.in). tests/consumer/CMakeLists.txt configures,
 # builds and runs it against `cmake --install` of the build, in three modes:
 #   sh       COMPONENTS sh, with GLFW, Embree and assimp made unfindable: it must need none
-#            of them, nor define any GL target
+#            of them, nor define any GL target; also links envlight::core alone for image
+#            I/O (EXR through OpenEXR, PNG through the installed OpenImageIO module)
 #   all      a plain find_package: all three components; links envlight::sh and
 #            envlight::occlusion
 #   missing  a plain find_package with Embree unfindable: core and sh load, occlusion is
@@ -22,6 +23,8 @@ if(CONSUMER_MODE STREQUAL "sh")
   endforeach()
   add_executable(sh_consumer sh_consumer.cpp)
   target_link_libraries(sh_consumer PRIVATE envlight::sh)
+  add_executable(image_consumer image_consumer.cpp)
+  target_link_libraries(image_consumer PRIVATE envlight::core)
 elseif(CONSUMER_MODE STREQUAL "all")
   find_package(envlight 0.1 CONFIG REQUIRED)
   if(NOT envlight_occlusion_FOUND OR NOT TARGET envlight::occlusion)

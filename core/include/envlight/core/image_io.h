@@ -39,8 +39,13 @@ void writeLinearImage(const std::string& path, const ImageRGB& image);
 // e.g. PNG. Values are clamped and rounded.
 void writeDisplayImage(const std::string& path, const ImageRGB& encoded);
 
-// The version of OpenImageIO the module was built with (loading the module). Throws
-// Error(Runtime) saying why when the module cannot be loaded.
-std::string openImageIoVersion();
+// The OpenImageIO module non-EXR formats go through, loaded if it was not yet: the
+// OpenImageIO version it was built with and the file it was loaded from. Throws
+// Error(Runtime) saying where it was looked for when it cannot be loaded.
+struct OpenImageIoModule {
+  std::string version;  // e.g. "2.4.7"
+  std::string path;
+};
+OpenImageIoModule openImageIoModule();
 
 }  // namespace envlight
