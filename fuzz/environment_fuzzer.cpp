@@ -1,6 +1,7 @@
-// Environment loading: OpenImageIO through envlight's loadImage, then the hygiene pass
-// every map gets before projection. The first byte picks the format by extension. A
-// load either gives a clean map (finite, non-negative) or throws envlight::Error(Input).
+// Environment loading through envlight's loadImage (OpenEXR for EXR content, the
+// OpenImageIO module for the rest), then the hygiene pass every map gets before projection.
+// The first byte picks the file's extension. A load either gives a clean map (finite,
+// non-negative) or throws envlight::Error(Input).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

@@ -1,6 +1,7 @@
 // The mesh and image loaders take a path (assimp and OpenImageIO pick the reader by the
-// extension and read files themselves), so a fuzz input is written to a file first: one
-// per process, in /dev/shm when it exists (memory, not disk), rewritten for each input.
+// extension, envlight picks OpenEXR by content; all read files themselves), so a fuzz
+// input is written to a file first: one per process, in /dev/shm when it exists (memory,
+// not disk), rewritten for each input.
 #pragma once
 
 #include <unistd.h>

@@ -17,7 +17,7 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   // The temporary path to write to; it keeps the target's extension so format
-  // detection by name (OIIO) still works.
+  // detection by name (OpenEXR or OIIO, image_io.h) still works.
   const std::string& tempPath() const { return temp_; }
   const std::string& target() const { return target_; }
 

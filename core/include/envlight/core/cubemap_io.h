@@ -1,4 +1,5 @@
-// Reading and writing cube maps (cubemap.h) in four layouts, through OpenImageIO.
+// Reading and writing cube maps (cubemap.h) in four layouts, through image_io.h (OpenEXR
+// directly, other formats through the OpenImageIO module).
 // Writes are atomic (AtomicFile): a failure never leaves a half-written file, and a
 // malformed cube is rejected before anything is created.
 //
@@ -13,11 +14,10 @@
 //     +Z: columns +X -> -X, rows +Y -> -Y         -Z: columns -X -> +X, rows +Y -> -Y
 //   i.e. the OpenGL face mirrored left-right for the four side faces and flipped top-bottom
 //   for +Y and -Y; the conversion is done here. EXR files carry the header attribute
-//   envmap = ENVMAP_CUBE (written by asking OIIO for "textureformat" = "CubeFace
-//   Environment", which OIIO's OpenEXR writer turns into that attribute; OIIO reports it
-//   back on reading as textureformat "CubeFace Environment" plus "oiio:sampleborder" = 1),
-//   so exrenvmap, OIIO and other OpenEXR tools recognise the file as a cube map. Other
-//   formats get the same pixels without the attribute.
+//   envmap = ENVMAP_CUBE (Imf::addEnvmap, ImfStandardAttributes.h; OIIO reports it as
+//   textureformat "CubeFace Environment" plus "oiio:sampleborder" = 1), so exrenvmap, OIIO
+//   and other OpenEXR tools recognise the file as a cube map. Other formats get the same
+//   pixels without the attribute.
 //   Caveat: OpenEXR places face pixel centres on the face borders (pixel k at
 //   2k / (N - 1) - 1, the reason for OIIO's "sampleborder"); envlight keeps OpenGL's texel
 //   centres ((k + 0.5) / N), so OpenEXR tools see each face stretched by N / (N - 1),
@@ -63,9 +63,9 @@ enum class CubeLayout { Stacked, FaceFiles, HorizontalCross, VerticalCross };
 // "stacked", "faces", "hcross", "vcross".
 const char* cubeLayoutName(CubeLayout layout);
 
-// The OpenEXR "envmap" header attribute of a file, as OIIO reports it ("textureformat"
-// "CubeFace Environment" / "LatLong Environment"). None for files without it and for
-// formats that cannot carry it. Throws Error(Input) when the file cannot be opened.
+// The OpenEXR "envmap" header attribute of a file (for other formats, OIIO's
+// "textureformat" "CubeFace Environment" / "LatLong Environment"). None for files without
+// it and for formats that cannot carry it. Throws Error(Input) when the file cannot be opened.
 enum class EnvmapAttribute { None, LatLong, Cube };
 EnvmapAttribute readEnvmapAttribute(const std::string& path);
 
@@ -107,7 +107,7 @@ LoadedCubemap readCubemap(const std::string& pathOrPattern);
 // The same with the layout given; the file must have that layout's shape.
 LoadedCubemap readCubemap(const std::string& pathOrPattern, CubeLayout layout);
 
-// Writes `cube` as 16-bit half (EXR; other extensions through OIIO) in `layout`. For
+// Writes `cube` as 16-bit half (EXR; other extensions through OIIO's module) in `layout`. For
 // FaceFiles `pathOrPattern` is a pattern as above and all six files are written before any
 // is renamed into place. A malformed cube (faces not all size x size) is an Error(Input)
 // naming the target, and nothing is written; write failures are Error(Runtime).

@@ -25,8 +25,9 @@ struct LoadedImage {
 // that states the memory they would need.
 constexpr std::size_t kMaxImagePixels = std::size_t(16384) * 8192;
 
-// Reads any OIIO image as scene-linear RGB: one channel is replicated to grey, alpha and
-// extra channels are dropped, 8/16-bit sRGB data is linearised (with a warning).
+// Reads any OpenEXR or OIIO image as scene-linear RGB: its first three channels in OIIO's
+// order (R, G, B before A and others; one or two channels: the first, replicated to grey),
+// the others dropped, 8/16-bit sRGB data is linearised (with a warning).
 // Throws Error(Input) naming `path` when the file is missing, unreadable, truncated or
 // too large, Error(Runtime) when it is not OpenEXR and the OpenImageIO module cannot be
 // loaded. Non-finite pixels are passed through; callers decide their policy.
