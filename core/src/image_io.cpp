@@ -8,6 +8,7 @@
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 #include "exr_file.h"
+#include "huge_pages.h"
 #include "image_file.h"
 #include "oiio_module.h"
 
@@ -47,7 +48,11 @@ LoadedImage loadImage(const std::string& path) {
   // not the image twice.
   const int used = spec.channels >= 3 ? 3 : 1;
   LoadedImage result;
-  result.image = ImageRGB(spec.width, spec.height);
+  result.image.width = spec.width;
+  result.image.height = spec.height;
+  result.image.pixels.reserve(pixelCount);  // allocated, not yet touched
+  detail::adviseHugePages(result.image.pixels.data(), pixelCount * sizeof(glm::vec3));
+  result.image.pixels.resize(pixelCount);
   std::vector<float> grey(used == 1 ? pixelCount : 0);
   in->read(used, used == 3 ? &result.image.pixels[0].x : grey.data());
 
