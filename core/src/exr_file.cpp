@@ -103,8 +103,13 @@ class ExrReader final : public ImageReader {
     }
     const Imf::Header& h = file_->header();
     const Imath::Box2i window = h.dataWindow();
-    header_.width = window.max.x - window.min.x + 1;
-    header_.height = window.max.y - window.min.y + 1;
+    // In 64 bits: a window spanning the whole int range would overflow int.
+    const std::int64_t width = std::int64_t(window.max.x) - window.min.x + 1;
+    const std::int64_t height = std::int64_t(window.max.y) - window.min.y + 1;
+    if (width > std::numeric_limits<int>::max() || height > std::numeric_limits<int>::max())
+      throwTooLarge(path, width, height);
+    header_.width = int(width);
+    header_.height = int(height);
     channels_ = channelsInOiioOrder(h.channels());
     header_.channels = int(channels_.size());
     header_.bitsPerSample = 16;
