@@ -41,6 +41,7 @@ target_compile_definitions(envlight_core PRIVATE
   ENVLIGHT_OIIO_MODULE_NAME="$<TARGET_FILE_NAME:envlight_oiio>"
   ENVLIGHT_OIIO_MODULE_FROM_BINDIR="${_envlight_oiio_from_bindir}"
   ENVLIGHT_OIIO_MODULE_INSTALLED="${CMAKE_INSTALL_PREFIX}/${ENVLIGHT_OIIO_MODULE_DIR}/$<TARGET_FILE_NAME:envlight_oiio>"
-  ENVLIGHT_OIIO_MODULE_BUILT="$<TARGET_FILE:envlight_oiio>")
+  ENVLIGHT_OIIO_MODULE_BUILT="$<TARGET_FILE:envlight_oiio>"
+  ENVLIGHT_BUILD_DIR="${PROJECT_BINARY_DIR}")
 # Whatever links core may read a non-EXR file: build the module with it.
 add_dependencies(envlight_core envlight_oiio)

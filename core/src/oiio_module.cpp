@@ -16,8 +16,8 @@ namespace {
 //   $ENVLIGHT_OIIO_MODULE, when set: that file only;
 //   beside the executable or library holding this code, and at the installed layout's
 //   place relative to it (bin/ -> lib/envlight/), so a relocated install finds its own;
-//   the configured install location;
-//   the build tree (tests, fuzzers and the CLI run from the build folder).
+//   the configured install location, then the build tree (the other way round for an
+//   executable inside the build tree: tests, fuzzers, the CLI run from the build folder).
 std::vector<std::string> candidates() {
   const char* override = std::getenv("ENVLIGHT_OIIO_MODULE");
   if (override && *override) return {override};
@@ -40,8 +40,14 @@ std::vector<std::string> candidates() {
                         .lexically_normal()
                         .string());
   }
-  paths.push_back(ENVLIGHT_OIIO_MODULE_INSTALLED);
-  paths.push_back(ENVLIGHT_OIIO_MODULE_BUILT);
+  // Code running from the build tree (a test, a fuzzer, build/cli/envlight, the Python
+  // module there) takes the module built with it before any installed one.
+  const std::string buildDir = ENVLIGHT_BUILD_DIR "/";
+  bool inBuildTree = false;
+  for (const std::filesystem::path& dir : homes)
+    inBuildTree |= (dir.string() + "/").compare(0, buildDir.size(), buildDir) == 0;
+  paths.push_back(inBuildTree ? ENVLIGHT_OIIO_MODULE_BUILT : ENVLIGHT_OIIO_MODULE_INSTALLED);
+  paths.push_back(inBuildTree ? ENVLIGHT_OIIO_MODULE_INSTALLED : ENVLIGHT_OIIO_MODULE_BUILT);
   return paths;
 }
 
