@@ -13,6 +13,7 @@ add_library(envlight_core STATIC
   src/latlong.cpp
   src/oiio_file.cpp
   src/oiio_module.cpp
+  src/png_check.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/version.cpp")
 add_library(envlight::core ALIAS envlight_core)
 # Installed headers: cmake/Install.cmake.

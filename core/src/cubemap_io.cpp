@@ -13,6 +13,7 @@
 #include "envlight/core/image_io.h"
 #include "exr_file.h"
 #include "image_file.h"
+#include "png_check.h"
 
 namespace envlight {
 
@@ -113,7 +114,10 @@ Header readHeader(const std::string& path) {
   requireFile(path);
   std::error_code ec;
   const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (!ec) detail::checkExrHeader(path, fileSize);
+  if (!ec) {
+    detail::checkExrHeader(path, fileSize);
+    detail::checkPngChunks(path, fileSize);
+  }
   const detail::ImageHeader spec = detail::openImage(path)->header();
   Header h;
   h.width = spec.width;

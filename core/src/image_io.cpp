@@ -11,6 +11,7 @@
 #include "huge_pages.h"
 #include "image_file.h"
 #include "oiio_module.h"
+#include "png_check.h"
 
 namespace envlight {
 
@@ -29,7 +30,10 @@ LoadedImage loadImage(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throwInputError(path, "is a folder, not an image");
   const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
   if (!ec && fileSize == 0) throwInputError(path, "file is empty");
-  if (!ec) detail::checkExrHeader(path, fileSize);
+  if (!ec) {
+    detail::checkExrHeader(path, fileSize);
+    detail::checkPngChunks(path, fileSize);
+  }
 
   const std::unique_ptr<detail::ImageReader> in = detail::openImage(path);
   const detail::ImageHeader& spec = in->header();

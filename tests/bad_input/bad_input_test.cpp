@@ -68,6 +68,11 @@ const std::vector<BadInput> kCases = {
      "bake {c}/huge_attribute.exr -o {o}/b",
      2,
      {"huge_attribute.exr: ", "attribute 'software' declares 1200000000 bytes"}},
+    // A 2 GB text chunk libpng would allocate and clear first (found by fuzz_environment).
+    {"HugePngChunk",
+     "bake {c}/huge_chunk.png -o {o}/b",
+     2,
+     {"huge_chunk.png: ", "PNG chunk 'tEXt' declares 2113929302 bytes"}},
     {"HugeHdrHeader",
      "bake {c}/huge.hdr -o {o}/b",
      2,
