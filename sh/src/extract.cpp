@@ -76,16 +76,30 @@ std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::
   return rect;
 }
 
-// The largest error, over 128 normals, of `light`'s exact irradiance against the region's
-// own (its texels' excess flux, point-sampled).
-double sourceError(const Light& light, const std::vector<RegionTexel>& texels) {
+// The normals at which a source's fit is judged.
+const std::vector<glm::dvec3>& fitNormals() {
   static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
-  double worst = 0.0;
-  for (const glm::dvec3& n : normals) {
-    double e = 0.0;
+  return normals;
+}
+
+// The region's own irradiance (its texels' excess flux, point-sampled) at fitNormals.
+std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
+  const std::vector<glm::dvec3>& normals = fitNormals();
+  std::vector<double> e(normals.size(), 0.0);
+  for (std::size_t k = 0; k < normals.size(); ++k)
     for (const RegionTexel& t : texels)
-      e += luminance(t.flux) * std::max(0.0, glm::dot(n, t.direction));
-    worst = std::max(worst, std::abs(luminance(exactIrradiance(light, glm::dvec3(0.0), n)) - e));
+      e[k] += luminance(t.flux) * std::max(0.0, glm::dot(normals[k], t.direction));
+  return e;
+}
+
+// The largest error, over fitNormals, of `light`'s exact irradiance against the region's
+// own (`region`, regionIrradiance).
+double sourceError(const Light& light, const std::vector<double>& region) {
+  const std::vector<glm::dvec3>& normals = fitNormals();
+  double worst = 0.0;
+  for (std::size_t k = 0; k < normals.size(); ++k) {
+    const double e = luminance(exactIrradiance(light, glm::dvec3(0.0), normals[k]));
+    worst = std::max(worst, std::abs(e - region[k]));
   }
   return worst;
 }
@@ -229,7 +243,9 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
     const std::optional<Light> rect =
         fitRect(std::vector<RegionTexel>(texels.begin(), texels.begin() + std::ptrdiff_t(core)),
                 light.direction, flux, std::sqrt(solidAngle / double(core)));
-    if (rect && sourceError(*rect, texels) < sourceError(light, texels)) {
+    // The region's irradiance once, for both fits (it was a tenth of an auto bake, twice).
+    const std::vector<double> own = rect ? regionIrradiance(texels) : std::vector<double>{};
+    if (rect && sourceError(*rect, own) < sourceError(light, own)) {
       light = *rect;
       light.name = "extracted";
     }
