@@ -8,6 +8,7 @@ add_library(envlight_core STATIC
   src/data_paths.cpp
   src/exr_file.cpp
   src/huge_pages.cpp
+  src/image.cpp
   src/image_file.cpp
   src/image_io.cpp
   src/latlong.cpp

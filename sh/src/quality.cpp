@@ -94,7 +94,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // instead of the whole map. The image as last projected is `map` with the rows in
   // `projectedRows` (those cut so far, as they were then) over it: no second whole copy.
   std::vector<Level> levels;
-  ImageRGB residual = map;
+  ImageRGB residual = copyOnHugePages(map);
   std::vector<ExtractedLight> extracted;
   double projectMs = 0.0;
   std::vector<std::vector<glm::vec3>> projectedRows(std::size_t(map.height));

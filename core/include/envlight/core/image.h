@@ -27,4 +27,10 @@ struct ImageRGB {
   bool empty() const { return pixels.empty(); }
 };
 
+// A copy of `image` whose pixels the kernel is advised to back with huge pages, for large
+// working copies (a bake's residual): fresh memory's first touch is a fault per 4 KiB page,
+// which on a virtual machine costs more than the copy (docs/design.md, "Image I/O and
+// start-up").
+ImageRGB copyOnHugePages(const ImageRGB& image);
+
 }  // namespace envlight
