@@ -6,6 +6,8 @@
 
 namespace envlight::detail {
 
+namespace {
+
 void adviseHugePages(void* data, std::size_t bytes) {
   constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
   const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(data);
@@ -14,6 +16,13 @@ void adviseHugePages(void* data, std::size_t bytes) {
   if (data == nullptr || last <= first) return;
   // Advice only: a kernel without transparent huge pages refuses it and nothing changes.
   (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
+void reserveOnHugePages(std::vector<glm::vec3>& pixels, std::size_t count) {
+  pixels.reserve(count);  // allocated, not yet touched
+  adviseHugePages(pixels.data(), count * sizeof(glm::vec3));
 }
 
 }  // namespace envlight::detail

@@ -6,11 +6,15 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 namespace envlight::detail {
 
-// Advises huge pages for the whole 2 MiB pages inside [data, data + bytes) that nothing
-// has touched yet; a no-op for small buffers, and wherever the kernel declines.
-void adviseHugePages(void* data, std::size_t bytes);
+// Reserves room for `count` pixels in an empty buffer and advises huge pages for the whole
+// 2 MiB pages inside it before anything touches it: fill it afterwards (resize, assign).
+// A no-op for small buffers, and wherever the kernel declines.
+void reserveOnHugePages(std::vector<glm::vec3>& pixels, std::size_t count);
 
 }  // namespace envlight::detail

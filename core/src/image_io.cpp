@@ -54,8 +54,7 @@ LoadedImage loadImage(const std::string& path) {
   LoadedImage result;
   result.image.width = spec.width;
   result.image.height = spec.height;
-  result.image.pixels.reserve(pixelCount);  // allocated, not yet touched
-  detail::adviseHugePages(result.image.pixels.data(), pixelCount * sizeof(glm::vec3));
+  detail::reserveOnHugePages(result.image.pixels, pixelCount);
   result.image.pixels.resize(pixelCount);
   std::vector<float> grey(used == 1 ? pixelCount : 0);
   in->read(used, used == 3 ? &result.image.pixels[0].x : grey.data());

@@ -32,7 +32,9 @@ set_tests_properties(viewer.window_script PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 
 # error") in most runs, and in every run with the module preloaded. That is the
 # sanitiser failing, not a finding; the viewer's code runs under LeakSanitizer in
 # viewer_app_tests.
+# (Appended to the pass's own ASAN_OPTIONS, scripts/test, as ":detect_leaks=0": the last
+# value of an option wins.)
 if(ENVLIGHT_SANITIZE)
-  set_property(TEST viewer.window_screenshot viewer.window_script APPEND PROPERTY ENVIRONMENT
-    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:verify_asan_link_order=0")
+  set_property(TEST viewer.window_screenshot viewer.window_script APPEND PROPERTY
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
