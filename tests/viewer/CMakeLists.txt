@@ -26,15 +26,3 @@ target_include_directories(viewer_window_tests PRIVATE "${PROJECT_SOURCE_DIR}")
 add_dependencies(viewer_window_tests envlight-view)
 add_test(NAME viewer.window_script COMMAND viewer_window_tests)
 set_tests_properties(viewer.window_script PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 240 LABELS viewer_window)
-# Sanitised, the windowed viewer runs without LeakSanitizer (AddressSanitizer and UBSan
-# stay on): at its exit, with the OpenImageIO module loaded for the PNG screenshot,
-# LeakSanitizer's own tracer crashed (signal 11, "LeakSanitizer has encountered a fatal
-# error") in most runs, and in every run with the module preloaded. That is the
-# sanitiser failing, not a finding; the viewer's code runs under LeakSanitizer in
-# viewer_app_tests.
-# (Appended to the pass's own ASAN_OPTIONS, scripts/test, as ":detect_leaks=0": the last
-# value of an option wins.)
-if(ENVLIGHT_SANITIZE)
-  set_property(TEST viewer.window_screenshot viewer.window_script APPEND PROPERTY
-    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
-endif()
