@@ -34,6 +34,21 @@ void forNeighbours(int i, int j, int w, int h, F&& f) {
   }
 }
 
+// The texels within `angle` of texel (i, j), itself included: an ellipse in texels about it,
+// as wide in u as its row's latitude needs, wrapping in u, rows clamped at the poles.
+template <typename F>
+void forTexelsWithin(int i, int j, int w, int h, double angle, F&& f) {
+  const double rowStep = std::numbers::pi / h, columnStep = 2.0 * std::numbers::pi / w;
+  const int rows = int(std::ceil(angle / rowStep));
+  for (int jj = std::max(0, j - rows); jj <= std::min(h - 1, j + rows); ++jj) {
+    const double dv = (jj - j) * rowStep;
+    const double across = std::sqrt(std::max(angle * angle - dv * dv, 0.0));
+    const double rowWidth = columnStep * std::max(std::sin((jj + 0.5) * rowStep), 1e-6);
+    const int columns = int(std::min(double(w / 2), std::floor(across / rowWidth)));
+    for (int di = -columns; di <= columns; ++di) f(((i + di) % w + w) % w, jj);
+  }
+}
+
 struct RegionTexel {
   glm::dvec3 direction;
   glm::dvec3 flux;  // the texel's radiance above the background times its solid angle
@@ -76,15 +91,9 @@ std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::
   return rect;
 }
 
-// The normals at which a source's fit is judged.
-const std::vector<glm::dvec3>& fitNormals() {
-  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
-  return normals;
-}
-
-// The region's own irradiance (its texels' excess flux, point-sampled) at fitNormals.
+// The region's own irradiance (its texels' excess flux, point-sampled) at sourceFitNormals.
 std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
-  const std::vector<glm::dvec3>& normals = fitNormals();
+  const std::vector<glm::dvec3>& normals = sourceFitNormals();
   std::vector<double> e(normals.size(), 0.0);
   for (std::size_t k = 0; k < normals.size(); ++k)
     for (const RegionTexel& t : texels)
@@ -92,10 +101,15 @@ std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
   return e;
 }
 
-// The largest error, over fitNormals, of `light`'s exact irradiance against the region's
-// own (`region`, regionIrradiance).
+}  // namespace
+
+const std::vector<glm::dvec3>& sourceFitNormals() {
+  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
+  return normals;
+}
+
 double sourceError(const Light& light, const std::vector<double>& region) {
-  const std::vector<glm::dvec3>& normals = fitNormals();
+  const std::vector<glm::dvec3>& normals = sourceFitNormals();
   double worst = 0.0;
   for (std::size_t k = 0; k < normals.size(); ++k) {
     const double e = luminance(exactIrradiance(light, glm::dvec3(0.0), normals[k]));
@@ -104,9 +118,58 @@ double sourceError(const Light& light, const std::vector<double>& region) {
   return worst;
 }
 
-}  // namespace
-
 namespace {
+
+// The light for the texels `region` of `map` above `background` (their first `core` the
+// region found above the threshold, of solid angle `solidAngle`; `peak` its brightest): a
+// cap of that solid angle about the flux centroid conserving the flux, or (options.shapes)
+// the rect of the core's second moments where that reproduces the region's own
+// irradiance better. The map is not changed.
+ExtractedLight fitRegion(const ImageRGB& map, const std::vector<std::size_t>& region,
+                         const glm::dvec3& background, double solidAngle, std::size_t core,
+                         std::size_t peak, const ExtractionOptions& options) {
+  const int w = map.width, h = map.height;
+  glm::dvec3 flux(0.0), centroid(0.0);
+  std::vector<RegionTexel> texels;
+  texels.reserve(region.size());
+  for (std::size_t p : region) {
+    const int i = int(p % w), j = int(p / w);
+    const double dOmega = latlong::rowTexelSolidAngle(j, w, h);
+    const glm::dvec3 excess = glm::max(glm::dvec3(map.pixels[p]) - background, glm::dvec3(0.0));
+    flux += excess * dOmega;
+    const double lum = luminance(excess);
+    const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
+    centroid += lum * dOmega * d;
+    texels.push_back({d, excess * dOmega});
+  }
+  ExtractedLight result;
+  result.texels = region.size();
+  result.solidAngle = solidAngle;
+  Light& light = result.light;
+  light.type = LightType::Sphere;
+  light.direction = glm::length(centroid) > 0.0
+                        ? glm::normalize(centroid)
+                        : latlong::pixelCentreDirection(int(peak % w), int(peak / w), w, h);
+  // A uniform cap of the region's solid angle: Omega = 2 pi (1 - cos a). Its flux F and
+  // its facing irradiance E = L pi sin^2 a relate by E = F (1 + cos a) / 2.
+  const double cosA = 1.0 - solidAngle / (2.0 * std::numbers::pi);
+  light.angularRadius = std::acos(std::clamp(cosA, -1.0, 1.0));
+  light.color = flux * (0.5 * (1.0 + cosA));
+  light.intensity = 1.0;
+  light.name = "extracted";
+  result.regionIrradiance = regionIrradiance(texels);
+  if (options.shapes) {
+    const std::optional<Light> rect =
+        fitRect(std::vector<RegionTexel>(texels.begin(), texels.begin() + std::ptrdiff_t(core)),
+                light.direction, flux, std::sqrt(solidAngle / double(core)));
+    const std::vector<double>& own = result.regionIrradiance;
+    if (rect && sourceError(*rect, own) < sourceError(light, own)) {
+      light = *rect;
+      light.name = "extracted";
+    }
+  }
+  return result;
+}
 
 // The texels a cut overwrote, with their values before it, to undo it.
 using CutLog = std::vector<std::pair<std::size_t, glm::vec3>>;
@@ -152,13 +215,19 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
       const int i = int(p % w), j = int(p / w);
       solidAngle += latlong::rowTexelSolidAngle(j, w, h);
       compact = solidAngle <= options.maxSolidAngle;
-      forNeighbours(i, j, w, h, [&](int ii, int jj) {
+      bool edge = false;
+      const auto join = [&](int ii, int jj) {
         const std::size_t q = std::size_t(jj) * w + ii;
-        if (!inRegion[q] && double(luminance(map.pixels[q])) >= threshold) {
+        if (double(luminance(map.pixels[q])) < threshold) {
+          edge = true;
+        } else if (!inRegion[q]) {
           inRegion[q] = 1;
           stack.push_back(q);
         }
-      });
+      };
+      forNeighbours(i, j, w, h, join);
+      // Only an edge texel looks further, so bridging costs about the region's perimeter.
+      if (edge && options.bridgeAngle > 0.0) forTexelsWithin(i, j, w, h, options.bridgeAngle, join);
     }
   }
   if (!compact) return std::nullopt;
@@ -193,6 +262,7 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
   std::vector<std::size_t> ring, next;
   double ringAngle = 0.0, nextAngle = 0.0, cutAngle = solidAngle;
   glm::dvec3 background = ringOutside(region, kRing, ring, ringAngle);
+  const glm::dvec3 coreBackground = background;
   while (options.growToFalloff && !ring.empty()) {
     const glm::dvec3 outer = ringOutside(ring, kNext, next, nextAngle);
     if (next.empty() || !(luminance(outer) < luminance(background)) ||
@@ -207,48 +277,28 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
     std::swap(ring, next);
   }
 
-  // Flux above the background and its direction; then cut the region out.
-  glm::dvec3 flux(0.0), centroid(0.0);
-  std::vector<RegionTexel> texels;
-  texels.reserve(region.size());
+  // The grown cut is one light of the core's shape: where that misplaces the rings' flux
+  // by more than a merge may (ExtractionOptions::mergeBudget), the rings are a source of
+  // their own, and the cut stops at the core's edge: a window around the sun seen through
+  // it falls off into a darker wall ring by ring too, and grown, the sun's light carried it.
+  ExtractedLight result = fitRegion(map, region, background, solidAngle, core, peak, options);
+  if (region.size() > core && std::isfinite(options.mergeBudget)) {
+    const std::vector<std::size_t> coreRegion(region.begin(),
+                                              region.begin() + std::ptrdiff_t(core));
+    ExtractedLight coreOnly =
+        fitRegion(map, coreRegion, coreBackground, solidAngle, core, peak, options);
+    if (sourceError(result.light, result.regionIrradiance) -
+            sourceError(coreOnly.light, coreOnly.regionIrradiance) >
+        options.mergeBudget) {
+      result = std::move(coreOnly);
+      region.resize(core);
+      background = coreBackground;
+    }
+  }
+  result.peakOverMean = peakLum / mean;
   for (std::size_t p : region) {
-    const int i = int(p % w), j = int(p / w);
-    const double dOmega = latlong::rowTexelSolidAngle(j, w, h);
-    const glm::dvec3 excess = glm::max(glm::dvec3(map.pixels[p]) - background, glm::dvec3(0.0));
-    flux += excess * dOmega;
-    const double lum = luminance(excess);
-    const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
-    centroid += lum * dOmega * d;
-    texels.push_back({d, excess * dOmega});
     if (log) log->emplace_back(p, map.pixels[p]);
     map.pixels[p] = glm::vec3(background);
-  }
-  ExtractedLight result;
-  result.texels = region.size();
-  result.solidAngle = solidAngle;
-  result.peakOverMean = peakLum / mean;
-  Light& light = result.light;
-  light.type = LightType::Sphere;
-  light.direction = glm::length(centroid) > 0.0
-                        ? glm::normalize(centroid)
-                        : latlong::pixelCentreDirection(int(peak % w), int(peak / w), w, h);
-  // A uniform cap of the region's solid angle: Omega = 2 pi (1 - cos a). Its flux F and
-  // its facing irradiance E = L pi sin^2 a relate by E = F (1 + cos a) / 2.
-  const double cosA = 1.0 - solidAngle / (2.0 * std::numbers::pi);
-  light.angularRadius = std::acos(std::clamp(cosA, -1.0, 1.0));
-  light.color = flux * (0.5 * (1.0 + cosA));
-  light.intensity = 1.0;
-  light.name = "extracted";
-  if (options.shapes) {
-    const std::optional<Light> rect =
-        fitRect(std::vector<RegionTexel>(texels.begin(), texels.begin() + std::ptrdiff_t(core)),
-                light.direction, flux, std::sqrt(solidAngle / double(core)));
-    // The region's irradiance once, for both fits (it was a tenth of an auto bake, twice).
-    const std::vector<double> own = rect ? regionIrradiance(texels) : std::vector<double>{};
-    if (rect && sourceError(*rect, own) < sourceError(light, own)) {
-      light = *rect;
-      light.name = "extracted";
-    }
   }
   return result;
 }
@@ -299,6 +349,10 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
   into.solidAngle += other.solidAngle;
   into.texels += other.texels;
   into.peakOverMean = std::max(into.peakOverMean, other.peakOverMean);
+  if (into.regionIrradiance.size() == other.regionIrradiance.size()) {
+    for (std::size_t k = 0; k < into.regionIrradiance.size(); ++k)
+      into.regionIrradiance[k] += other.regionIrradiance[k];
+  }
   if (l.type == LightType::Polygon) {  // a rect keeps its shape and takes the flux
     l.color = (fa + fb) / polygonSolidAngle(l.vertices);
     l.intensity = 1.0;
@@ -309,6 +363,28 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
   l.color = (fa + fb) * (0.5 * (1.0 + cosA));
   l.intensity = 1.0;
 }
+
+namespace {
+
+// Whether `other` may merge into `into` (ExtractionOptions::mergeBudget): what the merge
+// adds to the error of the two lights kept apart, both against both regions' own
+// irradiance (their own fits' errors are not the merge's).
+bool mergeFits(const ExtractedLight& into, const ExtractedLight& other, double budget) {
+  if (!std::isfinite(budget)) return true;
+  if (into.regionIrradiance.size() != other.regionIrradiance.size()) return true;
+  ExtractedLight merged = into;
+  mergeSources(merged, other);
+  const std::vector<glm::dvec3>& normals = sourceFitNormals();
+  double apart = 0.0;
+  for (std::size_t k = 0; k < normals.size(); ++k) {
+    const double e = luminance(exactIrradiance(into.light, glm::dvec3(0.0), normals[k]) +
+                               exactIrradiance(other.light, glm::dvec3(0.0), normals[k]));
+    apart = std::max(apart, std::abs(e - merged.regionIrradiance[k]));
+  }
+  return sourceError(merged.light, merged.regionIrradiance) <= apart + budget;
+}
+
+}  // namespace
 
 bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
                        const ExtractionOptions& options) {
@@ -331,6 +407,7 @@ bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
       if (!next) return false;
       same = std::find_if(lights.begin(), lights.end(), sameAsNext);
     }
+    if (same != lights.end() && !mergeFits(*same, *next, options.mergeBudget)) same = lights.end();
     if (same == lights.end()) {
       lights.push_back(*next);
       return true;

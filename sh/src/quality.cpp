@@ -11,6 +11,7 @@
 #include <string>
 
 #include "envlight/core/error.h"
+#include "envlight/core/luminance.h"
 #include "envlight/core/stopwatch.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/cubemap_projection.h"
@@ -23,6 +24,19 @@ namespace envlight::sh {
 namespace {
 
 constexpr int kMaxExtractedLights = 16;
+
+// The second search's regions (windows, strips of them): a peak 4 times the map's mean,
+// and every texel above twice the mean (and above the 2 % of the peak that any region
+// takes). Windows that carry most of a room's light are only a few times its mean (their
+// peak over the mean is about 4 pi over their solid angle): at 8 times, a bay of three
+// windows 35-60 degrees wide kept only their brightest tops, or none, took 81
+// coefficients and missed 1 %. No bound on its size but what the floor gives (above twice
+// the mean a region holds less than 2 pi), and panes parted by mullions up to 3 degrees
+// wide are one region.
+constexpr double kWindowPeakOverMean = 4.0;
+constexpr double kWindowOverMean = 2.0;
+constexpr double kWindowSolidAngle = 2.0 * std::numbers::pi;
+constexpr double kWindowBridgeAngle = 3.0 * std::numbers::pi / 180.0;
 
 ShRgb truncated(const ShRgb& full, int order) {
   ShRgb s(order);
@@ -87,6 +101,10 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   for (std::size_t k = 0; k < normals.size(); ++k)
     for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
 
+  double meanReferenceLuminance = 0.0;
+  for (const glm::dvec3& e : reference) meanReferenceLuminance += luminance(e);
+  meanReferenceLuminance /= double(reference.size());
+
   // Extraction levels: level k has the k brightest distinct sources cut out as lights.
   // Each level's residual differs from the last projected one only in the rows its cuts
   // touched, so it is projected as the last one's coefficients minus those rows' old
@@ -141,9 +159,16 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     if (k > 0) {
       ExtractionOptions extraction;
       extraction.shapes = r.shapedLights;
+      // A merge may cost what the tolerance allows at one normal (the max, 5x the mean's).
+      extraction.mergeBudget = 5.0 * r.tolerance * meanReferenceLuminance;
       bool found = false;
       while (true) {
-        if (anyBrightRegion) extraction.minPeakOverMean = extraction.overMean;
+        if (anyBrightRegion) {
+          extraction.minPeakOverMean = kWindowPeakOverMean;
+          extraction.overMean = kWindowOverMean;
+          extraction.maxSolidAngle = kWindowSolidAngle;
+          extraction.bridgeAngle = kWindowBridgeAngle;
+        }
         const std::size_t cutBefore = cutTexels(extracted);
         found = extractNextSource(residual, extracted, extraction);
         if (found) break;

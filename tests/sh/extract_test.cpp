@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <glm/geometric.hpp>
@@ -12,6 +13,7 @@
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/polygon_light.h"
 #include "envlight/sh/project.h"
+#include "tests/sh/interior_maps.h"
 
 namespace envlight::sh {
 namespace {
@@ -163,6 +165,79 @@ TEST(Extraction, RectsSideBySideAreDistinctSources) {
   glow.angularRadius = 0.05;
   EXPECT_TRUE(sameSource(a, glow));
   EXPECT_TRUE(sameSource(glow, a));
+}
+
+// The second search's options (quality.cpp): windows, a few times the mean.
+ExtractionOptions windowSearch() {
+  ExtractionOptions o;
+  o.shapes = true;
+  o.minPeakOverMean = 8.0;
+  o.overMean = 2.0;
+  o.maxSolidAngle = 2.0 * pi;
+  o.bridgeAngle = 3.0 * pi / 180.0;
+  return o;
+}
+
+double brightSolidAngle(const ImageRGB& map, float above) {
+  double omega = 0.0;
+  for (int j = 0; j < map.height; ++j)
+    for (int i = 0; i < map.width; ++i)
+      if (map.at(i, j).g > above) omega += latlong::rowTexelSolidAngle(j, map.width, map.height);
+  return omega;
+}
+
+// A window of four panes parted by mullions 2 degrees wide is one source: one rect over
+// the whole window, not a light per pane. Without bridging the cut takes one pane.
+TEST(Extraction, MullionsDoNotSplitAWindow) {
+  const ImageRGB room = test::interior({{10, 40, -5, 35, {1.2f, 1.5f, 2.0f}, {25}, {15}}});
+  const double panes = brightSolidAngle(room, 1.0f);
+  ImageRGB map = room;
+  const auto window = extractBrightest(map, windowSearch());
+  ASSERT_TRUE(window.has_value());
+  EXPECT_EQ(window->light.type, LightType::Polygon);
+  EXPECT_GE(window->solidAngle, 0.98 * panes);
+  // The rect covers the window, mullions and all: 30 degrees of azimuth from -5 to 35 of
+  // elevation, (sin 35 - sin -5) pi / 6 sr.
+  const double rect = polygonSolidAngle(orientedPolygon(window->light, glm::dvec3(0.0)));
+  const double whole = (std::sin(35.0 * pi / 180.0) + std::sin(5.0 * pi / 180.0)) * pi / 6.0;
+  EXPECT_NEAR(rect, whole, 0.05 * whole);
+  EXPECT_LT(brightSolidAngle(map, 1.0f), 0.02 * panes);
+
+  ExtractionOptions unbridged = windowSearch();
+  unbridged.bridgeAngle = 0.0;
+  map = room;
+  const auto pane = extractBrightest(map, unbridged);
+  ASSERT_TRUE(pane.has_value());
+  EXPECT_LT(pane->solidAngle, 0.3 * panes);
+}
+
+// A sun seen through a window: the window holds the sun's direction (sameSource), but the
+// window's flux merged into the sun would shine from the sun, past the merge budget: two
+// lights. With no budget they merge, as a glow about its source does.
+TEST(Extraction, ASunSeenThroughAWindowIsASourceOfItsOwn) {
+  const ImageRGB room =
+      test::interior({{10, 40, -5, 35, {1.2f, 1.5f, 2.0f}}}, {{30, 25, 1.0, 3000}});
+  ExtractionOptions options = windowSearch();
+  options.minPeakOverMean = 50.0;  // the sun is found by the first search, as in a bake
+  options.mergeBudget = 0.01;      // irradiance (luminance) the merge may add; the map's ~1
+  ImageRGB map = room;
+  std::vector<ExtractedLight> lights;
+  ASSERT_TRUE(extractNextSource(map, lights, options));
+  options.minPeakOverMean = 8.0;
+  ASSERT_TRUE(extractNextSource(map, lights, options));
+  ASSERT_EQ(lights.size(), 2u);
+  EXPECT_LT(lights[0].solidAngle, 0.01);
+  EXPECT_GT(lights[1].solidAngle, 0.25);
+  EXPECT_TRUE(sameSource(lights[0].light, lights[1].light));  // the window holds the sun
+
+  map = room;
+  lights.clear();
+  options.minPeakOverMean = 50.0;
+  options.mergeBudget = std::numeric_limits<double>::infinity();
+  ASSERT_TRUE(extractNextSource(map, lights, options));
+  options.minPeakOverMean = 8.0;
+  EXPECT_FALSE(extractNextSource(map, lights, options));
+  EXPECT_EQ(lights.size(), 1u);  // the window went into the sun's light
 }
 
 TEST(Extraction, LeavesMapsWithoutCompactSourcesAlone) {

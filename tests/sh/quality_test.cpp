@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -18,6 +19,7 @@
 #include "envlight/sh/lights.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
+#include "tests/sh/interior_maps.h"
 #include "tests/test_paths.h"
 
 namespace envlight::sh {
@@ -136,6 +138,29 @@ TEST(Quality, StripsOfWindowsTakeALight) {
   EXPECT_LE(coefficientCount(c.order), 25);
   EXPECT_GE(c.extractedLights, 1);
   EXPECT_LE(c.extractedLights, 4);
+}
+
+// Rooms lit through windows: their windows carry most of the light, at a few times the
+// map's mean. An office with two windows of four panes and the sun through one; a bay of
+// three windows 35 to 60 degrees wide. Before the second search took every texel above
+// twice the mean, bridged mullions and kept a sun apart from its window, the office took
+// 49 coefficients and one light, and the bay missed 1 % at 81 coefficients.
+TEST(Quality, RoomsLitThroughWindowsTakeTheirWindowsAsLights) {
+  const glm::vec3 sky(1.2f, 1.5f, 2.0f);
+  const ImageRGB office =
+      test::interior({{10, 40, -5, 35, sky, {25}, {15}}, {50, 80, -5, 35, sky, {65}, {15}}},
+                     {{30, 25, 1.0, 3000}});
+  const ImageRGB bay = test::interior(
+      {{-70, -35, -10, 30, sky}, {-30, 30, -10, 30, sky, {-10, 10}}, {35, 70, -10, 30, sky}});
+  for (const auto& [name, map] : {std::pair{"office", &office}, std::pair{"bay", &bay}}) {
+    const QualityChoice c = expectNoRinging(*map, name, 1024);
+    EXPECT_TRUE(c.met);
+    EXPECT_LE(c.error.meanRelative, 0.01);
+    EXPECT_LE(c.error.maxOfMean, 0.05);
+    EXPECT_LE(coefficientCount(c.order), 25);
+    EXPECT_GE(c.extractedLights, 2);
+    EXPECT_LE(c.extractedLights, 4);
+  }
 }
 
 TEST(Quality, WindowNoneIsTheRawProjection) {

@@ -4,6 +4,7 @@
 // "Baking").
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,16 @@ struct ExtractionOptions {
   // Regions larger than this are not compact (a bright sky, a wall): the threshold is
   // doubled, up to half the peak, until the region around the peak is this small.
   double maxSolidAngle = 0.25;  // steradians
+  // Texels within this angle of the region's edge join it across darker texels between
+  // (radians; 0: 8-connected only). A window's panes, parted by mullions a degree or two
+  // wide, are one source, and one rect, not a light per pane.
+  double bridgeAngle = 0.0;
+  // A source found again merges into the light it belongs to (sameSource) only while the
+  // merged light's irradiance stays within this much (luminance, at sourceFitNormals) of
+  // both regions' own. Past it the two are distinct sources, one before the other: the sun
+  // seen through a window, whose merged light would shine the window's flux from the sun.
+  // Infinite: every source found again merges.
+  double mergeBudget = std::numeric_limits<double>::infinity();
   // Shaped sources: fit each region with a rect too (a distant rect light, polygon_light.h:
   // centred on the region's flux centroid, its axes and half-extents those of a uniform
   // rectangle with the same second moments on the tangent plane, its radiance the flux over
@@ -45,7 +56,17 @@ struct ExtractedLight {
   double solidAngle = 0.0;  // of the region cut out
   std::size_t texels = 0;
   double peakOverMean = 0.0;
+  // The cut region's own irradiance (the luminance of its excess flux, point-sampled) at
+  // sourceFitNormals, against which a fit or a merge is judged.
+  std::vector<double> regionIrradiance;
 };
+
+// The normals at which a source's fit is judged (128, a Fibonacci sphere).
+const std::vector<glm::dvec3>& sourceFitNormals();
+
+// The largest difference, over sourceFitNormals, between `light`'s exact irradiance
+// (luminance) and `region` (a regionIrradiance).
+double sourceError(const Light& light, const std::vector<double>& region);
 
 // Finds the brightest compact source of `map`, fits it as a sphere light conserving its
 // flux above the surrounding background (direction = flux-weighted centroid, angular
