@@ -147,10 +147,10 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     projectMs += projectTime.milliseconds();
     return projectedSh;
   };
-  // Choosing the lights, sources are first sought as for a given count (a peak at least
-  // ExtractionOptions::minPeakOverMean times the mean); once none is left, any region bright
-  // enough to be cut (overMean) is a candidate too, since the measured error decides whether
-  // it is worth a light: windows and strips of them, a few tens of times the mean, would
+  // Sources are first sought compact (a peak at least ExtractionOptions::minPeakOverMean
+  // times the mean); once none is left, the second search takes windows (kWindow*, above),
+  // for a given count as for the automatic one, where the measured error decides whether
+  // each is worth a light: windows and strips of them, a few times the mean, would
   // otherwise never be (a walkway lit through strips of windows took 36 coefficients and no
   // light; Quality.StripsOfWindowsTakeALight). The sources the first search finds, and so
   // every choice it made, stay as they were.
@@ -179,7 +179,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
         // which the merged light, keeping the first's shape, would misplace.
         if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore)
           levels.insert(levels.end() - 1, {extracted, projectResidual()});
-        if (!autoLights || anyBrightRegion) break;
+        if (anyBrightRegion) break;
         anyBrightRegion = true;
       }
       if (!found) break;
