@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 
 #include "envlight/core/latlong.h"
 #include "envlight/core/luminance.h"
@@ -34,20 +36,55 @@ void forNeighbours(int i, int j, int w, int h, F&& f) {
   }
 }
 
-// The texels within `angle` of texel (i, j), itself included: an ellipse in texels about it,
-// as wide in u as its row's latitude needs, wrapping in u, rows clamped at the poles.
+// Texels within `angle` of texel (i, j): an ellipse in texels about it, as wide in u as its
+// row's latitude needs, wrapping in u, rows clamped at the poles; at most 9 x 9 of them, a
+// grid `stride` texels apart, so that the cost does not grow with the map's resolution.
+// Bridging needs no more: what lies across a gap is a region wider than the stride.
 template <typename F>
 void forTexelsWithin(int i, int j, int w, int h, double angle, F&& f) {
   const double rowStep = std::numbers::pi / h, columnStep = 2.0 * std::numbers::pi / w;
-  const int rows = int(std::ceil(angle / rowStep));
-  for (int jj = std::max(0, j - rows); jj <= std::min(h - 1, j + rows); ++jj) {
-    const double dv = (jj - j) * rowStep;
+  const int rows = int(std::ceil(angle / rowStep)), rowStride = std::max(1, rows / 4);
+  for (int dj = -rows; dj <= rows; dj += rowStride) {
+    const int jj = j + dj;
+    if (jj < 0 || jj >= h) continue;
+    const double dv = dj * rowStep;
     const double across = std::sqrt(std::max(angle * angle - dv * dv, 0.0));
     const double rowWidth = columnStep * std::max(std::sin((jj + 0.5) * rowStep), 1e-6);
     const int columns = int(std::min(double(w / 2), std::floor(across / rowWidth)));
-    for (int di = -columns; di <= columns; ++di) f(((i + di) % w + w) % w, jj);
+    const int columnStride = std::max(1, columns / 4);
+    for (int di = -columns; di <= columns; di += columnStride) f(((i + di) % w + w) % w, jj);
   }
 }
+
+// Texel centre directions and solid angles of a w x h lat-long map, as latlong.h computes
+// them, from a sine and cosine per row and per column.
+class TexelTable {
+ public:
+  TexelTable(int w, int h) : w_(w), row_(std::size_t(h)), column_(std::size_t(w)) {
+    for (int j = 0; j < h; ++j) {
+      const double theta = (j + 0.5) / h * std::numbers::pi;
+      row_[std::size_t(j)] = {std::sin(theta), std::cos(theta),
+                              latlong::rowTexelSolidAngle(j, w, h)};
+    }
+    for (int i = 0; i < w; ++i) {
+      const double phi = ((i + 0.5) / w - 0.5) * 2.0 * std::numbers::pi;
+      column_[std::size_t(i)] = {std::sin(phi), std::cos(phi), 0.0};
+    }
+  }
+  glm::dvec3 direction(std::size_t p) const {
+    const Trig& r = row_[p / std::size_t(w_)];
+    const Trig& c = column_[p % std::size_t(w_)];
+    return {r.sin * c.sin, r.cos, -r.sin * c.cos};
+  }
+  double solidAngle(std::size_t p) const { return row_[p / std::size_t(w_)].omega; }
+
+ private:
+  struct Trig {
+    double sin, cos, omega;
+  };
+  int w_;
+  std::vector<Trig> row_, column_;
+};
 
 struct RegionTexel {
   glm::dvec3 direction;
@@ -58,7 +95,7 @@ struct RegionTexel {
 // on the tangent plane at the centroid `c` (gnomonic coordinates), a uniform rectangle of
 // half-extent a along a principal axis has variance a^2 / 3 there. `minHalf` (about half a
 // texel) keeps a one-texel-wide region from a degenerate rect.
-std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::dvec3& c,
+std::optional<Light> fitRect(std::span<const RegionTexel> texels, const glm::dvec3& c,
                              const glm::dvec3& flux, double minHalf) {
   const glm::dvec3 helper = std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
   const glm::dvec3 t1 = glm::normalize(glm::cross(helper, c)), t2 = glm::cross(c, t1);
@@ -92,12 +129,36 @@ std::optional<Light> fitRect(const std::vector<RegionTexel>& texels, const glm::
 }
 
 // The region's own irradiance (its texels' excess flux, point-sampled) at sourceFitNormals.
+// A region of more than kBinnedAbove texels is summed in 1-degree bins of azimuth and
+// polar angle first (each at its flux-weighted mean direction): 128 normals times a
+// million texels (the lit floor of a 2048x1024 studio) were most of its bake.
+constexpr std::size_t kBinnedAbove = 16384;
 std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
+  std::vector<glm::dvec4> samples;  // direction times luminous flux, and the luminous flux
+  if (texels.size() > kBinnedAbove) {
+    constexpr int rows = 180, columns = 360;
+    std::vector<glm::dvec4> bins(std::size_t(rows * columns), glm::dvec4(0.0));
+    for (const RegionTexel& t : texels) {
+      const double theta = std::acos(std::clamp(t.direction.y, -1.0, 1.0));
+      const double phi = std::atan2(t.direction.x, -t.direction.z) + std::numbers::pi;
+      const int r = std::min(rows - 1, int(theta / std::numbers::pi * rows));
+      const int c = std::min(columns - 1, int(phi / (2.0 * std::numbers::pi) * columns));
+      const double l = luminance(t.flux);
+      bins[std::size_t(r * columns + c)] += glm::dvec4(l * t.direction, l);
+    }
+    for (const glm::dvec4& b : bins)
+      if (b.w > 0.0) samples.push_back(b);
+  } else {
+    samples.reserve(texels.size());
+    for (const RegionTexel& t : texels) {
+      const double l = luminance(t.flux);
+      samples.emplace_back(l * t.direction, l);
+    }
+  }
   const std::vector<glm::dvec3>& normals = sourceFitNormals();
   std::vector<double> e(normals.size(), 0.0);
   for (std::size_t k = 0; k < normals.size(); ++k)
-    for (const RegionTexel& t : texels)
-      e[k] += luminance(t.flux) * std::max(0.0, glm::dot(normals[k], t.direction));
+    for (const glm::dvec4& b : samples) e[k] += std::max(0.0, glm::dot(normals[k], glm::dvec3(b)));
   return e;
 }
 
@@ -125,20 +186,19 @@ namespace {
 // cap of that solid angle about the flux centroid conserving the flux, or (options.shapes)
 // the rect of the core's second moments where that reproduces the region's own
 // irradiance better. The map is not changed.
-ExtractedLight fitRegion(const ImageRGB& map, const std::vector<std::size_t>& region,
-                         const glm::dvec3& background, double solidAngle, std::size_t core,
-                         std::size_t peak, const ExtractionOptions& options) {
-  const int w = map.width, h = map.height;
+ExtractedLight fitRegion(const ImageRGB& map, const TexelTable& table,
+                         std::span<const std::size_t> region, const glm::dvec3& background,
+                         double solidAngle, std::size_t core, std::size_t peak,
+                         const ExtractionOptions& options) {
   glm::dvec3 flux(0.0), centroid(0.0);
   std::vector<RegionTexel> texels;
   texels.reserve(region.size());
   for (std::size_t p : region) {
-    const int i = int(p % w), j = int(p / w);
-    const double dOmega = latlong::rowTexelSolidAngle(j, w, h);
+    const double dOmega = table.solidAngle(p);
     const glm::dvec3 excess = glm::max(glm::dvec3(map.pixels[p]) - background, glm::dvec3(0.0));
     flux += excess * dOmega;
     const double lum = luminance(excess);
-    const glm::dvec3 d = latlong::pixelCentreDirection(i, j, w, h);
+    const glm::dvec3 d = table.direction(p);
     centroid += lum * dOmega * d;
     texels.push_back({d, excess * dOmega});
   }
@@ -147,9 +207,7 @@ ExtractedLight fitRegion(const ImageRGB& map, const std::vector<std::size_t>& re
   result.solidAngle = solidAngle;
   Light& light = result.light;
   light.type = LightType::Sphere;
-  light.direction = glm::length(centroid) > 0.0
-                        ? glm::normalize(centroid)
-                        : latlong::pixelCentreDirection(int(peak % w), int(peak / w), w, h);
+  light.direction = glm::length(centroid) > 0.0 ? glm::normalize(centroid) : table.direction(peak);
   // A uniform cap of the region's solid angle: Omega = 2 pi (1 - cos a). Its flux F and
   // its facing irradiance E = L pi sin^2 a relate by E = F (1 + cos a) / 2.
   const double cosA = 1.0 - solidAngle / (2.0 * std::numbers::pi);
@@ -160,8 +218,8 @@ ExtractedLight fitRegion(const ImageRGB& map, const std::vector<std::size_t>& re
   result.regionIrradiance = regionIrradiance(texels);
   if (options.shapes) {
     const std::optional<Light> rect =
-        fitRect(std::vector<RegionTexel>(texels.begin(), texels.begin() + std::ptrdiff_t(core)),
-                light.direction, flux, std::sqrt(solidAngle / double(core)));
+        fitRect(std::span<const RegionTexel>(texels).first(core), light.direction, flux,
+                std::sqrt(solidAngle / double(core)));
     const std::vector<double>& own = result.regionIrradiance;
     if (rect && sourceError(*rect, own) < sourceError(light, own)) {
       light = *rect;
@@ -178,6 +236,7 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
                                             CutLog* log) {
   const int w = map.width, h = map.height;
   if (w < 2 || h < 2) return std::nullopt;
+  const TexelTable table(w, h);
   // Mean luminance over the sphere (solid-angle weighted) and the peak texel.
   double mean = 0.0;
   std::size_t peak = 0;
@@ -200,8 +259,11 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
   std::vector<std::size_t> region;
   double solidAngle = 0.0;
   bool compact = false;
+  double lastThreshold = -1.0;
   for (double fraction = options.peakFraction; fraction <= 0.5 && !compact; fraction *= 2.0) {
     const double threshold = std::max(fraction * peakLum, options.overMean * mean);
+    if (threshold == lastThreshold) continue;  // held at overMean: the same region again
+    lastThreshold = threshold;
     inRegion.assign(map.pixels.size(), 0);
     region.clear();
     std::vector<std::size_t> stack = {peak};
@@ -213,21 +275,29 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
       stack.pop_back();
       region.push_back(p);
       const int i = int(p % w), j = int(p / w);
-      solidAngle += latlong::rowTexelSolidAngle(j, w, h);
+      solidAngle += table.solidAngle(p);
       compact = solidAngle <= options.maxSolidAngle;
-      bool edge = false;
+      const auto dark = [&](int ii, int jj) {
+        return double(luminance(map.pixels[std::size_t(jj) * w + ii])) < threshold;
+      };
       const auto join = [&](int ii, int jj) {
         const std::size_t q = std::size_t(jj) * w + ii;
-        if (double(luminance(map.pixels[q])) < threshold) {
-          edge = true;
-        } else if (!inRegion[q]) {
+        if (!inRegion[q] && !dark(ii, jj)) {
           inRegion[q] = 1;
           stack.push_back(q);
         }
       };
       forNeighbours(i, j, w, h, join);
-      // Only an edge texel looks further, so bridging costs about the region's perimeter.
-      if (edge && options.bridgeAngle > 0.0) forTexelsWithin(i, j, w, h, options.bridgeAngle, join);
+      // Only a texel at the edge of a gap two texels deep or more (a mullion, not a dark
+      // speck in the region's texture) looks further, so bridging costs about the outline.
+      if (options.bridgeAngle > 0.0 && j >= 2 && j + 2 < h) {
+        bool gap = false;
+        for (int dj = -1; dj <= 1 && !gap; ++dj)
+          for (int di = -1; di <= 1 && !gap; ++di)
+            gap = (di || dj) && dark((i + di + w) % w, j + dj) &&
+                  dark((i + 2 * di + 2 * w) % w, j + 2 * dj);
+        if (gap) forTexelsWithin(i, j, w, h, options.bridgeAngle, join);
+      }
     }
   }
   if (!compact) return std::nullopt;
@@ -251,7 +321,7 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
         if (inRegion[q] != kOut) return;
         inRegion[q] = mark;
         ring.push_back(q);
-        const double dOmega = latlong::rowTexelSolidAngle(jj, w, h);
+        const double dOmega = table.solidAngle(q);
         sum += glm::dvec3(map.pixels[q]) * dOmega;
         weight += dOmega;
       });
@@ -281,12 +351,12 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
   // by more than a merge may (ExtractionOptions::mergeBudget), the rings are a source of
   // their own, and the cut stops at the core's edge: a window around the sun seen through
   // it falls off into a darker wall ring by ring too, and grown, the sun's light carried it.
-  ExtractedLight result = fitRegion(map, region, background, solidAngle, core, peak, options);
+  ExtractedLight result =
+      fitRegion(map, table, region, background, solidAngle, core, peak, options);
   if (region.size() > core && std::isfinite(options.mergeBudget)) {
-    const std::vector<std::size_t> coreRegion(region.begin(),
-                                              region.begin() + std::ptrdiff_t(core));
     ExtractedLight coreOnly =
-        fitRegion(map, coreRegion, coreBackground, solidAngle, core, peak, options);
+        fitRegion(map, table, std::span<const std::size_t>(region).first(core), coreBackground,
+                  solidAngle, core, peak, options);
     if (sourceError(result.light, result.regionIrradiance) -
             sourceError(coreOnly.light, coreOnly.regionIrradiance) >
         options.mergeBudget) {

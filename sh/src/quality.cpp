@@ -35,7 +35,7 @@ constexpr int kMaxExtractedLights = 16;
 // wide are one region.
 constexpr double kWindowPeakOverMean = 4.0;
 constexpr double kWindowOverMean = 2.0;
-constexpr double kWindowSolidAngle = 2.0 * std::numbers::pi;
+constexpr double kWindowSolidAngle = 0.5 * std::numbers::pi;
 constexpr double kWindowBridgeAngle = 3.0 * std::numbers::pi / 180.0;
 
 ShRgb truncated(const ShRgb& full, int order) {

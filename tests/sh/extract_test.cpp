@@ -189,26 +189,30 @@ double brightSolidAngle(const ImageRGB& map, float above) {
 // A window of four panes parted by mullions 2 degrees wide is one source: one rect over
 // the whole window, not a light per pane. Without bridging the cut takes one pane.
 TEST(Extraction, MullionsDoNotSplitAWindow) {
-  const ImageRGB room = test::interior({{10, 40, -5, 35, {1.2f, 1.5f, 2.0f}, {25}, {15}}});
-  const double panes = brightSolidAngle(room, 1.0f);
-  ImageRGB map = room;
-  const auto window = extractBrightest(map, windowSearch());
-  ASSERT_TRUE(window.has_value());
-  EXPECT_EQ(window->light.type, LightType::Polygon);
-  EXPECT_GE(window->solidAngle, 0.98 * panes);
-  // The rect covers the window, mullions and all: 30 degrees of azimuth from -5 to 35 of
-  // elevation, (sin 35 - sin -5) pi / 6 sr.
-  const double rect = polygonSolidAngle(orientedPolygon(window->light, glm::dvec3(0.0)));
-  const double whole = (std::sin(35.0 * pi / 180.0) + std::sin(5.0 * pi / 180.0)) * pi / 6.0;
-  EXPECT_NEAR(rect, whole, 0.05 * whole);
-  EXPECT_LT(brightSolidAngle(map, 1.0f), 0.02 * panes);
+  for (const int width : {512, 2048}) {  // bridging samples a sparser grid at 2048
+    SCOPED_TRACE(width);
+    const ImageRGB room =
+        test::interior({{10, 40, -5, 35, {1.2f, 1.5f, 2.0f}, {25}, {15}}}, {}, width);
+    const double panes = brightSolidAngle(room, 1.0f);
+    ImageRGB map = room;
+    const auto window = extractBrightest(map, windowSearch());
+    ASSERT_TRUE(window.has_value());
+    EXPECT_EQ(window->light.type, LightType::Polygon);
+    EXPECT_GE(window->solidAngle, 0.98 * panes);
+    // The rect covers the window, mullions and all: 30 degrees of azimuth from -5 to 35 of
+    // elevation, (sin 35 - sin -5) pi / 6 sr.
+    const double rect = polygonSolidAngle(orientedPolygon(window->light, glm::dvec3(0.0)));
+    const double whole = (std::sin(35.0 * pi / 180.0) + std::sin(5.0 * pi / 180.0)) * pi / 6.0;
+    EXPECT_NEAR(rect, whole, 0.05 * whole);
+    EXPECT_LT(brightSolidAngle(map, 1.0f), 0.02 * panes);
 
-  ExtractionOptions unbridged = windowSearch();
-  unbridged.bridgeAngle = 0.0;
-  map = room;
-  const auto pane = extractBrightest(map, unbridged);
-  ASSERT_TRUE(pane.has_value());
-  EXPECT_LT(pane->solidAngle, 0.3 * panes);
+    ExtractionOptions unbridged = windowSearch();
+    unbridged.bridgeAngle = 0.0;
+    map = room;
+    const auto pane = extractBrightest(map, unbridged);
+    ASSERT_TRUE(pane.has_value());
+    EXPECT_LT(pane->solidAngle, 0.3 * panes);
+  }
 }
 
 // A sun seen through a window: the window holds the sun's direction (sameSource), but the
