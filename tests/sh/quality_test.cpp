@@ -95,6 +95,17 @@ TEST(Quality, DefaultChoiceDoesNotRing) {
   expectNoRinging(sunMap(), "sun");
 }
 
+// The bake's target: mean <= 1 %, max <= 5 % of the mean irradiance, <= 25 coefficients
+// and minLights..4 lights.
+void expectTheBakeTarget(const QualityChoice& c, int minLights = 0) {
+  EXPECT_TRUE(c.met);
+  EXPECT_LE(c.error.meanRelative, 0.01);
+  EXPECT_LE(c.error.maxOfMean, 0.05);
+  EXPECT_LE(coefficientCount(c.order), 25);
+  EXPECT_GE(c.extractedLights, minLights);
+  EXPECT_LE(c.extractedLights, 4);
+}
+
 TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
   // The target (mean <= 1 %, max <= 5 %, <= 25 coefficients, <= 4 lights) with the
   // default window, at the bake's 1024 normals. The Gaussian window alone misses it on city
@@ -102,12 +113,8 @@ TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
   // studio met it once its softboxes were cut down to the dark room around them
   // (ExtractionOptions::growToFalloff: 1.92 % at 81 coefficients before, docs/results.md).
   for (const char* name : {"city", "park", "sky", "studio"}) {
-    const QualityChoice c = expectNoRinging(bundledMap(name), name, 1024);
-    EXPECT_TRUE(c.met) << name;
-    EXPECT_LE(c.error.meanRelative, 0.01) << name;
-    EXPECT_LE(c.error.maxOfMean, 0.05) << name;
-    EXPECT_LE(coefficientCount(c.order), 25) << name;
-    EXPECT_LE(c.extractedLights, 4) << name;
+    SCOPED_TRACE(name);
+    expectTheBakeTarget(expectNoRinging(bundledMap(name), name, 1024));
   }
 }
 
@@ -131,13 +138,7 @@ TEST(Quality, StripsOfWindowsTakeALight) {
     }
   QualityRequest request;
   request.normals = 1024;
-  const QualityChoice c = chooseQuality(map, request);
-  EXPECT_TRUE(c.met);
-  EXPECT_LE(c.error.meanRelative, 0.01);
-  EXPECT_LE(c.error.maxOfMean, 0.05);
-  EXPECT_LE(coefficientCount(c.order), 25);
-  EXPECT_GE(c.extractedLights, 1);
-  EXPECT_LE(c.extractedLights, 4);
+  expectTheBakeTarget(chooseQuality(map, request), 1);
 }
 
 // Rooms lit through windows: their windows carry most of the light, at a few times the
@@ -153,13 +154,8 @@ TEST(Quality, RoomsLitThroughWindowsTakeTheirWindowsAsLights) {
   const ImageRGB bay = test::interior(
       {{-70, -35, -10, 30, sky}, {-30, 30, -10, 30, sky, {-10, 10}}, {35, 70, -10, 30, sky}});
   for (const auto& [name, map] : {std::pair{"office", &office}, std::pair{"bay", &bay}}) {
-    const QualityChoice c = expectNoRinging(*map, name, 1024);
-    EXPECT_TRUE(c.met);
-    EXPECT_LE(c.error.meanRelative, 0.01);
-    EXPECT_LE(c.error.maxOfMean, 0.05);
-    EXPECT_LE(coefficientCount(c.order), 25);
-    EXPECT_GE(c.extractedLights, 2);
-    EXPECT_LE(c.extractedLights, 4);
+    SCOPED_TRACE(name);
+    expectTheBakeTarget(expectNoRinging(*map, name, 1024), 2);
   }
 }
 
