@@ -30,9 +30,10 @@ constexpr int kMaxExtractedLights = 16;
 // takes). Windows that carry most of a room's light are only a few times its mean (their
 // peak over the mean is about 4 pi over their solid angle): at 8 times, a bay of three
 // windows 35-60 degrees wide kept only their brightest tops, or none, took 81
-// coefficients and missed 1 %. No bound on its size but what the floor gives (above twice
-// the mean a region holds less than 2 pi), and panes parted by mullions up to 3 degrees
-// wide are one region.
+// coefficients and missed 1 %. A region stops at pi / 2 sr (a glass wall 90 x 60 degrees;
+// past that it is a lit floor or a sky, which the low orders hold, and a 2048x1024
+// studio's floor cut as lights cost its bake 1.2 s), and panes parted by mullions up to 3
+// degrees wide are one region.
 constexpr double kWindowPeakOverMean = 4.0;
 constexpr double kWindowOverMean = 2.0;
 constexpr double kWindowSolidAngle = 0.5 * std::numbers::pi;
