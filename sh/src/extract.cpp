@@ -333,6 +333,12 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
   double ringAngle = 0.0, nextAngle = 0.0, cutAngle = solidAngle;
   glm::dvec3 background = ringOutside(region, kRing, ring, ringAngle);
   const glm::dvec3 coreBackground = background;
+  if (options.minContrast > 0.0) {
+    double sum = 0.0;
+    for (std::size_t q = 0; q < core; ++q)
+      sum += double(luminance(map.pixels[region[q]])) * table.solidAngle(region[q]);
+    if (!(sum / solidAngle >= options.minContrast * luminance(coreBackground))) return std::nullopt;
+  }
   while (options.growToFalloff && !ring.empty()) {
     const glm::dvec3 outer = ringOutside(ring, kNext, next, nextAngle);
     if (next.empty() || !(luminance(outer) < luminance(background)) ||

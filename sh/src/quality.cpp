@@ -38,6 +38,12 @@ constexpr double kWindowPeakOverMean = 4.0;
 constexpr double kWindowOverMean = 2.0;
 constexpr double kWindowSolidAngle = 0.5 * std::numbers::pi;
 constexpr double kWindowBridgeAngle = 3.0 * std::numbers::pi / 180.0;
+// And a region must be 3 times as bright as the ring around it. Windows, strips of them
+// and tubes were 27-160 times their rooms (a real apartment's window 3.8), the brightest
+// patches of sky and city 1.4-2.6 times theirs: cut as candidate lights that the error
+// never chose, they made sky's 2048x1024 bake 0.70 s instead of 0.54 (34x its
+// projection).
+constexpr double kWindowContrast = 3.0;
 
 ShRgb truncated(const ShRgb& full, int order) {
   ShRgb s(order);
@@ -169,6 +175,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
           extraction.overMean = kWindowOverMean;
           extraction.maxSolidAngle = kWindowSolidAngle;
           extraction.bridgeAngle = kWindowBridgeAngle;
+          extraction.minContrast = kWindowContrast;
         }
         const std::size_t cutBefore = cutTexels(extracted);
         found = extractNextSource(residual, extracted, extraction);

@@ -171,11 +171,32 @@ TEST(Extraction, RectsSideBySideAreDistinctSources) {
 ExtractionOptions windowSearch() {
   ExtractionOptions o;
   o.shapes = true;
-  o.minPeakOverMean = 8.0;
+  o.minPeakOverMean = 4.0;
   o.overMean = 2.0;
   o.maxSolidAngle = 2.0 * pi;
   o.bridgeAngle = 3.0 * pi / 180.0;
+  o.minContrast = 3.0;
   return o;
+}
+
+// A bright patch of sky (a glow 17 degrees wide, 6 times the sky at its peak and about 5
+// times the map's mean) is no window: its region is under twice as bright as the sky
+// around it, and the window search takes nothing, where any region would do without the
+// contrast test.
+TEST(Extraction, ABrightPatchOfSkyIsNoWindow) {
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(0.3, 0.5, -0.8));
+  ImageRGB sky(512, 256);
+  for (int j = 0; j < sky.height; ++j)
+    for (int i = 0; i < sky.width; ++i) {
+      const double c = glm::dot(latlong::pixelCentreDirection(i, j, 512, 256), axis);
+      sky.at(i, j) = glm::vec3(float(1.0 + 5.0 * std::exp(-(1.0 - c) / 0.045)));
+    }
+  ImageRGB map = sky;
+  EXPECT_FALSE(extractBrightest(map, windowSearch()).has_value());
+  ExtractionOptions anyRegion = windowSearch();
+  anyRegion.minContrast = 0.0;
+  map = sky;
+  EXPECT_TRUE(extractBrightest(map, anyRegion).has_value());
 }
 
 double brightSolidAngle(const ImageRGB& map, float above) {
@@ -227,7 +248,7 @@ TEST(Extraction, ASunSeenThroughAWindowIsASourceOfItsOwn) {
   ImageRGB map = room;
   std::vector<ExtractedLight> lights;
   ASSERT_TRUE(extractNextSource(map, lights, options));
-  options.minPeakOverMean = 8.0;
+  options.minPeakOverMean = 4.0;
   ASSERT_TRUE(extractNextSource(map, lights, options));
   ASSERT_EQ(lights.size(), 2u);
   EXPECT_LT(lights[0].solidAngle, 0.01);
@@ -239,7 +260,7 @@ TEST(Extraction, ASunSeenThroughAWindowIsASourceOfItsOwn) {
   options.minPeakOverMean = 50.0;
   options.mergeBudget = std::numeric_limits<double>::infinity();
   ASSERT_TRUE(extractNextSource(map, lights, options));
-  options.minPeakOverMean = 8.0;
+  options.minPeakOverMean = 4.0;
   EXPECT_FALSE(extractNextSource(map, lights, options));
   EXPECT_EQ(lights.size(), 1u);  // the window went into the sun's light
 }

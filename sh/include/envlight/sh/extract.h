@@ -29,6 +29,10 @@ struct ExtractionOptions {
   // (radians; 0: 8-connected only). A window's panes, parted by mullions a degree or two
   // wide, are one source, and one rect, not a light per pane.
   double bridgeAngle = 0.0;
+  // The region's mean luminance must be this many times its surroundings' (the ring of
+  // texels around it): a window is tens of times its room, a bright patch of sky a few
+  // times the sky around it. 0: any region.
+  double minContrast = 0.0;
   // A source found again merges into the light it belongs to (sameSource) only while the
   // merged light's irradiance stays within this much (luminance, at sourceFitNormals) of
   // both regions' own. Past it the two are distinct sources, one before the other: the sun
