@@ -11,9 +11,7 @@
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
-#include "exr_file.h"
 #include "image_file.h"
-#include "png_check.h"
 
 namespace envlight {
 
@@ -112,12 +110,6 @@ struct Header {
 
 Header readHeader(const std::string& path) {
   requireFile(path);
-  std::error_code ec;
-  const std::uintmax_t fileSize = fs::file_size(path, ec);
-  if (!ec) {
-    detail::checkExrHeader(path, fileSize);
-    detail::checkPngChunks(path, fileSize);
-  }
   const detail::ImageHeader spec = detail::openImage(path)->header();
   Header h;
   h.width = spec.width;

@@ -1,16 +1,26 @@
 #include "image_file.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "envlight/core/error.h"
 #include "envlight/core/image_io.h"
 #include "exr_file.h"
 #include "oiio_file.h"
+#include "png_check.h"
 
 namespace envlight::detail {
 
 std::unique_ptr<ImageReader> openImage(const std::string& path) {
-  if (hasExrSignature(path)) return openExr(path);
+  // The guards in front of the libraries that allocate whatever a file declares, here
+  // where every reader is opened (loadImage, readHeader).
+  std::error_code ec;
+  const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
+  if (hasExrSignature(path)) {
+    if (!ec) checkExrHeader(path, fileSize);
+    return openExr(path);
+  }
+  if (!ec) checkPngChunks(path, fileSize);
   return openWithOiio(path);
 }
 

@@ -36,7 +36,9 @@ class ImageReader {
 };
 
 // Opens `path` by its content: OpenEXR when it starts with OpenEXR's magic number,
-// whatever its name; the OpenImageIO module otherwise. Throws Error(Input) naming `path`
+// whatever its name; the OpenImageIO module otherwise. First refuses a header or chunk
+// that declares more bytes than the file holds (checkExrHeader, checkPngChunks), which the
+// libraries would allocate before reading. Throws Error(Input) naming `path`
 // ("cannot read image: ...") when no reader accepts it, Error(Runtime) when the module it
 // needs cannot be loaded.
 std::unique_ptr<ImageReader> openImage(const std::string& path);

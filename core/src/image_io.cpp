@@ -7,11 +7,9 @@
 
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
-#include "exr_file.h"
 #include "huge_pages.h"
 #include "image_file.h"
 #include "oiio_module.h"
-#include "png_check.h"
 
 namespace envlight {
 
@@ -30,10 +28,6 @@ LoadedImage loadImage(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throwInputError(path, "is a folder, not an image");
   const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
   if (!ec && fileSize == 0) throwInputError(path, "file is empty");
-  if (!ec) {
-    detail::checkExrHeader(path, fileSize);
-    detail::checkPngChunks(path, fileSize);
-  }
 
   const std::unique_ptr<detail::ImageReader> in = detail::openImage(path);
   const detail::ImageHeader& spec = in->header();
