@@ -56,19 +56,19 @@ void forTexelsWithin(int i, int j, int w, int h, double angle, F&& f) {
   }
 }
 
-// Texel centre directions and solid angles of a w x h lat-long map, as latlong.h computes
-// them, from a sine and cosine per row and per column.
+// Texel centre directions and solid angles of a w x h lat-long map, from latlong.h's, a
+// row's polar angle and a column's azimuth each taken once: the mapping separates.
 class TexelTable {
  public:
   TexelTable(int w, int h) : w_(w), row_(std::size_t(h)), column_(std::size_t(w)) {
     for (int j = 0; j < h; ++j) {
-      const double theta = (j + 0.5) / h * std::numbers::pi;
-      row_[std::size_t(j)] = {std::sin(theta), std::cos(theta),
-                              latlong::rowTexelSolidAngle(j, w, h)};
+      const glm::dvec3 d = latlong::pixelCentreDirection(0, j, w, h);
+      row_[std::size_t(j)] = {std::hypot(d.x, d.z), d.y, latlong::rowTexelSolidAngle(j, w, h)};
     }
     for (int i = 0; i < w; ++i) {
-      const double phi = ((i + 0.5) / w - 0.5) * 2.0 * std::numbers::pi;
-      column_[std::size_t(i)] = {std::sin(phi), std::cos(phi), 0.0};
+      const glm::dvec3 d = latlong::pixelCentreDirection(i, h / 2, w, h);
+      const double s = std::hypot(d.x, d.z);
+      column_[std::size_t(i)] = {d.x / s, -d.z / s, 0.0};
     }
   }
   glm::dvec3 direction(std::size_t p) const {
@@ -128,6 +128,12 @@ std::optional<Light> fitRect(std::span<const RegionTexel> texels, const glm::dve
   return rect;
 }
 
+// The normals at which a source's fit is judged.
+const std::vector<glm::dvec3>& sourceFitNormals() {
+  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
+  return normals;
+}
+
 // The region's own irradiance (its texels' excess flux, point-sampled) at sourceFitNormals.
 // A region of more than kBinnedAbove texels is summed in 1-degree bins of azimuth and
 // polar angle first (each at its flux-weighted mean direction): 128 normals times a
@@ -162,13 +168,8 @@ std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
   return e;
 }
 
-}  // namespace
-
-const std::vector<glm::dvec3>& sourceFitNormals() {
-  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
-  return normals;
-}
-
+// The largest difference, over sourceFitNormals, between `light`'s exact irradiance
+// (luminance) and `region` (a regionIrradiance).
 double sourceError(const Light& light, const std::vector<double>& region) {
   const std::vector<glm::dvec3>& normals = sourceFitNormals();
   double worst = 0.0;
@@ -178,8 +179,6 @@ double sourceError(const Light& light, const std::vector<double>& region) {
   }
   return worst;
 }
-
-namespace {
 
 // The light for the texels `region` of `map` above `background` (their first `core` the
 // region found above the threshold, of solid angle `solidAngle`; `peak` its brightest): a
@@ -280,9 +279,13 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
       const auto dark = [&](int ii, int jj) {
         return double(luminance(map.pixels[std::size_t(jj) * w + ii])) < threshold;
       };
+      bool edge = false;
       const auto join = [&](int ii, int jj) {
         const std::size_t q = std::size_t(jj) * w + ii;
-        if (!inRegion[q] && !dark(ii, jj)) {
+        if (inRegion[q]) return;
+        if (dark(ii, jj)) {
+          edge = true;
+        } else {
           inRegion[q] = 1;
           stack.push_back(q);
         }
@@ -290,7 +293,7 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
       forNeighbours(i, j, w, h, join);
       // Only a texel at the edge of a gap two texels deep or more (a mullion, not a dark
       // speck in the region's texture) looks further, so bridging costs about the outline.
-      if (options.bridgeAngle > 0.0 && j >= 2 && j + 2 < h) {
+      if (edge && options.bridgeAngle > 0.0 && j >= 2 && j + 2 < h) {
         bool gap = false;
         for (int dj = -1; dj <= 1 && !gap; ++dj)
           for (int di = -1; di <= 1 && !gap; ++di)
@@ -380,6 +383,15 @@ std::optional<ExtractedLight> extractLogged(ImageRGB& map, const ExtractionOptio
 }
 
 }  // namespace
+
+ExtractionOptions windowSearch(ExtractionOptions compact) {
+  compact.minPeakOverMean = 4.0;
+  compact.overMean = 2.0;
+  compact.maxSolidAngle = 0.5 * std::numbers::pi;
+  compact.minContrast = 3.0;
+  compact.bridgeAngle = 3.0 * std::numbers::pi / 180.0;
+  return compact;
+}
 
 std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOptions& options) {
   return extractLogged(map, options, nullptr);

@@ -25,26 +25,6 @@ namespace {
 
 constexpr int kMaxExtractedLights = 16;
 
-// The second search's regions (windows, strips of them): a peak 4 times the map's mean,
-// and every texel above twice the mean (and above the 2 % of the peak that any region
-// takes). Windows that carry most of a room's light are only a few times its mean (their
-// peak over the mean is about 4 pi over their solid angle): at 8 times, a bay of three
-// windows 35-60 degrees wide kept only their brightest tops, or none, took 81
-// coefficients and missed 1 %. A region stops at pi / 2 sr (a glass wall 90 x 60 degrees;
-// past that it is a lit floor or a sky, which the low orders hold, and a 2048x1024
-// studio's floor cut as lights cost its bake 1.2 s), and panes parted by mullions up to 3
-// degrees wide are one region.
-constexpr double kWindowPeakOverMean = 4.0;
-constexpr double kWindowOverMean = 2.0;
-constexpr double kWindowSolidAngle = 0.5 * std::numbers::pi;
-constexpr double kWindowBridgeAngle = 3.0 * std::numbers::pi / 180.0;
-// And a region must be 3 times as bright as the ring around it. Windows, strips of them
-// and tubes were 27-160 times their rooms (a real apartment's window 3.8), the brightest
-// patches of sky and city 1.4-2.6 times theirs: cut as candidate lights that the error
-// never chose, they made sky's 2048x1024 bake 0.70 s instead of 0.54 (34x its
-// projection).
-constexpr double kWindowContrast = 3.0;
-
 ShRgb truncated(const ShRgb& full, int order) {
   ShRgb s(order);
   std::copy_n(full.coeffs.begin(), s.coeffs.size(), s.coeffs.begin());
@@ -155,30 +135,24 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     return projectedSh;
   };
   // Sources are first sought compact (a peak at least ExtractionOptions::minPeakOverMean
-  // times the mean); once none is left, the second search takes windows (kWindow*, above),
+  // times the mean); once none is left, the second search takes windows (windowSearch),
   // for a given count as for the automatic one, where the measured error decides whether
   // each is worth a light: windows and strips of them, a few times the mean, would
   // otherwise never be (a walkway lit through strips of windows took 36 coefficients and no
   // light; Quality.StripsOfWindowsTakeALight). The sources the first search finds, and so
   // every choice it made, stay as they were.
+  ExtractionOptions compact;
+  compact.shapes = r.shapedLights;
+  // A merge may cost what the tolerance allows at one normal (the max, 5x the mean's).
+  compact.mergeBudget = 5.0 * r.tolerance * meanReferenceLuminance;
+  const ExtractionOptions windows = windowSearch(compact);
   bool anyBrightRegion = false;
   for (int k = 0; k <= maxLights; ++k) {
     if (k > 0) {
-      ExtractionOptions extraction;
-      extraction.shapes = r.shapedLights;
-      // A merge may cost what the tolerance allows at one normal (the max, 5x the mean's).
-      extraction.mergeBudget = 5.0 * r.tolerance * meanReferenceLuminance;
       bool found = false;
       while (true) {
-        if (anyBrightRegion) {
-          extraction.minPeakOverMean = kWindowPeakOverMean;
-          extraction.overMean = kWindowOverMean;
-          extraction.maxSolidAngle = kWindowSolidAngle;
-          extraction.bridgeAngle = kWindowBridgeAngle;
-          extraction.minContrast = kWindowContrast;
-        }
         const std::size_t cutBefore = cutTexels(extracted);
-        found = extractNextSource(residual, extracted, extraction);
+        found = extractNextSource(residual, extracted, anyBrightRegion ? windows : compact);
         if (found) break;
         // No further distinct source, but what was found on the way merged into the
         // lights (the glow of a source already cut): that is one more candidate of as many

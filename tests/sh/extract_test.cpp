@@ -167,16 +167,11 @@ TEST(Extraction, RectsSideBySideAreDistinctSources) {
   EXPECT_TRUE(sameSource(glow, a));
 }
 
-// The second search's options (quality.cpp): windows, a few times the mean.
+// The second search's options, with rects, as quality.cpp's chooseQuality takes them.
 ExtractionOptions windowSearch() {
   ExtractionOptions o;
   o.shapes = true;
-  o.minPeakOverMean = 4.0;
-  o.overMean = 2.0;
-  o.maxSolidAngle = 2.0 * pi;
-  o.bridgeAngle = 3.0 * pi / 180.0;
-  o.minContrast = 3.0;
-  return o;
+  return windowSearch(o);
 }
 
 // A bright patch of sky (a glow 17 degrees wide, 6 times the sky at its peak and about 5

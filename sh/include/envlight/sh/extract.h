@@ -19,8 +19,7 @@ struct ExtractionOptions {
   double peakFraction = 0.02;
   double overMean = 8.0;
   // No source is extracted unless its peak is `minPeakOverMean` times the map's mean:
-  // below that the map has no compact source worth a light, for a given count of lights.
-  // Chosen by the measured error (quality.h), a second search lowers it to `overMean`.
+  // below that the map has no compact source worth a light (windowSearch lowers it).
   double minPeakOverMean = 50.0;
   // Regions larger than this are not compact (a bright sky, a wall): the threshold is
   // doubled, up to half the peak, until the region around the peak is this small.
@@ -34,7 +33,7 @@ struct ExtractionOptions {
   // times the sky around it. 0: any region.
   double minContrast = 0.0;
   // A source found again merges into the light it belongs to (sameSource) only while the
-  // merged light's irradiance stays within this much (luminance, at sourceFitNormals) of
+  // merged light's irradiance stays within this much (luminance, at 128 normals) of
   // both regions' own. Past it the two are distinct sources, one before the other: the sun
   // seen through a window, whose merged light would shine the window's flux from the sun.
   // Infinite: every source found again merges.
@@ -61,16 +60,23 @@ struct ExtractedLight {
   std::size_t texels = 0;
   double peakOverMean = 0.0;
   // The cut region's own irradiance (the luminance of its excess flux, point-sampled) at
-  // sourceFitNormals, against which a fit or a merge is judged.
+  // 128 normals, against which a fit or a merge is judged.
   std::vector<double> regionIrradiance;
 };
 
-// The normals at which a source's fit is judged (128, a Fibonacci sphere).
-const std::vector<glm::dvec3>& sourceFitNormals();
-
-// The largest difference, over sourceFitNormals, between `light`'s exact irradiance
-// (luminance) and `region` (a regionIrradiance).
-double sourceError(const Light& light, const std::vector<double>& region);
+// The search after the compact sources (quality.h's chooseQuality): `compact` with the
+// gates for windows, strips of them and tubes. A peak 4x the map's mean and every texel
+// above 2x the mean (and 2 % of the peak) around it: windows that carry most of a room's
+// light are only a few times its mean, their peak over the mean about 4 pi over their
+// solid angle (at 8x, a bay of three windows 35-60 degrees wide kept only their brightest
+// tops, or none, took 81 coefficients and missed 1 %). A region stops at pi / 2 sr (a
+// glass wall 90 x 60 degrees; past that it is a lit floor or a sky, which the low orders
+// hold: a 2048x1024 studio's lit floor cut as candidate lights cost its bake 1.2 s), must
+// be 3x as bright as the ring around it (windows, strips and tubes were 27-160x their
+// rooms, a real apartment's window 3.8x; the brightest patches of sky and city 1.4-2.6x
+// theirs, which as candidates the error never chose made the sky's 2048x1024 bake 0.70 s
+// instead of 0.54), and panes parted by mullions up to 3 degrees wide are one region.
+ExtractionOptions windowSearch(ExtractionOptions compact);
 
 // Finds the brightest compact source of `map`, fits it as a sphere light conserving its
 // flux above the surrounding background (direction = flux-weighted centroid, angular
