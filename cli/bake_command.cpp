@@ -174,6 +174,7 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   file.report.windowName = std::string(sh::windowKindName(s.window));
   file.report.windowStrength = chosen.windowStrength;
   file.report.deringedAbove = chosen.deringedAbove;
+  file.report.deringedByLeastChange = chosen.deringedByLeastChange;
   file.report.minimumRadiance = chosen.minimumRadiance;
   file.report.orderChoice = orderChoice;
   const sh::ShRgb windowed = file.model.windowedResidual();
@@ -222,6 +223,8 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   if (chosen.deringedAbove >= 0)
     std::snprintf(window, sizeof window, "deringed above band %d, bands 0-%d kept",
                   chosen.deringedAbove, chosen.deringedAbove);
+  else if (chosen.deringedByLeastChange)
+    std::snprintf(window, sizeof window, "deringed by the least irradiance change");
   else
     std::snprintf(window, sizeof window, "strength %.4g", chosen.windowStrength);
   std::printf(

@@ -15,6 +15,7 @@ add_library(envlight_sh STATIC
   src/window.cpp
   src/cubemap_projection.cpp
   src/dering.cpp
+  src/dering_least_change.cpp
   src/polygon_light.cpp
   src/project.cpp
   src/quality.cpp)

@@ -98,6 +98,7 @@ sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& 
   file.report.windowStrength = chosen.windowStrength;
   file.report.minimumRadiance = chosen.minimumRadiance;
   file.report.deringedAbove = chosen.deringedAbove;
+  file.report.deringedByLeastChange = chosen.deringedByLeastChange;
   file.report.orderChoice = "given";
   if (autoOrder || extractAuto) {
     file.report.orderChoice = found ? "auto: the smallest order, then the fewest extracted lights, "

@@ -139,7 +139,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // for a given count as for the automatic one, where the measured error decides whether
   // each is worth a light: windows and strips of them, a few times the mean, would
   // otherwise never be (a walkway lit through strips of windows took 36 coefficients and no
-  // light; Quality.StripsOfWindowsTakeALight). The sources the first search finds, and so
+  // light; Quality.StripsOfWindowsMeetTheTarget). The sources the first search finds, and so
   // every choice it made, stay as they were.
   ExtractionOptions compact;
   compact.shapes = r.shapedLights;
@@ -213,6 +213,9 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
     return mean;
   };
+  IrradianceWeights weights;
+  weights.normals = normals;
+  for (const glm::dvec3& e : reference) weights.irradiance.push_back(luminance(e));
   const auto windowed = [&](QualityChoice c) {
     const glm::dvec3 mean = modelMean(c);
     const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);
@@ -222,29 +225,44 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     c.error = irradianceError(c.model, normals, reference);
     c.met = meetsTolerance(c.error, r.tolerance);
     // (Strength 0: the projection was within the floor already, nothing to dering.)
-    if (r.window != WindowKind::Auto || c.met || c.order < 3 || c.windowStrength == 0.0) return c;
-    // Fewer kept bands are easier to reach the floor with (any model keeping bands 0..4
-    // keeps 0..2): 0..2 first, then 0..4 where it worked (more accurate), else 0..1.
-    const auto tryDering = [&](int k) {
-      glm::dvec3 lowest(0.0);
-      const std::optional<ShRgb> deringed =
-          deringKeepingLowBands(c.model.residual, k, r.ringingFloor * mean, &lowest);
+    if (r.window != WindowKind::Auto || c.met || c.windowStrength == 0.0) return c;
+    // Where the window misses the tolerance (it scales bands 1 and 2, which carry the
+    // irradiance), deringing instead (dering.h): by the least change in irradiance, and
+    // from order 3 keeping bands 0..2 exactly (then 0..4 too at order >= 6), else 0..1
+    // (fewer kept bands are easier to reach the floor with). Of those that reach the floor
+    // the one that meets the tolerance, the most accurate, wins: neither deringing is
+    // always the more accurate by the mean relative error (studio: keeping bands 0..1,
+    // 0.79 % against 0.98 %; lobby: the least change, 0.60 % against 0.97 %).
+    const ShRgb raw = c.model.residual;
+    const auto consider = [&](const std::optional<ShRgb>& deringed, const glm::dvec3& lowest,
+                              int keptOrder) {
       if (!deringed) return false;
       QualityChoice d = c;
       d.model.residual = *deringed;
       d.model.window.assign(std::size_t(c.order + 1), 1.0);
       d.windowStrength = 0.0;
-      d.deringedAbove = k;
+      d.deringedAbove = keptOrder;
+      d.deringedByLeastChange = keptOrder < 0;
       d.minimumRadiance = std::min({lowest.r, lowest.g, lowest.b});
       d.error = irradianceError(d.model, normals, reference);
       d.met = meetsTolerance(d.error, r.tolerance);
-      if (d.error.meanRelative < c.error.meanRelative) c = std::move(d);
+      if (d.met > c.met || (d.met == c.met && d.error.meanRelative < c.error.meanRelative))
+        c = std::move(d);
       return true;
     };
-    if (tryDering(2)) {
-      if (!c.met && c.order >= 6) tryDering(4);
+    const glm::dvec3 floor = r.ringingFloor * mean;
+    glm::dvec3 lowest(0.0);
+    std::optional<ShRgb> deringed = deringLeastIrradianceChange(raw, floor, &lowest, &weights);
+    consider(deringed, lowest, -1);
+    if (c.order < 3) return c;
+    const auto keeping = [&](int k) {
+      deringed = deringKeepingLowBands(raw, k, floor, &lowest);
+      return consider(deringed, lowest, k);
+    };
+    if (keeping(2)) {
+      if (!c.met && c.order >= 6) keeping(4);
     } else {
-      tryDering(1);
+      keeping(1);
     }
     return c;
   };
@@ -310,6 +328,8 @@ std::string describe(const QualityChoice& c) {
   char window[64];
   if (c.deringedAbove >= 0)
     std::snprintf(window, sizeof window, "deringed above band %d", c.deringedAbove);
+  else if (c.deringedByLeastChange)
+    std::snprintf(window, sizeof window, "deringed by the least irradiance change");
   else
     std::snprintf(window, sizeof window, "window strength %.4g", c.windowStrength);
   char buf[320];

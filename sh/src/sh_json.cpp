@@ -123,6 +123,8 @@ std::string toShJson(const ShFile& file) {
   // remove the ringing, those up to it kept (sh/dering.h); the factors are then all ones.
   if (file.report.deringedAbove >= 0)
     j["window"]["deringed_above_band"] = file.report.deringedAbove;
+  // Or every band changed a little, by the least change in irradiance.
+  if (file.report.deringedByLeastChange) j["window"]["deringed"] = "least_irradiance_change";
   j["report"] = {
       {"band_energy", file.report.bandEnergy},
       {"minimum_radiance", file.report.minimumRadiance},

@@ -212,17 +212,20 @@ TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
 
 TEST(Cli, AutoBakeDeringsWhereTheWindowCostsTheTolerance) {
   // city under the default window: the weakest Gaussian costs 2 % of mean irradiance error,
-  // so the bake derings above band 2 (sh/dering.h) and meets 1 % with 25 coefficients;
-  // sh.json says so in "window" and its factors are all ones.
+  // so the bake derings by the least irradiance change (sh/dering.h; 0.73 % against 0.78 %
+  // with bands 0..2 kept) and meets 1 % with 25 coefficients; sh.json says so in "window"
+  // and its factors are all ones.
   const auto dir = test::scratchDir();
   const CliRun r = run("bake " + test::sourcePath("envmaps/city.exr") +
                        " --order auto --extract-lights auto --format latlong --size 8 -q -o " +
                        (dir / "b").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("deringed above band 2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("deringed by the least irradiance change"), std::string::npos)
+      << r.output;
   const nlohmann::json j = nlohmann::json::parse(readText(dir / "b" / "sh.json"));
   EXPECT_EQ(j["window"]["kind"], "auto");
-  EXPECT_EQ(j["window"]["deringed_above_band"], 2);
+  EXPECT_EQ(j["window"]["deringed"], "least_irradiance_change");
+  EXPECT_FALSE(j["window"].contains("deringed_above_band"));
   for (const auto& f : j["window"]["factors"]) EXPECT_EQ(f.get<double>(), 1.0);
   EXPECT_LE(j["report"]["irradiance_error"]["mean_relative"].get<double>(), 0.01);
   EXPECT_LE(j["report"]["irradiance_error"]["max_over_mean_irradiance"].get<double>(), 0.05);

@@ -13,6 +13,7 @@
 #include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
+#include "envlight/sh/coefficients.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
 
@@ -98,8 +99,109 @@ TEST(Dering, SaysSoWhereTheFloorIsOutOfReach) {
   EXPECT_FALSE(deringKeepingLowBands(point, 4, 0.01 * meanOf(point)).has_value());
 }
 
+// The change in irradiance between two radiances, as an L2 norm over the sphere relative to
+// the first one's: sqrt(sum A_l^2 |dL_lm|^2) / (A_0 L_00), per channel the largest.
+double irradianceChange(const ShRgb& a, const ShRgb& b) {
+  double worst = 0.0;
+  for (int ch = 0; ch < 3; ++ch) {
+    double sum = 0.0;
+    for (int l = 0; l <= a.order; ++l)
+      for (int m = -l; m <= l; ++m) {
+        const double d =
+            clampedCosineBand(l) * (a.coeffs[index(l, m)][ch] - b.coeffs[index(l, m)][ch]);
+        sum += d * d;
+      }
+    worst = std::max(worst, std::sqrt(sum) / (clampedCosineBand(0) * a.coeffs[0][ch]));
+  }
+  return worst;
+}
+
+TEST(Dering, TheLeastIrradianceChangeIsTheSmallest) {
+  // On the edges of a room lit through a window, at orders 4-8: the floor is met exactly
+  // and at 20000 directions, and the irradiance moves less than with bands 0..2 kept and
+  // the rest lifted (measured: 4-8 times less).
+  for (int order : {4, 6, 8}) {
+    SCOPED_TRACE(order);
+    const ShRgb raw = projectLatLong(edgeMap(), order);
+    const glm::dvec3 floor = 0.01 * meanOf(raw);
+    const glm::dvec3 before = minimumPerChannel(raw);
+    ASSERT_LT(std::min({before.r + floor.r, before.g + floor.g, before.b + floor.b}), 0.0);
+    glm::dvec3 reported(0.0);
+    const std::optional<ShRgb> d = deringLeastIrradianceChange(raw, floor, &reported);
+    ASSERT_TRUE(d.has_value());
+    const glm::dvec3 exact = minimumPerChannel(*d), sampled = sampledMinimum(*d);
+    for (int ch = 0; ch < 3; ++ch) {
+      EXPECT_GE(exact[ch], -floor[ch]) << ch;
+      EXPECT_GE(sampled[ch], -floor[ch]) << ch;
+      EXPECT_EQ(reported[ch], exact[ch]) << ch;
+    }
+    const double least = irradianceChange(raw, *d);
+    EXPECT_LT(least, 0.002);  // 0.2 % of the mean irradiance, as an L2 norm
+    const std::optional<ShRgb> kept = deringKeepingLowBands(raw, 2, floor);
+    ASSERT_TRUE(kept.has_value());
+    EXPECT_LT(2.0 * least, irradianceChange(raw, *kept));
+  }
+  // An order-2 model of a small bright cap, where keeping bands 0..2 leaves nothing to
+  // change (Dering.SaysSoWhereTheFloorIsOutOfReach): the least change still reaches it.
+  ImageRGB map(128, 64, glm::vec3(0.0f));
+  map.at(40, 20) = glm::vec3(1000.0f);
+  const ShRgb point = projectLatLong(map, 2);
+  const glm::dvec3 floor = 0.01 * meanOf(point);
+  const std::optional<ShRgb> d = deringLeastIrradianceChange(point, floor);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_GE(minimumPerChannel(*d).g, -floor.g);
+  EXPECT_GE(sampledMinimum(*d).g, -floor.g);
+  // At a price an order-2 model of a point cannot avoid (57 % measured), which the bake's
+  // error check then turns down.
+  EXPECT_GT(irradianceChange(point, *d), 0.1);
+}
+
+TEST(Dering, TheLeastChangeLeavesAFunctionAtItsFloorAlone) {
+  ShRgb sh(4);
+  sh.coeffs[0] = glm::dvec3(std::sqrt(4.0 * pi));
+  sh.coeffs[index(3, 1)] = glm::dvec3(0.05);
+  const std::optional<ShRgb> d = deringLeastIrradianceChange(sh, glm::dvec3(0.01));
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->coeffs, sh.coeffs);
+}
+
+TEST(Dering, TheLeastChangeWeighsTheDimDirectionsByTheirIrradiance) {
+  // With reference irradiances, the change is measured relative to them: a dark half of the
+  // sphere weighs more, so the irradiance there moves less than with the uniform norm.
+  const ShRgb raw = projectLatLong(edgeMap(), 4);
+  const glm::dvec3 floor = 0.01 * meanOf(raw);
+  IrradianceWeights weights;
+  weights.normals = fibonacciSphere(1024);
+  const ShRgb e = irradianceFromRadiance(raw);
+  for (const glm::dvec3& n : weights.normals) weights.irradiance.push_back(e.eval(n).g);
+  const std::optional<ShRgb> uniform = deringLeastIrradianceChange(raw, floor);
+  const std::optional<ShRgb> weighted = deringLeastIrradianceChange(raw, floor, nullptr, &weights);
+  ASSERT_TRUE(uniform.has_value() && weighted.has_value());
+  const auto relativeChange = [&](const ShRgb& d) {
+    const ShRgb ed = irradianceFromRadiance(d);
+    double sum = 0.0;
+    for (std::size_t j = 0; j < weights.normals.size(); ++j) {
+      const double r =
+          (ed.eval(weights.normals[j]).g - e.eval(weights.normals[j]).g) / weights.irradiance[j];
+      sum += r * r;
+    }
+    return std::sqrt(sum / double(weights.normals.size()));
+  };
+  EXPECT_LT(relativeChange(*weighted), relativeChange(*uniform));
+  EXPECT_GE(minimumPerChannel(*weighted).g, -floor.g);
+}
+
 TEST(Dering, BadArgumentsAreUsageErrors) {
   EXPECT_THROW(deringKeepingLowBands(ShRgb(4), -1, glm::dvec3(0.01)), Error);
+  ShRgb tooHigh;
+  tooHigh.order = kMaxOrder + 1;
+  EXPECT_THROW(deringLeastIrradianceChange(tooHigh, glm::dvec3(0.01)), Error);
+  IrradianceWeights mismatched;
+  mismatched.normals = fibonacciSphere(16);
+  mismatched.irradiance.assign(15, 1.0);
+  EXPECT_THROW(deringLeastIrradianceChange(projectLatLong(edgeMap(), 4), glm::dvec3(0.01), nullptr,
+                                           &mismatched),
+               Error);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -120,10 +121,12 @@ TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
 
 // A covered walkway lit through strips of windows: four strips 3.5 degrees tall on each of
 // two facing walls, 100 times a dim interior, the ground outside below them: no compact
-// source, its peak under 20 times the map's mean. With the lights chosen by the measured
-// error it meets the target with <= 25 coefficients and <= 4 lights (before: no region
-// qualified as a source, and it took 36 coefficients).
-TEST(Quality, StripsOfWindowsTakeALight) {
+// source, its peak under 20 times the map's mean. It meets the target with <= 25
+// coefficients and <= 4 lights. Before the lights were chosen by the measured error, no
+// region qualified as a source and it took 36 coefficients; deringed with bands 0..2 kept
+// it took order 4 and a light (0.84 %); by the least irradiance change, order 4 and no
+// light (0.60 %).
+TEST(Quality, StripsOfWindowsMeetTheTarget) {
   ImageRGB map(512, 256, glm::vec3(0.03f, 0.025f, 0.02f));
   for (int j = 0; j < map.height; ++j)
     for (int i = 0; i < map.width; ++i) {
@@ -138,7 +141,7 @@ TEST(Quality, StripsOfWindowsTakeALight) {
     }
   QualityRequest request;
   request.normals = 1024;
-  expectTheBakeTarget(chooseQuality(map, request), 1);
+  expectTheBakeTarget(chooseQuality(map, request));
 }
 
 // Rooms lit through windows: their windows carry most of the light, at a few times the
@@ -157,6 +160,24 @@ TEST(Quality, RoomsLitThroughWindowsTakeTheirWindowsAsLights) {
     SCOPED_TRACE(name);
     expectTheBakeTarget(expectNoRinging(*map, name, 1024), 2);
   }
+}
+
+// A hall: six clerestory windows in a row and a door, seven sources for four lights. The
+// window rings and costs the tolerance at every order. Deringed with bands 0..2 kept it
+// took order 6 and two lights (0.99 %); by the least irradiance change, order 6 and one
+// light (0.85 %). It still misses the 25 coefficients of expectTheBakeTarget: at order 4
+// the best, four lights, is 1.10 % (docs/results.md, "Irradiance accuracy per map").
+TEST(Quality, AHallOfSevenWindowsTakesALightFewerDeringedByTheLeastChange) {
+  const glm::vec3 sky(2.0f, 2.2f, 2.5f);
+  std::vector<test::Window> windows;
+  for (int i = 0; i < 6; ++i) windows.push_back({-150.0 + 25 * i, -135.0 + 25 * i, 45, 60, sky});
+  windows.push_back({100, 120, -30, 10, glm::vec3(0.8f, 0.9f, 1.0f)});
+  const QualityChoice c = expectNoRinging(test::interior(windows), "hall", 1024);
+  EXPECT_TRUE(c.met);
+  EXPECT_TRUE(c.deringedByLeastChange);
+  EXPECT_EQ(c.deringedAbove, -1);
+  EXPECT_LE(c.order, 6);
+  EXPECT_LE(c.extractedLights, 1);
 }
 
 TEST(Quality, WindowNoneIsTheRawProjection) {

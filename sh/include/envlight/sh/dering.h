@@ -26,6 +26,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -40,5 +41,34 @@ namespace envlight::sh {
 // Error(Usage, "--window") for keptOrder < 0 or an order outside 0..kMaxOrder.
 std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
                                            const glm::dvec3& floor, glm::dvec3* minimum = nullptr);
+
+// Deringing by the least change in irradiance: the coefficients nearest `radiance` in the
+// norm of their irradiance (each band's change weighted by its clamped-cosine factor A_l,
+// so the odd bands above 1, which carry none, are nearly free), with every channel c >=
+// -floor[c] everywhere on the sphere. Where deringKeepingLowBands holds bands 0..2 fixed
+// and moves band 4 as far as the floor needs, this moves whatever costs the irradiance
+// least: on a step edge at orders 4-8 its irradiance changes 4-8 times less
+// (Dering.TheLeastIrradianceChangeIsTheSmallest).
+//
+// How. A convex quadratic programme: minimise |c - c0|_M^2 subject to Y(w_i) . c >=
+// target at a Fibonacci sphere of directions (64 per coefficient, at least 4000), solved
+// per channel by an exterior quadratic penalty whose weight grows eightfold a round, each
+// round by Newton steps on the directions below the target with a backtracking line
+// search. The target starts at half the floor; where the exact minimum over the sphere
+// (sphere_minimum.h) still dips below the floor between the directions, the target is
+// raised by the miss and the programme solved again. The norm M is that of the irradiance
+// change relative to `weights`' reference irradiance at its normals (dim directions count
+// more, as the bake's mean relative error does), or over the sphere without them, plus a
+// little (1e-4 of band 0's) of the radiance change itself, so that the odd bands do not
+// wander. Nothing when the penalty stalls (not seen: every function has a feasible
+// change, a larger band 0). `minimum` as deringKeepingLowBands. Throws Error(Usage,
+// "--window") for an order outside 0..kMaxOrder.
+struct IrradianceWeights {
+  std::vector<glm::dvec3> normals;  // unit
+  std::vector<double> irradiance;   // the reference at each normal (luminance), > 0
+};
+std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const glm::dvec3& floor,
+                                                 glm::dvec3* minimum = nullptr,
+                                                 const IrradianceWeights* weights = nullptr);
 
 }  // namespace envlight::sh

@@ -8,7 +8,8 @@
 // given lights' exact irradiance. With WindowKind::Auto that is the weakest Gaussian
 // keeping the residual's radiance >= -ringingFloor of the model's mean radiance, lights
 // included, per channel (window.h), or, where that misses the tolerance, the residual
-// deringed above band 2 (or 4, or 1) to the same floor (dering.h), if more accurate; and a
+// deringed to the same floor (dering.h: by the least irradiance change, or above band 2,
+// 4 or 1), the most accurate of those; and a
 // candidate is windowed only where its raw projection meets the tolerance (quality.cpp).
 // A candidate meets the tolerance P when its mean relative error is within P and its worst
 // error within 5 P of the mean irradiance. The choice is the smallest order, then the
@@ -62,6 +63,8 @@ struct QualityChoice {
   // residual's bands above this one were deringed instead (dering.h); the window is then
   // all ones and model.residual the deringed coefficients.
   int deringedAbove = -1;
+  // Or deringed by the least irradiance change (dering.h), all bands changed a little.
+  bool deringedByLeastChange = false;
   double minimumRadiance = 0.0;  // of the windowed residual over the sphere
   int candidatesTried = 0;
   double projectMs = 0.0;  // time spent in projections

@@ -26,6 +26,7 @@ struct BakeReport {
   std::string windowName = "none";
   double windowStrength = 0.0;
   int deringedAbove = -1;  // >= 0: bands above it deringed instead of a window (dering.h)
+  bool deringedByLeastChange = false;  // or deringed by the least irradiance change
   double timeMs = 0.0;
   std::string orderChoice;  // why this order, e.g. "given" or "auto: smallest within 1%"
 };
