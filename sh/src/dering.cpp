@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "dering_rounds.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/basis.h"
 #include "envlight/sh/quadrature.h"
-#include "envlight/sh/sphere_minimum.h"
 
 namespace envlight::sh {
 
@@ -150,40 +150,22 @@ std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
     throw Error(ErrorKind::Usage, "--window",
                 "deringing needs 0 <= kept order, order <= " + std::to_string(kMaxOrder));
   }
-  const glm::dvec3 before = minimumPerChannel(radiance);
-  if (minimum) *minimum = before;
-  if (before.r >= -floor.r && before.g >= -floor.g && before.b >= -floor.b) return radiance;
-  if (keptOrder >= radiance.order) return std::nullopt;  // nothing left to change
   const Grid grid(radiance.order);
   const int keptCount = coefficientCount(keptOrder);
-  ShRgb out = radiance;
-  glm::dvec3 lift(0.0), after = before;
+  glm::dvec3 lift(0.0);
   std::array<int, 3> budget = {kMaxIterations, kMaxIterations, kMaxIterations};
-  for (int round = 0; round < kMaxRounds; ++round) {
-    bool done = true;
-    // The channel furthest below its floor first: where one stalls, the others are moot.
-    std::array<int, 3> channels = {0, 1, 2};
-    std::sort(channels.begin(), channels.end(),
-              [&](int a, int b) { return after[a] + floor[a] < after[b] + floor[b]; });
-    for (int ch : channels) {
-      if (!(floor[ch] > 0.0) || after[ch] >= -floor[ch]) continue;
-      done = false;
-      // Between the samples the function dips below them: lift the grid's target by what
-      // the exact minimum missed, plus the margin (none the first time).
-      if (round > 0) lift[ch] += -after[ch] - (1.0 - kGridMargin) * floor[ch];
-      std::vector<double> c(out.coeffs.size()), kept(static_cast<std::size_t>(keptCount));
-      for (std::size_t k = 0; k < c.size(); ++k) c[k] = out.coeffs[k][ch];
-      for (int k = 0; k < keptCount; ++k) kept[k] = radiance.coeffs[k][ch];
-      if (!deringChannel(grid, c, kept, lift[ch], floor[ch], budget[ch])) return std::nullopt;
-      for (std::size_t k = 0; k < c.size(); ++k) out.coeffs[k][ch] = c[k];
-    }
-    if (done) return out;
-    after = minimumPerChannel(out);
-    if (minimum) *minimum = after;
-  }
-  for (int ch = 0; ch < 3; ++ch)
-    if (floor[ch] > 0.0 && after[ch] < -floor[ch]) return std::nullopt;
-  return out;
+  return detail::liftToFloor(radiance, floor, minimum, kMaxRounds,
+                             [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
+                               if (keptOrder >= radiance.order)
+                                 return false;  // nothing left to change
+                               // Lift the grid's target by what the exact minimum missed, plus the
+                               // margin (none the first time).
+                               if (round > 0)
+                                 lift[ch] += -exactMinimum - (1.0 - kGridMargin) * floor[ch];
+                               std::vector<double> kept(static_cast<std::size_t>(keptCount));
+                               for (int k = 0; k < keptCount; ++k) kept[k] = radiance.coeffs[k][ch];
+                               return deringChannel(grid, c, kept, lift[ch], floor[ch], budget[ch]);
+                             });
 }
 
 }  // namespace envlight::sh

@@ -1,3 +1,6 @@
+// deringLeastIrradianceChange (dering.h).
+#include "envlight/sh/dering.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -6,11 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "dering_rounds.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
-#include "envlight/sh/dering.h"
-#include "envlight/sh/sphere_minimum.h"
 
 namespace envlight::sh {
 
@@ -207,9 +209,6 @@ std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const gl
   if (weights && weights->irradiance.size() != weights->normals.size())
     throw Error(ErrorKind::Usage, "--window",
                 "deringing weights need one reference irradiance per normal");
-  const glm::dvec3 before = minimumPerChannel(radiance);
-  if (minimum) *minimum = before;
-  if (before.r >= -floor.r && before.g >= -floor.g && before.b >= -floor.b) return radiance;
   Problem p;
   p.n = coefficientCount(radiance.order);
   p.metric = changeMetric(radiance.order, weights);
@@ -218,28 +217,18 @@ std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const gl
   p.basis.resize(dirs.size() * std::size_t(p.n));
   for (std::size_t i = 0; i < dirs.size(); ++i)
     evalBasis(radiance.order, dirs[i], std::span<double>(&p.basis[i * p.n], std::size_t(p.n)));
-  ShRgb out = radiance;
-  glm::dvec3 after = before, target = kMargin * floor - floor;
-  for (int round = 0; round < kMaxLiftRounds; ++round) {
-    bool done = true;
-    for (int ch = 0; ch < 3; ++ch) {
-      if (!(floor[ch] > 0.0) || after[ch] >= -floor[ch]) continue;
-      done = false;
-      // Between the directions the function dips below them: lift their target by what
-      // the exact minimum missed (not the first time).
-      if (round > 0) target[ch] += -floor[ch] - after[ch] + kLiftOvershoot * floor[ch];
-      std::vector<double> c0(std::size_t(p.n)), c(std::size_t(p.n));
-      for (int k = 0; k < p.n; ++k) c0[k] = c[k] = radiance.coeffs[k][ch];
-      if (!solveChannel(p, c0, target[ch], floor[ch], c)) return std::nullopt;
-      for (int k = 0; k < p.n; ++k) out.coeffs[k][ch] = c[k];
-    }
-    if (done) return out;
-    after = minimumPerChannel(out);
-    if (minimum) *minimum = after;
-  }
-  for (int ch = 0; ch < 3; ++ch)
-    if (floor[ch] > 0.0 && after[ch] < -floor[ch]) return std::nullopt;
-  return out;
+  glm::dvec3 target = kMargin * floor - floor;
+  return detail::liftToFloor(radiance, floor, minimum, kMaxLiftRounds,
+                             [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
+                               // Lift the directions' target by what the exact minimum missed (not
+                               // the first time).
+                               if (round > 0)
+                                 target[ch] +=
+                                     -floor[ch] - exactMinimum + kLiftOvershoot * floor[ch];
+                               std::vector<double> c0(static_cast<std::size_t>(p.n));
+                               for (int k = 0; k < p.n; ++k) c0[k] = radiance.coeffs[k][ch];
+                               return solveChannel(p, c0, target[ch], floor[ch], c);
+                             });
 }
 
 }  // namespace envlight::sh
