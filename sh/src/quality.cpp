@@ -24,6 +24,11 @@ namespace envlight::sh {
 namespace {
 
 constexpr int kMaxExtractedLights = 16;
+// Deringing by the least irradiance change is tried up to the automatic search's highest
+// order: its programme grows with the coefficients cubed (park at a given order 12 took
+// 2.3 s and at 16 9.7 s with it, 0.5 s without), and above 8 the kept-band deringing and
+// the window, whose accuracy the extra bands hardly need, serve.
+constexpr int kMaxLeastChangeOrder = 8;
 
 ShRgb truncated(const ShRgb& full, int order) {
   ShRgb s(order);
@@ -252,8 +257,11 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     };
     const glm::dvec3 floor = r.ringingFloor * mean;
     glm::dvec3 lowest(0.0);
-    std::optional<ShRgb> deringed = deringLeastIrradianceChange(raw, floor, &lowest, &weights);
-    consider(deringed, lowest, -1);
+    std::optional<ShRgb> deringed;
+    if (c.order <= kMaxLeastChangeOrder) {
+      deringed = deringLeastIrradianceChange(raw, floor, &lowest, &weights);
+      consider(deringed, lowest, -1);
+    }
     if (c.order < 3) return c;
     const auto keeping = [&](int k) {
       deringed = deringKeepingLowBands(raw, k, floor, &lowest);

@@ -180,6 +180,17 @@ TEST(Quality, AHallOfSevenWindowsTakesALightFewerDeringedByTheLeastChange) {
   EXPECT_LE(c.extractedLights, 1);
 }
 
+// Above order 8 (given, never chosen) the least-change programme's cost, growing as the
+// coefficients cubed, is not paid: park at order 12 is windowed as before (2.3 s of bake
+// with the programme, 0.5 s without).
+TEST(Quality, AGivenOrderAbove8IsNotDeringedByTheLeastChange) {
+  QualityRequest request;
+  request.order = 12;
+  const QualityChoice c = chooseQuality(bundledMap("park"), request);
+  EXPECT_EQ(c.order, 12);
+  EXPECT_FALSE(c.deringedByLeastChange);
+}
+
 TEST(Quality, WindowNoneIsTheRawProjection) {
   const ImageRGB map = bundledMap("studio");
   QualityRequest request;
