@@ -218,17 +218,14 @@ std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const gl
   for (std::size_t i = 0; i < dirs.size(); ++i)
     evalBasis(radiance.order, dirs[i], std::span<double>(&p.basis[i * p.n], std::size_t(p.n)));
   glm::dvec3 target = kMargin * floor - floor;
-  return detail::liftToFloor(radiance, floor, minimum, kMaxLiftRounds,
-                             [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
-                               // Lift the directions' target by what the exact minimum missed (not
-                               // the first time).
-                               if (round > 0)
-                                 target[ch] +=
-                                     -floor[ch] - exactMinimum + kLiftOvershoot * floor[ch];
-                               std::vector<double> c0(static_cast<std::size_t>(p.n));
-                               for (int k = 0; k < p.n; ++k) c0[k] = radiance.coeffs[k][ch];
-                               return solveChannel(p, c0, target[ch], floor[ch], c);
-                             });
+  const auto solve = [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
+    // Lift the directions' target by what the exact minimum missed (not the first time).
+    if (round > 0) target[ch] += -floor[ch] - exactMinimum + kLiftOvershoot * floor[ch];
+    std::vector<double> c0(static_cast<std::size_t>(p.n));
+    for (int k = 0; k < p.n; ++k) c0[k] = radiance.coeffs[k][ch];
+    return solveChannel(p, c0, target[ch], floor[ch], c);
+  };
+  return detail::liftToFloor(radiance, floor, minimum, kMaxLiftRounds, solve);
 }
 
 }  // namespace envlight::sh
