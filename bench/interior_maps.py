@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Synthetic rooms lit through windows, for measuring the auto bake (docs/results.md).
 
-Writes five 512x256 lat-long maps as PFM (envlight reads them through its OpenImageIO
+Writes six 512x256 lat-long maps as PFM (envlight reads them through its OpenImageIO
 module) into OUT: a dim room (walls, a brighter floor, a ceiling, a little texture) and
   office  two windows of four panes (mullions 2 degrees wide), the sun through one;
   hall    six clerestory windows in a row and a door;
   chapel  three tall, narrow windows of three colours;
   lamp    one window and a bright lamp near the ceiling;
-  bay     three windows 35 to 60 degrees wide, the middle one in three panes.
+  bay     three windows 35 to 60 degrees wide, the middle one in three panes;
+  lab     twelve fluorescent tubes on its ceiling, in three rows of four (more sources
+          than a bake's four lights).
 Azimuth and elevation are in degrees; the azimuth runs across the map from -180 to 180.
 
 Usage: bench/interior_maps.py OUT
@@ -61,6 +63,21 @@ def disc(img, az, el, radius, value):
                 img[y][x] = [value] * 3
 
 
+def tubes(img, radiance, height=1.0, xs=(-1.5, -0.5, 0.5, 1.5), zs=(-1.6, 0.0, 1.6),
+          length=1.2, width=0.1):
+    """Tubes on a ceiling `height` above the probe: `length` along z, `width` along x."""
+    for y in range(H):
+        el = math.radians(90 - (y + 0.5) * 180 / H)
+        if el <= 0:
+            continue
+        for x in range(W):
+            az = math.radians(-180 + (x + 0.5) * 360 / W)
+            dx, dy, dz = math.cos(el) * math.sin(az), math.sin(el), -math.cos(el) * math.cos(az)
+            px, pz = dx * height / dy, dz * height / dy  # where the ray meets the ceiling
+            if any(abs(px - tx) < width / 2 and abs(pz - tz) < length / 2 for tx in xs for tz in zs):
+                img[y][x] = list(radiance)
+
+
 def maps():
     sky = (1.2, 1.5, 2.0)
     office = room(1)
@@ -82,7 +99,9 @@ def maps():
     window(bay, -70, -35, -10, 30, (1.5, 1.6, 1.8))
     window(bay, -30, 30, -10, 30, (1.7, 1.8, 2.0), ((-10, 10), ()))
     window(bay, 35, 70, -10, 30, (1.5, 1.6, 1.8))
-    return {"office": office, "hall": hall, "chapel": chapel, "lamp": lamp, "bay": bay}
+    lab = room(6)
+    tubes(lab, (40.0, 40.0, 38.0))
+    return {"office": office, "hall": hall, "chapel": chapel, "lamp": lamp, "bay": bay, "lab": lab}
 
 
 def write_pfm(path, img):

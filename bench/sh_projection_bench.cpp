@@ -78,7 +78,7 @@ void BM_AutoQuality(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(choice = envlight::sh::chooseQuality(map, request));
   state.counters["order"] = choice.order;
   state.counters["lights"] = choice.extractedLights;
-  state.counters["deringed"] = choice.deringedAbove >= 0;
+  state.counters["deringed"] = choice.deringedAbove >= 0 || choice.deringedByLeastChange;
   state.counters["mean_error_pct"] = 100.0 * choice.error.meanRelative;
 }
 BENCHMARK(BM_AutoQuality)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -150,18 +151,19 @@ std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
     throw Error(ErrorKind::Usage, "--window",
                 "deringing needs 0 <= kept order, order <= " + std::to_string(kMaxOrder));
   }
-  const Grid grid(radiance.order);
+  std::optional<Grid> grid;  // set up on the first channel below its floor
   const int keptCount = coefficientCount(keptOrder);
   glm::dvec3 lift(0.0);
   std::array<int, 3> budget = {kMaxIterations, kMaxIterations, kMaxIterations};
   const auto solve = [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
     if (keptOrder >= radiance.order) return false;  // nothing left to change
+    if (!grid) grid.emplace(radiance.order);
     // Lift the grid's target by what the exact minimum missed, plus the margin (none the
     // first time).
     if (round > 0) lift[ch] += -exactMinimum - (1.0 - kGridMargin) * floor[ch];
     std::vector<double> kept(static_cast<std::size_t>(keptCount));
     for (int k = 0; k < keptCount; ++k) kept[k] = radiance.coeffs[k][ch];
-    return deringChannel(grid, c, kept, lift[ch], floor[ch], budget[ch]);
+    return deringChannel(*grid, c, kept, lift[ch], floor[ch], budget[ch]);
   };
   return detail::liftToFloor(radiance, floor, minimum, kMaxRounds, solve);
 }

@@ -36,7 +36,7 @@ constexpr int kMaxPenaltyRounds = 12;
 constexpr int kMaxActiveSetSteps = 20;
 // The directions' target sits this share of the floor above -floor, so that the dips
 // between directions and the penalty's last violations stay above the floor.
-constexpr double kMargin = 0.5;
+constexpr double kDirectionMargin = 0.5;
 constexpr int kMaxLiftRounds = 6;
 // A lift overshoots the exact minimum's miss by this share of the floor: lifted by the miss
 // alone, the minimum only crept up to the floor, round after round.
@@ -157,7 +157,7 @@ bool solveChannel(const Problem& p, const std::vector<double>& c0, double target
     }
     double lowest = 0.0;
     for (double x : v) lowest = std::min(lowest, x - target);
-    if (lowest >= -0.1 * kMargin * floor) return true;
+    if (lowest >= -0.1 * kDirectionMargin * floor) return true;
   }
   return false;
 }
@@ -209,17 +209,23 @@ std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const gl
   if (weights && weights->irradiance.size() != weights->normals.size())
     throw Error(ErrorKind::Usage, "--window",
                 "deringing weights need one reference irradiance per normal");
+  // Set up on the first channel below its floor: a radiance already above it costs nothing.
   Problem p;
-  p.n = coefficientCount(radiance.order);
-  p.metric = changeMetric(radiance.order, weights);
-  const std::vector<glm::dvec3> dirs =
-      fibonacciSphere(std::max(kMinDirections, kDirectionsPerCoefficient * p.n));
-  p.basis.resize(dirs.size() * std::size_t(p.n));
-  for (std::size_t i = 0; i < dirs.size(); ++i)
-    evalBasis(radiance.order, dirs[i], std::span<double>(&p.basis[i * p.n], std::size_t(p.n)));
-  glm::dvec3 target = kMargin * floor - floor;
+  const auto setUp = [&] {
+    p.n = coefficientCount(radiance.order);
+    p.metric = changeMetric(radiance.order, weights);
+    const std::vector<glm::dvec3> dirs =
+        fibonacciSphere(std::max(kMinDirections, kDirectionsPerCoefficient * p.n));
+    p.basis.resize(dirs.size() * std::size_t(p.n));
+    for (std::size_t i = 0; i < dirs.size(); ++i)
+      evalBasis(radiance.order, dirs[i], std::span<double>(&p.basis[i * p.n], std::size_t(p.n)));
+  };
+  glm::dvec3 target = kDirectionMargin * floor - floor;
   const auto solve = [&](int ch, int round, double exactMinimum, std::vector<double>& c) {
-    // Lift the directions' target by what the exact minimum missed (not the first time).
+    if (p.basis.empty()) setUp();
+    // Lift the directions' target by what the exact minimum missed (not the first time),
+    // and a little more: it starts half a floor inside, so it needs less than the grid's
+    // whole margin of deringKeepingLowBands.
     if (round > 0) target[ch] += -floor[ch] - exactMinimum + kLiftOvershoot * floor[ch];
     std::vector<double> c0(static_cast<std::size_t>(p.n));
     for (int k = 0; k < p.n; ++k) c0[k] = radiance.coeffs[k][ch];

@@ -27,7 +27,8 @@ std::optional<ShRgb> liftToFloor(const ShRgb& radiance, const glm::dvec3& floor,
                                  glm::dvec3* minimum, int rounds, Solve&& solve) {
   glm::dvec3 after = minimumPerChannel(radiance);
   if (minimum) *minimum = after;
-  const auto below = [&](int ch) { return floor[ch] > 0.0 && after[ch] < -floor[ch]; };
+  // A NaN minimum counts as below: it must not pass for a function at its floor.
+  const auto below = [&](int ch) { return floor[ch] > 0.0 && !(after[ch] >= -floor[ch]); };
   if (!below(0) && !below(1) && !below(2)) return radiance;
   ShRgb out = radiance;
   std::vector<double> c(out.coeffs.size());

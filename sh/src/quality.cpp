@@ -24,10 +24,10 @@ namespace envlight::sh {
 namespace {
 
 constexpr int kMaxExtractedLights = 16;
-// Deringing by the least irradiance change is tried up to the automatic search's highest
-// order: its programme grows with the coefficients cubed (park at a given order 12 took
-// 2.3 s and at 16 9.7 s with it, 0.5 s without), and above 8 the kept-band deringing and
-// the window, whose accuracy the extra bands hardly need, serve.
+// Deringing by the least irradiance change is tried up to the automatic search's default
+// highest order (QualityRequest::maxOrder): its programme grows with the coefficients cubed (park
+// at a given order 12 took 2.3 s and at 16 9.7 s with it, 0.5 s without), and above 8 the kept-band
+// deringing and the window, whose accuracy the extra bands hardly need, serve.
 constexpr int kMaxLeastChangeOrder = 8;
 
 ShRgb truncated(const ShRgb& full, int order) {
@@ -194,10 +194,8 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // the tolerance: a window or deringing moves the model away from the projection, which
   // the error of every bundled map's candidates only ever grows by, so a candidate whose
   // projection misses cannot meet it windowed (and the automatic window, a search over the
-  // sphere, is most of a candidate's cost). Then the weakest Gaussian window; where that
-  // misses the tolerance (it scales bands 1 and 2, which carry the irradiance), deringing
-  // that keeps bands 0..4, 0..2 or 0..1 exactly (dering.h; band 3 carries no irradiance,
-  // A_3 = 0), the first that reaches the floor, if more accurate than the window.
+  // sphere, is most of a candidate's cost). Then the weakest Gaussian window, and where that
+  // misses the tolerance, deringing (`windowed` below says how).
   const auto baseModel = [&](const Level& level, int l) {
     QualityChoice c;
     c.order = l;
@@ -246,8 +244,11 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       d.model.residual = *deringed;
       d.model.window.assign(std::size_t(c.order + 1), 1.0);
       d.windowStrength = 0.0;
-      d.deringedAbove = keptOrder;
-      d.deringedByLeastChange = keptOrder < 0;
+      // A residual the deringing left as it was (its exact minimum met the floor, though
+      // the window's search said otherwise) is no deringing: the window is simply none.
+      const bool unchanged = deringed->coeffs == raw.coeffs;
+      d.deringedAbove = unchanged ? -1 : keptOrder;
+      d.deringedByLeastChange = !unchanged && keptOrder < 0;
       d.minimumRadiance = std::min({lowest.r, lowest.g, lowest.b});
       d.error = irradianceError(d.model, normals, reference);
       d.met = meetsTolerance(d.error, r.tolerance);
@@ -268,7 +269,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       return consider(deringed, lowest, k);
     };
     if (keeping(2)) {
-      if (!c.met && c.order >= 6) keeping(4);
+      if (c.order >= 6) keeping(4);
     } else {
       keeping(1);
     }

@@ -119,7 +119,7 @@ double irradianceChange(const ShRgb& a, const ShRgb& b) {
 TEST(Dering, TheLeastIrradianceChangeIsTheSmallest) {
   // On the edges of a room lit through a window, at orders 4-8: the floor is met exactly
   // and at 20000 directions, and the irradiance moves less than with bands 0..2 kept and
-  // the rest lifted (measured: 4-8 times less).
+  // the rest lifted (measured: 7.6, 6.0 and 3.7 times less at orders 4, 6 and 8).
   for (int order : {4, 6, 8}) {
     SCOPED_TRACE(order);
     const ShRgb raw = projectLatLong(edgeMap(), order);
@@ -139,7 +139,7 @@ TEST(Dering, TheLeastIrradianceChangeIsTheSmallest) {
     EXPECT_LT(least, 0.002);  // 0.2 % of the mean irradiance, as an L2 norm
     const std::optional<ShRgb> kept = deringKeepingLowBands(raw, 2, floor);
     ASSERT_TRUE(kept.has_value());
-    EXPECT_LT(2.0 * least, irradianceChange(raw, *kept));
+    EXPECT_LT(3.0 * least, irradianceChange(raw, *kept));
   }
   // An order-2 model of a small bright cap, where keeping bands 0..2 leaves nothing to
   // change (Dering.SaysSoWhereTheFloorIsOutOfReach): the least change still reaches it.
@@ -160,9 +160,32 @@ TEST(Dering, TheLeastChangeLeavesAFunctionAtItsFloorAlone) {
   ShRgb sh(4);
   sh.coeffs[0] = glm::dvec3(std::sqrt(4.0 * pi));
   sh.coeffs[index(3, 1)] = glm::dvec3(0.05);
-  const std::optional<ShRgb> d = deringLeastIrradianceChange(sh, glm::dvec3(0.01));
+  glm::dvec3 reported(0.0);
+  const std::optional<ShRgb> d = deringLeastIrradianceChange(sh, glm::dvec3(0.01), &reported);
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->coeffs, sh.coeffs);
+  EXPECT_EQ(reported, minimumPerChannel(sh));
+}
+
+TEST(Dering, TheLeastChangeLiftsOrderOneAndLeavesAChannelWithNoFloor) {
+  // Order 1: 1 + 1.5 cos(theta) about +Y in radiance (L00 = sqrt(4 pi), L10 = 1.5 sqrt(4 pi
+  // / 3)) is -0.5 at the nadir. The least change lifts it to the floor; only bands 0 and 1
+  // exist, so the irradiance must move, and by the least it can: band 1 less than band 0
+  // would cost (A_1 < A_0), so L10 falls and L00 rises by less than the whole 0.5.
+  ShRgb sh(1);
+  sh.coeffs[index(0, 0)] = glm::dvec3(std::sqrt(4.0 * pi));
+  sh.coeffs[index(1, 0)] = glm::dvec3(1.5 * std::sqrt(4.0 * pi / 3.0));
+  const glm::dvec3 floor(0.01, 0.0, 0.01);  // green has no floor: left as it is
+  const std::optional<ShRgb> d = deringLeastIrradianceChange(sh, floor);
+  ASSERT_TRUE(d.has_value());
+  const glm::dvec3 lowest = minimumPerChannel(*d);
+  EXPECT_GE(lowest.r, -0.01);
+  EXPECT_GE(lowest.b, -0.01);
+  EXPECT_LT(lowest.r, 0.0);  // lifted to the floor, not far past it
+  EXPECT_EQ(d->coeffs[index(0, 0)].g, sh.coeffs[index(0, 0)].g);
+  EXPECT_EQ(d->coeffs[index(1, 0)].g, sh.coeffs[index(1, 0)].g);
+  EXPECT_LT(d->coeffs[index(1, 0)].r, sh.coeffs[index(1, 0)].r);
+  EXPECT_LT(d->coeffs[index(0, 0)].r - sh.coeffs[index(0, 0)].r, 0.5 * std::sqrt(4.0 * pi));
 }
 
 TEST(Dering, TheLeastChangeWeighsTheDimDirectionsByTheirIrradiance) {

@@ -110,7 +110,8 @@ void expectTheBakeTarget(const QualityChoice& c, int minLights = 0) {
 TEST(Quality, DefaultBakesMeetTheFloorAndTheTargetWithin25Coefficients) {
   // The target (mean <= 1 %, max <= 5 %, <= 25 coefficients, <= 4 lights) with the
   // default window, at the bake's 1024 normals. The Gaussian window alone misses it on city
-  // (1.99 % mean) and park (1.50 %): deringing above band 2 (dering.h) keeps the irradiance.
+  // (1.99 % mean) and park (1.50 %): deringing (dering.h) keeps the irradiance (by the
+  // least irradiance change: 0.73 % and 0.44 %).
   // studio met it once its softboxes were cut down to the dark room around them
   // (ExtractionOptions::growToFalloff: 1.92 % at 81 coefficients before, docs/results.md).
   for (const char* name : {"city", "park", "sky", "studio"}) {
@@ -165,8 +166,9 @@ TEST(Quality, RoomsLitThroughWindowsTakeTheirWindowsAsLights) {
 // A hall: six clerestory windows in a row and a door, seven sources for four lights. The
 // window rings and costs the tolerance at every order. Deringed with bands 0..2 kept it
 // took order 6 and two lights (0.99 %); by the least irradiance change, order 6 and one
-// light (0.85 %). It still misses the 25 coefficients of expectTheBakeTarget: at order 4
-// the best, four lights, is 1.10 % (docs/results.md, "Irradiance accuracy per map").
+// light (0.85 %; bench/interior_maps.py's hall, whose walls differ, takes none). It still
+// misses the 25 coefficients of expectTheBakeTarget: at order 4 the best, four lights, is
+// 1.10 % (docs/results.md, "Irradiance accuracy per map").
 TEST(Quality, AHallOfSevenWindowsTakesALightFewerDeringedByTheLeastChange) {
   const glm::vec3 sky(2.0f, 2.2f, 2.5f);
   std::vector<test::Window> windows;
@@ -181,8 +183,8 @@ TEST(Quality, AHallOfSevenWindowsTakesALightFewerDeringedByTheLeastChange) {
 }
 
 // Above order 8 (given, never chosen) the least-change programme's cost, growing as the
-// coefficients cubed, is not paid: park at order 12 is windowed as before (2.3 s of bake
-// with the programme, 0.5 s without).
+// coefficients cubed, is not paid: park at order 12 is windowed as before (with the
+// programme it took the least change, in 2.3 s of bake against 0.5 s).
 TEST(Quality, AGivenOrderAbove8IsNotDeringedByTheLeastChange) {
   QualityRequest request;
   request.order = 12;

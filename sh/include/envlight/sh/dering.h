@@ -1,5 +1,7 @@
 // Deringing that keeps the irradiance: a band-limited radiance whose negative lobes (Gibbs
-// ringing) are removed by changing only its bands above `keptOrder`.
+// ringing) are removed, two ways: by changing only its bands above a kept order
+// (deringKeepingLowBands), or by the least change in irradiance
+// (deringLeastIrradianceChange, below).
 //
 // Why. Irradiance is the radiance convolved with the clamped cosine, whose band factors
 // A_l are pi, 2 pi / 3, pi / 4 for l = 0, 1, 2, zero for odd l >= 3 and small for even
@@ -42,31 +44,36 @@ namespace envlight::sh {
 std::optional<ShRgb> deringKeepingLowBands(const ShRgb& radiance, int keptOrder,
                                            const glm::dvec3& floor, glm::dvec3* minimum = nullptr);
 
+// Reference irradiances that weigh a change of irradiance relative to them.
+struct IrradianceWeights {
+  std::vector<glm::dvec3> normals;  // unit
+  std::vector<double> irradiance;   // the reference at each normal (luminance)
+};
+
 // Deringing by the least change in irradiance: the coefficients nearest `radiance` in the
 // norm of their irradiance (each band's change weighted by its clamped-cosine factor A_l,
 // so the odd bands above 1, which carry none, are nearly free), with every channel c >=
-// -floor[c] everywhere on the sphere. Where deringKeepingLowBands holds bands 0..2 fixed
-// and moves band 4 as far as the floor needs, this moves whatever costs the irradiance
-// least: on a step edge at orders 4-8 its irradiance changes 4-8 times less
+// -floor[c] everywhere on the sphere (a channel with floor <= 0 left as it is), or
+// nothing. Where deringKeepingLowBands holds bands 0..2 fixed and moves band 4 as far as
+// the floor needs, this moves whatever costs the irradiance least: on a step edge at
+// orders 4-8 its irradiance changes 3.7-7.6 times less
 // (Dering.TheLeastIrradianceChangeIsTheSmallest).
 //
 // How. A convex quadratic programme: minimise |c - c0|_M^2 subject to Y(w_i) . c >=
 // target at a Fibonacci sphere of directions (64 per coefficient, at least 4000), solved
 // per channel by an exterior quadratic penalty whose weight grows eightfold a round, each
 // round by Newton steps on the directions below the target with a backtracking line
-// search. The target starts at half the floor; where the exact minimum over the sphere
-// (sphere_minimum.h) still dips below the floor between the directions, the target is
-// raised by the miss and the programme solved again. The norm M is that of the irradiance
-// change relative to `weights`' reference irradiance at its normals (dim directions count
-// more, as the bake's mean relative error does), or over the sphere without them, plus a
-// little (1e-4 of band 0's) of the radiance change itself, so that the odd bands do not
-// wander. Nothing when the penalty stalls (not seen: every function has a feasible
-// change, a larger band 0). `minimum` as deringKeepingLowBands. Throws Error(Usage,
-// "--window") for an order outside 0..kMaxOrder.
-struct IrradianceWeights {
-  std::vector<glm::dvec3> normals;  // unit
-  std::vector<double> irradiance;   // the reference at each normal (luminance), > 0
-};
+// search. The target starts half the floor above -floor; where the exact minimum over the
+// sphere (sphere_minimum.h) still dips below the floor between the directions, the target
+// is raised by the miss and the programme solved again. The norm M is that of the
+// irradiance change relative to `weights`' reference irradiance at its normals (dim
+// directions count more, as the bake's mean relative error does; a reference at or below
+// a hundredth of their mean counts as that), or over the sphere without them (or when
+// their mean is not positive), plus a little (1e-4 of band 0's) of the radiance change
+// itself, so that the odd bands do not wander. Nothing when the penalty stalls, the last
+// rounds ill-conditioned (not seen: every function has a feasible change, a larger band
+// 0). `minimum` as deringKeepingLowBands. Throws Error(Usage, "--window") for an order
+// outside 0..kMaxOrder or weights with other than one irradiance per normal.
 std::optional<ShRgb> deringLeastIrradianceChange(const ShRgb& radiance, const glm::dvec3& floor,
                                                  glm::dvec3* minimum = nullptr,
                                                  const IrradianceWeights* weights = nullptr);

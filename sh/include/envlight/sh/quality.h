@@ -9,7 +9,7 @@
 // keeping the residual's radiance >= -ringingFloor of the model's mean radiance, lights
 // included, per channel (window.h), or, where that misses the tolerance, the residual
 // deringed to the same floor (dering.h: by the least irradiance change, or above band 2,
-// 4 or 1), the most accurate of those; and a
+// 4 or 1), of those one that meets the tolerance, then the most accurate; and a
 // candidate is windowed only where its raw projection meets the tolerance (quality.cpp).
 // A candidate meets the tolerance P when its mean relative error is within P and its worst
 // error within 5 P of the mean irradiance. The choice is the smallest order, then the
