@@ -168,16 +168,20 @@ std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
   return e;
 }
 
-// The largest difference, over sourceFitNormals, between `light`'s exact irradiance
-// (luminance) and `region` (a regionIrradiance).
-double sourceError(const Light& light, const std::vector<double>& region) {
+// The largest difference, over sourceFitNormals, between the summed exact irradiance of
+// `lights` (luminance) and `region` (a regionIrradiance).
+double sourceError(std::span<const Light> lights, const std::vector<double>& region) {
   const std::vector<glm::dvec3>& normals = sourceFitNormals();
   double worst = 0.0;
   for (std::size_t k = 0; k < normals.size(); ++k) {
-    const double e = luminance(exactIrradiance(light, glm::dvec3(0.0), normals[k]));
-    worst = std::max(worst, std::abs(e - region[k]));
+    glm::dvec3 e(0.0);
+    for (const Light& light : lights) e += exactIrradiance(light, glm::dvec3(0.0), normals[k]);
+    worst = std::max(worst, std::abs(luminance(e) - region[k]));
   }
   return worst;
+}
+double sourceError(const Light& light, const std::vector<double>& region) {
+  return sourceError(std::span<const Light>(&light, 1), region);
 }
 
 // The light for the texels `region` of `map` above `background` (their first `core` the
@@ -214,7 +218,9 @@ ExtractedLight fitRegion(const ImageRGB& map, const TexelTable& table,
   light.color = flux * (0.5 * (1.0 + cosA));
   light.intensity = 1.0;
   light.name = "extracted";
-  result.regionIrradiance = regionIrradiance(texels);
+  // Only a shape's fit and a merge's or a grown cut's budget judge by it.
+  if (options.shapes || std::isfinite(options.mergeBudget))
+    result.regionIrradiance = regionIrradiance(texels);
   if (options.shapes) {
     const std::optional<Light> rect =
         fitRect(std::span<const RegionTexel>(texels).first(core), light.direction, flux,
@@ -462,14 +468,9 @@ bool mergeFits(const ExtractedLight& into, const ExtractedLight& other, double b
   if (into.regionIrradiance.size() != other.regionIrradiance.size()) return true;
   ExtractedLight merged = into;
   mergeSources(merged, other);
-  const std::vector<glm::dvec3>& normals = sourceFitNormals();
-  double apart = 0.0;
-  for (std::size_t k = 0; k < normals.size(); ++k) {
-    const double e = luminance(exactIrradiance(into.light, glm::dvec3(0.0), normals[k]) +
-                               exactIrradiance(other.light, glm::dvec3(0.0), normals[k]));
-    apart = std::max(apart, std::abs(e - merged.regionIrradiance[k]));
-  }
-  return sourceError(merged.light, merged.regionIrradiance) <= apart + budget;
+  const Light apart[2] = {into.light, other.light};
+  return sourceError(merged.light, merged.regionIrradiance) <=
+         sourceError(apart, merged.regionIrradiance) + budget;
 }
 
 }  // namespace

@@ -93,8 +93,15 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   for (std::size_t k = 0; k < normals.size(); ++k)
     for (const Light& l : r.given) reference[k] += exactIrradiance(l, r.probe, normals[k]);
 
+  // The reference's luminance weighs the least-change deringing (dering.h) and, as its
+  // mean, the extraction's merge budget.
+  IrradianceWeights weights;
+  weights.normals = normals;
   double meanReferenceLuminance = 0.0;
-  for (const glm::dvec3& e : reference) meanReferenceLuminance += luminance(e);
+  for (const glm::dvec3& e : reference) {
+    weights.irradiance.push_back(luminance(e));
+    meanReferenceLuminance += weights.irradiance.back();
+  }
   meanReferenceLuminance /= double(reference.size());
 
   // Extraction levels: level k has the k brightest distinct sources cut out as lights.
@@ -216,9 +223,6 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       mean += projectLight(light, r.probe, 0).coeffs[0] / std::sqrt(4.0 * std::numbers::pi);
     return mean;
   };
-  IrradianceWeights weights;
-  weights.normals = normals;
-  for (const glm::dvec3& e : reference) weights.irradiance.push_back(luminance(e));
   const auto windowed = [&](QualityChoice c) {
     const glm::dvec3 mean = modelMean(c);
     const ModelWindow w = windowFor(r.window, c.model.residual, r.ringingFloor, &mean);

@@ -48,24 +48,35 @@ glm::dvec3 sampledMinimum(const ShRgb& sh) {
   return m;
 }
 
+// `sh` >= -floor per channel, by the library's exact minimum and at kCheckDirections, and
+// `reported` the exact minimum.
+void expectAtOrAboveTheFloor(const ShRgb& sh, const glm::dvec3& floor, const glm::dvec3& reported) {
+  const glm::dvec3 exact = minimumPerChannel(sh), sampled = sampledMinimum(sh);
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_GE(exact[ch], -floor[ch]) << ch;
+    EXPECT_GE(sampled[ch], -floor[ch]) << ch;
+    EXPECT_EQ(reported[ch], exact[ch]) << ch;
+  }
+}
+
+// The raw projection rings below the floor somewhere.
+void expectRingingBelow(const ShRgb& raw, const glm::dvec3& floor) {
+  const glm::dvec3 before = minimumPerChannel(raw);
+  ASSERT_LT(std::min({before.r + floor.r, before.g + floor.g, before.b + floor.b}), 0.0)
+      << "the edges must ring below the floor unwindowed";
+}
+
 TEST(Dering, KeepsTheLowBandsExactlyAndLiftsTheRingingToTheFloor) {
   for (int order : {4, 6, 8}) {
     SCOPED_TRACE(order);
     const ShRgb raw = projectLatLong(edgeMap(), order);
     const glm::dvec3 floor = 0.01 * meanOf(raw);
-    const glm::dvec3 before = minimumPerChannel(raw);
-    ASSERT_LT(std::min({before.r + floor.r, before.g + floor.g, before.b + floor.b}), 0.0)
-        << "the edges must ring below the floor unwindowed";
+    expectRingingBelow(raw, floor);
     glm::dvec3 reported(0.0);
     const std::optional<ShRgb> d = deringKeepingLowBands(raw, 2, floor, &reported);
     ASSERT_TRUE(d.has_value());
     for (int k = 0; k < coefficientCount(2); ++k) EXPECT_EQ(d->coeffs[k], raw.coeffs[k]) << k;
-    const glm::dvec3 exact = minimumPerChannel(*d), sampled = sampledMinimum(*d);
-    for (int ch = 0; ch < 3; ++ch) {
-      EXPECT_GE(exact[ch], -floor[ch]) << ch;
-      EXPECT_GE(sampled[ch], -floor[ch]) << ch;
-      EXPECT_EQ(reported[ch], exact[ch]) << ch;
-    }
+    expectAtOrAboveTheFloor(*d, floor, reported);
     // So the irradiance through bands 0..2 is the raw projection's: only bands >= 3 moved,
     // whose clamped-cosine factors are zero (odd) or at most pi / 24 (l = 4).
     const ShRgb eRaw = irradianceFromRadiance(raw), eDering = irradianceFromRadiance(*d);
@@ -124,17 +135,11 @@ TEST(Dering, TheLeastIrradianceChangeIsTheSmallest) {
     SCOPED_TRACE(order);
     const ShRgb raw = projectLatLong(edgeMap(), order);
     const glm::dvec3 floor = 0.01 * meanOf(raw);
-    const glm::dvec3 before = minimumPerChannel(raw);
-    ASSERT_LT(std::min({before.r + floor.r, before.g + floor.g, before.b + floor.b}), 0.0);
+    expectRingingBelow(raw, floor);
     glm::dvec3 reported(0.0);
     const std::optional<ShRgb> d = deringLeastIrradianceChange(raw, floor, &reported);
     ASSERT_TRUE(d.has_value());
-    const glm::dvec3 exact = minimumPerChannel(*d), sampled = sampledMinimum(*d);
-    for (int ch = 0; ch < 3; ++ch) {
-      EXPECT_GE(exact[ch], -floor[ch]) << ch;
-      EXPECT_GE(sampled[ch], -floor[ch]) << ch;
-      EXPECT_EQ(reported[ch], exact[ch]) << ch;
-    }
+    expectAtOrAboveTheFloor(*d, floor, reported);
     const double least = irradianceChange(raw, *d);
     EXPECT_LT(least, 0.002);  // 0.2 % of the mean irradiance, as an L2 norm
     const std::optional<ShRgb> kept = deringKeepingLowBands(raw, 2, floor);

@@ -60,7 +60,8 @@ struct ExtractedLight {
   std::size_t texels = 0;
   double peakOverMean = 0.0;
   // The cut region's own irradiance (the luminance of its excess flux, point-sampled) at
-  // 128 normals, against which a fit or a merge is judged.
+  // 128 normals, against which a fit or a merge is judged; empty where neither needs it
+  // (no shapes, no merge budget).
   std::vector<double> regionIrradiance;
 };
 
