@@ -2,6 +2,7 @@
 add_library(envlight_occlusion STATIC
   src/animation.cpp
   src/frame_topology.cpp
+  src/gltf_check.cpp
   src/gpu_frame_pipeline.cpp
   src/auto_quality.cpp
   src/directions.cpp
@@ -32,7 +33,8 @@ target_include_directories(envlight_occlusion PUBLIC $<BUILD_INTERFACE:${CMAKE_C
 target_include_directories(envlight_occlusion PRIVATE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/shaders>)
 target_link_libraries(envlight_occlusion
   PUBLIC envlight::core envlight::sh envlight::gl glm::glm
-  PRIVATE assimp::assimp embree TBB::tbb $<BUILD_INTERFACE:envlight::warnings>)
+  PRIVATE assimp::assimp embree TBB::tbb nlohmann_json::nlohmann_json
+          $<BUILD_INTERFACE:envlight::warnings>)
 # The union kernel's loops over sub-directions (union_kernel.h) clamp and take minima; under
 # the default -ftrapping-math GCC will not if-convert a float comparison that could raise
 # an exception, and leaves every such loop scalar ("control flow in loop"). The library

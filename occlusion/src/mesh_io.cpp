@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -19,6 +20,7 @@
 
 #include "envlight/core/error.h"
 #include "envlight/occlusion/skin.h"
+#include "gltf_check.h"
 #include "skin_import.h"
 
 namespace envlight {
@@ -181,6 +183,16 @@ bool startsWith(const std::string& path, const std::string& magic) {
   return in.read(head.data(), std::streamsize(head.size())) && head == magic;
 }
 
+// The same, ignoring case (`magic` lower case), as assimp's token search compares.
+bool startsWithNoCase(const std::string& path, const std::string& magic) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(magic.size(), '\0');
+  if (!in.read(head.data(), std::streamsize(head.size()))) return false;
+  std::transform(head.begin(), head.end(), head.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return head == magic;
+}
+
 // assimp's PLY reader trusts the header's element counts (a declared 10^11 vertices
 // makes it loop for many minutes) and loops forever on some headers without elements,
 // so the header is checked first: it must end with an exact `end_header` line and
@@ -226,6 +238,41 @@ void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
   throwInputError(path, "PLY header has no end_header line within 1000 lines");
 }
 
+// assimp 5.2's OFF reader allocates the vertex and face arrays its header declares before
+// reading a line (a face count of 90 digits, wrapped to 32 bits, asked for 61 GB: found by
+// fuzz_mesh; later assimp releases cap the counts). As for PLY, no count may exceed the
+// file's size. The header's counts are its first numbers outside blank and '#' lines,
+// after an optional keyword ending in "OFF" ([ST][C][N][4][n]OFF): the dimension of the
+// `n` form, then the vertex, face and edge counts, of which that reader takes the leading
+// digits; the first three are checked.
+void checkOffHeader(const std::string& path, std::uintmax_t fileSize) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::string> counts;
+  std::string line;
+  for (int lineNo = 1; lineNo <= 1000 && counts.size() < 3 && std::getline(in, line); ++lineNo) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream fields(line);
+    for (std::string t; counts.size() < 3 && fields >> t;) {
+      const std::size_t keyword = t.find("OFF");
+      if (keyword != std::string::npos && keyword <= 6) t.erase(0, keyword + 3);
+      if (!t.empty()) counts.push_back(t);
+    }
+  }
+  for (const std::string& count : counts) {
+    const std::size_t digits = std::size_t(
+        std::find_if(count.begin(), count.end(), [](unsigned char c) { return !std::isdigit(c); }) -
+        count.begin());
+    if (digits == 0) continue;  // no number: assimp refuses the header itself
+    if (digits > 19 || std::stoull(count.substr(0, digits)) > fileSize) {
+      const std::string shown = digits > 24 ? count.substr(0, 20) + "..." : count.substr(0, digits);
+      throwInputError(path, "OFF header declares a count of " + shown + " (" +
+                                std::to_string(digits) + " digits), more than the file's " +
+                                std::to_string(fileSize) + " bytes can hold");
+    }
+  }
+}
+
 }  // namespace
 
 Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
@@ -238,6 +285,10 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   // By content too: assimp falls back to sniffing, so PLY bytes under another extension
   // still reach its PLY reader.
   if (lowerExtension(path) == ".ply" || startsWith(path, "ply")) checkPlyHeader(path, size);
+  if (lowerExtension(path) == ".off" || startsWithNoCase(path, "off")) checkOffHeader(path, size);
+  const std::string ext = lowerExtension(path);
+  if (ext == ".gltf" || ext == ".glb" || startsWith(path, "glTF"))
+    detail::checkGltfSkins(path, size);
 
   std::vector<Soup> frames;
   if (isMd2(path)) {

@@ -113,6 +113,18 @@ const std::vector<BadInput> kCases = {
      kOccMesh + "{c}/absurd_faces.ply",
      2,
      {"absurd_faces.ply: ", "4000000000", "face"}},
+    // A skin without inverseBindMatrices, which assimp 5.2 dereferences null (found by
+    // fuzz_mesh): refused before assimp.
+    {"GltfSkinWithoutInverseBind",
+     kOccMesh + "{c}/skin_without_inverse_bind.gltf",
+     2,
+     {"skin_without_inverse_bind.gltf: ", "skin 0", "inverseBindMatrices"}},
+    // An OFF header whose face count assimp 5.2 allocates before reading (found by
+    // fuzz_mesh): refused before assimp.
+    {"AbsurdOffFaceCount",
+     kOccMesh + "{c}/absurd_faces.off",
+     2,
+     {"absurd_faces.off: ", "OFF header", "99999999999"}},
     // A header assimp 5.2 loops on forever (found by fuzz_mesh): refused before assimp.
     {"PlyWithoutEndHeader",
      kOccMesh + "{c}/no_end_header.ply",
