@@ -1,6 +1,9 @@
-// Mesh loading (assimp + envlight's checks, welding and validation). The first byte
-// picks the format by extension; the rest is the file. A load either gives a mesh that
-// passes validateMesh or throws envlight::Error(Input).
+// Mesh loading (envlight's checks; assimp and the welding in the reader's child process;
+// validation). The first byte picks the format by extension; the rest is the file. A load
+// either gives a mesh that passes validateMesh or throws envlight::Error(Input). A crash
+// of the child is such an error, so only the parent's code can fail this target, and
+// libFuzzer sees the coverage of that code alone (the child's counters stay in the
+// child).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

@@ -17,7 +17,9 @@ add_library(envlight_occlusion STATIC
   src/ray_reference.cpp
   src/ray_shading.cpp
   src/mesh.cpp
+  src/isolated_call.cpp
   src/mesh_io.cpp
+  src/imported_mesh.cpp
   src/mesh_shading.cpp
   src/skin.cpp
   src/skin_import.cpp

@@ -21,6 +21,8 @@
 #include "envlight/core/error.h"
 #include "envlight/occlusion/skin.h"
 #include "gltf_check.h"
+#include "imported_mesh.h"
+#include "isolated_call.h"
 #include "skin_import.h"
 
 namespace envlight {
@@ -273,42 +275,26 @@ void checkOffHeader(const std::string& path, std::uintmax_t fileSize) {
   }
 }
 
-}  // namespace
-
-Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throwInputError(path, "is a folder, not a mesh file");
-  if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such file");
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (size == 0) throwInputError(path, "file is empty");
-  // By content too: assimp falls back to sniffing, so PLY bytes under another extension
-  // still reach its PLY reader.
-  if (lowerExtension(path) == ".ply" || startsWith(path, "ply")) checkPlyHeader(path, size);
-  if (lowerExtension(path) == ".off" || startsWithNoCase(path, "off")) checkOffHeader(path, size);
-  const std::string ext = lowerExtension(path);
-  if (ext == ".gltf" || ext == ".glb" || startsWith(path, "glTF"))
-    detail::checkGltfSkins(path, size);
-
+// Everything that reads what assimp gave: the import, the welding of its corners and the
+// choice of the file's normals. It runs in the reader's child process.
+detail::ImportedMesh importMesh(const std::string& path, int md2Frames) {
   std::vector<Soup> frames;
-  if (isMd2(path)) {
-    const int count = md2FrameCount(path);
-    for (int k = 0; k < count; ++k) frames.push_back(importSoup(path, k));
+  if (md2Frames == 0) frames.push_back(importSoup(path, -1));
+  for (int k = 0; k < md2Frames; ++k) frames.push_back(importSoup(path, k));
+  if (md2Frames > 0) {
     for (const Soup& s : frames) {
       if (s.corners.size() != frames[0].corners.size()) {
         throwInputError(path, "MD2 keyframes disagree in triangle count");
       }
     }
-  } else {
-    frames.push_back(importSoup(path, -1));
   }
   const Soup& base = frames[0];
   const std::size_t cornerCount = base.corners.size();
 
   // Weld corners that agree exactly in every keyframe's position, the normal and the uv:
   // the key is their bytes, so welding is the same in every frame by construction.
-  Mesh mesh;
-  mesh.name = std::filesystem::path(path).stem().string();
+  detail::ImportedMesh imported;
+  Mesh& mesh = imported.mesh;
   std::unordered_map<std::string, std::uint32_t> index;
   std::vector<std::uint32_t> cornerVertex(cornerCount);
   std::vector<std::size_t> firstCorner;
@@ -360,7 +346,8 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
     }
   }
 
-  // Vertex normals: the file's when all present, finite and non-zero, else from faces.
+  // The file's vertex normals when all present, finite and non-zero (else loadMesh
+  // computes them from the faces).
   bool useFileNormals = base.hasNormals;
   if (useFileNormals) {
     for (std::size_t c : firstCorner) {
@@ -373,6 +360,39 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
       mesh.normals.push_back(n / len);
     }
   }
+  if (!useFileNormals) mesh.normals.clear();
+  imported.normalsFromFile = useFileNormals;
+  return imported;
+}
+
+}  // namespace
+
+Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throwInputError(path, "is a folder, not a mesh file");
+  if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (size == 0) throwInputError(path, "file is empty");
+  // By content too: assimp falls back to sniffing, so PLY bytes under another extension
+  // still reach its PLY reader.
+  if (lowerExtension(path) == ".ply" || startsWith(path, "ply")) checkPlyHeader(path, size);
+  if (lowerExtension(path) == ".off" || startsWithNoCase(path, "off")) checkOffHeader(path, size);
+  const std::string ext = lowerExtension(path);
+  if (ext == ".gltf" || ext == ".glb" || startsWith(path, "glTF"))
+    detail::checkGltfSkins(path, size);
+
+  // assimp runs in a child process: a fault of its readers is this file's error, not
+  // the caller's crash (isolated_call.h).
+  const int md2Frames = isMd2(path) ? md2FrameCount(path) : 0;
+  detail::ImportedMesh imported;
+  detail::callIsolated(
+      path, "assimp",
+      [&](detail::PipeWriter& out) { detail::writeImportedMesh(out, importMesh(path, md2Frames)); },
+      [&](detail::PipeReader& in) { imported = detail::readImportedMesh(in); });
+  Mesh mesh = std::move(imported.mesh);
+  mesh.name = std::filesystem::path(path).stem().string();
+  const bool useFileNormals = imported.normalsFromFile;
   if (!useFileNormals) mesh.normals = computeVertexNormals(mesh.positions, mesh.triangles);
 
   const std::size_t degenerate = validateMesh(mesh, path);

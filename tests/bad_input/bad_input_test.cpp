@@ -119,6 +119,12 @@ const std::vector<BadInput> kCases = {
      kOccMesh + "{c}/skin_without_inverse_bind.gltf",
      2,
      {"skin_without_inverse_bind.gltf: ", "skin 0", "inverseBindMatrices"}},
+    // A glTF assimp 5.2 reads null on, which no check before it catches (found by
+    // fuzz_mesh): assimp runs in a child process, and its crash is this file's error.
+    {"GltfThatCrashesAssimp",
+     kOccMesh + "{c}/skin_assimp_crashes_on.gltf",
+     2,
+     {"skin_assimp_crashes_on.gltf: ", "cannot read mesh: assimp"}},
     // An OFF header whose face count assimp 5.2 allocates before reading (found by
     // fuzz_mesh): refused before assimp.
     {"AbsurdOffFaceCount",

@@ -74,6 +74,22 @@ TEST(MeshIo, BadFilesAreInputErrors) {
   EXPECT_EQ(loadErrorKind(write("short.md2", "IDP2")), ErrorKind::Input);
 }
 
+// assimp 5.2 reads null on this glTF (found by fuzz_mesh: a skin whose inverseBindMatrices
+// key is not valid UTF-8, so no check before assimp sees it). It runs in a child process,
+// so its crash is this file's error.
+TEST(MeshIo, AFileThatCrashesAssimpIsAnInputError) {
+  const std::string path = test::sourcePath("tests/bad_input/corpus/skin_assimp_crashes_on.gltf");
+  try {
+    loadMesh(path);
+    ADD_FAILURE() << path << " loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_EQ(e.subject(), path);
+    EXPECT_NE(std::string(e.what()).find("cannot read mesh: assimp"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(MeshIo, ValidObjWithNormalsAndUvsKeepsThem) {
   const auto dir = test::scratchDir();
   const std::string path = (dir / "quad.obj").string();
