@@ -77,6 +77,12 @@ std::string readString(PipeReader& in) {
 #ifdef ENVLIGHT_ASAN
   __sanitizer_set_death_callback(nullptr);
 #endif
+  // Only the standard streams and this child's pipe stay open. Another thread's child
+  // forked while this pipe existed would hold its write end, and the parent would see
+  // no end of the stream until that child ended too. (A kernel without close_range
+  // leaves them open: a delay, never a wrong result.)
+  if (fd > 3) ::close_range(3, unsigned(fd) - 1, 0);
+  ::close_range(unsigned(fd) + 1, ~0u, 0);
   // A reader that crashes must not leave a core file per bad mesh.
   const rlimit noCore{0, 0};
   ::setrlimit(RLIMIT_CORE, &noCore);

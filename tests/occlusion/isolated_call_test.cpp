@@ -8,11 +8,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <new>
 #include <numeric>
 
@@ -62,6 +64,33 @@ TEST(IsolatedCall, AResultLargerThanThePipeComesBackWhole) {
   EXPECT_EQ(received, sent);
   EXPECT_EQ(tail, 42);
   expectNoChildLeft();
+}
+
+TEST(IsolatedCall, TheChildKeepsOnlyTheStandardStreamsAndItsPipe) {
+  // A file the parent holds open (in a threaded caller: another child's pipe).
+  const std::filesystem::path held = test::scratchDir() / "held-by-the-parent";
+  std::ofstream(held) << "x";
+  const int extra = ::open(held.c_str(), O_RDONLY | O_CLOEXEC);
+  ASSERT_GE(extra, 0);
+  std::vector<char> listing;
+  callIsolated(
+      kPath, "the reader",
+      [](PipeWriter& out) {
+        std::string targets;  // what each of the child's fds refers to, one a line
+        for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd")) {
+          std::error_code ec;
+          targets += entry.path().filename().string() + " " +
+                     std::filesystem::read_symlink(entry.path(), ec).string() + "\n";
+        }
+        out.vector(std::vector<char>(targets.begin(), targets.end()));
+      },
+      [&](PipeReader& in) { in.vector(listing); });
+  ::close(extra);
+  const std::string targets(listing.begin(), listing.end());
+  EXPECT_EQ(targets.find(held.string()), std::string::npos) << targets;
+  // 0-2, the pipe and the listing's own fd.
+  EXPECT_EQ(std::count(targets.begin(), targets.end(), '\n'), 5) << targets;
+  EXPECT_NE(targets.find("pipe:"), std::string::npos) << targets;
 }
 
 TEST(IsolatedCall, TheChildsErrorKeepsItsKindSubjectAndText) {
