@@ -1,9 +1,10 @@
 // Mesh loading (envlight's checks; assimp and the welding in the reader's child process;
 // validation). The first byte picks the format by extension; the rest is the file. A load
 // either gives a mesh that passes validateMesh or throws envlight::Error(Input). A crash
-// of the child is such an error, so only the parent's code can fail this target, and
-// libFuzzer sees the coverage of that code alone (the child's counters stay in the
-// child).
+// of the child is such an error, so the parent's code fails this target, and libFuzzer
+// sees the coverage of that code alone (the child's counters stay in the child). One
+// exception: libFuzzer's malloc hook (an allocation past -rss_limit_mb) still reports
+// from the child, as it did when assimp ran in this process.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

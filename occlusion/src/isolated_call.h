@@ -8,8 +8,9 @@
 // The child is forked from a possibly multi-threaded process and runs only the calling
 // thread's work: it must not wait on a lock another thread may hold (a thread pool, a GL
 // context). glibc's malloc and the C++ runtime reset their own locks across fork; assimp
-// takes no other. Interrupts are the parent's to answer: the child ignores SIGINT, SIGTERM
-// and SIGHUP and is killed when the parent ends.
+// takes no other. The child drops every signal handler of the parent's (a fault kills it
+// by its signal), ignores SIGINT, SIGTERM and SIGHUP, keeps no fd but its pipe and the
+// standard streams, and is killed when the parent ends.
 #pragma once
 
 #include <algorithm>
@@ -90,10 +91,14 @@ class PipeReader {
 // - An envlight::Error the child throws is thrown here with its kind, subject and text.
 // - Any other exception there (std::bad_alloc from a count the file declares) is an
 //   Error(Input) naming `path`.
-// - A child that dies (a signal, a sanitizer's exit, a result cut short) is an
-//   Error(Input) naming `path`, with `reader` (e.g. "assimp") and how it died.
-// - consume's own exceptions propagate; the child is always reaped.
-// Throws Error(Runtime) if the pipe or the process cannot be made.
+// - A child that dies before its stream is whole (a signal, a sanitizer's exit, a result
+//   cut short, a fault after produce wrote everything) is an Error(Input) naming `path`,
+//   with `reader` (e.g. "assimp") and how it died. A whole stream is trusted even where
+//   the child cannot be waited for (a host that ignores SIGCHLD).
+// - consume's own exceptions propagate; reading less or more than was sent is an
+//   Error(Runtime). The child is always reaped.
+// Throws Error(Runtime) if the pipe or the process cannot be made, or if a child whose
+// stream is cut short cannot be waited for.
 void callIsolated(const std::string& path, const std::string& reader,
                   const std::function<void(PipeWriter&)>& produce,
                   const std::function<void(PipeReader&)>& consume);

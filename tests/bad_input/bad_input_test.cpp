@@ -124,7 +124,7 @@ const std::vector<BadInput> kCases = {
     {"GltfThatCrashesAssimp",
      kOccMesh + "{c}/skin_assimp_crashes_on.gltf",
      2,
-     {"skin_assimp_crashes_on.gltf: ", "cannot read mesh: assimp"}},
+     {"skin_assimp_crashes_on.gltf: ", "cannot read mesh: assimp crashed (signal"}},
     // An OFF header whose face count assimp 5.2 allocates before reading (found by
     // fuzz_mesh): refused before assimp.
     {"AbsurdOffFaceCount",

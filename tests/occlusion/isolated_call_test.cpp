@@ -137,6 +137,39 @@ TEST(IsolatedCall, TheParentsCrashHandlerDoesNotRunForTheChild) {
   EXPECT_FALSE(std::filesystem::exists(mark));
 }
 
+TEST(IsolatedCall, AnyHandlerOfTheParentsIsDroppedInTheChild) {
+  std::strcpy(gHandlerMark, (test::scratchDir() / "usr1-handler-ran").c_str());
+  const auto previous = std::signal(SIGUSR1, markCrash);
+  const Error e = isolatedError([](PipeWriter&) { ::raise(SIGUSR1); });
+  std::signal(SIGUSR1, previous);
+  EXPECT_NE(std::string(e.what()).find("crashed (signal 10"), std::string::npos) << e.what();
+  EXPECT_FALSE(std::filesystem::exists(gHandlerMark));
+}
+
+TEST(IsolatedCall, AThrowOfSomethingElseEndsOnlyTheChild) {
+  // Were it to escape, the child would go on with the caller's work (here, the rest of
+  // the test run) and exit with the runner's status.
+  const Error e = isolatedError([](PipeWriter&) { throw 42; });
+  EXPECT_EQ(e.kind(), ErrorKind::Input);
+  EXPECT_NE(std::string(e.what()).find("failed (exit status 3)"), std::string::npos) << e.what();
+  expectNoChildLeft();
+}
+
+TEST(IsolatedCall, AHostThatIgnoresSigchldStillGetsAWholeResult) {
+  // The kernel then reaps the child itself, and there is no status to wait for.
+  const auto previous = std::signal(SIGCHLD, SIG_IGN);
+  int received = 0;
+  callIsolated(
+      kPath, "the reader", [](PipeWriter& out) { out.value(5); },
+      [&](PipeReader& in) { received = in.value<int>(); });
+  const Error e = isolatedError([](PipeWriter&) { std::abort(); });
+  std::signal(SIGCHLD, previous);
+  EXPECT_EQ(received, 5);
+  // Cut short with no status to say how: the system's failure, not the file's.
+  EXPECT_EQ(e.kind(), ErrorKind::Runtime) << e.what();
+  EXPECT_NE(std::string(e.what()).find("could not be waited for"), std::string::npos) << e.what();
+}
+
 TEST(IsolatedCall, AChildThatExitsWithoutAResultIsAnInputError) {
   // As a sanitizer ends a process where it finds a fault.
   const Error e = isolatedError([](PipeWriter&) { ::_exit(1); });
@@ -181,6 +214,23 @@ TEST(IsolatedCall, AResultReadShortIsARuntimeError) {
   const Error e = isolatedError([](PipeWriter& out) { out.value(1.0), out.value(2.0); },
                                 [](PipeReader& in) { in.value<double>(); });
   EXPECT_EQ(e.kind(), ErrorKind::Runtime);
+  EXPECT_NE(std::string(e.what()).find("wrong length"), std::string::npos) << e.what();
+  expectNoChildLeft();
+}
+
+TEST(IsolatedCall, AResultReadShortPastThePipeBufferIsARuntimeError) {
+  // The child, still writing, fails on the closed pipe: the parent's misreading is not
+  // the file's error.
+  const Error e = isolatedError(
+      [](PipeWriter& out) {
+        out.vector(std::vector<char>(1 << 20, 'x'));
+        out.vector(std::vector<char>(1 << 20, 'y'));
+      },
+      [](PipeReader& in) {
+        std::vector<char> first;
+        in.vector(first);
+      });
+  EXPECT_EQ(e.kind(), ErrorKind::Runtime) << e.what();
   EXPECT_NE(std::string(e.what()).find("wrong length"), std::string::npos) << e.what();
   expectNoChildLeft();
 }

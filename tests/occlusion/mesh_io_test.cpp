@@ -85,7 +85,8 @@ TEST(MeshIo, AFileThatCrashesAssimpIsAnInputError) {
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), ErrorKind::Input);
     EXPECT_EQ(e.subject(), path);
-    EXPECT_NE(std::string(e.what()).find("cannot read mesh: assimp"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot read mesh: assimp crashed (signal"),
+              std::string::npos)
         << e.what();
   }
 }
