@@ -175,24 +175,24 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-bool isMd2(const std::string& path) {
-  return lowerExtension(path) == ".md2";
+// The file's first bytes, which the format checks compare with each magic string.
+std::string fileHead(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(8, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  return head;
 }
 
-bool startsWith(const std::string& path, const std::string& magic) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(magic.size(), '\0');
-  return in.read(head.data(), std::streamsize(head.size())) && head == magic;
+bool startsWith(const std::string& head, const std::string& magic) {
+  return head.compare(0, magic.size(), magic) == 0;
 }
 
-// The same, ignoring case (`magic` lower case), as assimp's token search compares.
-bool startsWithNoCase(const std::string& path, const std::string& magic) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(magic.size(), '\0');
-  if (!in.read(head.data(), std::streamsize(head.size()))) return false;
+// Ignoring case (`magic` lower case), as assimp's token search compares.
+bool startsWithNoCase(std::string head, const std::string& magic) {
   std::transform(head.begin(), head.end(), head.begin(),
                  [](unsigned char c) { return char(std::tolower(c)); });
-  return head == magic;
+  return startsWith(head, magic);
 }
 
 // assimp's PLY reader trusts the header's element counts (a declared 10^11 vertices
@@ -376,15 +376,16 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   if (size == 0) throwInputError(path, "file is empty");
   // By content too: assimp falls back to sniffing, so PLY bytes under another extension
   // still reach its PLY reader.
-  if (lowerExtension(path) == ".ply" || startsWith(path, "ply")) checkPlyHeader(path, size);
-  if (lowerExtension(path) == ".off" || startsWithNoCase(path, "off")) checkOffHeader(path, size);
   const std::string ext = lowerExtension(path);
-  if (ext == ".gltf" || ext == ".glb" || startsWith(path, "glTF"))
+  const std::string head = fileHead(path);
+  if (ext == ".ply" || startsWith(head, "ply")) checkPlyHeader(path, size);
+  if (ext == ".off" || startsWithNoCase(head, "off")) checkOffHeader(path, size);
+  if (ext == ".gltf" || ext == ".glb" || startsWith(head, "glTF"))
     detail::checkGltfSkins(path, size);
 
   // assimp runs in a child process: a fault of its readers is this file's error, not
   // the caller's crash (isolated_call.h).
-  const int md2Frames = isMd2(path) ? md2FrameCount(path) : 0;
+  const int md2Frames = ext == ".md2" ? md2FrameCount(path) : 0;
   detail::ImportedMesh imported;
   detail::callIsolated(
       path, "assimp",

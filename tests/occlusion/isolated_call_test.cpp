@@ -211,8 +211,12 @@ TEST(IsolatedCall, AWholeResultFollowedByACrashIsNotTrusted) {
 }
 
 TEST(IsolatedCall, AResultReadShortIsARuntimeError) {
-  const Error e = isolatedError([](PipeWriter& out) { out.value(1.0), out.value(2.0); },
-                                [](PipeReader& in) { in.value<double>(); });
+  const Error e = isolatedError(
+      [](PipeWriter& out) {
+        out.value(1.0);
+        out.value(2.0);
+      },
+      [](PipeReader& in) { in.value<double>(); });
   EXPECT_EQ(e.kind(), ErrorKind::Runtime);
   EXPECT_NE(std::string(e.what()).find("wrong length"), std::string::npos) << e.what();
   expectNoChildLeft();
