@@ -4,6 +4,7 @@ add_library(envlight_sh STATIC
   src/basis.cpp
   src/coefficients.cpp
   src/extract.cpp
+  src/group_sources.cpp
   src/hygiene.cpp
   src/irradiance_reference.cpp
   src/lights.cpp
@@ -11,6 +12,7 @@ add_library(envlight_sh STATIC
   src/quadrature.cpp
   src/sh_json.cpp
   src/rotation.cpp
+  src/source_fit.cpp
   src/sphere_minimum.cpp
   src/window.cpp
   src/cubemap_projection.cpp

@@ -14,8 +14,15 @@
 #include "envlight/core/luminance.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/polygon_light.h"
+#include "source_fit.h"
 
 namespace envlight::sh {
+
+using detail::fitRect;
+using detail::fluxSamples;
+using detail::RegionTexel;
+using detail::sampleIrradiance;
+using detail::sourceError;
 
 namespace {
 
@@ -86,104 +93,6 @@ class TexelTable {
   std::vector<Trig> row_, column_;
 };
 
-struct RegionTexel {
-  glm::dvec3 direction;
-  glm::dvec3 flux;  // the texel's radiance above the background times its solid angle
-};
-
-// A distant rect with the region's second moments (extract.h, ExtractionOptions::shapes):
-// on the tangent plane at the centroid `c` (gnomonic coordinates), a uniform rectangle of
-// half-extent a along a principal axis has variance a^2 / 3 there. `minHalf` (about half a
-// texel) keeps a one-texel-wide region from a degenerate rect.
-std::optional<Light> fitRect(std::span<const RegionTexel> texels, const glm::dvec3& c,
-                             const glm::dvec3& flux, double minHalf) {
-  const glm::dvec3 helper = std::abs(c.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-  const glm::dvec3 t1 = glm::normalize(glm::cross(helper, c)), t2 = glm::cross(c, t1);
-  double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-  for (const RegionTexel& t : texels) {
-    const double cw = glm::dot(t.direction, c);
-    if (cw <= 0.1) return std::nullopt;  // not compact about its centroid
-    const glm::dvec3 g = t.direction / cw;
-    const double x = glm::dot(g, t1), y = glm::dot(g, t2), wt = luminance(t.flux);
-    sw += wt, sx += wt * x, sy += wt * y, sxx += wt * x * x, syy += wt * y * y, sxy += wt * x * y;
-  }
-  if (!(sw > 0.0)) return std::nullopt;
-  const double mx = sx / sw, my = sy / sw;
-  const double cxx = sxx / sw - mx * mx, cyy = syy / sw - my * my, cxy = sxy / sw - mx * my;
-  // Eigenvalues and the first eigenvector of the symmetric 2 x 2 covariance.
-  const double half = 0.5 * (cxx + cyy),
-               root = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-  const double l1 = half + root, l2 = std::max(half - root, 0.0);
-  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
-  const glm::dvec3 e1 = std::cos(angle) * t1 + std::sin(angle) * t2, e2 = glm::cross(c, e1);
-  const double a = std::max(std::sqrt(3.0 * l1), minHalf),
-               b = std::max(std::sqrt(3.0 * l2), minHalf);
-  Light rect;
-  rect.positioned = false;
-  setRectCorners(rect, c, a * e1, b * e2);
-  const double omega = polygonSolidAngle(rect.vertices);
-  if (!(omega > 0.0)) return std::nullopt;
-  rect.color = flux / omega;
-  rect.intensity = 1.0;
-  return rect;
-}
-
-// The normals at which a source's fit is judged.
-const std::vector<glm::dvec3>& sourceFitNormals() {
-  static const std::vector<glm::dvec3> normals = fibonacciSphere(128);
-  return normals;
-}
-
-// The region's own irradiance (its texels' excess flux, point-sampled) at sourceFitNormals.
-// A region of more than kBinnedAbove texels is summed in 1-degree bins of azimuth and
-// polar angle first (each at its flux-weighted mean direction): 128 normals times a
-// million texels (the lit floor of a 2048x1024 studio) were most of its bake.
-constexpr std::size_t kBinnedAbove = 16384;
-std::vector<double> regionIrradiance(const std::vector<RegionTexel>& texels) {
-  std::vector<glm::dvec4> samples;  // direction times luminous flux, and the luminous flux
-  if (texels.size() > kBinnedAbove) {
-    constexpr int rows = 180, columns = 360;
-    std::vector<glm::dvec4> bins(std::size_t(rows * columns), glm::dvec4(0.0));
-    for (const RegionTexel& t : texels) {
-      const double theta = std::acos(std::clamp(t.direction.y, -1.0, 1.0));
-      const double phi = std::atan2(t.direction.x, -t.direction.z) + std::numbers::pi;
-      const int r = std::min(rows - 1, int(theta / std::numbers::pi * rows));
-      const int c = std::min(columns - 1, int(phi / (2.0 * std::numbers::pi) * columns));
-      const double l = luminance(t.flux);
-      bins[std::size_t(r * columns + c)] += glm::dvec4(l * t.direction, l);
-    }
-    for (const glm::dvec4& b : bins)
-      if (b.w > 0.0) samples.push_back(b);
-  } else {
-    samples.reserve(texels.size());
-    for (const RegionTexel& t : texels) {
-      const double l = luminance(t.flux);
-      samples.emplace_back(l * t.direction, l);
-    }
-  }
-  const std::vector<glm::dvec3>& normals = sourceFitNormals();
-  std::vector<double> e(normals.size(), 0.0);
-  for (std::size_t k = 0; k < normals.size(); ++k)
-    for (const glm::dvec4& b : samples) e[k] += std::max(0.0, glm::dot(normals[k], glm::dvec3(b)));
-  return e;
-}
-
-// The largest difference, over sourceFitNormals, between the summed exact irradiance of
-// `lights` (luminance) and `region` (a regionIrradiance).
-double sourceError(std::span<const Light> lights, const std::vector<double>& region) {
-  const std::vector<glm::dvec3>& normals = sourceFitNormals();
-  double worst = 0.0;
-  for (std::size_t k = 0; k < normals.size(); ++k) {
-    glm::dvec3 e(0.0);
-    for (const Light& light : lights) e += exactIrradiance(light, glm::dvec3(0.0), normals[k]);
-    worst = std::max(worst, std::abs(luminance(e) - region[k]));
-  }
-  return worst;
-}
-double sourceError(const Light& light, const std::vector<double>& region) {
-  return sourceError(std::span<const Light>(&light, 1), region);
-}
-
 // The light for the texels `region` of `map` above `background` (their first `core` the
 // region found above the threshold, of solid angle `solidAngle`; `peak` its brightest): a
 // cap of that solid angle about the flux centroid conserving the flux, or (options.shapes)
@@ -218,13 +127,21 @@ ExtractedLight fitRegion(const ImageRGB& map, const TexelTable& table,
   light.color = flux * (0.5 * (1.0 + cosA));
   light.intensity = 1.0;
   light.name = "extracted";
-  // Only a shape's fit and a merge's or a grown cut's budget judge by it.
-  if (options.shapes || std::isfinite(options.mergeBudget))
-    result.regionIrradiance = regionIrradiance(texels);
+  // Only a shape's fit and a merge's or a grown cut's budget judge by it. The core's
+  // samples are kept for a group's shape (groupSources); the rings' only add irradiance.
+  const std::span<const RegionTexel> all(texels), coreTexels = all.first(core);
+  if (options.shapes || std::isfinite(options.mergeBudget)) {
+    result.coreSamples = fluxSamples(coreTexels);
+    result.regionIrradiance = sampleIrradiance(result.coreSamples);
+    if (core < texels.size()) {
+      const std::vector<double> rings = sampleIrradiance(fluxSamples(all.subspan(core)));
+      for (std::size_t k = 0; k < rings.size(); ++k) result.regionIrradiance[k] += rings[k];
+    }
+    if (!options.shapes) result.coreSamples.clear();
+  }
   if (options.shapes) {
     const std::optional<Light> rect =
-        fitRect(std::span<const RegionTexel>(texels).first(core), light.direction, flux,
-                std::sqrt(solidAngle / double(core)));
+        fitRect(coreTexels, light.direction, flux, std::sqrt(solidAngle / double(core)));
     const std::vector<double>& own = result.regionIrradiance;
     if (rect && sourceError(*rect, own) < sourceError(light, own)) {
       light = *rect;
@@ -405,17 +322,6 @@ std::optional<ExtractedLight> extractBrightest(ImageRGB& map, const ExtractionOp
 
 namespace {
 
-// A source's flux: a cap's from its facing irradiance E = F (1 + cos a) / 2
-// (extractBrightest), a rect's its radiance times its solid angle.
-glm::dvec3 capFlux(const Light& l) {
-  if (l.type == LightType::Polygon) return l.color * l.intensity * polygonSolidAngle(l.vertices);
-  return l.color * l.intensity * (2.0 / (1.0 + std::cos(l.angularRadius)));
-}
-
-}  // namespace
-
-namespace {
-
 // Whether direction d falls within a light's extent: a polygon's own corners, a cap's cone.
 bool holds(const Light& l, const glm::dvec3& d) {
   if (l.type == LightType::Polygon) return insidePolygon(orientedPolygon(l, glm::dvec3(0.0)), d);
@@ -437,7 +343,7 @@ bool sameSource(const Light& a, const Light& b) {
 
 void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
   Light& l = into.light;
-  const glm::dvec3 fa = capFlux(l), fb = capFlux(other.light);
+  const glm::dvec3 fa = detail::sourceFlux(l), fb = detail::sourceFlux(other.light);
   const glm::dvec3 d = luminance(fa) * l.direction + luminance(fb) * other.light.direction;
   if (glm::length(d) > 0.0) l.direction = glm::normalize(d);
   into.solidAngle += other.solidAngle;
@@ -447,6 +353,8 @@ void mergeSources(ExtractedLight& into, const ExtractedLight& other) {
     for (std::size_t k = 0; k < into.regionIrradiance.size(); ++k)
       into.regionIrradiance[k] += other.regionIrradiance[k];
   }
+  into.coreSamples.insert(into.coreSamples.end(), other.coreSamples.begin(),
+                          other.coreSamples.end());
   if (l.type == LightType::Polygon) {  // a rect keeps its shape and takes the flux
     l.color = (fa + fb) / polygonSolidAngle(l.vertices);
     l.intensity = 1.0;

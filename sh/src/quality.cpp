@@ -29,6 +29,9 @@ constexpr int kMaxExtractedLights = 16;
 // at a given order 12 took 2.3 s and at 16 9.7 s with it, 0.5 s without), and above 8 the kept-band
 // deringing and the window, whose accuracy the extra bands hardly need, serve.
 constexpr int kMaxLeastChangeOrder = 8;
+// Sources are grouped (groupSources) only where no level of as many lights meets by this
+// order: the bake target's 25 coefficients (chooseQuality says why).
+constexpr int kGroupedAboveOrder = 4;
 
 ShRgb truncated(const ShRgb& full, int order) {
   ShRgb s(order);
@@ -300,25 +303,63 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   bool found = false;
   int tried = 0;
   std::vector<Candidate> all;
-  const int lo = autoOrder ? 0 : r.order;
-  for (int l = lo; l <= maxOrder && !found; ++l) {
-    std::vector<Candidate> atOrder(levels.size());
-    tbb::parallel_for(std::size_t(0), levels.size(),
-                      [&](std::size_t k) { atOrder[k] = evaluate(levels[k], l); });
-    for (Candidate& c : atOrder) {
-      ++tried;
-      note("order " + std::to_string(l) + ", " + std::to_string(c.choice.extractedLights) +
-           " extracted lights: mean error " + percent(c.choice.error.meanRelative) + ", max " +
-           percent(c.choice.error.maxOfMean) + " of the mean" +
-           (c.windowed ? "" : " (raw projection: not windowed)"));
-      if (!found && c.windowed && c.choice.met) {
-        chosen = std::move(c.choice);
-        found = true;
-      } else if (!found) {
-        all.push_back(std::move(c));
+  // Orders lo..highest of `candidates`, stopping at the first order where one meets.
+  const auto search = [&](const std::vector<Level>& candidates, int lo, int highest) {
+    for (int l = lo; l <= highest && !found; ++l) {
+      std::vector<Candidate> atOrder(candidates.size());
+      tbb::parallel_for(std::size_t(0), candidates.size(),
+                        [&](std::size_t k) { atOrder[k] = evaluate(candidates[k], l); });
+      for (Candidate& c : atOrder) {
+        ++tried;
+        note("order " + std::to_string(l) + ", " + std::to_string(c.choice.extractedLights) +
+             " extracted lights: mean error " + percent(c.choice.error.meanRelative) + ", max " +
+             percent(c.choice.error.maxOfMean) + " of the mean" +
+             (c.windowed ? "" : " (raw projection: not windowed)"));
+        if (!found && c.windowed && c.choice.met) {
+          chosen = std::move(c.choice);
+          found = true;
+        } else if (!found) {
+          all.push_back(std::move(c));
+        }
       }
+      if (!autoOrder) break;
     }
-    if (!autoOrder) break;
+  };
+  // More sources than lights (a row of windows, a ceiling of tubes), where no level above
+  // meets by kGroupedAboveOrder: the rest are found too, up to 16 in all, and all of them
+  // grouped into as many rects as there may be lights (groupSources), fewer too for the
+  // automatic count. With a source left in it, the residual's low orders miss its
+  // irradiance: a hall of six windows and a door met 1 % only at 49 coefficients, grouped
+  // at 9. Where a level meets by then, the search for more sources is not paid (up to
+  // 0.8 s of a 2048x1024 bake: forest, whose 8 sources grouped were never chosen). Above
+  // that order the groupings are candidates beside the levels of as many lights, after them.
+  const int lo = autoOrder ? 0 : r.order;
+  const int low = autoOrder ? std::min(maxOrder, kGroupedAboveOrder) : lo;
+  search(levels, lo, low);
+  std::vector<Level> grouped;
+  if (!found && r.shapedLights && maxLights > 0 && int(extracted.size()) == maxLights) {
+    std::vector<ExtractedLight> sources = extracted;
+    while (int(sources.size()) < kMaxExtractedLights) {
+      if (extractNextSource(residual, sources, anyBrightRegion ? windows : compact)) continue;
+      if (anyBrightRegion) break;
+      anyBrightRegion = true;
+    }
+    if (sources.size() > extracted.size()) {
+      note("grouping " + std::to_string(sources.size()) + " sources into at most " +
+           std::to_string(maxLights) + " lights");
+      const ShRgb everyCut = projectResidual();
+      for (int m = autoLights ? 1 : maxLights; m <= maxLights; ++m)
+        if (std::optional<std::vector<ExtractedLight>> g = groupSources(sources, m))
+          grouped.push_back({std::move(*g), everyCut});
+      search(grouped, lo, low);
+    }
+  }
+  if (!found && autoOrder && low < maxOrder) {
+    levels.insert(levels.end(), grouped.begin(), grouped.end());
+    std::stable_sort(levels.begin(), levels.end(), [](const Level& a, const Level& b) {
+      return a.extracted.size() < b.extracted.size();
+    });
+    search(levels, low + 1, maxOrder);
   }
   if (!found) {
     // Nothing met it: the most accurate windowed candidate, or where none was windowed

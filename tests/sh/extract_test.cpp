@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -258,6 +260,67 @@ TEST(Extraction, ASunSeenThroughAWindowIsASourceOfItsOwn) {
   options.minPeakOverMean = 4.0;
   EXPECT_FALSE(extractNextSource(map, lights, options));
   EXPECT_EQ(lights.size(), 1u);  // the window went into the sun's light
+}
+
+// Two rows of four windows (10 degrees wide, 10 apart), eight sources, grouped into two
+// lights: each row becomes one rect (a join across the rows, 60 degrees apart, would
+// misplace far more irradiance than any within a row), the flux is conserved, and the two
+// rects' irradiance stays close to the eight windows': each keeps its row's centroid and
+// second moments. At its worst (a normal whose horizon cuts a row) it was 5.0 % of the
+// mean irradiance, 1.5 % on average.
+TEST(Extraction, GroupedSourcesKeepTheirFluxAndTheirRows) {
+  const glm::vec3 sky(2.0f, 2.2f, 2.5f);
+  std::vector<test::Window> windows;
+  for (int k = 0; k < 4; ++k) {
+    windows.push_back({-60.0 + 20 * k, -50.0 + 20 * k, 40, 50, sky});
+    windows.push_back({100.0 + 20 * k, 110.0 + 20 * k, -10, 0, sky});
+  }
+  ImageRGB map = test::interior(windows);
+  const std::vector<ExtractedLight> sources = extractLights(map, 16, windowSearch());
+  ASSERT_EQ(sources.size(), 8u);
+
+  const std::optional<std::vector<ExtractedLight>> rows = groupSources(sources, 2);
+  ASSERT_TRUE(rows.has_value());
+  ASSERT_EQ(rows->size(), 2u);
+  const glm::dvec3 probe(0.0);
+  const auto flux = [](const Light& l) {
+    return l.color * l.intensity * polygonSolidAngle(l.vertices);
+  };
+  for (const ExtractedLight& row : *rows) {
+    ASSERT_EQ(row.light.type, LightType::Polygon);
+    // It holds the centres of its row's windows and none of the other row's.
+    const bool upper = row.light.direction.y > 0.3;
+    glm::dvec3 members(0.0);
+    for (const ExtractedLight& s : sources) {
+      ASSERT_EQ(s.light.type, LightType::Polygon);
+      const bool sameRow = (s.light.direction.y > 0.3) == upper;
+      EXPECT_EQ(insidePolygon(orientedPolygon(row.light, probe), s.light.direction), sameRow);
+      if (sameRow) members += flux(s.light);
+    }
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(flux(row.light)[c], members[c], 1e-9 * members[c]);
+  }
+  // Irradiance at 256 normals against the eight lights', relative to its mean.
+  double worst = 0.0, meanDifference = 0.0, mean = 0.0;
+  const std::vector<glm::dvec3> normals = fibonacciSphere(256);
+  for (const glm::dvec3& n : normals) {
+    double grouped = 0.0, apart = 0.0;
+    for (const ExtractedLight& e : *rows) grouped += exactIrradiance(e.light, probe, n).g;
+    for (const ExtractedLight& e : sources) apart += exactIrradiance(e.light, probe, n).g;
+    worst = std::max(worst, std::abs(grouped - apart));
+    meanDifference += std::abs(grouped - apart) / double(normals.size());
+    mean += apart / double(normals.size());
+  }
+  EXPECT_LT(meanDifference, 0.02 * mean);
+  EXPECT_LT(worst, 0.08 * mean);
+
+  // As many lights as sources: unchanged. None, or sources without samples: nothing.
+  const std::optional<std::vector<ExtractedLight>> same = groupSources(sources, 8);
+  ASSERT_TRUE(same.has_value());
+  EXPECT_EQ(same->size(), 8u);
+  EXPECT_FALSE(groupSources(sources, 0).has_value());
+  std::vector<ExtractedLight> bare = sources;
+  bare[3].coreSamples.clear();
+  EXPECT_FALSE(groupSources(bare, 2).has_value());
 }
 
 TEST(Extraction, LeavesMapsWithoutCompactSourcesAlone) {

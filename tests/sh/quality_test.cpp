@@ -18,6 +18,7 @@
 #include "envlight/sh/basis.h"
 #include "envlight/sh/hygiene.h"
 #include "envlight/sh/lights.h"
+#include "envlight/sh/polygon_light.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sphere_minimum.h"
 #include "tests/sh/interior_maps.h"
@@ -163,23 +164,33 @@ TEST(Quality, RoomsLitThroughWindowsTakeTheirWindowsAsLights) {
   }
 }
 
-// A hall: six clerestory windows in a row and a door, seven sources for four lights. The
-// window rings and costs the tolerance at every order. Deringed with bands 0..2 kept it
-// took order 6 and two lights (0.99 %); by the least irradiance change, order 6 and one
-// light (0.85 %; bench/interior_maps.py's hall, whose walls differ, takes none). It still
-// misses the 25 coefficients of expectTheBakeTarget: at order 4 the best, four lights, is
-// 1.10 % (docs/results.md, "Irradiance accuracy per map").
-TEST(Quality, AHallOfSevenWindowsTakesALightFewerDeringedByTheLeastChange) {
+// A hall: six clerestory windows in a row and a door, seven sources for four lights. With
+// four of them lights and the rest left to the residual it met 1 % only at order 6 (deringed
+// by the least irradiance change, one light, 0.85 %): at order 4 the best, four lights,
+// read 1.10 %. All seven found and grouped into rects (groupSources), it meets the target
+// at the lowest orders (order 2, three lights: two rows of three windows and the door,
+// docs/results.md, "Irradiance accuracy per map").
+TEST(Quality, AHallOfSevenWindowsMeetsTheTargetWithItsWindowsGrouped) {
   const glm::vec3 sky(2.0f, 2.2f, 2.5f);
   std::vector<test::Window> windows;
   for (int i = 0; i < 6; ++i) windows.push_back({-150.0 + 25 * i, -135.0 + 25 * i, 45, 60, sky});
   windows.push_back({100, 120, -30, 10, glm::vec3(0.8f, 0.9f, 1.0f)});
   const QualityChoice c = expectNoRinging(test::interior(windows), "hall", 1024);
-  EXPECT_TRUE(c.met);
-  EXPECT_TRUE(c.deringedByLeastChange);
-  EXPECT_EQ(c.deringedAbove, -1);
-  EXPECT_LE(c.order, 6);
-  EXPECT_LE(c.extractedLights, 1);
+  expectTheBakeTarget(c, 2);
+  // Grouped: some light holds more than one window's centre.
+  int most = 0;
+  for (const ExtractedLight& e : c.extracted) {
+    ASSERT_EQ(e.light.type, LightType::Polygon);
+    int held = 0;
+    for (const test::Window& w : windows) {
+      const double az = 0.5 * (w.azimuth0 + w.azimuth1) * pi / 180.0,
+                   el = 0.5 * (w.elevation0 + w.elevation1) * pi / 180.0;
+      const glm::dvec3 d(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az));
+      held += insidePolygon(orientedPolygon(e.light, glm::dvec3(0.0)), d);
+    }
+    most = std::max(most, held);
+  }
+  EXPECT_GE(most, 2);
 }
 
 // Above order 8 (given, never chosen) the least-change programme's cost, growing as the

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "envlight/core/image.h"
 #include "envlight/sh/lights.h"
 
@@ -63,6 +65,10 @@ struct ExtractedLight {
   // 128 normals, against which a fit or a merge is judged; empty where neither needs it
   // (no shapes, no merge budget).
   std::vector<double> regionIrradiance;
+  // The core region's luminous flux as samples (direction times flux, flux; binned for a
+  // large region), from which a group of sources takes its shape (groupSources); empty
+  // without shapes.
+  std::vector<glm::dvec4> coreSamples;
 };
 
 // The search after the compact sources (quality.h's chooseQuality): `compact` with the
@@ -106,5 +112,16 @@ bool extractNextSource(ImageRGB& map, std::vector<ExtractedLight>& lights,
 // Up to `maxCount` distinct sources, brightest first (extractNextSource).
 std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount,
                                           const ExtractionOptions& options = {});
+
+// More sources than lights (a row of windows, a ceiling of tubes): `sources` (extracted
+// with shapes) merged down to `count` lights, each group one distant rect of its members'
+// joint second moments carrying their summed flux. Greedy: each step joins the pair whose
+// rect misplaces the least irradiance (the largest difference at 128 normals from the
+// lights of the sources it stands for). The cuts are the members' own, so the residual is
+// the map with every source cut out. Nothing where a pair cannot be one rect (more than
+// about 84 degrees from its centroid) before `count` is reached, or where the sources
+// carry no samples.
+std::optional<std::vector<ExtractedLight>> groupSources(std::vector<ExtractedLight> sources,
+                                                        int count);
 
 }  // namespace envlight::sh
