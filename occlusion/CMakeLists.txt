@@ -2,7 +2,6 @@
 add_library(envlight_occlusion STATIC
   src/animation.cpp
   src/frame_topology.cpp
-  src/gltf_check.cpp
   src/gpu_frame_pipeline.cpp
   src/auto_quality.cpp
   src/directions.cpp
@@ -19,6 +18,7 @@ add_library(envlight_occlusion STATIC
   src/mesh.cpp
   src/isolated_call.cpp
   src/mesh_io.cpp
+  src/reader_guards.cpp
   src/imported_mesh.cpp
   src/mesh_shading.cpp
   src/skin.cpp

@@ -5,24 +5,19 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
-#include <array>
 #include <assimp/Importer.hpp>
-#include <cctype>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
 #include "envlight/occlusion/skin.h"
-#include "gltf_check.h"
 #include "imported_mesh.h"
 #include "isolated_call.h"
+#include "reader_guards.h"
 #include "skin_import.h"
 
 namespace envlight {
@@ -150,131 +145,6 @@ Soup importSoup(const std::string& path, int md2Keyframe) {
   return soup;
 }
 
-// MD2 header: "IDP2", version 8, then counts; num_frames is the 11th int32 (offset 40).
-int md2FrameCount(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<std::int32_t, 17> header{};
-  if (!in.read(reinterpret_cast<char*>(header.data()), sizeof(header))) {
-    throwInputError(path, "MD2 header is truncated");
-  }
-  if (std::memcmp(header.data(), "IDP2", 4) != 0 || header[1] != 8) {
-    throwInputError(path, "not an MD2 version 8 file");
-  }
-  const int frames = header[10];
-  if (frames < 1 || frames > 1024) {
-    throwInputError(
-        path, "MD2 header declares " + std::to_string(frames) + " frames (expected 1 to 1024)");
-  }
-  return frames;
-}
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-// The file's first bytes, which the format checks compare with each magic string.
-std::string fileHead(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(8, '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(in.gcount()));
-  return head;
-}
-
-bool startsWith(const std::string& head, const std::string& magic) {
-  return head.compare(0, magic.size(), magic) == 0;
-}
-
-// Ignoring case (`magic` lower case), as assimp's token search compares.
-bool startsWithNoCase(std::string head, const std::string& magic) {
-  std::transform(head.begin(), head.end(), head.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return startsWith(head, magic);
-}
-
-// assimp's PLY reader trusts the header's element counts (a declared 10^11 vertices
-// makes it loop for many minutes) and loops forever on some headers without elements,
-// so the header is checked first: it must end with an exact `end_header` line and
-// declare vertex and face elements, each once, and, as every element takes at least one
-// byte, no count may exceed the file's size. A second vertex or face element makes
-// assimp 5.2's reader write past the buffer it sized by the first (found by fuzz_mesh:
-// the overrun, in uninstrumented code, surfaced later as an ASan bad-free in another
-// object's delete, at process exit or in ~Importer; valgrind shows the write).
-void checkPlyHeader(const std::string& path, std::uintmax_t fileSize) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  int vertexLine = 0, faceLine = 0;
-  for (int lineNo = 1; lineNo <= 1000 && std::getline(in, line); ++lineNo) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "end_header") {
-      if (!vertexLine || !faceLine) {
-        throwInputError(path, std::string("PLY header declares no ") +
-                                  (vertexLine ? "face" : "vertex") + " element");
-      }
-      return;
-    }
-    if (line.rfind("element ", 0) != 0) continue;
-    std::istringstream fields(line.substr(8));
-    std::string name, count;
-    fields >> name >> count;
-    const bool digits =
-        !count.empty() && count.size() <= 19 &&
-        std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c); });
-    if (!digits || std::stoull(count) > fileSize) {
-      throwInputError(path, "PLY header line " + std::to_string(lineNo) + " declares '" + count +
-                                "' " + name + " elements, more than the file's " +
-                                std::to_string(fileSize) + " bytes can hold");
-    }
-    for (auto [element, first] : {std::pair{"vertex", &vertexLine}, std::pair{"face", &faceLine}}) {
-      if (name != element) continue;
-      if (*first) {
-        throwInputError(path, "PLY header declares the " + name + " element twice (lines " +
-                                  std::to_string(*first) + " and " + std::to_string(lineNo) + ")");
-      }
-      *first = lineNo;
-    }
-  }
-  throwInputError(path, "PLY header has no end_header line within 1000 lines");
-}
-
-// assimp 5.2's OFF reader allocates the vertex and face arrays its header declares before
-// reading a line (a face count of 90 digits, wrapped to 32 bits, asked for 61 GB: found by
-// fuzz_mesh; later assimp releases cap the counts). As for PLY, no count may exceed the
-// file's size. The header's counts are its first numbers outside blank and '#' lines,
-// after an optional keyword ending in "OFF" ([ST][C][N][4][n]OFF): the dimension of the
-// `n` form, then the vertex, face and edge counts, of which that reader takes the leading
-// digits; the first three are checked.
-void checkOffHeader(const std::string& path, std::uintmax_t fileSize) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::string> counts;
-  std::string line;
-  for (int lineNo = 1; lineNo <= 1000 && counts.size() < 3 && std::getline(in, line); ++lineNo) {
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream fields(line);
-    for (std::string t; counts.size() < 3 && fields >> t;) {
-      const std::size_t keyword = t.find("OFF");
-      if (keyword != std::string::npos && keyword <= 6) t.erase(0, keyword + 3);
-      if (!t.empty()) counts.push_back(t);
-    }
-  }
-  for (const std::string& count : counts) {
-    const std::size_t digits = std::size_t(
-        std::find_if(count.begin(), count.end(), [](unsigned char c) { return !std::isdigit(c); }) -
-        count.begin());
-    if (digits == 0) continue;  // no number: assimp refuses the header itself
-    if (digits > 19 || std::stoull(count.substr(0, digits)) > fileSize) {
-      const std::string shown = digits > 24 ? count.substr(0, 20) + "..." : count.substr(0, digits);
-      throwInputError(path, "OFF header declares a count of " + shown + " (" +
-                                std::to_string(digits) + " digits), more than the file's " +
-                                std::to_string(fileSize) + " bytes can hold");
-    }
-  }
-}
-
 // Everything that reads what assimp gave: the import, the welding of its corners and the
 // choice of the file's normals. It runs in the reader's child process.
 detail::ImportedMesh importMesh(const std::string& path, int md2Frames) {
@@ -374,18 +244,11 @@ Mesh loadMesh(const std::string& path, MeshLoadReport* report) {
   if (!std::filesystem::is_regular_file(path, ec)) throwInputError(path, "no such file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (size == 0) throwInputError(path, "file is empty");
-  // By content too: assimp falls back to sniffing, so PLY bytes under another extension
-  // still reach its PLY reader.
-  const std::string ext = lowerExtension(path);
-  const std::string head = fileHead(path);
-  if (ext == ".ply" || startsWith(head, "ply")) checkPlyHeader(path, size);
-  if (ext == ".off" || startsWithNoCase(head, "off")) checkOffHeader(path, size);
-  if (ext == ".gltf" || ext == ".glb" || startsWith(head, "glTF"))
-    detail::checkGltfSkins(path, size);
+  detail::guardReaders(path, size);
 
   // assimp runs in a child process: a fault of its readers is this file's error, not
   // the caller's crash (isolated_call.h).
-  const int md2Frames = ext == ".md2" ? md2FrameCount(path) : 0;
+  const int md2Frames = detail::isMd2(path) ? detail::md2FrameCount(path) : 0;
   detail::ImportedMesh imported;
   detail::callIsolated(
       path, "assimp",
