@@ -13,19 +13,22 @@ namespace envlight::sh {
 
 namespace {
 
-// A group of sources: its light, and the lights of the sources it stands for, against
-// which it is fitted and judged (not against the groups it was made of, whose errors
-// would add up merge by merge).
+// A group of sources: its light, with the summed flux and irradiance (luminance, at
+// sourceFitNormals) of the sources' own lights, against which it is fitted and judged (not
+// against the groups it was made of, whose errors would add up join by join).
 struct Group {
   ExtractedLight source;
-  std::vector<Light> members;
+  glm::dvec3 flux{0.0};
+  std::vector<double> irradiance;
 };
 
-glm::dvec3 membersIrradiance(const Group& a, const Group& b, const glm::dvec3& n) {
-  glm::dvec3 e(0.0);
-  for (const Group* g : {&a, &b})
-    for (const Light& l : g->members) e += exactIrradiance(l, glm::dvec3(0.0), n);
-  return e;
+Group single(ExtractedLight s) {
+  Group g;
+  g.flux = detail::sourceFlux(s.light);
+  for (const glm::dvec3& n : detail::sourceFitNormals())
+    g.irradiance.push_back(luminance(exactIrradiance(s.light, glm::dvec3(0.0), n)));
+  g.source = std::move(s);
+  return g;
 }
 
 // `a` and `b` as one source: the rect of their cores' joint second moments about their
@@ -56,11 +59,9 @@ std::optional<Group> joined(const Group& a, const Group& b) {
   const auto halfTexel = [](const ExtractedLight& e) {
     return std::sqrt(e.solidAngle / double(std::max<std::size_t>(e.texels, 1)));
   };
-  glm::dvec3 flux(0.0);
-  for (const Group* m : {&a, &b})
-    for (const Light& l : m->members) flux += detail::sourceFlux(l);
+  g.flux = a.flux + b.flux;
   const std::optional<Light> rect =
-      detail::fitRect(texels, c, flux, std::min(halfTexel(a.source), halfTexel(b.source)));
+      detail::fitRect(texels, c, g.flux, std::min(halfTexel(a.source), halfTexel(b.source)));
   if (!rect) return std::nullopt;
   s.light = *rect;
   s.light.name = a.source.light.name;
@@ -70,20 +71,21 @@ std::optional<Group> joined(const Group& a, const Group& b) {
   s.regionIrradiance = a.source.regionIrradiance;
   for (std::size_t k = 0; k < s.regionIrradiance.size(); ++k)
     s.regionIrradiance[k] += b.source.regionIrradiance[k];
-  g.members = a.members;
-  g.members.insert(g.members.end(), b.members.begin(), b.members.end());
+  g.irradiance = a.irradiance;
+  for (std::size_t k = 0; k < g.irradiance.size(); ++k) g.irradiance[k] += b.irradiance[k];
   return g;
 }
 
 // What joining misplaces: the largest difference, over sourceFitNormals, between the
-// group's irradiance and its members' (lights against lights: against the regions' own
-// irradiance, a member's own fit error, large for a cut grown far into its falloff, hid
+// group's irradiance and its sources' (lights against lights: against the regions' own
+// irradiance, a source's own fit error, large for a cut grown far into its falloff, hid
 // what the join added).
-double joinCost(const Group& a, const Group& b, const Group& g) {
+double joinCost(const Group& g) {
+  const std::vector<glm::dvec3>& normals = detail::sourceFitNormals();
   double worst = 0.0;
-  for (const glm::dvec3& n : detail::sourceFitNormals()) {
-    const double group = luminance(exactIrradiance(g.source.light, glm::dvec3(0.0), n));
-    worst = std::max(worst, std::abs(group - luminance(membersIrradiance(a, b, n))));
+  for (std::size_t k = 0; k < normals.size(); ++k) {
+    const double e = luminance(exactIrradiance(g.source.light, glm::dvec3(0.0), normals[k]));
+    worst = std::max(worst, std::abs(e - g.irradiance[k]));
   }
   return worst;
 }
@@ -97,37 +99,32 @@ std::optional<std::vector<ExtractedLight>> groupSources(std::vector<ExtractedLig
   std::vector<Group> groups;
   for (ExtractedLight& s : sources) {
     if (s.coreSamples.empty() || s.regionIrradiance.size() != normals) return std::nullopt;
-    const Light light = s.light;
-    groups.push_back({std::move(s), {light}});
+    groups.push_back(single(std::move(s)));
   }
-  // Every pair's join, kept while neither side changes: a merge recomputes only the pairs
-  // of the group it made.
-  struct Join {
-    std::optional<Group> group;
-    double cost = std::numeric_limits<double>::infinity();
+  // Every pair's cost, kept while neither side changes: a join recomputes only the pairs of
+  // the group it made (the joined groups themselves are made again for the pair chosen,
+  // not kept: their samples would take up to a few MB a pair).
+  const auto cost = [&](std::size_t i, std::size_t j) {
+    const std::optional<Group> g = joined(groups[i], groups[j]);
+    return g ? joinCost(*g) : std::numeric_limits<double>::infinity();
   };
-  const auto join = [&](std::size_t i, std::size_t j) {
-    Join p{joined(groups[i], groups[j])};
-    if (p.group) p.cost = joinCost(groups[i], groups[j], *p.group);
-    return p;
-  };
-  std::vector<std::vector<Join>> joins(groups.size(), std::vector<Join>(groups.size()));
+  std::vector<std::vector<double>> costs(groups.size(), std::vector<double>(groups.size()));
   for (std::size_t i = 0; i < groups.size(); ++i)
-    for (std::size_t j = i + 1; j < groups.size(); ++j) joins[i][j] = join(i, j);
+    for (std::size_t j = i + 1; j < groups.size(); ++j) costs[i][j] = cost(i, j);
   while (groups.size() > std::size_t(count)) {
     std::size_t bi = 0, bj = 0;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < groups.size(); ++i)
       for (std::size_t j = i + 1; j < groups.size(); ++j)
-        if (joins[i][j].cost < best) best = joins[i][j].cost, bi = i, bj = j;
+        if (costs[i][j] < best) best = costs[i][j], bi = i, bj = j;
     if (!std::isfinite(best)) return std::nullopt;
-    groups[bi] = std::move(*joins[bi][bj].group);
+    groups[bi] = *joined(groups[bi], groups[bj]);
     groups.erase(groups.begin() + std::ptrdiff_t(bj));
-    joins.erase(joins.begin() + std::ptrdiff_t(bj));
-    for (std::vector<Join>& row : joins) row.erase(row.begin() + std::ptrdiff_t(bj));
+    costs.erase(costs.begin() + std::ptrdiff_t(bj));
+    for (std::vector<double>& row : costs) row.erase(row.begin() + std::ptrdiff_t(bj));
     for (std::size_t k = 0; k < groups.size(); ++k) {
-      if (k < bi) joins[k][bi] = join(k, bi);
-      if (k > bi) joins[bi][k] = join(bi, k);
+      if (k < bi) costs[k][bi] = cost(k, bi);
+      if (k > bi) costs[bi][k] = cost(bi, k);
     }
   }
   std::vector<ExtractedLight> lights;
