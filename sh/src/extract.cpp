@@ -376,9 +376,8 @@ bool mergeFits(const ExtractedLight& into, const ExtractedLight& other, double b
   if (into.regionIrradiance.size() != other.regionIrradiance.size()) return true;
   ExtractedLight merged = into;
   mergeSources(merged, other);
-  const Light apart[2] = {into.light, other.light};
-  return sourceError(merged.light, merged.regionIrradiance) <=
-         sourceError(apart, merged.regionIrradiance) + budget;
+  return detail::joinError(merged.light, into.light, other.light, merged.regionIrradiance) <=
+         budget;
 }
 
 }  // namespace

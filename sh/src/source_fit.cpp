@@ -100,6 +100,12 @@ double sourceError(const Light& light, const std::vector<double>& region) {
   return sourceError(std::span<const Light>(&light, 1), region);
 }
 
+double joinError(const Light& joined, const Light& a, const Light& b,
+                 const std::vector<double>& region) {
+  const Light apart[2] = {a, b};
+  return sourceError(joined, region) - sourceError(apart, region);
+}
+
 glm::dvec3 sourceFlux(const Light& l) {
   if (l.type == LightType::Polygon) return l.color * l.intensity * polygonSolidAngle(l.vertices);
   return l.color * l.intensity * (2.0 / (1.0 + std::cos(l.angularRadius)));

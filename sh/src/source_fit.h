@@ -44,6 +44,12 @@ std::vector<double> sampleIrradiance(std::span<const glm::dvec4> samples);
 double sourceError(std::span<const Light> lights, const std::vector<double>& region);
 double sourceError(const Light& light, const std::vector<double>& region);
 
+// What standing for the lights `a` and `b` by `joined` adds to the error of the two kept
+// apart, against `region` (both regions' own irradiance summed): what a merge of one
+// source found twice (extract.cpp's mergeFits) and a group of sources (groupSources) cost.
+double joinError(const Light& joined, const Light& a, const Light& b,
+                 const std::vector<double>& region);
+
 // A distant source's flux: a cap's from its facing irradiance E = F (1 + cos a) / 2
 // (extract.cpp's fitRegion), a polygon's its radiance times its solid angle.
 glm::dvec3 sourceFlux(const Light& l);

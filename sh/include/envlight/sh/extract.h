@@ -116,11 +116,11 @@ std::vector<ExtractedLight> extractLights(ImageRGB& map, int maxCount,
 // More sources than lights (a row of windows, a ceiling of tubes): `sources` (extracted
 // with shapes) merged down to `count` lights, each group one distant rect of its members'
 // joint second moments carrying their summed flux. Greedy: each step joins the pair whose
-// rect misplaces the least irradiance (the largest difference at 128 normals from the
-// lights of the sources it stands for). The cuts are the members' own, so the residual is
-// the map with every source cut out. Nothing where a pair cannot be one rect (more than
-// about 84 degrees from its centroid) before `count` is reached, or where the sources
-// carry no samples.
+// rect adds the least to the error of the two kept apart, against both regions' own
+// irradiance at 128 normals (as a merge of one source found twice is judged). The cuts are the
+// members' own, so the residual is the map with every source cut out. Nothing where a pair cannot
+// be one rect (more than about 84 degrees from its centroid) before `count` is reached, or where
+// the sources carry no samples.
 std::optional<std::vector<ExtractedLight>> groupSources(std::vector<ExtractedLight> sources,
                                                         int count);
 
