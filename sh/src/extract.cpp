@@ -131,13 +131,13 @@ ExtractedLight fitRegion(const ImageRGB& map, const TexelTable& table,
   // samples are kept for a group's shape (groupSources); the rings' only add irradiance.
   const std::span<const RegionTexel> all(texels), coreTexels = all.first(core);
   if (options.shapes || std::isfinite(options.mergeBudget)) {
-    result.coreSamples = fluxSamples(coreTexels);
-    result.regionIrradiance = sampleIrradiance(result.coreSamples);
+    std::vector<glm::dvec4> samples = fluxSamples(coreTexels);
+    result.regionIrradiance = sampleIrradiance(samples);
     if (core < texels.size()) {
       const std::vector<double> rings = sampleIrradiance(fluxSamples(all.subspan(core)));
       for (std::size_t k = 0; k < rings.size(); ++k) result.regionIrradiance[k] += rings[k];
     }
-    if (!options.shapes) result.coreSamples.clear();
+    if (options.shapes) result.coreSamples = std::move(samples);
   }
   if (options.shapes) {
     const std::optional<Light> rect =
