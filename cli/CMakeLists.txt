@@ -9,7 +9,6 @@ add_executable(envlight
   bake_command.cpp
   bake_outputs.cpp
   bench_command.cpp
-  text_file.cpp
   lighting_input.cpp
   mesh_input.cpp
   info_command.cpp

@@ -20,6 +20,7 @@
 #include "envlight/core/error.h"
 #include "envlight/core/luminance.h"
 #include "envlight/core/stopwatch.h"
+#include "envlight/core/text_file.h"
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
@@ -31,7 +32,6 @@
 #include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 #include "envlight/sh/window.h"
-#include "text_file.h"
 
 namespace envlight::cli {
 

@@ -7,11 +7,11 @@
 
 #include "environment_input.h"
 #include "envlight/core/error.h"
+#include "envlight/core/text_file.h"
 #include "envlight/occlusion/light_cone.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/sh_json.h"
-#include "text_file.h"
 
 namespace envlight::cli {
 
@@ -22,7 +22,8 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
     throwUsageError("--env", "give --env or --sh, not both");
   bool lit = false;
   if (!request.shFile.empty()) {
-    model = sh::readShJson(readTextFile(request.shFile), request.shFile).model;
+    const std::string file = sh::shJsonPath(request.shFile);
+    model = sh::readShJson(readTextFile(file), file).model;
     lit = true;
   } else if (!request.env.empty()) {
     EnvironmentInput env = loadEnvironment(request.env);

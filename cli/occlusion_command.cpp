@@ -275,7 +275,7 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
                   "Built-in scene: torus, shapes, room, twisting-torus, bending-tube (skinned)");
   cmd->add_option("--frame", o->frame, "Keyframe of an animated mesh")->capture_default_str();
   cmd->add_option("--env", o->env, "Environment map (lat-long): lighting, SH + extracted lights");
-  cmd->add_option("--sh", o->shFile, "Baked sh.json: lighting");
+  cmd->add_option("--sh", o->shFile, "A bake's output folder or its sh.json: the lighting");
   cmd->add_option("--lights", o->lights, "Analytic lights (lights.json)");
   cmd->add_option("--order", o->order, "SH order for --env")->capture_default_str();
   cmd->add_option("--dirs", o->dirs, "Hemisphere directions n (a square: 4, 9, 16, 25, 36, 64)")

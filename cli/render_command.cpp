@@ -51,14 +51,6 @@ struct RenderOptions {
        ground = false;
 };
 
-// --sh takes a bake's output folder or its sh.json.
-std::string shJsonPath(const std::string& sh) {
-  std::error_code ec;
-  if (!sh.empty() && std::filesystem::is_directory(sh, ec))
-    return (std::filesystem::path(sh) / "sh.json").string();
-  return sh;
-}
-
 // "AZIMUTH,ELEVATION[,FOV]" in degrees about the mesh's bounding sphere.
 viewer::Camera parseCamera(const std::string& text, const Bounds& bounds) {
   if (text.empty()) return viewer::Camera::framing(bounds);
@@ -164,7 +156,7 @@ int runRender(const RenderOptions& o) {
   sh::LightingModel lighting;
   std::vector<std::string> notes;
   const Stopwatch lightTime;
-  const std::string shFile = shJsonPath(o.shFile);
+  const std::string& shFile = o.shFile;  // loadLighting takes a bake's folder too
   const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
   // The environment's own lights (extracted, or in sh.json) first, then --lights: a
   // turntable turns the first kind only.

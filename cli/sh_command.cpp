@@ -13,10 +13,10 @@
 #include "environment_input.h"
 #include "envlight/core/error.h"
 #include "envlight/core/latlong.h"
+#include "envlight/core/text_file.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/lights.h"
 #include "envlight/sh/sh_json.h"
-#include "text_file.h"
 
 namespace envlight::cli {
 
@@ -90,7 +90,8 @@ int runEval(const EvalOptions& o) {
       }
     }
   } else {
-    const sh::ShFile file = sh::readShJson(readTextFile(o.shFile), o.shFile);
+    const std::string path = sh::shJsonPath(o.shFile);
+    const sh::ShFile file = sh::readShJson(readTextFile(path), path);
     for (std::size_t k = 0; k < dirs.size(); ++k) {
       values[k] = o.irradiance ? file.model.irradiance(dirs[k]) : file.model.radiance(dirs[k]);
     }
@@ -108,7 +109,7 @@ void addShCommand(CLI::App& app, Action& action) {
   CLI::App* eval = sh->add_subcommand(
       "eval",
       "Evaluate sh.json (or, with --exact, the image itself) at directions: one 'r g b' line each");
-  eval->add_option("sh_json", o->shFile, "A baked sh.json");
+  eval->add_option("sh_json", o->shFile, "A bake's output folder or its sh.json");
   eval->add_option("--env", o->env, "With --exact: the environment map to integrate directly");
   eval->add_option("--lights", o->lights, "With --exact: analytic lights to add exactly");
   eval->add_option("--dirs", o->dirs, "File of directions, one 'x y z' per line ('-': stdin)")

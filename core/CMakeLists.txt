@@ -15,6 +15,7 @@ add_library(envlight_core STATIC
   src/oiio_file.cpp
   src/oiio_module.cpp
   src/png_check.cpp
+  src/text_file.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/version.cpp")
 add_library(envlight::core ALIAS envlight_core)
 # Installed headers: cmake/Install.cmake.

@@ -17,10 +17,8 @@ pybind11_add_module(envlight_python MODULE NO_EXTRAS
   src/bake_bindings.cpp
   src/occlusion_bindings.cpp
   # The CLI's input policy for environment maps (cubemaps, negatives, NaN), the same for
-  # envlight.bake(path) and envlight.load_environment as for `envlight bake`, and its
-  # text-file reader (the messages of `envlight sh eval` for envlight.sh.load).
-  "${PROJECT_SOURCE_DIR}/cli/environment_input.cpp"
-  "${PROJECT_SOURCE_DIR}/cli/text_file.cpp")
+  # envlight.bake(path) and envlight.load_environment as for `envlight bake`.
+  "${PROJECT_SOURCE_DIR}/cli/environment_input.cpp")
 set_target_properties(envlight_python PROPERTIES
   OUTPUT_NAME _envlight
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/envlight")

@@ -6,9 +6,9 @@
 #include "bindings.h"
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
+#include "envlight/core/text_file.h"
 #include "envlight/sh/lights.h"
 #include "model.h"
-#include "text_file.h"
 
 namespace envlight::python {
 
@@ -20,7 +20,7 @@ py::object jsonLoads(const std::string& text) {
 
 Model load(const std::filesystem::path& file) {
   const std::string path = file.string();
-  const std::string text = cli::readTextFile(path);
+  const std::string text = readTextFile(path);
   Model model{sh::readShJson(text, path), {}};
   const py::dict j = jsonLoads(text);
   if (j.contains("report") && py::isinstance<py::dict>(j["report"]))

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <glm/geometric.hpp>
 
@@ -185,6 +186,13 @@ ShFile readShJson(const std::string& text, const std::string& source) {
                         finiteNumber(p[1], source, "probe_position[1]"),
                         finiteNumber(p[2], source, "probe_position[2]")};
   }
+  // The map it was baked from (a viewer shows it behind the bake); other tools' files need
+  // not say.
+  if (j.contains("source") && j["source"].is_object() && j["source"].contains("file")) {
+    const Json& f = j["source"]["file"];
+    if (!f.is_string()) fail(source, "source.file", "must be a string");
+    file.sourceFile = f.get<std::string>();
+  }
   // The checks lights.json makes: a light the probe sits inside (or on) has no finite
   // radiance at the probe.
   for (std::size_t i = 0; i < file.model.lights.size(); ++i) {
@@ -197,6 +205,13 @@ ShFile readShJson(const std::string& text, const std::string& source) {
       fail(source, at + ".position", "is the probe position itself");
   }
   return file;  // residual_coefficients are stored windowed: no window to apply again
+}
+
+std::string shJsonPath(const std::string& fileOrBakeFolder) {
+  std::error_code ec;
+  if (!fileOrBakeFolder.empty() && std::filesystem::is_directory(fileOrBakeFolder, ec))
+    return (std::filesystem::path(fileOrBakeFolder) / "sh.json").string();
+  return fileOrBakeFolder;
 }
 
 }  // namespace envlight::sh

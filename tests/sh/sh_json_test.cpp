@@ -23,6 +23,7 @@ ShFile sampleFile() {
   sun.angularRadius = 0.01;
   sun.intensity = 7.0;
   f.model.lights.push_back(sun);
+  f.sourceFile = "maps/studio.exr";
   return f;
 }
 
@@ -34,6 +35,7 @@ TEST(ShJson, RoundTripsTheModelAndStatesItsBasis) {
   for (int k = 0; k < coefficientCount(3); ++k)
     EXPECT_EQ(back.model.residual.coeffs[k], f.model.residual.coeffs[k]);
   ASSERT_EQ(back.model.lights.size(), 1u);
+  EXPECT_EQ(back.sourceFile, "maps/studio.exr");
   for (const glm::dvec3& n : fibonacciSphere(20)) {
     EXPECT_NEAR(back.model.irradiance(n).r, f.model.irradiance(n).r, 1e-12);
   }
@@ -75,6 +77,10 @@ TEST(ShJson, MalformedAndMistypedFilesNameTheProblem) {
             std::string::npos);
   EXPECT_NE(errorOf("{\"format\": \"envlight-sh\", \"order\": 0, \"coefficients\": [[1,\"a\",3]]}")
                 .find("coefficients[0]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("{\"format\": \"envlight-sh\", \"order\": 0, \"coefficients\": [[1,2,3]], "
+                    "\"source\": {\"file\": 7}}")
+                .find("source.file"),
             std::string::npos);
 }
 

@@ -1,8 +1,9 @@
 // The viewer's window-free parts: script commands, settings round trip and corruption,
-// the orbit camera, the environment model's rotation.
+// the orbit camera, the environment model's rotation and a bake read as the lighting.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -14,6 +15,7 @@
 #include "envlight/core/image_io.h"
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/scenes.h"
+#include "envlight/sh/sh_json.h"
 #include "orbit_camera.h"
 #include "script.h"
 #include "settings.h"
@@ -196,6 +198,79 @@ TEST(EnvironmentModel, RotationTurnsTheLightingAndTheExtractedLights) {
   const glm::dvec3 rn(n.z, n.y, -n.x);
   const glm::dvec3 ea = a.irradiance(glm::normalize(n)), eb = b.irradiance(glm::normalize(rn));
   EXPECT_NEAR(eb.g, 2.0 * ea.g, 1e-6 * ea.g);
+}
+
+// A bake (`envlight-view --sh`, the script's `sh`) stands for the map's projection whole:
+// the viewer lights every normal as the file's own model does, a distant rect among its
+// lights, whatever the order, window and extract settings say; turning the map turns the
+// bake's lights with it; `sh none` goes back to the map. A file that is no bake is an input
+// error naming it, and `lights FILE` takes a lights.json's lights as the user lights.
+TEST(EnvironmentModel, ABakeIsTheLightingAsItsFileHoldsIt) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-bake-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "bake");
+  glm::dvec3 probe;
+  const std::string lightsJson = R"({"lights": [
+    {"type": "rect", "distant": true, "center": [0.3, 0.9, 0.3],
+     "axes": [[0.2, 0, -0.2], [0.09, -0.06, 0.09]], "intensity": 40},
+    {"type": "directional", "direction": [-1, 0.2, 0], "intensity": 2}]})";
+  sh::ShFile file;
+  file.model.residual = sh::ShRgb(2);
+  for (std::size_t c = 0; c < file.model.residual.coeffs.size(); ++c)
+    file.model.residual.coeffs[c] =
+        glm::dvec3(c == 0 ? 1.0 : 0.1 / double(c), 0.2, 0.05 * double(c));
+  file.model.lights = sh::parseLightsJson(lightsJson, "l.json", probe);
+  file.sourceFile = "the-map.exr";
+  std::ofstream(dir / "bake" / "sh.json") << sh::toShJson(file);
+  std::ofstream(dir / "lights.json") << lightsJson;
+  std::ofstream(dir / "bad.json") << "{\"format\": \"envlight-sh\", \"order\": 2,";
+
+  ViewState s;
+  s.env.order = 6;  // the bake's order 2 wins
+  s.env.extractLights = 4;
+  applyCommand(line({"sh", (dir / "bake").string()}), s);  // a bake's folder: its sh.json
+  EXPECT_EQ(s.env.bake, (dir / "bake" / "sh.json").string());
+  const ImageRGB map(32, 16, glm::vec3(0.5f));
+  const EnvironmentModel model =
+      buildEnvironment(map, s.env, computeAccuracyReference(map, "flat", 32));
+  EXPECT_EQ(model.residual.order, 2);
+  EXPECT_EQ(model.bakeSource, "the-map.exr");
+  ASSERT_EQ(model.extracted.size(), 2u);
+  EXPECT_TRUE(model.extracted[0].rect);
+  const sh::LightingModel a = lightingFor(model, 0.0f, 1.0f, {});
+  const sh::LightingModel b = lightingFor(model, 90.0f, 1.0f, {});
+  for (const glm::dvec3& n : sh::fibonacciSphere(64)) {
+    const glm::dvec3 want = file.model.irradiance(n);
+    EXPECT_NEAR(a.irradiance(n).g, want.g, 1e-9 * (1.0 + want.g));
+    const glm::dvec3 rn(n.z, n.y, -n.x);  // +90 degrees about +Y
+    EXPECT_NEAR(b.irradiance(rn).r, want.r, 1e-9 * (1.0 + want.r));
+  }
+  // The map's own irradiance is 0.5 pi everywhere; the bake's is not, and the accuracy says so.
+  EXPECT_GT(model.accuracy.meanRelative, 0.1);
+
+  applyCommand(line({"sh", "none"}), s);
+  EXPECT_TRUE(s.env.bake.empty());
+  EXPECT_EQ(buildEnvironment(map, s.env, {}).residual.order, 6);
+
+  for (const std::string& bad : {(dir / "bad.json").string(), (dir / "missing.json").string()}) {
+    try {
+      applyCommand(line({"sh", bad}), s);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Input);
+      EXPECT_EQ(e.subject(), bad);
+    }
+  }
+  EXPECT_TRUE(s.env.bake.empty());
+
+  s.lights.assign(3, sh::Light{});
+  applyCommand(line({"lights", (dir / "lights.json").string()}), s);
+  ASSERT_EQ(s.lights.size(), 2u);
+  EXPECT_TRUE(s.lights[0].rect);
+  EXPECT_EQ(s.lights[1].type, sh::LightType::Directional);
+  EXPECT_THROW(applyCommand(line({"lights", (dir / "bad.json").string()}), s), Error);
+  fs::remove_all(dir);
 }
 
 }  // namespace

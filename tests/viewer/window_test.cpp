@@ -73,6 +73,15 @@ class ViewerWindow : public ::testing::Test {
     // A corrupt settings file: a warning, never a failure (and a script never rewrites it).
     std::ofstream(dir_ / "config" / "envlight" / "view.json") << "{ this is not json";
     const std::string d = dir_.string() + "/";
+    // A bake of one distant rect over the mesh and nothing else, and the same rect as a
+    // lights.json.
+    const std::string rect = R"({"type": "rect", "distant": true, "center": [0, 1, 0], )"
+                             R"("axes": [[0.3, 0, 0], [0, 0, 0.3]], "intensity": 10})";
+    fs::create_directories(dir_ / "bake");
+    std::ofstream(dir_ / "bake" / "sh.json")
+        << R"({"format": "envlight-sh", "order": 0, "residual_coefficients": [[0, 0, 0]], )"
+        << R"("lights": [)" << rect << "]}\n";
+    std::ofstream(dir_ / "rect.json") << R"({"lights": [)" << rect << "]}\n";
     std::ofstream(dir_ / "script.txt") << "# the window test's script\n"
                                           "mode none\n"
                                           "screenshot "
@@ -166,6 +175,27 @@ class ViewerWindow : public ::testing::Test {
                                        << d
                                        << "raw.png\n"
                                           "view Standard (sRGB)\n"
+                                          "background black\n"
+                                          "screenshot "
+                                       << d
+                                       << "mapblack.png\n"
+                                          "sh "
+                                       << d
+                                       << "bake\n"
+                                          "screenshot "
+                                       << d
+                                       << "bake.png\n"
+                                          "sh none\n"
+                                          "intensity 0\n"
+                                          "lights "
+                                       << d
+                                       << "rect.json\n"
+                                          "screenshot "
+                                       << d
+                                       << "userrect.png\n"
+                                          "light-clear\n"
+                                          "intensity 1\n"
+                                          "background map\n"
                                           "mesh twisting-torus\n"
                                           "frame 0\n"
                                           "screenshot "
@@ -297,6 +327,18 @@ TEST_F(ViewerWindow, EnvironmentControlsChangeTheImage) {
   EXPECT_GT(meanAbsDifference(aniso, shot("sky.png")), 0.01);     // another bundled map
 }
 
+// A bake stands for the map's lighting (`sh DIR`): lit by a bake of one distant rect, the
+// mesh is what it is under that rect as a user light with the map turned off.
+TEST_F(ViewerWindow, ABakeLightsTheMeshAsItsLightsWould) {
+  const ImageRGB bake = envlight::loadImage((dir_ / "bake.exr").string()).image;
+  const ImageRGB user = envlight::loadImage((dir_ / "userrect.exr").string()).image;
+  const ImageRGB map = envlight::loadImage((dir_ / "mapblack.exr").string()).image;
+  ASSERT_EQ(bake.pixels.size(), user.pixels.size());
+  EXPECT_LT(meanAbsDifference(bake, user), 1e-5);
+  EXPECT_GT(meanLuminance(bake), 0.01);
+  EXPECT_GT(meanAbsDifference(bake, map), 0.01);
+}
+
 TEST_F(ViewerWindow, TheGpuFramePipelineMatchesTheCpuShading) {
   const ImageRGB cpu = envlight::loadImage((dir_ / "cpu4.exr").string()).image;
   const ImageRGB gpu = envlight::loadImage((dir_ / "gpu4.exr").string()).image;
@@ -372,6 +414,30 @@ TEST(ViewerScript, ABadArgumentFailsWithItsFileAndLine) {
   fs::remove_all(dir);
 }
 
+// --sh and --lights name their file when it is not what they take, before any window opens.
+TEST(ViewerScript, ABadBakeOrLightsFileIsAnInputError) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("envlight-view-badbake-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "bake");
+  std::ofstream(dir / "bake" / "sh.json") << "{\"format\": \"envlight-sh\", \"order\": 99}";
+  std::ofstream(dir / "lights.json") << "{\"lights\": [{\"type\": \"lamp\"}]}";
+  ViewerRun r = runViewer(dir, "--no-settings --sh " + (dir / "bake").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "bake" / "sh.json").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("order"), std::string::npos) << r.err;
+  r = runViewer(dir, "--no-settings --lights " + (dir / "lights.json").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("envlight-view: error: " + (dir / "lights.json").string()),
+            std::string::npos)
+      << r.err;
+  r = runViewer(dir, "--no-settings --sh " + (dir / "nothere").string(), "", false);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("nothere: no such file"), std::string::npos) << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(ViewerScript, AMissingMeshIsAnInputError) {
   const fs::path dir =
       fs::temp_directory_path() / ("envlight-view-nomesh-" + std::to_string(::getpid()));
@@ -407,7 +473,11 @@ std::vector<std::string> statLines(const std::string& out) {
 TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
   const fs::path dir =
       fs::temp_directory_path() / ("envlight-view-relight-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  fs::create_directories(dir / "bake");
+  // A bake of SH alone (no lights to query): loading it and leaving it are lighting too.
+  std::ofstream(dir / "bake" / "sh.json")
+      << R"({"format": "envlight-sh", "order": 1, )"
+      << R"("residual_coefficients": [[1, 1, 1], [0, 0, 0], [0.4, 0.4, 0.4], [0, 0, 0]]})";
   std::ofstream(dir / "r.txt")
       << "mesh shapes\n"
          "wait\n"
@@ -418,6 +488,11 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
          "background sh\n"
          "order 2\n"
          "window hann\n"
+         "sh "
+      << (dir / "bake").string()
+      << "\n"
+         "frames 2\n"
+         "sh none\n"
          "light directional dir=0,1,0 intensity=2\n"
          "light-edit 0 color=1,0.5,0.2\n"
          "light-edit 0 dir=1,1,0\n"

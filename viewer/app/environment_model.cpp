@@ -7,9 +7,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "envlight/core/latlong.h"
+#include "envlight/core/text_file.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/rotation.h"
+#include "envlight/sh/sh_json.h"
 #include "envlight/sh/window.h"
 
 namespace envlight::view {
@@ -76,17 +78,29 @@ EnvironmentModel buildEnvironment(const ImageRGB& map, const EnvironmentSettings
   const auto start = std::chrono::steady_clock::now();
   EnvironmentModel model;
   model.settings = settings;
-  model.settings.order = std::min(settings.order, sh::maxSupportedOrder(map.width, map.height));
-  ImageRGB residual = map;
-  if (settings.extractLights > 0) {
-    for (const sh::ExtractedLight& l : sh::extractLights(residual, settings.extractLights)) {
-      model.extracted.push_back(l.light);
+  if (!settings.bake.empty()) {
+    // The bake's model whole: sh.json stores its residual windowed (no window to apply
+    // again) and every light it holds, extracted or given, turns with the map.
+    const sh::ShFile bake = sh::readShJson(readTextFile(settings.bake), settings.bake);
+    model.residual = bake.model.residual;
+    model.window = bake.model.window;
+    model.extracted = bake.model.lights;
+    model.bakeSource = bake.sourceFile;
+    model.settings.order = bake.model.residual.order;
+  } else {
+    model.settings.order = std::min(settings.order, sh::maxSupportedOrder(map.width, map.height));
+    ImageRGB residual = map;
+    if (settings.extractLights > 0) {
+      for (const sh::ExtractedLight& l : sh::extractLights(residual, settings.extractLights)) {
+        model.extracted.push_back(l.light);
+      }
     }
+    model.residual = sh::projectLatLong(residual, model.settings.order);
+    const sh::WindowKind kind = sh::parseWindowKind(settings.window);
+    // The bake's rule for window strengths (sh::windowFor), so the viewer's gauss is the
+    // bake's.
+    if (kind != sh::WindowKind::None) model.window = sh::windowFor(kind, model.residual).factors;
   }
-  model.residual = sh::projectLatLong(residual, model.settings.order);
-  const sh::WindowKind kind = sh::parseWindowKind(settings.window);
-  // The bake's rule for window strengths (sh::windowFor), so the viewer's gauss is the bake's.
-  if (kind != sh::WindowKind::None) model.window = sh::windowFor(kind, model.residual).factors;
   const sh::LightingModel unrotated = lightingFor(model, 0.0f, 1.0f, {});
   if (!reference.normals.empty()) {
     model.accuracy = sh::irradianceError(unrotated, reference.normals, reference.irradiance);

@@ -17,7 +17,8 @@ struct EnvironmentModel {
   EnvironmentSettings settings;      // what it was built from (order clamped to the map)
   sh::ShRgb residual;                // un-windowed radiance coefficients, unrotated
   std::vector<double> window;        // per-band factors (empty: none)
-  std::vector<sh::Light> extracted;  // distant sphere lights, unrotated
+  std::vector<sh::Light> extracted;  // the map's own lights (or the bake's), unrotated
+  std::string bakeSource;            // a bake's: the map it was baked from, as sh.json says
   sh::IrradianceError accuracy;      // of residual + window + lights against the map itself
   int accuracyNormals = 0;
   ImageRGB shBackground;  // lat-long reconstruction of the model (the "sh" background)
@@ -36,8 +37,10 @@ struct AccuracyReference {
 AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path,
                                            int normals = 128);
 
-// Projects `map` (already cleaned) with `settings`. The accuracy is measured unrotated:
-// irradiance error is invariant under rotating model and map together.
+// Projects `map` (already cleaned) with `settings`, or reads settings.bake (then `map` is
+// only what the accuracy is measured against; Error(Input) naming the file where it is
+// not a bake). The accuracy is measured unrotated: irradiance error is invariant under
+// rotating model and map together.
 EnvironmentModel buildEnvironment(const ImageRGB& map, const EnvironmentSettings& settings,
                                   const AccuracyReference& reference);
 

@@ -3,6 +3,7 @@
 // `envlight-view: error: SUBJECT: what` and the exit codes of the command line
 // (1 usage, 2 bad input files, script lines included, 3 runtime).
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "app.h"
@@ -31,8 +32,14 @@ int run(int argc, char** argv) {
   cli.add_option("mesh", meshPath,
                  "Mesh file, or a builtin scene: torus, shapes, room, twisting-torus, bending-tube")
       ->capture_default_str();
-  cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")
-      ->capture_default_str();
+  auto* envOpt =
+      cli.add_option("env", envPath, "Environment map (lat-long), or a bundled map's name")
+          ->capture_default_str();
+  std::string shPath, lightsPath;
+  cli.add_option("--sh", shPath,
+                 "A bake's output folder or its sh.json: the lighting, instead of the map's "
+                 "own projection (the map, by default the one baked, stays the background)");
+  cli.add_option("--lights", lightsPath, "lights.json: the user lights to start with");
   auto* modeOpt = cli.add_option("--mode", mode, "Shading: none, ao, aniso, reference");
   auto* exposureOpt =
       cli.add_option("--exposure", exposure,
@@ -72,6 +79,15 @@ int run(int argc, char** argv) {
   loadSettings(settingsFile, state, warnings);
   for (const std::string& w : warnings) std::cerr << "envlight-view: warning: " << w << "\n";
   state.meshPath = meshPath;
+  if (!shPath.empty()) {
+    const BakeFile bake = checkBake(shPath);
+    state.env.bake = bake.path;
+    // The map the bake was made from, where no other is given and it is still there.
+    std::error_code ec;
+    if (!envOpt->count() && std::filesystem::is_regular_file(bake.sourceMap, ec))
+      envPath = bake.sourceMap;
+  }
+  if (!lightsPath.empty()) state.lights = loadLightsFile(lightsPath);
   state.env.path = resolveEnvironmentArgument(envPath);
   if (modeOpt->count()) state.mode = parseViewMode(mode);
   if (exposureOpt->count()) {

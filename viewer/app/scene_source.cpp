@@ -5,9 +5,11 @@
 
 #include "envlight/core/data_paths.h"
 #include "envlight/core/image_io.h"
+#include "envlight/core/text_file.h"
 #include "envlight/occlusion/mesh_io.h"
 #include "envlight/occlusion/scenes.h"
 #include "envlight/sh/hygiene.h"
+#include "envlight/sh/sh_json.h"
 
 namespace envlight::view {
 
@@ -51,6 +53,18 @@ ImageRGB loadEnvironment(const std::string& path, std::vector<std::string>& note
   const sh::HygieneReport report = sh::sanitiseEnvironment(loaded.image, path);
   if (report.clampedNegatives > 0) notes.push_back(path + ": " + sh::describe(report));
   return std::move(loaded.image);
+}
+
+BakeFile checkBake(const std::string& fileOrBakeFolder) {
+  BakeFile bake;
+  bake.path = sh::shJsonPath(fileOrBakeFolder);
+  bake.sourceMap = sh::readShJson(readTextFile(bake.path), bake.path).sourceFile;
+  return bake;
+}
+
+std::vector<sh::Light> loadLightsFile(const std::string& path) {
+  glm::dvec3 probe(0.0);  // a bake's probe_position: the viewer shades the mesh where it is
+  return sh::parseLightsJson(readTextFile(path), path, probe);
 }
 
 }  // namespace envlight::view

@@ -7,6 +7,7 @@
 
 #include "envlight/core/image.h"
 #include "envlight/occlusion/mesh.h"
+#include "envlight/sh/lights.h"
 
 namespace envlight::view {
 
@@ -24,5 +25,16 @@ std::vector<std::string> bundledEnvironments();
 // A lat-long map as scene-linear RGB with negatives clamped; NaN/Inf is Error(Input).
 // Notes (clamped pixels, sRGB linearisation) are appended to `notes`.
 ImageRGB loadEnvironment(const std::string& path, std::vector<std::string>& notes);
+
+// A bake named on the command line or in a script (a bake's output folder or its sh.json),
+// read once so that a bad one is an error where it is named: Error(Input) naming the file.
+struct BakeFile {
+  std::string path;       // the sh.json
+  std::string sourceMap;  // the map it was baked from, as sh.json names it
+};
+BakeFile checkBake(const std::string& fileOrBakeFolder);
+
+// The lights of a lights.json (docs/cli.md), as the user lights: Error(Input) naming the file.
+std::vector<sh::Light> loadLightsFile(const std::string& path);
 
 }  // namespace envlight::view

@@ -221,6 +221,13 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
   } else if (c == "extract") {
     expectArgs(l, 1, 1, "extract N (0..4)");
     s.env.extractLights = parseInt(arg(1), "extract", 0, 4);
+  } else if (c == "sh") {
+    expectArgs(l, 1, 1,
+               "sh DIR|sh.json|none (a bake's lighting instead of order, window, extract)");
+    s.env.bake = arg(1) == "none" ? "" : checkBake(arg(1)).path;
+  } else if (c == "lights") {
+    expectArgs(l, 1, 1, "lights lights.json (its lights replace the user lights)");
+    s.lights = loadLightsFile(arg(1));
   } else if (c == "light") {
     expectArgs(l, 1, 64,
                "light directional|point|sphere|spot|rect key=value... (dir, pos, color, "
@@ -395,6 +402,8 @@ const std::vector<std::string>& scriptCommandHelp() {
       "order N",
       "window none|hann|lanczos|gauss|auto",
       "extract N",
+      "sh DIR|sh.json|none",
+      "lights lights.json",
       "light directional|point|sphere|spot|rect dir=X,Y,Z pos=X,Y,Z color=R,G,B intensity=I "
       "radius=R angle=DEG u=X,Y,Z v=X,Y,Z (a rect's half axes: it lights the side u x v points "
       "to)",

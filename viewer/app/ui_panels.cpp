@@ -166,18 +166,28 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     int bg = int(s.background);
     if (ImGui::Combo("background", &bg, "map\0SH reconstruction\0black\0"))
       s.background = Background(bg);
+    // A bake (--sh, the script's `sh`) decided its order, window and lights itself.
+    const bool baked = !s.env.bake.empty();
+    if (baked) {
+      ImGui::TextWrapped("lighting: the bake %s", s.env.bake.c_str());
+      if (info.env && !info.env->bakeSource.empty())
+        ImGui::TextDisabled("(baked from %s)", info.env->bakeSource.c_str());
+      if (ImGui::Button("project the map here instead")) s.env.bake.clear();
+    }
+    ImGui::BeginDisabled(baked);
     ImGui::SliderInt("SH order", &s.env.order, 0, 8);
     static const std::vector<std::string> windows = {"none", "hann", "lanczos", "gauss", "auto"};
     comboOf("window", s.env.window, windows);
     ImGui::SliderInt("extract lights", &s.env.extractLights, 0, 4);
+    ImGui::EndDisabled();
     if (info.env) {
       const EnvironmentModel& m = *info.env;
       ImGui::Text("irradiance error: %.2f%% mean, %.2f%% worst", 100.0 * m.accuracy.meanRelative,
                   100.0 * m.accuracy.maxOfMean);
       ImGui::TextDisabled("(%d normals, against the brute-force integral of the map at <= 128x64)",
                           m.accuracyNormals);
-      ImGui::Text("order %d, %zu extracted lights, built in %.0f ms", m.settings.order,
-                  m.extracted.size(), m.buildMs);
+      ImGui::Text("order %d, %zu %s lights, built in %.0f ms", m.settings.order, m.extracted.size(),
+                  baked ? "baked" : "extracted", m.buildMs);
     }
   }
 

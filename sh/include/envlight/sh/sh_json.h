@@ -49,4 +49,8 @@ std::string toShJson(const ShFile& file);
 // errors, the line.
 ShFile readShJson(const std::string& text, const std::string& source);
 
+// What a command line's bake argument names: a bake's output folder stands for the sh.json
+// in it, anything else is taken as the file itself.
+std::string shJsonPath(const std::string& fileOrBakeFolder);
+
 }  // namespace envlight::sh

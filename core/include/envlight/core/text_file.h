@@ -3,9 +3,9 @@
 
 #include <string>
 
-namespace envlight::cli {
+namespace envlight {
 
 // Throws Error(Input) naming `path` when it is missing or unreadable.
 std::string readTextFile(const std::string& path);
 
-}  // namespace envlight::cli
+}  // namespace envlight

@@ -1,4 +1,4 @@
-#include "text_file.h"
+#include "envlight/core/text_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include "envlight/core/error.h"
 
-namespace envlight::cli {
+namespace envlight {
 
 std::string readTextFile(const std::string& path) {
   std::stringstream s;
@@ -23,4 +23,4 @@ std::string readTextFile(const std::string& path) {
   return s.str();
 }
 
-}  // namespace envlight::cli
+}  // namespace envlight
