@@ -1,12 +1,10 @@
-#include "huge_pages.h"
+#include "envlight/core/huge_pages.h"
 
 #include <sys/mman.h>
 
 #include <cstdint>
 
-namespace envlight::detail {
-
-namespace {
+namespace envlight {
 
 void adviseHugePages(void* data, std::size_t bytes) {
   constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
@@ -18,11 +16,4 @@ void adviseHugePages(void* data, std::size_t bytes) {
   (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
-}  // namespace
-
-void reserveOnHugePages(std::vector<glm::vec3>& pixels, std::size_t count) {
-  pixels.reserve(count);  // allocated, not yet touched
-  adviseHugePages(pixels.data(), count * sizeof(glm::vec3));
-}
-
-}  // namespace envlight::detail
+}  // namespace envlight

@@ -1,6 +1,6 @@
 #include "envlight/core/image.h"
 
-#include "huge_pages.h"
+#include "envlight/core/huge_pages.h"
 
 namespace envlight {
 
@@ -8,7 +8,7 @@ ImageRGB copyOnHugePages(const ImageRGB& image) {
   ImageRGB copy;
   copy.width = image.width;
   copy.height = image.height;
-  detail::reserveOnHugePages(copy.pixels, image.pixels.size());
+  reserveOnHugePages(copy.pixels, image.pixels.size());
   copy.pixels.assign(image.pixels.begin(), image.pixels.end());
   return copy;
 }

@@ -7,7 +7,7 @@
 
 #include "envlight/core/atomic_file.h"
 #include "envlight/core/error.h"
-#include "huge_pages.h"
+#include "envlight/core/huge_pages.h"
 #include "image_file.h"
 #include "oiio_module.h"
 
@@ -48,7 +48,7 @@ LoadedImage loadImage(const std::string& path) {
   LoadedImage result;
   result.image.width = spec.width;
   result.image.height = spec.height;
-  detail::reserveOnHugePages(result.image.pixels, pixelCount);
+  reserveOnHugePages(result.image.pixels, pixelCount);
   result.image.pixels.resize(pixelCount);
   std::vector<float> grey(used == 1 ? pixelCount : 0);
   in->read(used, used == 3 ? &result.image.pixels[0].x : grey.data());

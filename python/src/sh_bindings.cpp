@@ -72,14 +72,16 @@ void addShFunctions(py::module_& m) {
       "bake` measures its error against, and `envlight sh eval --exact --irradiance`).");
   m.def(
       "fibonacci_sphere",
-      [](int n) {
+      [](int n, bool antipodal) {
         if (n < 1 || n > 10000000)
           throwUsageError("n", std::to_string(n) + " is out of range 1..10000000");
-        return arrayFromVectors(sh::fibonacciSphere(n));
+        return arrayFromVectors(antipodal ? sh::antipodalFibonacciSphere(n)
+                                          : sh::fibonacciSphere(n));
       },
-      py::arg("n"),
-      "n nearly uniform unit directions (n, 3), the Fibonacci lattice: the normals the bake\n"
-      "measures its error at.");
+      py::arg("n"), py::arg("antipodal") = false,
+      "n nearly uniform unit directions (n, 3), the Fibonacci lattice. antipodal=True: in\n"
+      "antipodal pairs (the upper half, then the negations of its first n // 2), the normals\n"
+      "the bake measures its error at.");
   m.def("max_supported_order", &sh::maxSupportedOrder, py::arg("width"), py::arg("height"),
         "The highest order a width x height lat-long map resolves.");
   m.def(

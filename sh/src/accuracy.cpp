@@ -24,6 +24,14 @@ std::vector<glm::dvec3> fibonacciSphere(int n) {
   return dirs;
 }
 
+std::vector<glm::dvec3> antipodalFibonacciSphere(int n) {
+  const int upper = (std::max(n, 0) + 1) / 2;
+  std::vector<glm::dvec3> dirs = fibonacciSphere(2 * upper);
+  dirs.resize(std::size_t(upper));
+  for (int i = 0; i < n / 2; ++i) dirs.push_back(-dirs[std::size_t(i)]);
+  return dirs;
+}
+
 namespace {
 
 using std::numbers::pi;

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 
+#include "envlight/core/huge_pages.h"
 #include "envlight/core/latlong.h"
 #include "envlight/core/luminance.h"
 #include "envlight/sh/accuracy.h"
@@ -104,7 +105,8 @@ ExtractedLight fitRegion(const ImageRGB& map, const TexelTable& table,
                          const ExtractionOptions& options) {
   glm::dvec3 flux(0.0), centroid(0.0);
   std::vector<RegionTexel> texels;
-  texels.reserve(region.size());
+  // A lit floor's region is 13 MB of texels at 2048 x 1024: a fifth of that bake's faults.
+  reserveOnHugePages(texels, region.size());
   for (std::size_t p : region) {
     const double dOmega = table.solidAngle(p);
     const glm::dvec3 excess = glm::max(glm::dvec3(map.pixels[p]) - background, glm::dvec3(0.0));

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/core/huge_pages.h"
 #include "envlight/core/luminance.h"
 #include "envlight/sh/accuracy.h"
 
@@ -111,6 +112,17 @@ class Pyramid {
     double flux = 0.0;
     for (double f : flux_[top_]) flux += f;
     straddleBudget_ = kStraddleBudget * flux / w_;
+    for (const BlockSum& b : sums_[top_])
+      for (int c = 0; c < 3; ++c) moment_[c] += b[c];
+  }
+
+  // The irradiance at -n from that at n: E(n) - E(-n) is the integral of L n . w, n . S
+  // with S the map's first moment (per channel). The walk's own approximations are mirror
+  // images at -n (a block straddles for both or neither, max(0, x) - max(0, -x) = x), so
+  // this is the walk at -n to rounding.
+  glm::dvec3 opposite(const glm::dvec3& n, const glm::dvec3& e) const {
+    return e -
+           glm::dvec3(glm::dot(n, moment_[0]), glm::dot(n, moment_[1]), glm::dot(n, moment_[2]));
   }
 
   glm::dvec3 irradiance(const glm::dvec3& n) const {
@@ -174,6 +186,11 @@ class Pyramid {
 
   void buildFine() {
     const int k = fine_, cols = colsAt(k);
+    // Up to 14 MB at 2048 x 1024, filled once: on huge pages, not a fault per 4 KiB (a
+    // quarter of a 2048 x 1024 bake's faults, each several microseconds on a virtual machine).
+    reserveOnHugePages(cones_[k], blocksAt(k));
+    reserveOnHugePages(sums_[k], blocksAt(k));
+    reserveOnHugePages(flux_[k], blocksAt(k));
     cones_[k].resize(blocksAt(k));
     sums_[k].resize(blocksAt(k));
     flux_[k].resize(blocksAt(k));
@@ -288,6 +305,7 @@ class Pyramid {
   std::vector<ColumnFactors> cols_;
   std::vector<double> colSin_, colCos_;
   double straddleBudget_ = 0.0;
+  BlockSum moment_{};  // sum of L_c V over the map
   int fine_ = kMinFineLevel, top_ = kMinFineLevel;
   std::vector<std::vector<Cone>> cones_;  // per level, row-major blocks
   std::vector<std::vector<BlockSum>> sums_;
@@ -312,12 +330,20 @@ std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map,
                                                const ReferenceProgress& progress) {
   if (map.empty()) throw Error(ErrorKind::Usage, "reference irradiance", "empty environment map");
   const Pyramid pyramid(map);
-  std::vector<glm::dvec3> result(normals.size());
-  for (std::size_t start = 0; start < normals.size(); start += kProgressBatch) {
-    const std::size_t end = std::min(normals.size(), start + kProgressBatch);
-    tbb::parallel_for(start, end,
-                      [&](std::size_t k) { result[k] = pyramid.irradiance(normals[k]); });
-    if (progress) progress(end, normals.size());
+  // Normals laid out as antipodalFibonacciSphere lays them (the second half the first's
+  // negations): only the first half is walked.
+  const std::size_t n = normals.size(), walked = (n + 1) / 2;
+  bool paired = n >= 2;
+  for (std::size_t k = walked; k < n && paired; ++k) paired = normals[k] == -normals[k - walked];
+  const std::size_t count = paired ? walked : n;
+  std::vector<glm::dvec3> result(n);
+  for (std::size_t start = 0; start < count; start += kProgressBatch) {
+    const std::size_t end = std::min(count, start + kProgressBatch);
+    tbb::parallel_for(start, end, [&](std::size_t k) {
+      result[k] = pyramid.irradiance(normals[k]);
+      if (paired && k + walked < n) result[k + walked] = pyramid.opposite(normals[k], result[k]);
+    });
+    if (progress) progress(paired ? std::min(n, end + std::min(end, n - walked)) : end, n);
   }
   return result;
 }

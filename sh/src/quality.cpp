@@ -90,7 +90,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
   // Ground truth: the image integrated exactly, plus each given light's exact irradiance.
   note("integrating " + std::to_string(r.normals) + " reference irradiances (" +
        std::string(referenceKindName(r.reference)) + ")");
-  const std::vector<glm::dvec3> normals = fibonacciSphere(r.normals);
+  const std::vector<glm::dvec3> normals = antipodalFibonacciSphere(r.normals);
   std::vector<glm::dvec3> reference =
       referenceIrradiance(r.reference, map, normals, progress.reference);
   for (std::size_t k = 0; k < normals.size(); ++k)

@@ -120,6 +120,11 @@ def test_fibonacci_sphere_is_unit_and_balanced():
     np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0, rtol=1e-12)
     # the lattice's centroid tends to 0 (each coordinate's sum is O(1), not O(n))
     assert np.abs(d.sum(axis=0)).max() < 2.0
+    # the bake's normals: the upper half, then its first n // 2 negated
+    a = envlight.sh.fibonacci_sphere(501, antipodal=True)
+    assert a.shape == (501, 3)
+    np.testing.assert_allclose(np.linalg.norm(a, axis=1), 1.0, rtol=1e-12)
+    np.testing.assert_array_equal(a[251:], -a[:250])
 
 
 def test_long_work_releases_the_gil():

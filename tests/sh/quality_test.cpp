@@ -86,8 +86,9 @@ QualityChoice expectNoRinging(const ImageRGB& map, const std::string& name, int 
   const glm::dvec3 minimum = minimumPerChannel(windowed);
   for (int ch = 0; ch < 3; ++ch) EXPECT_GE(minimum[ch], -0.01 * mean[ch]) << "channel " << ch;
   EXPECT_NEAR(c.minimumRadiance, std::min({minimum.r, minimum.g, minimum.b}), 1e-9 * mean.g);
-  const IrradianceError again = irradianceError(
-      c.model, fibonacciSphere(normals), hierarchicalIrradiance(map, fibonacciSphere(normals)));
+  const IrradianceError again =
+      irradianceError(c.model, antipodalFibonacciSphere(normals),
+                      hierarchicalIrradiance(map, antipodalFibonacciSphere(normals)));
   EXPECT_DOUBLE_EQ(again.meanRelative, c.error.meanRelative);
   return c;
 }

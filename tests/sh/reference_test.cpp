@@ -109,6 +109,51 @@ TEST(FastReference, MatchesTheBruteForceUnderASunOnTheHorizon) {
   expectMatchesBruteForce(map, normals, 5e-5);
 }
 
+// The bake's normals come in antipodal pairs (antipodalFibonacciSphere) and the reference
+// walks only half of them: the other half, E(-n) = E(n) - n . S, is what walking each one
+// alone gives, and matches the brute force as the walked ones do.
+TEST(FastReference, PairedNormalsTakeTheirOppositesFromTheFirstMoment) {
+  for (const char* name : {"park", "studio"}) {
+    SCOPED_TRACE(name);
+    const std::string path = test::sourcePath(std::string("envmaps/") + name + ".exr");
+    ImageRGB map = loadImage(path).image;
+    sanitiseEnvironment(map, path);
+    for (int n : {64, 65}) {
+      const std::vector<glm::dvec3> normals = antipodalFibonacciSphere(n);
+      const std::vector<glm::dvec3> paired = hierarchicalIrradiance(map, normals);
+      ASSERT_EQ(paired.size(), std::size_t(n));
+      const double mean = meanLuminance(paired);
+      for (int k = 0; k < n; ++k) {
+        const glm::dvec3 alone = hierarchicalIrradiance(map, {normals[k]})[0];
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(paired[k][c], alone[c], 1e-9 * mean) << k;
+      }
+    }
+    expectMatchesBruteForce(map, antipodalFibonacciSphere(64), 5e-5);
+  }
+}
+
+// Pairs, unit length, and as even a cover of the sphere as the Fibonacci lattice's: no
+// direction farther from the nearest normal than 1.2x the lattice's own farthest.
+TEST(FastReference, AntipodalNormalsArePairedAndCoverTheSphere) {
+  const auto coverRadius = [](const std::vector<glm::dvec3>& set) {
+    double worst = 1.0;  // the smallest, over probe directions, of the largest cosine
+    for (const glm::dvec3& d : fibonacciSphere(20000)) {
+      double best = -1.0;
+      for (const glm::dvec3& n : set) best = std::max(best, glm::dot(d, n));
+      worst = std::min(worst, best);
+    }
+    return std::acos(worst);
+  };
+  for (int n : {16, 17, 256}) {
+    const std::vector<glm::dvec3> set = antipodalFibonacciSphere(n);
+    ASSERT_EQ(set.size(), std::size_t(n));
+    const int upper = (n + 1) / 2;
+    for (int k = 0; k < n; ++k) EXPECT_NEAR(glm::length(set[k]), 1.0, 1e-12);
+    for (int k = 0; k < n / 2; ++k) EXPECT_EQ(set[upper + k], -set[k]);
+    EXPECT_LE(coverRadius(set), 1.2 * coverRadius(fibonacciSphere(n))) << n;
+  }
+}
+
 TEST(FastReference, ReportsProgressAndNamesItsKinds) {
   const ImageRGB map(32, 16, glm::vec3(1.0f));
   std::size_t last = 0, calls = 0;
@@ -120,6 +165,16 @@ TEST(FastReference, ReportsProgressAndNamesItsKinds) {
                                        ++calls;
                                      });
   EXPECT_EQ(last, 200u);
+  EXPECT_GE(calls, 2u);
+  last = calls = 0;  // half of the paired normals walked, all of them reported
+  referenceIrradiance(ReferenceKind::Fast, map, antipodalFibonacciSphere(301),
+                      [&](std::size_t done, std::size_t all) {
+                        EXPECT_EQ(all, 301u);
+                        EXPECT_GT(done, last);
+                        last = done;
+                        ++calls;
+                      });
+  EXPECT_EQ(last, 301u);
   EXPECT_GE(calls, 2u);
   EXPECT_EQ(parseReferenceKind("brute"), ReferenceKind::BruteForce);
   EXPECT_EQ(referenceKindName(parseReferenceKind("fast")), "fast");

@@ -15,6 +15,12 @@ namespace envlight::sh {
 // n nearly uniform unit directions (the Fibonacci lattice): test normals.
 std::vector<glm::dvec3> fibonacciSphere(int n);
 
+// n nearly uniform unit directions in antipodal pairs: the upper half of the Fibonacci
+// lattice of 2 ceil(n / 2) points, then the negations of its first floor(n / 2). The
+// irradiance at -d is that at d minus d . (the map's first moment), exactly, so a reference
+// integrates only half of them (hierarchicalIrradiance): the bake's error normals.
+std::vector<glm::dvec3> antipodalFibonacciSphere(int n);
+
 // E(n) = integral of L(w) max(0, n . w) dw for the piecewise-constant lat-long image,
 // directly (no SH): exact for texels off the horizon (closed-form texel integrals of w),
 // texels that straddle it split 16 x 16. O(W H) per normal, normals in parallel.

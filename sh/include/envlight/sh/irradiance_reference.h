@@ -43,7 +43,9 @@ std::string_view referenceKindName(ReferenceKind kind);
 using ReferenceProgress = std::function<void(std::size_t, std::size_t)>;
 
 // E(n) at each unit normal, as above. The map must be non-empty, finite and non-negative
-// (sanitiseEnvironment); normals in parallel (oneTBB).
+// (sanitiseEnvironment); normals in parallel (oneTBB). Normals laid out as
+// antipodalFibonacciSphere lays them (the second half the first half's negations) cost
+// half: E(-n) = E(n) - n . S, S the map's first moment.
 std::vector<glm::dvec3> hierarchicalIrradiance(const ImageRGB& map,
                                                const std::vector<glm::dvec3>& normals,
                                                const ReferenceProgress& progress = {});
