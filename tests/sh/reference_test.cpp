@@ -156,26 +156,19 @@ TEST(FastReference, AntipodalNormalsArePairedAndCoverTheSphere) {
 
 TEST(FastReference, ReportsProgressAndNamesItsKinds) {
   const ImageRGB map(32, 16, glm::vec3(1.0f));
-  std::size_t last = 0, calls = 0;
-  const auto e = referenceIrradiance(ReferenceKind::Fast, map, fibonacciSphere(200),
-                                     [&](std::size_t done, std::size_t all) {
-                                       EXPECT_EQ(all, 200u);
-                                       EXPECT_GT(done, last);
-                                       last = done;
-                                       ++calls;
-                                     });
-  EXPECT_EQ(last, 200u);
-  EXPECT_GE(calls, 2u);
-  last = calls = 0;  // half of the paired normals walked, all of them reported
-  referenceIrradiance(ReferenceKind::Fast, map, antipodalFibonacciSphere(301),
-                      [&](std::size_t done, std::size_t all) {
-                        EXPECT_EQ(all, 301u);
-                        EXPECT_GT(done, last);
-                        last = done;
-                        ++calls;
-                      });
-  EXPECT_EQ(last, 301u);
-  EXPECT_GE(calls, 2u);
+  // Every normal reported, in steps, whether all are walked or (paired) half of them.
+  for (const std::vector<glm::dvec3>& normals :
+       {fibonacciSphere(200), antipodalFibonacciSphere(301)}) {
+    std::size_t last = 0, calls = 0;
+    referenceIrradiance(ReferenceKind::Fast, map, normals, [&](std::size_t done, std::size_t all) {
+      EXPECT_EQ(all, normals.size());
+      EXPECT_GT(done, last);
+      last = done;
+      ++calls;
+    });
+    EXPECT_EQ(last, normals.size());
+    EXPECT_GE(calls, 2u);
+  }
   EXPECT_EQ(parseReferenceKind("brute"), ReferenceKind::BruteForce);
   EXPECT_EQ(referenceKindName(parseReferenceKind("fast")), "fast");
   EXPECT_THROW(parseReferenceKind("exact"), Error);
