@@ -62,10 +62,10 @@ RelightEngine::~RelightEngine() {
 }
 
 namespace {
-// The pipeline's full occlusion dispatches: all of occlusion.comp.glsl's but the
-// light-only cone queries (a moved light's, counted apart).
+// The pipeline's full occlusion dispatches (its light-only cone queries, a moved light's,
+// are counted apart).
 std::uint64_t fullPasses(const GpuFramePipeline& p) {
-  return p.occlusionDispatches() - p.lightQueryDispatches();
+  return p.occlusionDispatches();
 }
 }  // namespace
 

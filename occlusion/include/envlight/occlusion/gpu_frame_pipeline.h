@@ -121,8 +121,9 @@ class GpuFramePipeline {
   // holds this call's passes (occlusion only when cone queries ran). Error(Usage) before
   // the first runFrame, or with geometryOnly.
   void reshade();
-  // occlusion.comp.glsl dispatches since construction: full passes (runFrame) and
-  // light-only cone queries (reshade after a light moved); a witness of what ran.
+  // occlusion.comp.glsl dispatches since construction, a witness of what ran: full passes
+  // (runFrame), and apart from them light-only cone queries (reshade after a light moved
+  // or came).
   std::uint64_t occlusionDispatches() const;
   std::uint64_t lightQueryDispatches() const;
 
