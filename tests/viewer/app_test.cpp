@@ -15,6 +15,7 @@
 #include "envlight/core/image_io.h"
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/scenes.h"
+#include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 #include "orbit_camera.h"
 #include "script.h"
@@ -131,6 +132,7 @@ TEST(Settings, RoundTripAndCorruption) {
   s.display.view = "Raw";
   s.occlusion.directions = 24;
   s.camera.azimuth = -12.0f;
+  applyCommand(line({"order", "auto"}), s);
   applyCommand(line({"light", "point", "pos=1,2,3", "intensity=5"}), s);
   saveSettings(path, s);
   ViewState back;
@@ -142,6 +144,7 @@ TEST(Settings, RoundTripAndCorruption) {
   EXPECT_EQ(back.display.view, "Raw");
   EXPECT_EQ(back.occlusion.directions, 24);
   EXPECT_EQ(back.camera.azimuth, -12.0f);
+  EXPECT_TRUE(back.env.automatic);
   ASSERT_EQ(back.lights.size(), 1u);
   EXPECT_EQ(back.lights[0].position, glm::dvec3(1, 2, 3));
 
@@ -198,6 +201,40 @@ TEST(EnvironmentModel, RotationTurnsTheLightingAndTheExtractedLights) {
   const glm::dvec3 rn(n.z, n.y, -n.x);
   const glm::dvec3 ea = a.irradiance(glm::normalize(n)), eb = b.irradiance(glm::normalize(rn));
   EXPECT_NEAR(eb.g, 2.0 * ea.g, 1e-6 * ea.g);
+}
+
+// `order auto` (the panel's "auto" box) is the bake's own choice for the map shown, as
+// `envlight bake --order auto --extract-lights auto` makes it (sh::chooseQuality at its
+// defaults): on an interior lit through windows, its windows as rect lights, which the
+// order, window and extract settings cannot give; `order N` goes back to them.
+TEST(EnvironmentModel, AutoIsTheBakesOwnChoice) {
+  ImageRGB map = loadImage(test::sourcePath("envmaps/studio.exr")).image;
+  for (glm::vec3& p : map.pixels) p = glm::max(p, glm::vec3(0.0f));
+  ViewState s;
+  applyCommand(line({"order", "auto"}), s);
+  ASSERT_TRUE(s.env.automatic);
+  const EnvironmentModel model = buildEnvironment(map, s.env, {});
+  const sh::QualityChoice choice = sh::chooseQuality(map, sh::QualityRequest{});
+  EXPECT_EQ(model.settings.order, choice.order);
+  // (The projections sum in parallel: the same to rounding, not to the bit.)
+  ASSERT_EQ(model.residual.coeffs.size(), choice.model.residual.coeffs.size());
+  for (std::size_t c = 0; c < model.residual.coeffs.size(); ++c)
+    EXPECT_LT(glm::length(model.residual.coeffs[c] - choice.model.residual.coeffs[c]),
+              1e-9 * glm::length(choice.model.residual.coeffs[0]));
+  EXPECT_EQ(model.window, choice.model.window);
+  ASSERT_EQ(model.extracted.size(), choice.model.lights.size());
+  ASSERT_FALSE(model.extracted.empty());
+  bool anyRect = false;
+  for (std::size_t k = 0; k < model.extracted.size(); ++k) {
+    EXPECT_LT(glm::length(model.extracted[k].direction - choice.model.lights[k].direction), 1e-9);
+    anyRect = anyRect || model.extracted[k].rect;
+  }
+  EXPECT_TRUE(anyRect);  // studio's softbox, which the sphere-light extraction cannot give
+  EXPECT_NE(model.choice.find("extracted light"), std::string::npos) << model.choice;
+  applyCommand(line({"order", "3"}), s);
+  EXPECT_FALSE(s.env.automatic);
+  EXPECT_EQ(buildEnvironment(map, s.env, {}).residual.order, 3);
+  EXPECT_THROW(applyCommand(line({"order", "automatic"}), s), Error);
 }
 
 // A bake (`envlight-view --sh`, the script's `sh`) stands for the map's projection whole:

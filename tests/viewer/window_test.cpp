@@ -142,6 +142,10 @@ class ViewerWindow : public ::testing::Test {
                                           "screenshot "
                                        << d
                                        << "order1.png\n"
+                                          "order auto\n"
+                                          "screenshot "
+                                       << d
+                                       << "auto.png\n"
                                           "order 4\n"
                                           "extract 3\n"
                                           "env sky\n"
@@ -325,6 +329,7 @@ TEST_F(ViewerWindow, EnvironmentControlsChangeTheImage) {
   EXPECT_GT(meanAbsDifference(aniso, shot("shbg.png")), 0.01);  // SH reconstruction behind the mesh
   EXPECT_GT(meanAbsDifference(aniso, shot("order1.png")), 1e-3);  // order 1, no extracted lights
   EXPECT_GT(meanAbsDifference(aniso, shot("sky.png")), 0.01);     // another bundled map
+  EXPECT_GT(meanAbsDifference(aniso, shot("auto.png")), 1e-3);    // the bake's own choice
 }
 
 // A bake stands for the map's lighting (`sh DIR`): lit by a bake of one distant rect, the
@@ -514,6 +519,7 @@ TEST(ViewerRelight, LightingOnlyChangesLeaveOcclusionRunsUnchanged) {
          "frames 2\n"
          "print-stats\n"
          "env-rotate 135\n"
+         "order auto\n"  // the bake's choice: new lights, a cone query each, no pass
          "intensity 0.7\n"
          "albedo 0.7\n"
          "light-edit 0 color=0.2,1,0.2\n"

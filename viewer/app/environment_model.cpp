@@ -10,6 +10,7 @@
 #include "envlight/core/text_file.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
+#include "envlight/sh/quality.h"
 #include "envlight/sh/rotation.h"
 #include "envlight/sh/sh_json.h"
 #include "envlight/sh/window.h"
@@ -87,6 +88,13 @@ EnvironmentModel buildEnvironment(const ImageRGB& map, const EnvironmentSettings
     model.extracted = bake.model.lights;
     model.bakeSource = bake.sourceFile;
     model.settings.order = bake.model.residual.order;
+  } else if (settings.automatic) {
+    const sh::QualityChoice c = sh::chooseQuality(map, sh::QualityRequest{});
+    model.residual = c.model.residual;
+    model.window = c.model.window;
+    model.extracted = c.model.lights;
+    model.settings.order = c.order;
+    model.choice = sh::describe(c);
   } else {
     model.settings.order = std::min(settings.order, sh::maxSupportedOrder(map.width, map.height));
     ImageRGB residual = map;

@@ -19,6 +19,7 @@ struct EnvironmentModel {
   std::vector<double> window;        // per-band factors (empty: none)
   std::vector<sh::Light> extracted;  // the map's own lights (or the bake's), unrotated
   std::string bakeSource;            // a bake's: the map it was baked from, as sh.json says
+  std::string choice;                // the automatic choice, as `envlight bake` reports it
   sh::IrradianceError accuracy;      // of residual + window + lights against the map itself
   int accuracyNormals = 0;
   ImageRGB shBackground;  // lat-long reconstruction of the model (the "sh" background)
@@ -37,7 +38,8 @@ struct AccuracyReference {
 AccuracyReference computeAccuracyReference(const ImageRGB& map, const std::string& path,
                                            int normals = 128);
 
-// Projects `map` (already cleaned) with `settings`, or reads settings.bake (then `map` is
+// Projects `map` (already cleaned) with `settings` (settings.automatic: as the bake
+// chooses, sh::chooseQuality at its defaults), or reads settings.bake (then `map` is
 // only what the accuracy is measured against; Error(Input) naming the file where it is
 // not a bake). The accuracy is measured unrotated: irradiance error is invariant under
 // rotating model and map together.

@@ -212,8 +212,9 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "background map|sh|black");
     s.background = parseBackground(arg(1));
   } else if (c == "order") {
-    expectArgs(l, 1, 1, "order N (0..8)");
-    s.env.order = parseInt(arg(1), "order", 0, 8);
+    expectArgs(l, 1, 1, "order N|auto (0..8; auto: the bake's choice of order, window, lights)");
+    s.env.automatic = arg(1) == "auto";
+    if (!s.env.automatic) s.env.order = parseInt(arg(1), "order", 0, 8);
   } else if (c == "window") {
     expectArgs(l, 1, 1, "window none|hann|lanczos|gauss|auto");
     sh::parseWindowKind(arg(1));
@@ -399,7 +400,7 @@ const std::vector<std::string>& scriptCommandHelp() {
       "look NAME|none",
       "intensity X",
       "background map|sh|black",
-      "order N",
+      "order N|auto",
       "window none|hann|lanczos|gauss|auto",
       "extract N",
       "sh DIR|sh.json|none",

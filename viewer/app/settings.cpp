@@ -134,6 +134,7 @@ void loadSettings(const std::string& path, ViewState& s, std::vector<std::string
   });
   field<int>(j, "extract_lights", warnings, path,
              [&](int v) { s.env.extractLights = std::clamp(v, 0, 4); });
+  field<bool>(j, "lighting_auto", warnings, path, [&](bool v) { s.env.automatic = v; });
   field<int>(j, "directions", warnings, path,
              [&](int v) { s.occlusion.directions = std::clamp(v, 1, 256); });
   field<float>(j, "lod", warnings, path,
@@ -197,6 +198,7 @@ void saveSettings(const std::string& path, const ViewState& s) {
                   {"order", s.env.order},
                   {"window", s.env.window},
                   {"extract_lights", s.env.extractLights},
+                  {"lighting_auto", s.env.automatic},
                   {"directions", s.occlusion.directions},
                   {"lod", tidy(s.occlusion.lod)},
                   {"auto_tolerance", tidy(s.occlusion.autoTolerance)},

@@ -175,11 +175,16 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
       if (ImGui::Button("project the map here instead")) s.env.bake.clear();
     }
     ImGui::BeginDisabled(baked);
+    ImGui::Checkbox("auto (as envlight bake)", &s.env.automatic);
+    ImGui::BeginDisabled(s.env.automatic);
     ImGui::SliderInt("SH order", &s.env.order, 0, 8);
     static const std::vector<std::string> windows = {"none", "hann", "lanczos", "gauss", "auto"};
     comboOf("window", s.env.window, windows);
     ImGui::SliderInt("extract lights", &s.env.extractLights, 0, 4);
     ImGui::EndDisabled();
+    ImGui::EndDisabled();
+    if (!baked && s.env.automatic && info.env && !info.env->choice.empty())
+      ImGui::TextWrapped("%s", info.env->choice.c_str());
     if (info.env) {
       const EnvironmentModel& m = *info.env;
       ImGui::Text("irradiance error: %.2f%% mean, %.2f%% worst", 100.0 * m.accuracy.meanRelative,

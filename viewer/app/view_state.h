@@ -39,6 +39,10 @@ struct EnvironmentSettings {
   int order = 4;
   std::string window = "none";  // none|hann|lanczos|gauss|auto
   int extractLights = 3;        // bright sources fitted as sphere lights, 0 = none
+  // The bake's own choice instead of the three settings above: the smallest order, then
+  // the fewest lights (rects for windows and softboxes), within 1 % (sh::chooseQuality, as
+  // `envlight bake --order auto --extract-lights auto`).
+  bool automatic = false;
   // A bake's sh.json (`envlight bake`'s output): its residual, window and lights stand for
   // the map's, instead of the three settings above; empty: the map projected here. The map
   // stays the background and what the accuracy is measured against.

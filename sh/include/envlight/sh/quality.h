@@ -42,7 +42,7 @@ struct QualityRequest {
   bool shapedLights = true;
   WindowKind window = WindowKind::Auto;
   double ringingFloor = kDefaultRingingFloor;  // of WindowKind::Auto
-  int normals = 1024;                          // Fibonacci normals of the error measurement
+  int normals = 1024;  // of the error measurement (antipodalFibonacciSphere)
   ReferenceKind reference = ReferenceKind::Fast;
   std::vector<Light> given;  // analytic lights added to the model as they are (lights.json)
   glm::dvec3 probe{0.0};
