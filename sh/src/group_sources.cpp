@@ -22,7 +22,10 @@ namespace {
 // 1.12 % against 0.20 % / 0.61 %.
 std::optional<Light> jointRect(const ExtractedLight& a, const ExtractedLight& b) {
   glm::dvec3 centroid(0.0);
-  std::vector<detail::RegionTexel> texels;
+  // Kept between calls: a pair's samples are up to a few MB, fresh memory is a page fault
+  // per 4 KiB, and 16 sources make 120 pairs.
+  thread_local std::vector<detail::RegionTexel> texels;
+  texels.clear();
   texels.reserve(a.coreSamples.size() + b.coreSamples.size());
   for (const ExtractedLight* e : {&a, &b})
     for (const glm::dvec4& sample : e->coreSamples) {

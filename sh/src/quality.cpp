@@ -46,6 +46,17 @@ struct Level {
   ShRgb full;
 };
 
+// A level's lights without what only the extraction and the grouping read: a source's
+// flux samples and region irradiance, megabytes for a lit region or a group, which every
+// candidate would copy with its level.
+std::vector<ExtractedLight> lightsOnly(const std::vector<ExtractedLight>& sources) {
+  std::vector<ExtractedLight> lights;
+  lights.reserve(sources.size());
+  for (const ExtractedLight& s : sources)
+    lights.push_back({s.light, s.solidAngle, s.texels, s.peakOverMean, {}, {}});
+  return lights;
+}
+
 std::size_t cutTexels(const std::vector<ExtractedLight>& lights) {
   std::size_t n = 0;
   for (const ExtractedLight& l : lights) n += l.texels;
@@ -175,7 +186,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
         // merged may be a distinct source beside the first (a parallel strip of windows),
         // which the merged light, keeping the first's shape, would misplace.
         if (autoLights && !levels.empty() && cutTexels(extracted) != cutBefore)
-          levels.insert(levels.end() - 1, {extracted, projectResidual()});
+          levels.insert(levels.end() - 1, {lightsOnly(extracted), projectResidual()});
         if (anyBrightRegion) break;
         anyBrightRegion = true;
       }
@@ -187,14 +198,14 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
     if (!autoLights && k < maxLights) continue;  // a given count: only its level is baked
     if (k == 0 && r.cube) {
       const Stopwatch projectTime;
-      levels.push_back({extracted, projectCubemap(*r.cube, maxOrder)});
+      levels.push_back({lightsOnly(extracted), projectCubemap(*r.cube, maxOrder)});
       projectMs += projectTime.milliseconds();
     } else {
-      levels.push_back({extracted, projectResidual()});
+      levels.push_back({lightsOnly(extracted), projectResidual()});
     }
   }
   if (levels.empty())  // a given count larger than the sources found: bake what was found
-    levels.push_back({extracted, projectResidual()});
+    levels.push_back({lightsOnly(extracted), projectResidual()});
 
   // The candidates, smallest order first; at each order every level is tried at once (in
   // parallel: each is windowed and measured on its own) and the fewest lights that meet
@@ -350,7 +361,7 @@ QualityChoice chooseQuality(const ImageRGB& map, const QualityRequest& r,
       const ShRgb everyCut = projectResidual();
       for (int m = autoLights ? 1 : maxLights; m <= maxLights; ++m)
         if (std::optional<std::vector<ExtractedLight>> g = groupSources(sources, m))
-          grouped.push_back({std::move(*g), everyCut});
+          grouped.push_back({lightsOnly(*g), everyCut});
       search(grouped, lo, low);
     }
   }
