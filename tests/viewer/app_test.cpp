@@ -18,6 +18,7 @@
 #include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 #include "orbit_camera.h"
+#include "scene_source.h"
 #include "script.h"
 #include "settings.h"
 #include "tests/test_paths.h"
@@ -307,6 +308,18 @@ TEST(EnvironmentModel, ABakeIsTheLightingAsItsFileHoldsIt) {
   EXPECT_TRUE(s.lights[0].rect);
   EXPECT_EQ(s.lights[1].type, sh::LightType::Directional);
   EXPECT_THROW(applyCommand(line({"lights", (dir / "bad.json").string()}), s), Error);
+
+  // Dropped on the window, each is taken for what it is.
+  std::ofstream(dir / "named-otherwise.json") << sh::toShJson(file);
+  std::ofstream(dir / "MAP.EXR") << "";
+  EXPECT_EQ(droppedKind((dir / "bake").string()), DroppedKind::Bake);
+  EXPECT_EQ(droppedKind((dir / "bake" / "sh.json").string()), DroppedKind::Bake);
+  EXPECT_EQ(droppedKind((dir / "named-otherwise.json").string()), DroppedKind::Bake);
+  EXPECT_EQ(droppedKind((dir / "lights.json").string()), DroppedKind::Lights);
+  EXPECT_EQ(droppedKind((dir / "bad.json").string()), DroppedKind::Lights);  // refused on load
+  EXPECT_EQ(droppedKind((dir / "MAP.EXR").string()), DroppedKind::Environment);
+  EXPECT_EQ(droppedKind((dir / "bunny.obj").string()), DroppedKind::Mesh);
+  EXPECT_THROW(droppedKind((dir / "missing.json").string()), Error);
   fs::remove_all(dir);
 }
 

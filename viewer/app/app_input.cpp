@@ -7,12 +7,12 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
 
 #include "app.h"
+#include "envlight/core/error.h"
 #include "orbit_camera.h"
+#include "scene_source.h"
 
 namespace envlight::view {
 
@@ -20,16 +20,6 @@ namespace {
 
 App* appOf(GLFWwindow* w) {
   return static_cast<App*>(glfwGetWindowUserPointer(w));
-}
-
-bool isImageFile(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  for (const char* e : {".exr", ".hdr", ".pfm", ".tif", ".tiff", ".png", ".jpg", ".jpeg"}) {
-    if (ext == e) return true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -167,10 +157,24 @@ void App::onScroll(double dy) {
 
 void App::onDrop(const std::vector<std::string>& paths) {
   for (const std::string& p : paths) {
-    if (isImageFile(p))
-      state_.env.path = p;
-    else
-      state_.meshPath = p;
+    try {
+      switch (droppedKind(p)) {
+        case DroppedKind::Environment:
+          state_.env.path = p;
+          break;
+        case DroppedKind::Bake:
+          state_.env.bake = checkBake(p).path;
+          break;
+        case DroppedKind::Lights:
+          state_.lights = loadLightsFile(p);
+          break;
+        case DroppedKind::Mesh:
+          state_.meshPath = p;  // loaded (or refused, with a note) by the next sync
+          break;
+      }
+    } catch (const Error& e) {  // a bake or lights file that is not one: said, nothing changes
+      note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+    }
   }
 }
 

@@ -1,7 +1,10 @@
 #include "scene_source.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
+
+#include <nlohmann/json.hpp>
 
 #include "envlight/core/data_paths.h"
 #include "envlight/core/image_io.h"
@@ -65,6 +68,32 @@ BakeFile checkBake(const std::string& fileOrBakeFolder) {
 std::vector<sh::Light> loadLightsFile(const std::string& path) {
   glm::dvec3 probe(0.0);  // a bake's probe_position: the viewer shades the mesh where it is
   return sh::parseLightsJson(readTextFile(path), path, probe);
+}
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+DroppedKind droppedKind(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec) || fs::path(path).filename() == "sh.json")
+    return DroppedKind::Bake;
+  const std::string ext = lowerExtension(path);
+  if (ext == ".json") {
+    const nlohmann::json j = nlohmann::json::parse(readTextFile(path), nullptr, false);
+    const bool bake = j.is_object() && j.contains("format") && j["format"] == "envlight-sh";
+    return bake ? DroppedKind::Bake : DroppedKind::Lights;
+  }
+  for (const char* e : {".exr", ".hdr", ".pfm", ".tif", ".tiff", ".png", ".jpg", ".jpeg"})
+    if (ext == e) return DroppedKind::Environment;
+  return DroppedKind::Mesh;
 }
 
 }  // namespace envlight::view

@@ -37,4 +37,10 @@ BakeFile checkBake(const std::string& fileOrBakeFolder);
 // The lights of a lights.json (docs/cli.md), as the user lights: Error(Input) naming the file.
 std::vector<sh::Light> loadLightsFile(const std::string& path);
 
+// What a file dropped on the window stands for: an image is a map; a folder, a file named
+// sh.json or JSON whose "format" is "envlight-sh" a bake; other JSON a lights.json; anything
+// else a mesh. Error(Input) for a .json that cannot be read.
+enum class DroppedKind { Environment, Bake, Lights, Mesh };
+DroppedKind droppedKind(const std::string& path);
+
 }  // namespace envlight::view

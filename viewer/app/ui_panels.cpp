@@ -134,7 +134,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
 
   if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::TextWrapped("mesh: %s", info.meshName.c_str());
-    ImGui::TextDisabled("drop a mesh or an .exr/.hdr on the window to load it");
+    ImGui::TextDisabled("drop a mesh, a map, a bake or a lights.json on the window");
     std::string env = s.env.path;
     if (ImGui::BeginCombo("environment", std::filesystem::path(env).filename().string().c_str())) {
       for (const std::string& path : info.envmaps) {
