@@ -5,13 +5,13 @@
 
 #include "envlight/color/display_transform.h"
 #include "envlight/core/error.h"
+#include "envlight/core/file_extension.h"
 #include "envlight/core/image_io.h"
 
 namespace envlight::cli {
 
 RenderFormat renderFormatFor(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".png") return RenderFormat::Png;
   if (ext == ".exr") return RenderFormat::Exr;
   throwUsageError(

@@ -7,6 +7,7 @@ add_library(envlight_core STATIC
   src/cubemap_io.cpp
   src/data_paths.cpp
   src/exr_file.cpp
+  src/file_extension.cpp
   src/huge_pages.cpp
   src/image.cpp
   src/image_file.cpp

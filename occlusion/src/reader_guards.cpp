@@ -4,7 +4,6 @@
 #include <array>
 #include <cctype>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -13,17 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "envlight/core/error.h"
+#include "envlight/core/file_extension.h"
 
 namespace envlight::detail {
 
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
 
 // The file's first bytes, which the format checks compare with each magic string.
 std::string fileHead(const std::string& path) {
@@ -167,7 +160,7 @@ void checkGltfSkins(const std::string& path, std::uintmax_t fileSize) {
 void guardReaders(const std::string& path, std::uintmax_t fileSize) {
   // By content too: assimp falls back to sniffing, so PLY bytes under another extension
   // still reach its PLY reader.
-  const std::string ext = lowerExtension(path);
+  const std::string ext = lowercaseExtension(path);
   const std::string head = fileHead(path);
   if (ext == ".ply" || startsWith(head, "ply")) checkPlyHeader(path, fileSize);
   if (ext == ".off" || startsWithNoCase(head, "off")) checkOffHeader(path, fileSize);
@@ -175,7 +168,7 @@ void guardReaders(const std::string& path, std::uintmax_t fileSize) {
 }
 
 bool isMd2(const std::string& path) {
-  return lowerExtension(path) == ".md2";
+  return lowercaseExtension(path) == ".md2";
 }
 
 int md2FrameCount(const std::string& path) {

@@ -1,12 +1,12 @@
 #include "scene_source.h"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "envlight/core/data_paths.h"
+#include "envlight/core/file_extension.h"
 #include "envlight/core/image_io.h"
 #include "envlight/core/text_file.h"
 #include "envlight/occlusion/mesh_io.h"
@@ -70,22 +70,11 @@ std::vector<sh::Light> loadLightsFile(const std::string& path) {
   return sh::parseLightsJson(readTextFile(path), path, probe);
 }
 
-namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
-
-}  // namespace
-
 DroppedKind droppedKind(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec) || fs::path(path).filename() == "sh.json")
     return DroppedKind::Bake;
-  const std::string ext = lowerExtension(path);
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".json") {
     const nlohmann::json j = nlohmann::json::parse(readTextFile(path), nullptr, false);
     const bool bake = j.is_object() && j.contains("format") && j["format"] == "envlight-sh";
