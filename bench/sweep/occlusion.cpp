@@ -216,11 +216,17 @@ void addSceneJobs(const SceneSpec& spec, const BenchSettings& settings, std::vec
              gpuReady(*gpu, *notesPtr);
              if (!gpu->pass) return;
              row.ms = fastestMs(
-                 repeats, [&] { ao = diskFrameGpu(*scene, *gpu->pass, c.tree, c.dirs, options); },
+                 repeats,
+                 [&] {
+                   ao = diskFrameGpu(*scene, *gpu->pass, c.tree, c.dirs, options,
+                                     &row.nodesPerReceiver);
+                 },
                  row.repeats);
            } else {
              row.ms = fastestMs(
-                 repeats, [&] { ao = diskFrame(*scene, c.tree, c.dirs, options); }, row.repeats);
+                 repeats,
+                 [&] { ao = diskFrame(*scene, c.tree, c.dirs, options, &row.nodesPerReceiver); },
+                 row.repeats);
            }
            const AoError e = aoError(ao, scene->groundTruth);
            row.error = e.mean;

@@ -30,18 +30,30 @@ DiskTree refitted(const OcclusionScene& scene, TreeKind kind, DiskSet& disks) {
 }
 }  // namespace
 
+namespace {
+std::vector<float> aoOf(OcclusionResult&& r, std::size_t receivers, double* nodesPerReceiver) {
+  if (nodesPerReceiver)
+    *nodesPerReceiver = double(r.nodesVisited) / double(std::max<std::size_t>(receivers, 1));
+  return std::move(r.ao);
+}
+}  // namespace
+
 std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs,
-                             const OcclusionOptions& options) {
+                             const OcclusionOptions& options, double* nodesPerReceiver) {
   DiskSet disks;
   const DiskTree tree = refitted(scene, kind, disks);
-  return computeOcclusion(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions).ao;
+  return aoOf(
+      computeOcclusion(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions),
+      disks.size(), nodesPerReceiver);
 }
 
 std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind,
-                                int dirs, const OcclusionOptions& options) {
+                                int dirs, const OcclusionOptions& options,
+                                double* nodesPerReceiver) {
   DiskSet disks;
   const DiskTree tree = refitted(scene, kind, disks);
-  return pass.compute(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions).ao;
+  return aoOf(pass.compute(disks, tree, makeHemisphereDirections(dirs), options, &scene.regions),
+              disks.size(), nodesPerReceiver);
 }
 
 std::vector<float> embreeFrame(const OcclusionScene& scene, int raysPerVertex, std::uint32_t seed) {

@@ -35,13 +35,15 @@ struct OcclusionScene {
 // Welding, disks and the trees (uv only when the mesh has usable UVs).
 void prepareScene(OcclusionScene& scene, const Mesh& mesh, const std::vector<glm::vec3>& pose);
 
-// One frame of the disk tree on the CPU: disks of the pose, refit, traversal. AO per disk.
+// One frame of the disk tree on the CPU: disks of the pose, refit, traversal. AO per disk;
+// `nodesPerReceiver`, where given, the occluders evaluated per receiver (mean).
 std::vector<float> diskFrame(const OcclusionScene& scene, TreeKind kind, int dirs,
-                             const OcclusionOptions& options);
+                             const OcclusionOptions& options, double* nodesPerReceiver = nullptr);
 
 // The same through the GPU pass (its program compiled once, outside the timing).
 std::vector<float> diskFrameGpu(const OcclusionScene& scene, GpuOcclusion& pass, TreeKind kind,
-                                int dirs, const OcclusionOptions& options);
+                                int dirs, const OcclusionOptions& options,
+                                double* nodesPerReceiver = nullptr);
 
 // One frame of Embree: the scene build and `raysPerVertex` rays per receiver
 // (min(R, 16) cells of R / cells rays). AO per disk.

@@ -27,20 +27,21 @@ std::string defaultsText(const DiskDefaults& d) {
 
 void sceneSection(std::string& md, const std::vector<BenchRow>& rows, const std::string& scene,
                   const SceneFindings& s, const DiskDefaults& defaults) {
-  md +=
-      "### " + scene + " (" +
-      std::to_string(rows[select(rows, "occlusion", scene).front()].vertices) +
-      " vertices)\n\nThe disk-cpu front (" + std::to_string(s.front.size()) + " of " +
-      std::to_string(s.cpu.size()) + " configurations" +
-      (s.unmeasured ? "; " + std::to_string(s.unmeasured) + " without an error left off" : "") +
-      "):\n\n| params | ms | error_ref1024 | error (vs 256) | p95 | |\n|---|---|---|---|---|---|\n";
+  md += "### " + scene + " (" +
+        std::to_string(rows[select(rows, "occlusion", scene).front()].vertices) +
+        " vertices)\n\nThe disk-cpu front (" + std::to_string(s.front.size()) + " of " +
+        std::to_string(s.cpu.size()) + " configurations" +
+        (s.unmeasured ? "; " + std::to_string(s.unmeasured) + " without an error left off" : "") +
+        "):\n\n| params | ms | error_ref1024 | error (vs 256) | p95 | nodes per receiver | |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (std::size_t i : s.front) {
     const BenchRow& r = rows[i];
     const std::string mark = std::string(i == s.knee ? "**knee**" : "") +
                              (i == s.knee && i == s.def ? ", " : "") +
                              (i == s.def ? "**defaults**" : "");
     md += "| " + r.params + " | " + f(r.ms, "%.1f") + " | " + f(r.errorRef1024) + " | " +
-          f(r.error) + " | " + f(r.errorP95) + " | " + mark + " |\n";
+          f(r.error) + " | " + f(r.errorP95) + " | " + f(r.nodesPerReceiver, "%.0f") + " | " +
+          mark + " |\n";
   }
   if (s.knee != kNone) md += "\nKnee: " + describe(rows[s.knee]) + ".";
   if (s.def == kNone) {

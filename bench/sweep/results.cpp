@@ -107,8 +107,9 @@ std::string paramValue(const BenchRow& row, const std::string& key) {
 
 const std::vector<std::string>& resultsColumns() {
   static const std::vector<std::string> columns = {
-      "group",     "method",        "scene",    "params", "ms",     "error",  "error_p95",
-      "error_max", "error_ref1024", "vertices", "rays",   "coeffs", "lights", "repeats"};
+      "group", "method",    "scene",     "params",        "ms",
+      "error", "error_p95", "error_max", "error_ref1024", "vertices",
+      "rays",  "coeffs",    "lights",    "repeats",       "nodes_per_receiver"};
   return columns;
 }
 
@@ -121,7 +122,8 @@ std::string resultsCsv(const std::vector<BenchRow>& rows) {
            csvField(r.params) + "," + csvNumber(r.ms) + "," + csvNumber(r.error) + "," +
            csvNumber(r.errorP95) + "," + csvNumber(r.errorMax) + "," + csvNumber(r.errorRef1024) +
            "," + integer(r.vertices) + "," + integer(r.rays) + "," + integer(r.coeffs) + "," +
-           integer(r.lights) + "," + std::to_string(r.repeats) + "\n";
+           integer(r.lights) + "," + std::to_string(r.repeats) + "," +
+           csvNumber(r.nodesPerReceiver) + "\n";
   }
   return csv;
 }
@@ -162,6 +164,7 @@ std::vector<BenchRow> parseResultsCsv(const std::string& text, const std::string
     r.coeffs = int(whole("coeffs"));
     r.lights = int(whole("lights"));
     r.repeats = int(std::max(0LL, whole("repeats")));
+    r.nodesPerReceiver = real("nodes_per_receiver");
     rows.push_back(std::move(r));
   }
   return rows;

@@ -28,6 +28,7 @@ struct BenchRow {
   int coeffs = -1;          // sh: (L + 1)^2
   int lights = -1;          // sh: extracted lights
   int repeats = 0;
+  double nodesPerReceiver = kNoValue;  // disk rows: occluders (tree nodes) evaluated, mean
 };
 
 // The value of `key` in a row's params ("" when absent).

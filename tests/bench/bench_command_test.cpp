@@ -3,6 +3,8 @@
 // that states the knee and the defaults, and fronts.csv beside it.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -53,7 +55,15 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
     EXPECT_EQ(row.group, "occlusion");
     EXPECT_EQ(row.scene, "sydney-f0");
     methods.insert(row.method);
-    if (row.method == "embree") continue;
+    if (row.method == "embree") {
+      EXPECT_TRUE(std::isnan(row.nodesPerReceiver)) << row.params;
+      continue;
+    }
+    // Occluders per receiver: some, and by brute force every disk.
+    EXPECT_GT(row.nodesPerReceiver, 0.0) << row.params;
+    if (row.method == "disk-brute") {
+      EXPECT_EQ(row.nodesPerReceiver, double(row.vertices)) << row.params;
+    }
     EXPECT_EQ(row.method.rfind("disk", 0), 0u) << row.method;
     const std::string kernel = paramValue(row, "kernel");
     EXPECT_TRUE(kernel == "union" || kernel == "adaptive" || kernel == "subcells" ||
@@ -61,8 +71,11 @@ TEST(BenchCommand, QuickSydneyFrameSweepsTheKernelsAroundTheDefaults) {
         << row.params;
     DiskDefaults withKernel = d;
     withKernel.kernel = kernel;
-    if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, autoTree))
+    if (row.method == "disk-cpu" && isDefaultRow(row, withKernel, autoTree)) {
       kernelsAtDefaults.insert(kernel);
+      // The tree's reason to be: it evaluates a fraction of the disks.
+      EXPECT_LT(row.nodesPerReceiver, 0.5 * double(row.vertices)) << row.params;
+    }
   }
   EXPECT_EQ(kernelsAtDefaults, (std::set<std::string>{"adaptive", "cap", "subcells", "union"}));
   EXPECT_TRUE(methods.count("disk-cpu") && methods.count("disk-brute") && methods.count("embree"));

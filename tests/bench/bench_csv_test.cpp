@@ -24,7 +24,8 @@ BenchRow occlusionRow() {
                   .errorP95 = 0.0547,
                   .errorRef1024 = 0.0149,
                   .vertices = 1320,
-                  .repeats = 2};
+                  .repeats = 2,
+                  .nodesPerReceiver = 287.5};
 }
 
 void expectSameNumber(double a, double b, const char* what) {
@@ -50,16 +51,18 @@ void expectSameRow(const BenchRow& a, const BenchRow& b) {
   EXPECT_EQ(a.coeffs, b.coeffs);
   EXPECT_EQ(a.lights, b.lights);
   EXPECT_EQ(a.repeats, b.repeats);
+  expectSameNumber(a.nodesPerReceiver, b.nodesPerReceiver, "nodes_per_receiver");
 }
 
 TEST(BenchCsv, HeaderIsTheDocumentedColumnSet) {
   const std::vector<std::string> expected = {
-      "group",     "method",        "scene",    "params", "ms",     "error",  "error_p95",
-      "error_max", "error_ref1024", "vertices", "rays",   "coeffs", "lights", "repeats"};
+      "group", "method",    "scene",     "params",        "ms",
+      "error", "error_p95", "error_max", "error_ref1024", "vertices",
+      "rays",  "coeffs",    "lights",    "repeats",       "nodes_per_receiver"};
   EXPECT_EQ(resultsColumns(), expected);
   EXPECT_EQ(resultsCsv({}),
             "group,method,scene,params,ms,error,error_p95,error_max,error_ref1024,vertices,rays,"
-            "coeffs,lights,repeats\n");
+            "coeffs,lights,repeats,nodes_per_receiver\n");
 }
 
 TEST(BenchCsv, WritesAKnownRecord) {
@@ -68,9 +71,9 @@ TEST(BenchCsv, WritesAKnownRecord) {
   const std::string csv = resultsCsv({r});
   const std::string record = csv.substr(csv.find('\n') + 1);
   // Quoted where a comma or quote occurs, quotes doubled; missing numbers empty.
-  EXPECT_EQ(
-      record,
-      "occlusion,disk-cpu,torus,\"note=a,b;say=\"\"hi\"\"\",12.5,0.015,0.0547,,0.0149,1320,,,,2\n");
+  EXPECT_EQ(record,
+            "occlusion,disk-cpu,torus,\"note=a,b;say=\"\"hi\"\"\",12.5,0.015,0.0547,,0.0149,1320,,,"
+            ",2,287.5\n");
 }
 
 TEST(BenchCsv, RoundTripKeepsCommasQuotesNewlinesAndMissingValues) {
