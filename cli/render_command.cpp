@@ -3,7 +3,6 @@
 // one frame, or a sequence of an animated mesh with per-frame timings (--stats).
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <optional>
 

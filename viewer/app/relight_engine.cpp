@@ -61,21 +61,15 @@ RelightEngine::~RelightEngine() {
   for (auto& j : abandoned_) j->future.wait();
 }
 
-namespace {
-// The pipeline's full occlusion dispatches (its light-only cone queries, a moved light's,
-// are counted apart).
-std::uint64_t fullPasses(const GpuFramePipeline& p) {
-  return p.occlusionDispatches();
-}
-}  // namespace
-
+// Full occlusion passes only: the pipeline counts its light-only cone queries (a moved
+// light's) apart.
 void RelightEngine::dropPipeline() {
-  if (pipeline_) pastPipelineRuns_ += fullPasses(*pipeline_);
+  if (pipeline_) pastPipelineRuns_ += pipeline_->occlusionDispatches();
   pipeline_.reset();
 }
 
 std::uint64_t RelightEngine::pipelineOcclusionRuns() const {
-  return pastPipelineRuns_ + (pipeline_ ? fullPasses(*pipeline_) : 0);
+  return pastPipelineRuns_ + (pipeline_ ? pipeline_->occlusionDispatches() : 0);
 }
 
 ShadeOutput RelightEngine::runPipeline(const Mesh& mesh, const sh::LightingModel& lighting,
