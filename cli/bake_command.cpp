@@ -40,10 +40,10 @@ namespace {
 struct BakeOptions {
   std::vector<std::string> envs;
   std::string lights;
-  std::string order = "2";
+  std::string order = "auto";
   std::string tolerance = "1%";
   std::string window = "auto";
-  std::string extract = "0";
+  std::string extract = "auto";
   int size = 64;
   std::string format = "cube";
   std::string out;

@@ -1,10 +1,11 @@
 // "No ringing by default" on maps made to ring, not only the bundled ones: a sun 10^4 x
 // the mean of a dim sky, a thin bright strip window, a black room with one softbox. The
-// default `envlight bake MAP --out DIR` (order 2, window auto), `--order auto` and `--order
-// auto --extract-lights auto` keep the reconstructed radiance >= -1 % of the map's mean
-// radiance everywhere, per channel (the residual's exact minimum over the sphere,
-// sh/sphere_minimum.h; extracted lights only add radiance), while `--window none` gives
-// the raw projection, which rings well below that on every one of them.
+// default `envlight bake MAP --out DIR` (order and lights auto, window auto), `--order 2`,
+// `--order auto` without lights and with them keep the reconstructed radiance >= -1 % of
+// the map's mean radiance everywhere, per channel (the residual's exact minimum over the
+// sphere, sh/sphere_minimum.h; extracted lights only add radiance), while pure SH at order
+// 2 with `--window none` gives the raw projection, which rings well below that on every
+// one of them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,16 +119,33 @@ TEST(BakeRinging, DefaultAndAutoBakesStayAboveMinusOnePercentOfTheMeanOnMapsMade
                   lowest.r, lowest.g, lowest.b);
       return lowest;
     };
-    const glm::dvec3 raw = bake("raw", " --window none");
-    EXPECT_LT(std::min({raw.r, raw.g, raw.b}), -0.05) << map.name;  // it does ring
+    // Pure SH at order 2, not windowed: it does ring.
+    const glm::dvec3 raw = bake("raw", " --order 2 --extract-lights 0 --window none");
+    EXPECT_LT(std::min({raw.r, raw.g, raw.b}), -0.05) << map.name;
+    // The default is the auto order and lights; the window's default is auto at any order.
     for (const auto& [name, options] : {std::pair<std::string, std::string>{"default", ""},
-                                        {"auto", " --order auto"},
+                                        {"order-2", " --order 2 --extract-lights 0"},
+                                        {"auto", " --order auto --extract-lights 0"},
                                         {"auto-lights", " --order auto --extract-lights auto"}}) {
       // The window search holds the floor to within 1e-9 of the mean (sh/window.h,
       // autoWindow): the bake aims at the floor itself, so it lands on it (-0.0100).
       const glm::dvec3 lowest = bake(name, options);
       for (int c = 0; c < 3; ++c)
         EXPECT_GE(lowest[c], -0.01 - 1e-9) << map.name << " " << name << " " << c;
+    }
+    // The default bake is the auto one: the same order, lights and coefficients.
+    const auto model = [&](const std::string& name) {
+      return sh::readShJson(readText(dir / (map.name + "-" + name) / "sh.json"), "sh.json").model;
+    };
+    const sh::LightingModel byDefault = model("default"), automatic = model("auto-lights");
+    EXPECT_EQ(byDefault.residual.order, automatic.residual.order) << map.name;
+    EXPECT_EQ(byDefault.lights.size(), automatic.lights.size()) << map.name;
+    // To rounding: the projection sums in parallel, in no fixed order.
+    ASSERT_EQ(byDefault.residual.coeffs.size(), automatic.residual.coeffs.size()) << map.name;
+    for (std::size_t i = 0; i < automatic.residual.coeffs.size(); ++i) {
+      const glm::dvec3 d = byDefault.residual.coeffs[i] - automatic.residual.coeffs[i];
+      EXPECT_LE(glm::length(d), 1e-9 * (1.0 + glm::length(automatic.residual.coeffs[0])))
+          << map.name << " coefficient " << i;
     }
   }
 }
