@@ -31,6 +31,17 @@ SCENES = [
     # Scans with thin, overlapping parts, from Debian's assimp-testmodels.
     ("spider", ["--mesh", "/usr/share/assimp/models/OBJ/spider.obj"]),
     ("wuson", ["--mesh", "/usr/share/assimp/models/PLY/Wuson.ply"]),
+    # Meshes of the same package that no setting was tuned on (docs/results.md, "Meshes
+    # it was not tuned on"): teapots reaching into each other, the Collada duck, two
+    # characters, Suzanne, an engine of 84657 vertices whose parts fill each other's
+    # hemispheres, and boxes that touch face to face.
+    ("teapots", ["--mesh", "/usr/share/assimp/models/Collada/teapots.DAE"]),
+    ("duck", ["--mesh", "/usr/share/assimp/models/Collada/duck.dae"]),
+    ("faerie", ["--mesh", "/usr/share/assimp/models/MD2/faerie.md2"]),
+    ("epileptic", ["--mesh", "/usr/share/assimp/models/X/BCN_Epileptic.X"]),
+    ("suzanne", ["--mesh", "/usr/share/assimp/models/BLEND/Suzanne_248.blend"]),
+    ("engine", ["--mesh", "/usr/share/assimp/models/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb"]),
+    ("boxes", ["--mesh", "/usr/share/assimp/models/3DS/test1.3ds"]),
 ]
 
 

@@ -39,7 +39,10 @@ inline constexpr double kMinMargin = 0.0005;  // absolute, for the smallest figu
 // 0.0163 / 0.0490 (shapes), 0.0323 / 0.0999 (sydney). Measured again against the
 // reference that no longer lets rays through the walls beside a concave corner
 // (ray_reference.h's kRayStartShare): room 0.00833 -> 0.00731, sydney 0.01088 -> 0.01003,
-// Wuson 0.01604 -> 0.01557, regr01 0.01216 -> 0.01032; the others as before.
+// Wuson 0.01604 -> 0.01557, regr01 0.01216 -> 0.01032; the others as before. teapots,
+// duck, faerie (MD2/faerie.md2, frame 0), epileptic (X/BCN_Epileptic.X) and suzanne
+// (BLEND/Suzanne_248.blend) are assimp-testmodels too, meshes the defaults were never
+// measured on before they were chosen.
 inline constexpr AccuracyFigure kFigures[] = {
     {"torus", 0.00442, 0.01940},   // 1320 receivers
     {"shapes", 0.01016, 0.02981},  // 1939 receivers
@@ -49,6 +52,12 @@ inline constexpr AccuracyFigure kFigures[] = {
     {"spider", 0.01155, 0.03983},  // 722 receivers
     {"wuson", 0.01557, 0.03816},   // 2117 receivers
     {"regr01", 0.01032, 0.02734},  // 1271 receivers
+    // Measured 2026-12-18, the first time these meshes were run, with no setting changed.
+    {"teapots", 0.01232, 0.03819},    // 1587 receivers
+    {"duck", 0.00701, 0.02302},       // 2108 receivers
+    {"faerie", 0.01235, 0.03898},     // 366 receivers
+    {"epileptic", 0.01093, 0.03175},  // 2632 receivers
+    {"suzanne", 0.00995, 0.03033},    // 1980 receivers
 };
 
 inline constexpr double boundOf(double measured) {

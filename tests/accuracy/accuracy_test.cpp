@@ -52,6 +52,14 @@ Mesh sceneMesh(const std::string& name, std::vector<glm::vec3>& pose) {
   // A hard-surface model (a 3ds Max export): long, thin triangles, T-junctions, parts that
   // touch. Their pieces reach far past their disks (disks.h's leafRadius).
   if (name == "regr01") m = loadMesh(assimpModel("OBJ/regr01.obj"));
+  // Meshes no setting was tuned on, from the same package: several teapots whose spouts
+  // and handles reach into each other, the Collada duck, two more characters (an MD2 at
+  // its first frame, a DirectX model) and Blender's Suzanne.
+  if (name == "teapots") m = loadMesh(assimpModel("Collada/teapots.DAE"));
+  if (name == "duck") m = loadMesh(assimpModel("Collada/duck.dae"));
+  if (name == "faerie") m = loadMesh(assimpModel("MD2/faerie.md2"));
+  if (name == "epileptic") m = loadMesh(assimpModel("X/BCN_Epileptic.X"));
+  if (name == "suzanne") m = loadMesh(assimpModel("BLEND/Suzanne_248.blend"));
   pose = m.keyframes.empty() ? m.positions : m.keyframes.front();  // sydney: frame 0
   return m;
 }
@@ -94,7 +102,8 @@ TEST_P(AccuracyAgainstEmbree, DefaultTreeAoWithinTheMeasuredBounds) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, AccuracyAgainstEmbree,
                          ::testing::Values("torus", "shapes", "room", "bunny", "sydney", "spider",
-                                           "wuson", "regr01"),
+                                           "wuson", "regr01", "teapots", "duck", "faerie",
+                                           "epileptic", "suzanne"),
                          [](const ::testing::TestParamInfo<const char*>& i) {
                            return std::string(i.param);
                          });
