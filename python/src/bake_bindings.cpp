@@ -83,7 +83,8 @@ void addBakeFunctions(py::module_& m) {
         "or an H x W x 3 float32 lat-long array -- into an envlight.sh.Model, as `envlight bake`\n"
         "does: order an integer or 'auto' (the smallest within `tolerance`, up to 8),\n"
         "extract_lights 0..16 or 'auto' (up to 4), tolerance the mean irradiance error (the max\n"
-        "within 5x), measured at `normals` normals against the brute-force integral. The model's\n"
+        "within 5x), measured at `normals` normals against the exact integral of the map (the\n"
+        "fast reference, as `envlight bake --reference fast` measures it). The model's\n"
         "report is sh.json's \"report\", plus \"notes\" (what the input policy changed).");
   m.def("load_environment", &loadEnvironment, py::arg("path"), py::arg("fix_nonfinite") = false,
         "Reads an environment map as `envlight bake` does, into an H x W x 3 float32 lat-long\n"
