@@ -14,6 +14,10 @@
 
 namespace envlight::sh {
 
+namespace {
+constexpr int kRowsPerBlock = 4;  // face rows per block of the deterministic reduction
+}  // namespace
+
 ShRgb projectCubemap(const Cubemap& cube, int order) {
   if (order < 0 || order > kMaxOrder) {
     throwUsageError("order", "SH order must be in [0, " + std::to_string(kMaxOrder) + "], got " +
@@ -30,11 +34,12 @@ ShRgb projectCubemap(const Cubemap& cube, int order) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) solidAngle[std::size_t(j) * n + i] = cube::texelSolidAngle(i, j, n);
 
-  // One work item per face row (6 n of them). The texel values are floats; everything
-  // from the weight on is double, and partial sums are combined by parallel_reduce.
+  // Blocks of face rows (6 n rows in all). The texel values are floats; everything from
+  // the weight on is double, and partial sums are combined in a fixed order
+  // (project.cpp says why).
   using Acc = std::vector<glm::dvec3>;
-  Acc total = tbb::parallel_reduce(
-      tbb::blocked_range<int>(0, kCubeFaceCount * n), Acc(count, glm::dvec3(0.0)),
+  Acc total = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<int>(0, kCubeFaceCount * n, kRowsPerBlock), Acc(count, glm::dvec3(0.0)),
       [&](const tbb::blocked_range<int>& rows, Acc acc) {
         std::array<double, coefficientCount(kMaxOrder)> y{};
         for (int r = rows.begin(); r < rows.end(); ++r) {

@@ -140,13 +140,9 @@ TEST(BakeRinging, DefaultAndAutoBakesStayAboveMinusOnePercentOfTheMeanOnMapsMade
     const sh::LightingModel byDefault = model("default"), automatic = model("auto-lights");
     EXPECT_EQ(byDefault.residual.order, automatic.residual.order) << map.name;
     EXPECT_EQ(byDefault.lights.size(), automatic.lights.size()) << map.name;
-    // To rounding: the projection sums in parallel, in no fixed order.
-    ASSERT_EQ(byDefault.residual.coeffs.size(), automatic.residual.coeffs.size()) << map.name;
-    for (std::size_t i = 0; i < automatic.residual.coeffs.size(); ++i) {
-      const glm::dvec3 d = byDefault.residual.coeffs[i] - automatic.residual.coeffs[i];
-      EXPECT_LE(glm::length(d), 1e-9 * (1.0 + glm::length(automatic.residual.coeffs[0])))
-          << map.name << " coefficient " << i;
-    }
+    // To the bit: the projection sums in a fixed order (sh/src/project.cpp), so the same
+    // command gives the same bake; it once chose order 1 or 4 for the strip from run to run.
+    EXPECT_EQ(byDefault.residual.coeffs, automatic.residual.coeffs) << map.name;
   }
 }
 

@@ -1,9 +1,11 @@
 #include "envlight/sh/project.h"
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -11,6 +13,7 @@
 #include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
 #include "envlight/sh/basis.h"
+#include "envlight/sh/cubemap_projection.h"
 #include "tests/test_paths.h"
 
 namespace envlight::sh {
@@ -97,6 +100,31 @@ TEST(Projection, RowsSumToTheWholeAndAChangeInRowsIsItsRowsOnly) {
   }
   for (const glm::dvec3& c : projectLatLongRows(map, 8, 30, 30).coeffs)
     EXPECT_EQ(c, glm::dvec3(0.0));
+}
+
+TEST(Projection, IsTheSameBitsOnAnyNumberOfThreads) {
+  // A bake's auto choice compares errors with a tolerance, so a last-bit difference can
+  // change the order it picks: the projection (lat-long and cube) sums in a fixed order.
+  ImageRGB map(256, 128);
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 256; ++i)
+      map.at(i, j) = glm::vec3(std::sin(0.37f * float(i)) + 1.3f, 0.01f * float(j), 0.5f);
+  Cubemap cube(32, glm::vec3(0.0f));
+  for (int f = 0; f < kCubeFaceCount; ++f)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i)
+        cube.face(kCubeFaces[f]).at(i, j) = glm::vec3(0.1f * float(f) + 0.03f * float(i * j % 11));
+  const auto project = [&](int threads) {
+    tbb::task_arena arena(threads);
+    std::pair<ShRgb, ShRgb> both;
+    arena.execute([&] { both = {projectLatLong(map, 8), projectCubemap(cube, 8)}; });
+    return both;
+  };
+  const auto one = project(1), two = project(2), many = project(7);
+  EXPECT_EQ(one.first.coeffs, two.first.coeffs);
+  EXPECT_EQ(one.first.coeffs, many.first.coeffs);
+  EXPECT_EQ(one.second.coeffs, two.second.coeffs);
+  EXPECT_EQ(one.second.coeffs, many.second.coeffs);
 }
 
 TEST(BruteForce, MatchesAnIndependentSupersampledSum) {

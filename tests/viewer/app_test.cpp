@@ -217,11 +217,8 @@ TEST(EnvironmentModel, AutoIsTheBakesOwnChoice) {
   const EnvironmentModel model = buildEnvironment(map, s.env, {});
   const sh::QualityChoice choice = sh::chooseQuality(map, sh::QualityRequest{});
   EXPECT_EQ(model.settings.order, choice.order);
-  // (The projections sum in parallel: the same to rounding, not to the bit.)
-  ASSERT_EQ(model.residual.coeffs.size(), choice.model.residual.coeffs.size());
-  for (std::size_t c = 0; c < model.residual.coeffs.size(); ++c)
-    EXPECT_LT(glm::length(model.residual.coeffs[c] - choice.model.residual.coeffs[c]),
-              1e-9 * glm::length(choice.model.residual.coeffs[0]));
+  // To the bit: the projection sums in a fixed order (sh/src/project.cpp).
+  EXPECT_EQ(model.residual.coeffs, choice.model.residual.coeffs);
   EXPECT_EQ(model.window, choice.model.window);
   ASSERT_EQ(model.extracted.size(), choice.model.lights.size());
   ASSERT_FALSE(model.extracted.empty());
