@@ -1,8 +1,5 @@
 #include "envlight/sh/cubemap_projection.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
-
 #include <array>
 #include <cstddef>
 #include <string>
@@ -11,12 +8,9 @@
 
 #include "envlight/core/error.h"
 #include "envlight/sh/basis.h"
+#include "row_blocks.h"
 
 namespace envlight::sh {
-
-namespace {
-constexpr int kRowsPerBlock = 4;  // face rows per block of the deterministic reduction
-}  // namespace
 
 ShRgb projectCubemap(const Cubemap& cube, int order) {
   if (order < 0 || order > kMaxOrder) {
@@ -34,15 +28,12 @@ ShRgb projectCubemap(const Cubemap& cube, int order) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) solidAngle[std::size_t(j) * n + i] = cube::texelSolidAngle(i, j, n);
 
-  // Blocks of face rows (6 n rows in all). The texel values are floats; everything from
-  // the weight on is double, and partial sums are combined in a fixed order
-  // (project.cpp says why).
-  using Acc = std::vector<glm::dvec3>;
-  Acc total = tbb::parallel_deterministic_reduce(
-      tbb::blocked_range<int>(0, kCubeFaceCount * n, kRowsPerBlock), Acc(count, glm::dvec3(0.0)),
-      [&](const tbb::blocked_range<int>& rows, Acc acc) {
+  // Face rows (6 n in all) in a fixed order (row_blocks.h). The texel values are floats;
+  // everything from the weight on is double.
+  std::vector<glm::dvec3> total = detail::sumRowBlocks(
+      0, kCubeFaceCount * n, count, [&](int firstRow, int endRow, std::vector<glm::dvec3>& acc) {
         std::array<double, coefficientCount(kMaxOrder)> y{};
-        for (int r = rows.begin(); r < rows.end(); ++r) {
+        for (int r = firstRow; r < endRow; ++r) {
           const CubeFace face = kCubeFaces[r / n];
           const int j = r % n;
           const ImageRGB& img = cube.face(face);
@@ -53,11 +44,6 @@ ShRgb projectCubemap(const Cubemap& cube, int order) {
             for (int k = 0; k < count; ++k) acc[k] += weighted * y[k];
           }
         }
-        return acc;
-      },
-      [count](Acc a, const Acc& b) {
-        for (int k = 0; k < count; ++k) a[k] += b[k];
-        return a;
       });
   ShRgb result(order);
   result.coeffs = std::move(total);

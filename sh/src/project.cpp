@@ -1,15 +1,14 @@
 #include "envlight/sh/project.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "envlight/sh/basis.h"
 #include "envlight/sh/quadrature.h"
+#include "row_blocks.h"
 
 namespace envlight::sh {
 
@@ -27,10 +26,6 @@ namespace envlight::sh {
 // O(H L^2) for the rows, instead of O(W H L^2) for per-texel basis evaluation, and a
 // constant map projects onto L00 = sqrt(4 pi) and zero elsewhere exactly.
 namespace {
-
-// Rows per block of the deterministic reduction: small enough to keep every core busy on
-// a 256-row map, large enough that a block's scratch is noise.
-constexpr int kRowsPerBlock = 4;
 
 // Rows rowBegin..rowEnd - 1 of a w x h map whose row j starts at rowOf(j).
 template <typename RowOf>
@@ -54,62 +49,49 @@ ShRgb projectRows(const RowOf& rowOf, int w, int h, int order, int rowBegin, int
   }
   const QuadratureRule rule = gaussLegendre(2 * order + 16);
 
-  // A deterministic reduction: each block of kRowsPerBlock rows sums into its own slot,
-  // and the slots are added in order, whatever the threads do, so that a bake is the same
-  // bits every time. Its auto choice compares errors with the tolerance, and a last-bit
-  // difference in the coefficients flipped a map made to ring between order 1 and 4 from
-  // run to run.
-  using Acc = std::vector<glm::dvec3>;
-  const int blocks = (rowEnd - rowBegin + kRowsPerBlock - 1) / kRowsPerBlock;
-  std::vector<Acc> partial(std::size_t(blocks), Acc(n, glm::dvec3(0.0)));
-  tbb::parallel_for(tbb::blocked_range<int>(0, blocks), [&](const tbb::blocked_range<int>& range) {
-    std::vector<double> theta(n), lambda(n);
-    std::vector<glm::dvec3> colCos(order + 1), colSin(order + 1);
-    for (int block = range.begin(); block < range.end(); ++block) {
-      Acc& acc = partial[std::size_t(block)];
-      const int first = rowBegin + block * kRowsPerBlock;
-      for (int j = first; j < std::min(rowEnd, first + kRowsPerBlock); ++j) {
-        // Row factor by Gauss-Legendre in theta over the row's polar band.
-        const double t0 = pi * j / h, t1 = pi * (j + 1) / h;
-        std::fill(theta.begin(), theta.end(), 0.0);
-        for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
-          const double t = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * rule.nodes[q];
-          const double s = std::sin(t);
-          evalLegendre(order, std::cos(t), s, lambda);
-          const double weight = 0.5 * (t1 - t0) * rule.weights[q] * s;
-          for (int l = 0; l <= order; ++l)
-            for (int m = 0; m <= l; ++m) theta[index(l, m)] += weight * lambda[index(l, m)];
-        }
-        // Column sums of the row against each azimuthal frequency (the inner loop).
-        const glm::vec3* row = rowOf(j);
-        for (int m = 0; m <= order; ++m) {
-          const double* c = &phiCos[std::size_t(m) * w];
-          const double* sn = &phiSin[std::size_t(m) * w];
-          double cr = 0, cg = 0, cb = 0, sr = 0, sg = 0, sb = 0;
-          for (int i = 0; i < w; ++i) {
-            cr += c[i] * row[i].r;
-            cg += c[i] * row[i].g;
-            cb += c[i] * row[i].b;
-            sr += sn[i] * row[i].r;
-            sg += sn[i] * row[i].g;
-            sb += sn[i] * row[i].b;
+  // In a fixed order (row_blocks.h): the same bits on any thread count.
+  std::vector<glm::dvec3> total = detail::sumRowBlocks(
+      rowBegin, rowEnd, n, [&](int firstRow, int endRow, std::vector<glm::dvec3>& acc) {
+        std::vector<double> theta(n), lambda(n);
+        std::vector<glm::dvec3> colCos(order + 1), colSin(order + 1);
+        for (int j = firstRow; j < endRow; ++j) {
+          // Row factor by Gauss-Legendre in theta over the row's polar band.
+          const double t0 = pi * j / h, t1 = pi * (j + 1) / h;
+          std::fill(theta.begin(), theta.end(), 0.0);
+          for (std::size_t q = 0; q < rule.nodes.size(); ++q) {
+            const double t = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * rule.nodes[q];
+            const double s = std::sin(t);
+            evalLegendre(order, std::cos(t), s, lambda);
+            const double weight = 0.5 * (t1 - t0) * rule.weights[q] * s;
+            for (int l = 0; l <= order; ++l)
+              for (int m = 0; m <= l; ++m) theta[index(l, m)] += weight * lambda[index(l, m)];
           }
-          colCos[m] = {cr, cg, cb};
-          colSin[m] = {sr, sg, sb};
-        }
-        for (int l = 0; l <= order; ++l) {
-          for (int m = 0; m <= l; ++m) {
-            const double t = theta[index(l, m)];
-            acc[index(l, m)] += t * colCos[m];
-            if (m > 0) acc[index(l, -m)] += t * colSin[m];
+          // Column sums of the row against each azimuthal frequency (the inner loop).
+          const glm::vec3* row = rowOf(j);
+          for (int m = 0; m <= order; ++m) {
+            const double* c = &phiCos[std::size_t(m) * w];
+            const double* sn = &phiSin[std::size_t(m) * w];
+            double cr = 0, cg = 0, cb = 0, sr = 0, sg = 0, sb = 0;
+            for (int i = 0; i < w; ++i) {
+              cr += c[i] * row[i].r;
+              cg += c[i] * row[i].g;
+              cb += c[i] * row[i].b;
+              sr += sn[i] * row[i].r;
+              sg += sn[i] * row[i].g;
+              sb += sn[i] * row[i].b;
+            }
+            colCos[m] = {cr, cg, cb};
+            colSin[m] = {sr, sg, sb};
+          }
+          for (int l = 0; l <= order; ++l) {
+            for (int m = 0; m <= l; ++m) {
+              const double t = theta[index(l, m)];
+              acc[index(l, m)] += t * colCos[m];
+              if (m > 0) acc[index(l, -m)] += t * colSin[m];
+            }
           }
         }
-      }
-    }
-  });
-  Acc total(n, glm::dvec3(0.0));
-  for (const Acc& p : partial)
-    for (int k = 0; k < n; ++k) total[k] += p[k];
+      });
   ShRgb result(order);
   result.coeffs = std::move(total);
   return result;
