@@ -31,10 +31,13 @@ SCENES = [
     # Scans with thin, overlapping parts, from Debian's assimp-testmodels.
     ("spider", ["--mesh", "/usr/share/assimp/models/OBJ/spider.obj"]),
     ("wuson", ["--mesh", "/usr/share/assimp/models/PLY/Wuson.ply"]),
-    # Meshes of the same package that no setting was tuned on (docs/results.md, "Meshes
-    # it was not tuned on"): teapots reaching into each other, the Collada duck, two
-    # characters, Suzanne, an engine of 84657 vertices whose parts fill each other's
-    # hemispheres, and boxes that touch face to face.
+]
+# Meshes of the same package that no setting was tuned on (docs/results.md, "Meshes it
+# was not tuned on"), run only when --scenes names them: the engine alone takes 25 s.
+# Teapots reaching into each other, the Collada duck, two characters, Suzanne, an engine
+# of 84657 vertices whose parts fill each other's hemispheres, and a room of slabs that
+# interpenetrate at its corners.
+UNSEEN = [
     ("teapots", ["--mesh", "/usr/share/assimp/models/Collada/teapots.DAE"]),
     ("duck", ["--mesh", "/usr/share/assimp/models/Collada/duck.dae"]),
     ("faerie", ["--mesh", "/usr/share/assimp/models/MD2/faerie.md2"]),
@@ -59,7 +62,7 @@ def main():
     parser.add_argument("--extra", default="", help="extra options for the cpu backend, e.g. '--lod 0.5'")
     parser.add_argument("--kernels", default="", help="comma-separated --kernel values (default: the CLI's)")
     parser.add_argument("--combines", default="", help="comma-separated --combine values (default: the CLI's)")
-    parser.add_argument("--scenes", default="", help="comma-separated scene name prefixes (default: all)")
+    parser.add_argument("--scenes", default="", help="comma-separated scene name prefixes (default: the bench's scenes, not UNSEEN)")
     parser.add_argument("--gpu", action="store_true", help="also time --backend gpu")
     opts = parser.parse_args()
     kernels = [k for k in opts.kernels.split(",") if k] or [None]
@@ -69,8 +72,9 @@ def main():
           "shading mean abs / mean | cpu ms | gpu ms | Embree ms |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
-        for name, args in SCENES:
-            if wanted and not any(name.startswith(w) for w in wanted):
+        for name, args in SCENES + UNSEEN:
+            chosen = any(name.startswith(w) for w in wanted) if wanted else (name, args) in SCENES
+            if not chosen:
                 continue
             lit = args + ["--env", opts.env]
             ref = run(opts.envlight, lit + ["--backend", "reference", "--rays", "16"], os.path.join(tmp, "ref.json"))
