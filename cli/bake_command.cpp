@@ -164,7 +164,7 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
 
   sh::ShFile file;
   file.model = chosen.model;
-  file.sourceFile = envPath;
+  file.sourceFile = env.sourcePath;
   file.sourceWidth = env.image.width;
   file.sourceHeight = env.image.height;
   file.clampedNegatives = env.clampedNegatives;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <regex>
 
 #include "envlight/core/cubemap.h"
@@ -30,6 +31,9 @@ ImageRGB cubeToLatLong(const Cubemap& cube, const std::string& path, const char*
 
 EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
   EnvironmentInput result;
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+  result.sourcePath = ec ? path : absolute.lexically_normal().string();
   const char* cubeLayout = nullptr;
   if (isCubeFacePattern(path)) {
     LoadedCubemap cube = readCubemap(path, CubeLayout::FaceFiles);

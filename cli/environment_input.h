@@ -16,6 +16,9 @@ struct EnvironmentInput {
   ImageRGB image;                  // lat-long (a cubemap input resampled to 4N x 2N)
   std::optional<Cubemap> cube;     // the cubemap itself, cleaned, when the input was one
   std::vector<std::string> notes;  // warnings to show the user
+  // The map's absolute path, as a bake records it (sh.json's source.file), so that the
+  // bake finds its map from any working directory; empty for an in-memory image.
+  std::string sourcePath;
   std::size_t clampedNegatives = 0;
   double clampedEnergyShare = 0.0;  // |negative energy| / |all energy|
 };

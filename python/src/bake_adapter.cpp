@@ -87,7 +87,7 @@ sh::ShFile bakeEnvironment(const cli::EnvironmentInput& env, const std::string& 
 
   sh::ShFile file;
   file.model = chosen.model;
-  file.sourceFile = source;
+  file.sourceFile = env.sourcePath.empty() ? source : env.sourcePath;
   file.sourceWidth = env.image.width;
   file.sourceHeight = env.image.height;
   file.clampedNegatives = env.clampedNegatives;

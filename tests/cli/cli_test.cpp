@@ -195,6 +195,25 @@ TEST(Cli, CubemapInputsBakeFromTheirOwnTexels) {
   }
 }
 
+TEST(Cli, TheBakeRecordsItsMapByAnAbsolutePath) {
+  // sh.json's source.file is how the viewer finds the bake's map (docs/viewer.md): a map
+  // given by a relative path is recorded absolute, so that it is found from any directory.
+  const auto dir = test::scratchDir();
+  std::filesystem::create_directories(dir / "maps");
+  std::filesystem::copy_file(test::sourcePath("envmaps/furnace.exr"), dir / "maps" / "furnace.exr");
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const CliRun r = run("bake maps/../maps/furnace.exr --order 0 --size 4 -q -o out");
+  std::filesystem::current_path(before);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const sh::ShFile file = sh::readShJson(readText(dir / "out" / "sh.json"), "sh.json");
+  const std::filesystem::path recorded(file.sourceFile);
+  EXPECT_TRUE(recorded.is_absolute()) << file.sourceFile;
+  EXPECT_EQ(recorded, recorded.lexically_normal()) << file.sourceFile;
+  EXPECT_TRUE(std::filesystem::equivalent(recorded, dir / "maps" / "furnace.exr"))
+      << file.sourceFile;
+}
+
 TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
   const auto dir = test::scratchDir();
   ImageRGB image(8, 4, glm::vec3(1.0f));

@@ -35,3 +35,12 @@ def test_bake_of_an_array_equals_the_bake_of_its_file():
     assert a.report["order_choice"] == "given"
     np.testing.assert_allclose(a.report["irradiance_error"]["mean_relative"],
                                b.report["irradiance_error"]["mean_relative"], rtol=1e-12)
+
+
+def test_a_saved_bake_names_its_map_by_an_absolute_path(tmp_path, monkeypatch):
+    # sh.json's source.file is how the viewer finds the map again, from any directory.
+    monkeypatch.chdir(ENVMAPS.parent)
+    model = envlight.bake("envmaps/park.exr", order=1, extract_lights=0, normals=64)
+    model.save(tmp_path / "sh.json")
+    recorded = json.loads((tmp_path / "sh.json").read_text())["source"]["file"]
+    assert recorded == str((ENVMAPS / "park.exr").resolve())
