@@ -133,7 +133,7 @@ TEST(Settings, RoundTripAndCorruption) {
   s.display.view = "Raw";
   s.occlusion.directions = 24;
   s.camera.azimuth = -12.0f;
-  applyCommand(line({"order", "auto"}), s);
+  applyCommand(line({"order", "3"}), s);  // by hand: auto, the default, is left
   applyCommand(line({"light", "point", "pos=1,2,3", "intensity=5"}), s);
   saveSettings(path, s);
   ViewState back;
@@ -145,7 +145,8 @@ TEST(Settings, RoundTripAndCorruption) {
   EXPECT_EQ(back.display.view, "Raw");
   EXPECT_EQ(back.occlusion.directions, 24);
   EXPECT_EQ(back.camera.azimuth, -12.0f);
-  EXPECT_TRUE(back.env.automatic);
+  EXPECT_FALSE(back.env.automatic);
+  EXPECT_EQ(back.env.order, 3);
   ASSERT_EQ(back.lights.size(), 1u);
   EXPECT_EQ(back.lights[0].position, glm::dvec3(1, 2, 3));
 
@@ -212,8 +213,14 @@ TEST(EnvironmentModel, AutoIsTheBakesOwnChoice) {
   ImageRGB map = loadImage(test::sourcePath("envmaps/studio.exr")).image;
   for (glm::vec3& p : map.pixels) p = glm::max(p, glm::vec3(0.0f));
   ViewState s;
+  EXPECT_TRUE(s.env.automatic);  // the default, as `envlight bake`'s
+  applyCommand(line({"extract", "2"}), s);
+  EXPECT_FALSE(s.env.automatic);  // a setting by hand leaves it
   applyCommand(line({"order", "auto"}), s);
   ASSERT_TRUE(s.env.automatic);
+  applyCommand(line({"window", "hann"}), s);
+  EXPECT_FALSE(s.env.automatic);
+  applyCommand(line({"order", "auto"}), s);
   const EnvironmentModel model = buildEnvironment(map, s.env, {});
   const sh::QualityChoice choice = sh::chooseQuality(map, sh::QualityRequest{});
   EXPECT_EQ(model.settings.order, choice.order);
@@ -262,7 +269,8 @@ TEST(EnvironmentModel, ABakeIsTheLightingAsItsFileHoldsIt) {
   std::ofstream(dir / "bad.json") << "{\"format\": \"envlight-sh\", \"order\": 2,";
 
   ViewState s;
-  s.env.order = 6;  // the bake's order 2 wins
+  s.env.automatic = false;  // the settings by hand...
+  s.env.order = 6;          // ...and the bake's order 2 wins
   s.env.extractLights = 4;
   applyCommand(line({"sh", (dir / "bake").string()}), s);  // a bake's folder: its sh.json
   EXPECT_EQ(s.env.bake, (dir / "bake" / "sh.json").string());

@@ -219,9 +219,11 @@ ScriptAction applyCommand(const ScriptLine& l, ViewState& s) {
     expectArgs(l, 1, 1, "window none|hann|lanczos|gauss|auto");
     sh::parseWindowKind(arg(1));
     s.env.window = arg(1);
+    s.env.automatic = false;  // a window by hand: the panel's settings, not the bake's
   } else if (c == "extract") {
     expectArgs(l, 1, 1, "extract N (0..4)");
     s.env.extractLights = parseInt(arg(1), "extract", 0, 4);
+    s.env.automatic = false;
   } else if (c == "sh") {
     expectArgs(l, 1, 1,
                "sh DIR|sh.json|none (a bake's lighting instead of order, window, extract)");

@@ -41,8 +41,9 @@ struct EnvironmentSettings {
   int extractLights = 3;        // bright sources fitted as sphere lights, 0 = none
   // The bake's own choice instead of the three settings above: the smallest order, then
   // the fewest lights (rects for windows and softboxes), within 1 % (sh::chooseQuality, as
-  // `envlight bake --order auto --extract-lights auto`).
-  bool automatic = false;
+  // `envlight bake` at its defaults), so the viewer shows what a bake of the map gives.
+  // On by default, as in the bake; setting the order, window or extract by hand leaves it.
+  bool automatic = true;
   // A bake's sh.json (`envlight bake`'s output): its residual, window and lights stand for
   // the map's, instead of the three settings above; empty: the map projected here. The map
   // stays the background and what the accuracy is measured against.
