@@ -1,12 +1,16 @@
-// Google Benchmark: SH projection of lat-long maps (sh/src/project.cpp).
+// Google Benchmark: SH projection of lat-long maps (sh/src/project.cpp) and cube maps
+// (sh/src/cubemap_projection.cpp).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 
+#include "envlight/core/cubemap.h"
 #include "envlight/core/latlong.h"
 #include "envlight/sh/accuracy.h"
+#include "envlight/sh/cubemap_projection.h"
 #include "envlight/sh/irradiance_reference.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/quality.h"
@@ -32,6 +36,22 @@ void BM_ProjectLatLong(benchmark::State& state) {
 BENCHMARK(BM_ProjectLatLong)
     ->Args({512, 2})
     ->Args({2048, 8})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// A cube of `size` px faces (6 size^2 texels: 512 is about a 2048 x 1024 map's count,
+// 6.3 million against 2.1) resampled from the synthetic map, projected as `envlight bake`
+// projects a cube input.
+void BM_ProjectCube(benchmark::State& state) {
+  const int size = int(state.range(0)), order = int(state.range(1));
+  const envlight::Cubemap cube =
+      envlight::cubemapFromLatLong(syntheticMap(4 * size, 2 * size), size);
+  for (auto _ : state) benchmark::DoNotOptimize(envlight::sh::projectCubemap(cube, order));
+  state.SetItemsProcessed(state.iterations() * 6 * std::int64_t(size) * size);
+}
+BENCHMARK(BM_ProjectCube)
+    ->Args({128, 2})
+    ->Args({512, 8})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

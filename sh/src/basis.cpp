@@ -14,25 +14,53 @@ namespace envlight::sh {
 //   Q_{m+1}^m = sqrt(2m + 3) z Q_m^m
 //   Q_l^m = a_lm (z Q_{l-1}^m - b_lm Q_{l-2}^m),
 //     a_lm = sqrt((4l^2 - 1) / (l^2 - m^2)), b_lm = sqrt(((l-1)^2 - m^2) / (4(l-1)^2 - 1))
+namespace {
+
+// The recurrences' factors, which depend on l and m only: computed once, by the same
+// expressions as they were per call, so every value is the same to the bit. Their square
+// roots and divisions per call were over half of a cube projection's time (order 8).
+struct LegendreFactors {
+  double diagonal[kMaxOrder + 1];                    // sqrt((2m + 1) / (2m)), m > 0
+  double first[kMaxOrder + 1];                       // sqrt(2m + 3)
+  double a[kMaxOrder + 1][kMaxOrder + 1];            // a_lm, l > m + 1
+  double b[kMaxOrder + 1][kMaxOrder + 1];            // b_lm, l > m + 1
+  LegendreFactors() : diagonal{}, first{}, a{}, b{} {
+    for (int m = 0; m <= kMaxOrder; ++m) {
+      if (m > 0) diagonal[m] = std::sqrt((2.0 * m + 1.0) / (2.0 * m));
+      first[m] = std::sqrt(2.0 * m + 3.0);
+      for (int l = m + 2; l <= kMaxOrder; ++l) {
+        const double ll = l, mm = m;
+        a[l][m] = std::sqrt((4.0 * ll * ll - 1.0) / (ll * ll - mm * mm));
+        b[l][m] = std::sqrt(((ll - 1) * (ll - 1) - mm * mm) / (4.0 * (ll - 1) * (ll - 1) - 1.0));
+      }
+    }
+  }
+};
+
+const LegendreFactors& legendreFactors() {
+  static const LegendreFactors factors;
+  return factors;
+}
+
+}  // namespace
+
 void evalLegendre(int order, double cosTheta, double sinTheta, std::span<double> out) {
+  const LegendreFactors& f = legendreFactors();
   const double z = cosTheta;
   double qmm = 1.0 / std::sqrt(4.0 * std::numbers::pi);  // Q_m^m times sin^m(theta)
   for (int m = 0; m <= order; ++m) {
-    if (m > 0) qmm *= std::sqrt((2.0 * m + 1.0) / (2.0 * m)) * sinTheta;
+    if (m > 0) qmm *= f.diagonal[m] * sinTheta;
     double prev = 0.0, cur = qmm;  // Q_{l-1}^m, Q_l^m starting at l = m
-    for (int l = m; l <= order; ++l) {
-      if (l == m + 1) {
-        prev = cur;
-        cur = std::sqrt(2.0 * m + 3.0) * z * qmm;
-      } else if (l > m + 1) {
-        const double ll = l, mm = m;
-        const double a = std::sqrt((4.0 * ll * ll - 1.0) / (ll * ll - mm * mm));
-        const double b =
-            std::sqrt(((ll - 1) * (ll - 1) - mm * mm) / (4.0 * (ll - 1) * (ll - 1) - 1.0));
-        const double next = a * (z * cur - b * prev);
-        prev = cur;
-        cur = next;
-      }
+    out[index(m, m)] = cur;
+    if (m + 1 <= order) {
+      prev = cur;
+      cur = f.first[m] * z * qmm;
+      out[index(m + 1, m)] = cur;
+    }
+    for (int l = m + 2; l <= order; ++l) {
+      const double next = f.a[l][m] * (z * cur - f.b[l][m] * prev);
+      prev = cur;
+      cur = next;
       out[index(l, m)] = cur;
     }
   }
