@@ -20,10 +20,10 @@ namespace {
 // expressions as they were per call, so every value is the same to the bit. Their square
 // roots and divisions per call were over half of a cube projection's time (order 8).
 struct LegendreFactors {
-  double diagonal[kMaxOrder + 1];                    // sqrt((2m + 1) / (2m)), m > 0
-  double first[kMaxOrder + 1];                       // sqrt(2m + 3)
-  double a[kMaxOrder + 1][kMaxOrder + 1];            // a_lm, l > m + 1
-  double b[kMaxOrder + 1][kMaxOrder + 1];            // b_lm, l > m + 1
+  double diagonal[kMaxOrder + 1];          // sqrt((2m + 1) / (2m)), m > 0
+  double first[kMaxOrder + 1];             // sqrt(2m + 3)
+  double a[kMaxOrder + 1][kMaxOrder + 1];  // a_lm, l > m + 1
+  double b[kMaxOrder + 1][kMaxOrder + 1];  // b_lm, l > m + 1
   LegendreFactors() : diagonal{}, first{}, a{}, b{} {
     for (int m = 0; m <= kMaxOrder; ++m) {
       if (m > 0) diagonal[m] = std::sqrt((2.0 * m + 1.0) / (2.0 * m));
