@@ -67,20 +67,9 @@ struct BakeSettings {
 
 BakeSettings parseSettings(const BakeOptions& o) {
   BakeSettings s;
-  s.autoOrder = o.order == "auto";
-  if (!s.autoOrder) {
-    try {
-      std::size_t used = 0;
-      s.order = std::stoi(o.order, &used);
-      if (used != o.order.size()) throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throwUsageError("--order", "'" + o.order + "' is not an integer or 'auto'");
-    }
-    if (s.order < 0 || s.order > sh::kMaxOrder) {
-      throwUsageError("--order", std::to_string(s.order) + " is out of range 0.." +
-                                     std::to_string(sh::kMaxOrder));
-    }
-  }
+  const int order = parseOrderChoice(o.order, sh::kMaxOrder);
+  s.autoOrder = order < 0;
+  s.order = std::max(order, 0);
   s.tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
   s.window = sh::parseWindowKind(o.window);
   s.format = parseBakeFormat(o.format);
@@ -88,18 +77,9 @@ BakeSettings parseSettings(const BakeOptions& o) {
   if (o.size < 1 || o.size > 4096)
     throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
   if (o.normals < 16 || o.normals > 100000) throwUsageError("--normals", "must be 16..100000");
-  s.extractAuto = o.extract == "auto";
-  s.maxLights = sh::QualityRequest{}.maxLights;
-  if (!s.extractAuto) {
-    try {
-      std::size_t used = 0;
-      s.maxLights = std::stoi(o.extract, &used);
-      if (used != o.extract.size() || s.maxLights < 0 || s.maxLights > 16)
-        throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throwUsageError("--extract-lights", "'" + o.extract + "' is not 0..16 or 'auto'");
-    }
-  }
+  const int lights = parseLightsChoice(o.extract, 16);
+  s.extractAuto = lights < 0;
+  s.maxLights = s.extractAuto ? sh::QualityRequest{}.maxLights : lights;
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <stdexcept>
 
 #include "envlight/core/cubemap.h"
 #include "envlight/core/cubemap_io.h"
@@ -88,6 +89,36 @@ EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite) {
   if (const std::string d = sh::describe(report); !d.empty())
     result.notes.push_back(path + ": " + d);
   return result;
+}
+
+namespace {
+
+// "auto" (-1) or an integer in [lo, hi].
+int parseAutoOrCount(const std::string& text, const std::string& option, int lo, int hi,
+                     const std::string& what) {
+  if (text == "auto") return -1;
+  int value = 0;
+  try {
+    std::size_t used = 0;
+    value = std::stoi(text, &used);
+    if (used != text.size()) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    throwUsageError(option, "'" + text + "' is not " + what + " or 'auto'");
+  }
+  if (value < lo || value > hi)
+    throwUsageError(option, std::to_string(value) + " is out of range " + std::to_string(lo) +
+                                ".." + std::to_string(hi));
+  return value;
+}
+
+}  // namespace
+
+int parseOrderChoice(const std::string& text, int maxOrder, const std::string& option) {
+  return parseAutoOrCount(text, option, 0, maxOrder, "an integer");
+}
+
+int parseLightsChoice(const std::string& text, int maxLights, const std::string& option) {
+  return parseAutoOrCount(text, option, 0, maxLights, "0.." + std::to_string(maxLights));
 }
 
 void parseSize(const std::string& text, const std::string& option, int& width, int& height) {

@@ -25,6 +25,14 @@ struct EnvironmentInput {
 
 EnvironmentInput loadEnvironment(const std::string& path, bool fixNonFinite = false);
 
+// How a map becomes lighting, as `envlight bake` reads it: `--order auto|N` (0..maxOrder)
+// and `--extract-lights auto|N` (0..maxLights), -1 for auto, else the number; Error(Usage)
+// naming `option` for anything else. The bake, the Python bake and the commands that light
+// a mesh from --env read them alike.
+int parseOrderChoice(const std::string& text, int maxOrder, const std::string& option = "--order");
+int parseLightsChoice(const std::string& text, int maxLights,
+                      const std::string& option = "--extract-lights");
+
 // Parses "WIDTHxHEIGHT" (each 1..16384); throws Error(Usage) naming `option` otherwise.
 void parseSize(const std::string& text, const std::string& option, int& width, int& height);
 

@@ -11,6 +11,7 @@
 #include "envlight/occlusion/light_cone.h"
 #include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
+#include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
 
 namespace envlight::cli {
@@ -28,22 +29,36 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
   } else if (!request.env.empty()) {
     EnvironmentInput env = loadEnvironment(request.env);
     notes.insert(notes.end(), env.notes.begin(), env.notes.end());
-    const auto extracted = sh::extractLights(env.image, request.extractLights);
-    for (const sh::ExtractedLight& l : extracted) model.lights.push_back(l.light);
-    if (!extracted.empty()) {
-      notes.push_back(request.env + ": " + std::to_string(extracted.size()) +
-                      " bright sources extracted as lights");
-    }
+    const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
     // A map too small for the order is projected at the highest order it supports, and
     // the user is told (bake, where the order is the product, makes this an error).
-    const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
     if (request.order > supported) {
       notes.push_back(request.env + ": a " + std::to_string(env.image.width) + "x" +
                       std::to_string(env.image.height) + " map supports SH order " +
                       std::to_string(supported) + " at most; projected at order " +
                       std::to_string(supported) + ", not " + std::to_string(request.order));
     }
-    model.residual = sh::projectLatLong(env.image, std::min(request.order, supported));
+    const int order = std::min(request.order, supported);
+    if (request.order < 0 || request.extractLights < 0) {
+      // The bake's own rule (sh/quality.h), so that a render or an occlusion run is lit as
+      // `envlight bake` at its defaults, and the viewer, light the map.
+      sh::QualityRequest q;
+      q.tolerance = request.tolerance;
+      q.order = order;
+      q.lights = request.extractLights;
+      q.cube = env.cube ? &*env.cube : nullptr;
+      const sh::QualityChoice choice = sh::chooseQuality(env.image, q);
+      model = choice.model;
+      notes.push_back(request.env + ": lit as envlight bake chooses: " + sh::describe(choice));
+    } else {
+      const auto extracted = sh::extractLights(env.image, request.extractLights);
+      for (const sh::ExtractedLight& l : extracted) model.lights.push_back(l.light);
+      if (!extracted.empty()) {
+        notes.push_back(request.env + ": " + std::to_string(extracted.size()) +
+                        " bright sources extracted as lights");
+      }
+      model.residual = sh::projectLatLong(env.image, order);
+    }
     lit = true;
   }
   if (!request.lights.empty()) {

@@ -11,10 +11,16 @@
 
 namespace envlight::cli {
 
+// --env is lit as `envlight bake` would bake it (sh::chooseQuality): with `order` and
+// `extractLights` both auto (< 0, the default) the smallest order, then the fewest lights,
+// within `tolerance`; with one given, the best of the other; with both given, the residual
+// at that order after that many bright sources are extracted (parseOrderChoice and
+// parseLightsChoice, environment_input.h, read the options).
 struct LightingRequest {
   std::string env, shFile, lights;
-  int order = 4;          // SH order of the residual when baking --env on the spot
-  int extractLights = 4;  // at most this many bright sources become lights
+  int order = -1;          // SH order of the residual when baking --env on the spot; < 0: auto
+  int extractLights = -1;  // bright sources extracted as lights; < 0: auto (0..4)
+  double tolerance = 0.01;
 };
 
 // Returns false (and leaves `model` empty) when the request names no lighting at all.

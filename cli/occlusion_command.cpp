@@ -28,7 +28,8 @@ namespace {
 
 struct OcclusionOptionsCli {
   std::string mesh, scene, env, shFile, lights, out;
-  int frame = 0, dirs = 16, rays = 64, order = 4;
+  int frame = 0, dirs = 16, rays = 64;
+  std::string order = "auto", extractLights = "auto";  // as `envlight bake`'s
   std::string tree = "auto", combine = combineModeName(OcclusionOptions{}.combine), backend = "cpu",
               mode = "aniso";
   float lod = OcclusionOptions{}.lod, albedo = 0.8f;
@@ -71,7 +72,9 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   occ.nearFieldRadii = o.nearRadii;
   if (o.rays < 1 || o.rays > 65536) throwUsageError("--rays", "must be 1..65536");
   if (!(o.albedo >= 0.0f && o.albedo <= 1.0f)) throwUsageError("--albedo", "must be in [0, 1]");
-  if (o.order < 0 || o.order > 8) throwUsageError("--order", "must be 0..8");
+  LightingRequest lightingRequest{o.env, o.shFile, o.lights};
+  lightingRequest.order = parseOrderChoice(o.order, 8);
+  lightingRequest.extractLights = parseLightsChoice(o.extractLights, 4);
   MeshShadingOptions shading;
   if (o.backend == "cpu" || o.backend == "brute")
     shading.backend = OcclusionBackend::Cpu;
@@ -100,8 +103,7 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   sh::LightingModel lighting;
   std::vector<std::string> notes;
   std::size_t fileLights = 0;
-  const bool lit =
-      loadLighting({o.env, o.shFile, o.lights, o.order, 4}, lighting, notes, &fileLights);
+  const bool lit = loadLighting(lightingRequest, lighting, notes, &fileLights);
   for (const std::string& note : notes) std::cerr << "envlight: note: " << note << "\n";
   const double loadMs = loadTime.milliseconds();
 
@@ -222,6 +224,7 @@ int runOcclusion(const OcclusionOptionsCli& o) {
   if (lit) {
     j["shading"] = vec3Array(result.vertexRadiance);
     j["lights"] = lighting.lights.size();
+    j["sh_order"] = lighting.residual.order;
   }
   if (lit && shading.backend == OcclusionBackend::Reference) {
     // The ground truth of the shading itself, not only of the visibility: the full
@@ -277,7 +280,13 @@ void addOcclusionCommand(CLI::App& app, Action& action) {
   cmd->add_option("--env", o->env, "Environment map (lat-long): lighting, SH + extracted lights");
   cmd->add_option("--sh", o->shFile, "A bake's output folder or its sh.json: the lighting");
   cmd->add_option("--lights", o->lights, "Analytic lights (lights.json)");
-  cmd->add_option("--order", o->order, "SH order for --env")->capture_default_str();
+  cmd->add_option("--order", o->order,
+                  "SH order for --env (0..8), or auto: as envlight bake chooses it")
+      ->capture_default_str();
+  cmd->add_option("--extract-lights", o->extractLights,
+                  "Bright sources of --env extracted as lights (0..4), or auto: as envlight "
+                  "bake chooses them")
+      ->capture_default_str();
   cmd->add_option("--dirs", o->dirs, "Hemisphere directions n (a square: 4, 9, 16, 25, 36, 64)")
       ->capture_default_str();
   cmd->add_option("--tree", o->tree,

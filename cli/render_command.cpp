@@ -159,12 +159,12 @@ int runRender(const RenderOptions& o) {
   const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
   // The environment's own lights (extracted, or in sh.json) first, then --lights: a
   // turntable turns the first kind only.
-  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, "", 4, 4}, lighting, notes);
+  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, ""}, lighting, notes);
   if (envRotation) envRotation->turnedLights = lighting.lights.size();
   std::size_t fileLights = 0;  // the last lights of the model, whatever the quality adds
   if (!o.lights.empty()) {
     sh::LightingModel analytic;
-    loadLighting({"", "", o.lights, 4, 4}, analytic, notes, &fileLights);
+    loadLighting({"", "", o.lights}, analytic, notes, &fileLights);
     lighting.lights.insert(lighting.lights.end(), analytic.lights.begin(), analytic.lights.end());
   }
   const ImageRGB background = backgroundImage(o, lighting);

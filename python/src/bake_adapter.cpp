@@ -21,39 +21,21 @@ namespace {
 
 constexpr int kAutoMaxLights = sh::QualityRequest{}.maxLights;
 
-int parseCount(const std::string& text, const std::string& option, int lo, int hi,
-               const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used == text.size() && v >= lo && v <= hi) return v;
-  } catch (const std::exception&) {
-  }
-  throwUsageError(option, "'" + text + "' is not " + what);
-}
-
 }  // namespace
 
 CheckedBake checkBakeRequest(const BakeRequest& r) {
   CheckedBake c;
-  c.autoOrder = r.order == "auto";
-  if (!c.autoOrder) {
-    c.order = parseCount(r.order, "--order", std::numeric_limits<int>::min(),
-                         std::numeric_limits<int>::max(), "an integer or 'auto'");
-    if (c.order < 0 || c.order > sh::kMaxOrder) {
-      throwUsageError("--order", std::to_string(c.order) + " is out of range 0.." +
-                                     std::to_string(sh::kMaxOrder));
-    }
-  }
+  const int order = cli::parseOrderChoice(r.order, sh::kMaxOrder);
+  c.autoOrder = order < 0;
+  c.order = std::max(order, 0);
   c.tolerance = parseQualityTolerance(r.tolerance, "--tolerance");
   c.toleranceText = r.tolerance;
   c.window = sh::parseWindowKind(r.window);
   if (r.normals < 16 || r.normals > 100000) throwUsageError("--normals", "must be 16..100000");
   c.normals = r.normals;
-  c.extractAuto = r.extractLights == "auto";
-  c.maxLights = c.extractAuto
-                    ? kAutoMaxLights
-                    : parseCount(r.extractLights, "--extract-lights", 0, 16, "0..16 or 'auto'");
+  const int lights = cli::parseLightsChoice(r.extractLights, 16);
+  c.extractAuto = lights < 0;
+  c.maxLights = c.extractAuto ? kAutoMaxLights : lights;
   return c;
 }
 

@@ -214,6 +214,39 @@ TEST(Cli, TheBakeRecordsItsMapByAnAbsolutePath) {
       << file.sourceFile;
 }
 
+// A map given to occlusion or render is lit as `envlight bake` at its defaults bakes it
+// (docs/cli.md, Occlusion, "Lighting"), so that a render, the viewer and the bake agree;
+// the order and extraction given by hand are what they say.
+TEST(Cli, OcclusionAndRenderLightAMapAsItsBakeDoes) {
+  const auto dir = test::scratchDir();
+  const std::string studio = test::sourcePath("envmaps/studio.exr");
+  ASSERT_EQ(run("bake " + studio + " -q -o " + (dir / "bake").string()).exitCode, 0);
+  const nlohmann::json bake = nlohmann::json::parse(readText(dir / "bake" / "sh.json"));
+  const int order = bake["order"].get<int>();
+  const std::size_t lights = bake["lights"].size();
+  ASSERT_GT(lights, 0u);  // studio's softbox and lamp: the choice is not the plain projection
+  const std::string occlusion = "occlusion --scene torus --mode aniso --env " + studio;
+  const CliRun r = run(occlusion + " -o " + (dir / "auto.json").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const nlohmann::json a = nlohmann::json::parse(readText(dir / "auto.json"));
+  EXPECT_EQ(a["sh_order"].get<int>(), order);
+  EXPECT_EQ(a["lights"].get<std::size_t>(), lights);
+  const std::string chosen = "lit as envlight bake chooses: SH order " + std::to_string(order);
+  EXPECT_NE(r.output.find(chosen), std::string::npos) << r.output;
+  ASSERT_EQ(
+      run(occlusion + " --order 4 --extract-lights 1 -o " + (dir / "fixed.json").string()).exitCode,
+      0);
+  const nlohmann::json f = nlohmann::json::parse(readText(dir / "fixed.json"));
+  EXPECT_EQ(f["sh_order"].get<int>(), 4);
+  EXPECT_EQ(f["lights"].get<std::size_t>(), 1u);
+  const CliRun render = run("render --scene torus --size 32x24 --backend cpu --env " + studio +
+                            " -o " + (dir / "r.png").string());
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  EXPECT_NE(render.output.find(chosen), std::string::npos) << render.output;
+  EXPECT_EQ(run(occlusion + " --extract-lights 5 -o " + (dir / "x.json").string()).exitCode, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+}
+
 TEST(Cli, FixNonFiniteLetsABrokenMapBake) {
   const auto dir = test::scratchDir();
   ImageRGB image(8, 4, glm::vec3(1.0f));
