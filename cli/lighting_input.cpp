@@ -1,6 +1,7 @@
 #include "lighting_input.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,7 +50,11 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
       q.cube = env.cube ? &*env.cube : nullptr;
       const sh::QualityChoice choice = sh::chooseQuality(env.image, q);
       model = choice.model;
-      notes.push_back(request.env + ": lit as envlight bake chooses: " + sh::describe(choice));
+      char within[64] = "";
+      if (request.tolerance != LightingRequest{}.tolerance)
+        std::snprintf(within, sizeof within, " --tolerance %g%%", 100.0 * request.tolerance);
+      notes.push_back(request.env + ": lit as `envlight bake" + within +
+                      "` would bake it: " + sh::describe(choice));
     } else {
       const auto extracted = sh::extractLights(env.image, request.extractLights);
       for (const sh::ExtractedLight& l : extracted) model.lights.push_back(l.light);

@@ -18,7 +18,6 @@
 #include "envlight/occlusion/auto_quality.h"
 #include "envlight/occlusion/ground.h"
 #include "envlight/occlusion/mesh_shading.h"
-#include "envlight/sh/quality.h"
 #include "envlight/viewer/camera.h"
 #include "envlight/viewer/scene_renderer.h"
 #include "envlight/viewer/software_gl.h"
@@ -156,10 +155,15 @@ int runRender(const RenderOptions& o) {
   std::vector<std::string> notes;
   const Stopwatch lightTime;
   const std::string& shFile = o.shFile;  // loadLighting takes a bake's folder too
-  const bool autoLighting = !o.quality.empty() && shFile.empty() && !o.env.empty();
+  // "Model no more than the scene needs": the map is lit by the bake's rule, within the
+  // --quality tolerance when one is given (then the occlusion's is chosen below too).
+  const double tolerance =
+      o.quality.empty() ? LightingRequest{}.tolerance : parseQualityTolerance(o.quality);
+  LightingRequest request{shFile.empty() ? o.env : "", shFile, ""};
+  request.tolerance = tolerance;
   // The environment's own lights (extracted, or in sh.json) first, then --lights: a
   // turntable turns the first kind only.
-  loadLighting({autoLighting || !shFile.empty() ? "" : o.env, shFile, ""}, lighting, notes);
+  loadLighting(request, lighting, notes);
   if (envRotation) envRotation->turnedLights = lighting.lights.size();
   std::size_t fileLights = 0;  // the last lights of the model, whatever the quality adds
   if (!o.lights.empty()) {
@@ -170,21 +174,7 @@ int runRender(const RenderOptions& o) {
   const ImageRGB background = backgroundImage(o, lighting);
   int shadeEvery = 1;  // the auto quality's update interval for an animation
   if (!o.quality.empty()) {
-    // "Model no more than the scene needs": the cheapest SH order and extracted lights,
-    // then LOD threshold and directions, that meet the tolerance on this map and mesh.
-    const double tolerance = parseQualityTolerance(o.quality);
-    if (autoLighting) {
-      ImageRGB clean = background;  // loadEnvironment's cleaned map
-      sh::QualityRequest request;  // the rule of `envlight bake --order auto --extract-lights auto`
-      request.tolerance = tolerance;
-      const sh::QualityChoice choice = sh::chooseQuality(clean, request);
-      std::vector<sh::Light> analytic = lighting.lights;  // from --lights
-      lighting = choice.model;
-      if (envRotation) envRotation->turnedLights = lighting.lights.size();
-      lighting.lights.insert(lighting.lights.end(), analytic.begin(), analytic.end());
-      std::cerr << "envlight: quality " << o.quality << ": lighting " << sh::describe(choice)
-                << "\n";
-    }
+    // The cheapest LOD threshold and directions that meet the tolerance on this mesh.
     OcclusionQualityOptions qo;
     qo.tree = shading.tree;
     qo.combine = shading.occlusion.combine;

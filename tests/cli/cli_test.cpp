@@ -231,7 +231,8 @@ TEST(Cli, OcclusionAndRenderLightAMapAsItsBakeDoes) {
   const nlohmann::json a = nlohmann::json::parse(readText(dir / "auto.json"));
   EXPECT_EQ(a["sh_order"].get<int>(), order);
   EXPECT_EQ(a["lights"].get<std::size_t>(), lights);
-  const std::string chosen = "lit as envlight bake chooses: SH order " + std::to_string(order);
+  const std::string chosen =
+      "lit as `envlight bake` would bake it: SH order " + std::to_string(order);
   EXPECT_NE(r.output.find(chosen), std::string::npos) << r.output;
   ASSERT_EQ(
       run(occlusion + " --order 4 --extract-lights 1 -o " + (dir / "fixed.json").string()).exitCode,

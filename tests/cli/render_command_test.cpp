@@ -210,7 +210,9 @@ TEST(RenderCommand, QualityChoosesAndReportsTheCheapestConfiguration) {
       runCli("render --scene torus --size 64x48 --backend cpu --env " +
              test::sourcePath("envmaps/sky.exr") + " --quality 5% -o " + (dir / "q.png").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("quality 5%: lighting"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lit as `envlight bake --tolerance 5%` would bake it: SH order"),
+            std::string::npos)
+      << r.output;
   EXPECT_NE(r.output.find("quality 5%: occlusion"), std::string::npos) << r.output;
   const test::CliRun both =
       runCli("render" + kSmall + " --quality 2% --lod 1 -o " + (dir / "x.png").string());
