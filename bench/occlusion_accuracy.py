@@ -76,8 +76,9 @@ def main():
             chosen = any(name.startswith(w) for w in wanted) if wanted else (name, args) in SCENES
             if not chosen:
                 continue
-            # The lighting docs/results.md's tables were measured under: SH order 4 and four
-            # sphere lights, not the commands' default (the bake's own choice).
+            # SH order 4 and up to four lights, as the bake chooses them at that order: the
+            # lighting docs/results.md's tables were measured under (then with sphere lights
+            # and no window: the shading figures read within 0.04 points of them).
             lit = args + ["--env", opts.env, "--order", "4", "--extract-lights", "4"]
             ref = run(opts.envlight, lit + ["--backend", "reference", "--rays", "16"], os.path.join(tmp, "ref.json"))
             mean_ref = sum(b[1] for b in ref["shading"]) / len(ref["shading"])

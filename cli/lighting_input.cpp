@@ -10,7 +10,6 @@
 #include "envlight/core/error.h"
 #include "envlight/core/text_file.h"
 #include "envlight/occlusion/light_cone.h"
-#include "envlight/sh/extract.h"
 #include "envlight/sh/project.h"
 #include "envlight/sh/quality.h"
 #include "envlight/sh/sh_json.h"
@@ -18,7 +17,7 @@
 namespace envlight::cli {
 
 bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
-                  std::vector<std::string>& notes, std::size_t* fileLights) {
+                  std::vector<std::string>& notes, std::size_t* fileLights, ImageRGB* map) {
   if (fileLights) *fileLights = 0;
   if (!request.env.empty() && !request.shFile.empty())
     throwUsageError("--env", "give --env or --sh, not both");
@@ -39,31 +38,21 @@ bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
                       std::to_string(supported) + " at most; projected at order " +
                       std::to_string(supported) + ", not " + std::to_string(request.order));
     }
-    const int order = std::min(request.order, supported);
-    if (request.order < 0 || request.extractLights < 0) {
-      // The bake's own rule (sh/quality.h), so that a render or an occlusion run is lit as
-      // `envlight bake` at its defaults, and the viewer, light the map.
-      sh::QualityRequest q;
-      q.tolerance = request.tolerance;
-      q.order = order;
-      q.lights = request.extractLights;
-      q.cube = env.cube ? &*env.cube : nullptr;
-      const sh::QualityChoice choice = sh::chooseQuality(env.image, q);
-      model = choice.model;
-      char within[64] = "";
-      if (request.tolerance != LightingRequest{}.tolerance)
-        std::snprintf(within, sizeof within, " --tolerance %g%%", 100.0 * request.tolerance);
-      notes.push_back(request.env + ": lit as `envlight bake" + within +
-                      "` would bake it: " + sh::describe(choice));
-    } else {
-      const auto extracted = sh::extractLights(env.image, request.extractLights);
-      for (const sh::ExtractedLight& l : extracted) model.lights.push_back(l.light);
-      if (!extracted.empty()) {
-        notes.push_back(request.env + ": " + std::to_string(extracted.size()) +
-                        " bright sources extracted as lights");
-      }
-      model.residual = sh::projectLatLong(env.image, order);
-    }
+    // The bake's own rule (sh/quality.h), so that a render or an occlusion run lights the
+    // map as `envlight bake` with the same options, and the viewer, do.
+    sh::QualityRequest q;
+    q.tolerance = request.tolerance;
+    q.order = std::min(request.order, supported);
+    q.lights = request.extractLights;
+    q.cube = env.cube ? &*env.cube : nullptr;
+    const sh::QualityChoice choice = sh::chooseQuality(env.image, q);
+    model = choice.model;
+    char within[64] = "";
+    if (request.tolerance != LightingRequest{}.tolerance)
+      std::snprintf(within, sizeof within, " --tolerance %g%%", 100.0 * request.tolerance);
+    notes.push_back(request.env + ": lit as `envlight bake" + within +
+                    "` would bake it: " + sh::describe(choice));
+    if (map) *map = std::move(env.image);
     lit = true;
   }
   if (!request.lights.empty()) {

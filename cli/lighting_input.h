@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "envlight/core/image.h"
 #include "envlight/sh/accuracy.h"
 
 namespace envlight::cli {
 
-// --env is lit as `envlight bake` would bake it (sh::chooseQuality): with `order` and
-// `extractLights` both auto (< 0, the default) the smallest order, then the fewest lights,
-// within `tolerance`; with one given, the best of the other; with both given, the residual
-// at that order after that many bright sources are extracted (parseOrderChoice and
+// --env is lit as `envlight bake` would bake it with the same --order, --extract-lights
+// and --tolerance (sh::chooseQuality): auto (< 0, the default) takes the smallest order,
+// then the fewest lights, within `tolerance`; a given one is kept (parseOrderChoice and
 // parseLightsChoice, environment_input.h, read the options).
 struct LightingRequest {
   std::string env, shFile, lights;
@@ -26,8 +26,11 @@ struct LightingRequest {
 // Returns false (and leaves `model` empty) when the request names no lighting at all.
 // Notes for the user (clamped pixels, extracted lights) are appended to `notes`. The
 // lights read from request.lights come last in model.lights, `fileLights` of them.
+// `map`, when given, receives the cleaned lat-long map read for request.env (empty
+// without one), so that a caller showing it does not read it again.
 bool loadLighting(const LightingRequest& request, sh::LightingModel& model,
-                  std::vector<std::string>& notes, std::size_t* fileLights = nullptr);
+                  std::vector<std::string>& notes, std::size_t* fileLights = nullptr,
+                  ImageRGB* map = nullptr);
 
 // Refuses, before the GPU pipeline runs, a light of lights.json `file` that the GPU shading path
 // cannot take (a polygon of more than kGpuPolygonCorners corners): Error(Usage) naming the

@@ -77,7 +77,9 @@ viewer::Camera parseCamera(const std::string& text, const Bounds& bounds) {
 }
 
 // The background: the environment map itself, or, with only sh.json, its radiance.
-ImageRGB backgroundImage(const RenderOptions& o, const sh::LightingModel& lighting) {
+// `map`: the one loadLighting read, if it read one.
+ImageRGB backgroundImage(const RenderOptions& o, const sh::LightingModel& lighting, ImageRGB map) {
+  if (!map.pixels.empty()) return map;
   if (!o.env.empty()) return std::move(loadEnvironment(o.env).image);
   ImageRGB image(256, 128);
   for (int j = 0; j < 128; ++j) {
@@ -163,7 +165,8 @@ int runRender(const RenderOptions& o) {
   request.tolerance = tolerance;
   // The environment's own lights (extracted, or in sh.json) first, then --lights: a
   // turntable turns the first kind only.
-  loadLighting(request, lighting, notes);
+  ImageRGB envMap;
+  loadLighting(request, lighting, notes, nullptr, &envMap);
   if (envRotation) envRotation->turnedLights = lighting.lights.size();
   std::size_t fileLights = 0;  // the last lights of the model, whatever the quality adds
   if (!o.lights.empty()) {
@@ -171,7 +174,7 @@ int runRender(const RenderOptions& o) {
     loadLighting({"", "", o.lights}, analytic, notes, &fileLights);
     lighting.lights.insert(lighting.lights.end(), analytic.lights.begin(), analytic.lights.end());
   }
-  const ImageRGB background = backgroundImage(o, lighting);
+  const ImageRGB background = backgroundImage(o, lighting, std::move(envMap));
   int shadeEvery = 1;  // the auto quality's update interval for an animation
   if (!o.quality.empty()) {
     // The cheapest LOD threshold and directions that meet the tolerance on this mesh.

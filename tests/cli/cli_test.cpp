@@ -240,6 +240,22 @@ TEST(Cli, OcclusionAndRenderLightAMapAsItsBakeDoes) {
   const nlohmann::json f = nlohmann::json::parse(readText(dir / "fixed.json"));
   EXPECT_EQ(f["sh_order"].get<int>(), 4);
   EXPECT_EQ(f["lights"].get<std::size_t>(), 1u);
+  // Given options too are the bake's with them: the same shading as a render of that bake.
+  ASSERT_EQ(
+      run("bake " + studio + " --order 4 --extract-lights 1 -q -o " + (dir / "fixed-bake").string())
+          .exitCode,
+      0);
+  ASSERT_EQ(run("occlusion --scene torus --mode aniso --sh " + (dir / "fixed-bake").string() +
+                " -o " + (dir / "baked.json").string())
+                .exitCode,
+            0);
+  const nlohmann::json b = nlohmann::json::parse(readText(dir / "baked.json"));
+  ASSERT_EQ(b["shading"].size(), f["shading"].size());
+  for (std::size_t i = 0; i < b["shading"].size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(f["shading"][i][c].get<double>(), b["shading"][i][c].get<double>(),
+                  1e-6 * (1.0 + std::abs(b["shading"][i][c].get<double>())))
+          << "vertex " << i;
   const CliRun render = run("render --scene torus --size 32x24 --backend cpu --env " + studio +
                             " -o " + (dir / "r.png").string());
   ASSERT_EQ(render.exitCode, 0) << render.output;
