@@ -59,7 +59,9 @@ layout(std430, binding = 16) readonly buffer NodeAo { float nodeAo[]; };  // unu
 uniform uint receiverCount;
 uniform uint nodeCount;
 uniform uint cellCount;
-uniform uint perCell;  // sub-directions per cell
+uniform uint perCell;    // sub-directions per cell
+uniform uint cellSide;   // cells per side of the square grid
+uniform uint blendSide;  // cells per side of a blend block (sub_directions.h)
 uniform float lod;
 uniform float minCoherence;
 uniform uint combineMode;  // 1 sum, 3 sides (the union kernel's two)
@@ -378,24 +380,50 @@ void main() {
     return;
   }
   cursor[r].node = DONE;
-  // union_kernel.h's occludedFraction, the cells in order, in float.
+  // union_occlusion.cpp's cellVisibilities: cellOccluded per block of blendSide x blendSide
+  // cells (union_coverage.glsl's blockCellOccluded), in float, summed in the same order. A
+  // cell's union sum waits in its result slot until its block is done.
   if (!lightsOnly) {
-    float sum = 0.0;
-    for (uint k = 0u; k < cellCount; ++k) {
-      float occluded = 0.0, frontSum = 0.0, backSum = 0.0;
-      uint o = k * perCell;
-      for (uint q = 0u; q < perCell; ++q) {
-        float f = visibility[frontBase + o + q], bk = visibility[backBase + o + q];
-        occluded += min(1.0, sides ? max(f, bk) : f + bk);
-        frontSum += f;
-        backSum += bk;
+    for (uint bj = 0u; bj < cellSide; bj += blendSide) {
+      for (uint bi = 0u; bi < cellSide; bi += blendSide) {
+        uint iEnd = min(cellSide, bi + blendSide), jEnd = min(cellSide, bj + blendSide);
+        float covered = 0.0, frontSum = 0.0, backSum = 0.0;
+        uint cells = 0u;
+        for (uint cj = bj; cj < jEnd; ++cj) {
+          for (uint ci = bi; ci < iEnd; ++ci) {
+            uint k = cj * cellSide + ci, o = k * perCell;
+            float cellCovered = 0.0, cellFront = 0.0, cellBack = 0.0;
+            for (uint q = 0u; q < perCell; ++q) {
+              float f = visibility[frontBase + o + q], bk = visibility[backBase + o + q];
+              cellCovered += min(1.0, sides ? max(f, bk) : f + bk);
+              cellFront += f;
+              cellBack += bk;
+            }
+            visibility[r * cellCount + k] = cellCovered;
+            covered += cellCovered;
+            frontSum += cellFront;
+            backSum += cellBack;
+            ++cells;
+          }
+        }
+        float samples = float(cells * perCell);
+        float blockUnion = covered / samples;
+        float blockOccluded = cellOccluded(
+            blockUnion, sides ? max(frontSum, backSum) / samples : (frontSum + backSum) / samples);
+        for (uint cj = bj; cj < jEnd; ++cj) {
+          for (uint ci = bi; ci < iEnd; ++ci) {
+            uint k = cj * cellSide + ci;
+            float occluded =
+                cells == 1u ? blockOccluded
+                            : blockCellOccluded(visibility[r * cellCount + k] / float(perCell),
+                                                blockUnion, blockOccluded);
+            visibility[r * cellCount + k] = 1.0 - occluded;
+          }
+        }
       }
-      float cells = float(perCell);
-      float v = 1.0 - cellOccluded(occluded / cells, sides ? max(frontSum, backSum) / cells
-                                                           : (frontSum + backSum) / cells);
-      visibility[r * cellCount + k] = v;
-      sum += v;
     }
+    float sum = 0.0;
+    for (uint k = 0u; k < cellCount; ++k) sum += visibility[r * cellCount + k];
     ao[r] = sum / float(cellCount);
   }
   for (uint l = 0u; l < lightCount; ++l) {

@@ -42,6 +42,20 @@ ENVLIGHT_FN float cellOccluded(float unionMean, float sumMean) {
   return unionMean + w * max(0.0f, min(1.0f, sumMean) - unionMean);
 }
 
+// cellOccluded's blend wants about 16 sub-directions: over fewer, the caps' summed coverage
+// swings above and below the cell from cell to cell, and min(1, sum) keeps the swings
+// below, so a closed room leaked sky at 64 cells of 4 sub-directions (AO bias +0.021 against
+// +0.002 at 16 cells: docs/results.md). Small cells are therefore blended in blocks
+// (sub_directions.h's blendSide): the block's union and sums give its occluded fraction,
+// and each cell keeps its own union plus a share of the block's lift in proportion to what
+// it leaves open, so the cells' mean is the block's fraction and none passes 1.
+ENVLIGHT_FN float blockCellOccluded(float cellUnion, float blockUnion, float blockOccluded) {
+  float open = 1.0f - blockUnion;
+  return open > 0.0f
+             ? min(1.0f, cellUnion + (blockOccluded - blockUnion) * ((1.0f - cellUnion) / open))
+             : cellUnion;
+}
+
 // The sine of the angular radius of a cap of solid angle omega (0 .. 4 pi) by the half
 // angle, sin a = 2 sin(a / 2) cos(a / 2) with sin^2(a / 2) = omega / 4 pi: accurate for the
 // tiny caps of far occluders, where 1 - cos a would cancel.

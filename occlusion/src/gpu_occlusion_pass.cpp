@@ -87,8 +87,10 @@ void OcclusionPass::configure(const HemisphereDirections& dirs, const OcclusionO
   setUint(active_, "receiverCount", disks);
   setUint(active_, "nodeCount", tree.nodeCount());
   setUint(active_, "cellCount", n);
-  setUint(active_, "perCell",
-          std::size_t(subDirectionsPerSide(dirs.side) * subDirectionsPerSide(dirs.side)));
+  const int q = subDirectionsPerSide(dirs.side);
+  setUint(active_, "perCell", std::size_t(q * q));
+  setUint(active_, "cellSide", std::size_t(dirs.side));
+  setUint(active_, "blendSide", std::size_t(blendCellsPerSide(q)));
   setFloat(active_, "lod",
            options.bruteForce ? 0.0f : options.lod);  // brute force: every node opened
   setFloat(active_, "minCoherence", options.minCoherence);

@@ -12,11 +12,17 @@ int subDirectionsPerSide(int side) {
   return std::max(2, int(std::lround(16.0 / std::max(side, 1))));
 }
 
+int blendCellsPerSide(int q) {
+  return std::max(1, int(std::lround(4.0 / std::max(q, 1))));
+}
+
 SubDirections makeSubDirections(const HemisphereDirections& dirs) {
   SubDirections s;
   const int side = dirs.side, q = subDirectionsPerSide(side), m = side * q;
   s.cells = dirs.count;
+  s.side = side;
   s.perCell = q * q;
+  s.blendSide = blendCellsPerSide(q);
   // Every sub-cell has the same projected solid angle (the concentric map preserves
   // area); its solid angle is that over the cosine at its centre.
   const double projected = std::numbers::pi / double(m * m);

@@ -172,17 +172,32 @@ inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadVie
   }
 }
 
-// The occluded fraction of a run of samples: cellOccluded of the mean of min(1, max(front,
-// back)) (sides; sum: min(1, front + back), `back` all zero) and of the larger side's mean.
-inline float occludedFraction(const float* front, const float* back, int count, bool sides) {
-  float sum = 0.0f, frontSum = 0.0f, backSum = 0.0f;
+// A run of samples' sums: of min(1, max(front, back)) (sides; sum: min(1, front + back),
+// `back` all zero), of front and of back.
+struct SampleSums {
+  float covered = 0.0f, front = 0.0f, back = 0.0f;
+};
+inline SampleSums sampleSums(const float* front, const float* back, int count, bool sides) {
+  SampleSums s;
   for (int j = 0; j < count; ++j) {
-    sum += std::min(1.0f, sides ? std::max(front[j], back[j]) : front[j] + back[j]);
-    frontSum += front[j];
-    backSum += back[j];
+    s.covered += std::min(1.0f, sides ? std::max(front[j], back[j]) : front[j] + back[j]);
+    s.front += front[j];
+    s.back += back[j];
   }
+  return s;
+}
+
+// cellOccluded of sums over `count` samples: the mean union and the larger side's mean.
+inline float occludedOf(const SampleSums& s, int count, bool sides) {
   const float n = float(count);
-  return cellOccluded(sum / n, sides ? std::max(frontSum, backSum) / n : (frontSum + backSum) / n);
+  return cellOccluded(s.covered / n,
+                      sides ? std::max(s.front, s.back) / n : (s.front + s.back) / n);
+}
+
+// The occluded fraction of a run of samples (a light's cone, or a cell that is its own
+// blend block).
+inline float occludedFraction(const float* front, const float* back, int count, bool sides) {
+  return occludedOf(sampleSums(front, back, count, sides), count, sides);
 }
 
 }  // namespace envlight::union_kernel

@@ -235,6 +235,42 @@ struct PassInputs {
   bool sides;
 };
 
+// One receiver's cell visibilities from its accumulators, cellOccluded blended per block
+// of sub.blendSide x sub.blendSide cells (union_coverage.glsl's blockCellOccluded; the
+// blocks at the grid's far edges may be narrower).
+void cellVisibilities(const SubDirections& sub, const float* front, const float* back, bool sides,
+                      float* visibility) {
+  const int q = sub.perCell, b = sub.blendSide;
+  for (int bj = 0; bj < sub.side; bj += b) {
+    for (int bi = 0; bi < sub.side; bi += b) {
+      const int iEnd = std::min(sub.side, bi + b), jEnd = std::min(sub.side, bj + b);
+      union_kernel::SampleSums cell[kMaxGroups], block;
+      int cells = 0;
+      for (int cj = bj; cj < jEnd; ++cj) {
+        for (int ci = bi; ci < iEnd; ++ci, ++cells) {
+          const int o = (cj * sub.side + ci) * q;
+          cell[cells] = union_kernel::sampleSums(front + o, back + o, q, sides);
+          block.covered += cell[cells].covered;
+          block.front += cell[cells].front;
+          block.back += cell[cells].back;
+        }
+      }
+      const float blockOccluded = union_kernel::occludedOf(block, cells * q, sides);
+      const float blockUnion = block.covered / float(cells * q);
+      int c = 0;
+      for (int cj = bj; cj < jEnd; ++cj) {
+        for (int ci = bi; ci < iEnd; ++ci, ++c) {
+          const float occluded = cells == 1
+                                     ? blockOccluded
+                                     : union_kernel::blockCellOccluded(cell[c].covered / float(q),
+                                                                       blockUnion, blockOccluded);
+          visibility[cj * sub.side + ci] = 1.0f - occluded;
+        }
+      }
+    }
+  }
+}
+
 // Receivers [begin, end): their cells' visibilities and AO into `result`.
 ENVLIGHT_VECTOR_CLONES
 void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
@@ -260,14 +296,9 @@ void rasterReceivers(const PassInputs& in, std::size_t begin, std::size_t end,
           addOccluder(raster, p, normal, c, m, a, disk, in.disks, in.regions, in.options);
         });
     raster.flushQuads();
+    cellVisibilities(sub, front.data(), back.data(), in.sides, &result.visibility[r * n]);
     float sum = 0.0f;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t o = k * std::size_t(sub.perCell);
-      const float v = 1.0f - union_kernel::occludedFraction(front.data() + o, back.data() + o,
-                                                            sub.perCell, in.sides);
-      result.visibility[r * n + k] = v;
-      sum += v;
-    }
+    for (std::size_t k = 0; k < n; ++k) sum += result.visibility[r * n + k];
     result.ao[r] = sum / float(n);
   }
 }

@@ -221,6 +221,49 @@ TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
   }
 }
 
+// At 64 cells a cell has 4 sub-directions (the 16 x 16 grid of the default 16 cells of 16),
+// too few for cellOccluded's blend: a closed room leaked sky, its mean AO 0.019 above the
+// default's. Blended in 2 x 2 blocks (union_coverage.glsl's blockCellOccluded), a block is
+// one of the 16 cells, so the AO is the default's and each block's mean visibility its
+// cell's: more directions resolve where the sky is, not how much. To rounding without the
+// near field; with it, the near-field quads' cell cull (a cone per quad, per cell) drops
+// slivers of coverage differently for the two grids (up to 2e-4 of AO on 3 of the room's
+// 1459 receivers), so there the mean is held.
+TEST(UnionKernel, SixtyFourCellsSeeTheAoOfSixteen) {
+  const Scene s = sceneOf(makeRoom());
+  ASSERT_EQ(makeSubDirections(makeHemisphereDirections(64)).blendSide, 2);
+  for (bool nearField : {false, true}) {
+    OcclusionOptions o;
+    o.exactNearField = nearField;
+    const OcclusionResult fine =
+        computeOcclusion(s.disks, s.tree, makeHemisphereDirections(64), o, &s.regions);
+    const OcclusionResult coarse =
+        computeOcclusion(s.disks, s.tree, makeHemisphereDirections(16), o, &s.regions);
+    double meanDifference = 0.0;
+    float worstAo = 0.0f, worstCell = 0.0f, spread = 0.0f;
+    for (std::size_t r = 0; r < s.disks.size(); ++r) {
+      meanDifference += double(fine.ao[r] - coarse.ao[r]) / double(s.disks.size());
+      worstAo = std::max(worstAo, std::abs(fine.ao[r] - coarse.ao[r]));
+      for (int k = 0; k < 16; ++k) {
+        const int i = 2 * (k % 4), j = 2 * (k / 4);
+        float mean = 0.0f;
+        for (int c : {j * 8 + i, j * 8 + i + 1, (j + 1) * 8 + i, (j + 1) * 8 + i + 1})
+          mean += 0.25f * fine.visibility[r * 64 + std::size_t(c)];
+        worstCell =
+            std::max(worstCell, std::abs(mean - coarse.visibility[r * 16 + std::size_t(k)]));
+      }
+      // The cells inside a block still differ: the sky's direction is resolved.
+      spread = std::max(spread, std::abs(fine.visibility[r * 64] - fine.visibility[r * 64 + 1]));
+    }
+    EXPECT_LT(std::abs(meanDifference), 1e-5) << nearField;
+    if (!nearField) {
+      EXPECT_LT(worstAo, 1e-5f);
+      EXPECT_LT(worstCell, 1e-5f);
+    }
+    EXPECT_GT(spread, 0.1f) << nearField;
+  }
+}
+
 // Two layers a hair apart, as scans and kit-bashed models have them (a part resting on
 // another, a decal over a wall): a patch 1e-6 under a plane, both facing up. The rays'
 // origins start off the surface and see the open sky above both (AO 1, the closed form

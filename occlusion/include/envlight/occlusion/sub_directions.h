@@ -18,7 +18,11 @@ namespace envlight {
 
 struct SubDirections {
   int cells = 0;    // n, as HemisphereDirections::count
+  int side = 0;     // cells per side of the square grid
   int perCell = 0;  // q * q
+  // Cells per side of a block that cellOccluded blends as one (union_coverage.glsl's
+  // blockCellOccluded): about 4 sub-directions across, 1 unless a cell is smaller.
+  int blendSide = 1;
   // Per sub-direction, cell-major (cell k holds [k * perCell, (k + 1) * perCell)), in the
   // tangent frame (z along the normal), structure of arrays for vectorised loops.
   std::vector<float> x, y, z;
@@ -33,6 +37,9 @@ struct SubDirections {
 
 // The sub-cells per side of a cell for `side` x `side` cells: about 16 / side, at least 2.
 int subDirectionsPerSide(int side);
+
+// blendSide for q sub-directions per cell side.
+int blendCellsPerSide(int q);
 
 SubDirections makeSubDirections(const HemisphereDirections& dirs);
 
