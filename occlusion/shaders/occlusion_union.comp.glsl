@@ -236,7 +236,7 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, bool lights, inout ui
       for (uint q = 0u; q < perCell; ++q) {
         vec3 s = subCell[k * perCell + q].xyz;
         float e = min(min(dot(f0, s), dot(f1, s)), min(dot(f2, s), dot(f3, s)));
-        visibility[base + q] += weight * quadSubCoverage(e);
+        visibility[base + q] += weight * quadConeCoverage(e, dot(axisL, s), cs, ss);
       }
       work += perCell + 1u;
     }
@@ -255,7 +255,7 @@ void addQuad(vec3 a, vec3 b, vec3 c, vec3 d, float weight, bool lights, inout ui
     for (uint j = 0u; j < kConeSamples; ++j) {
       vec3 s = coneSample(j, lightAxis, oneMinusCos, lt, lb);
       float e = min(min(dot(e0, s), dot(e1, s)), min(dot(e2, s), dot(e3, s)));
-      lightVisibility[base + j] += weight * quadSubCoverage(e);
+      lightVisibility[base + j] += weight * quadConeCoverage(e, dot(axis, s), cs, ss);
     }
     work += kConeSamples + 1u;
   }

@@ -75,6 +75,19 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
   return clamp(0.5f + minEdgeDistance / kQuadEdgeWidth, 0.0f, 1.0f);
 }
 
+// quadSubCoverage within the quad's bounding cone (cosine axisCos of the sample with its
+// axis; cos / sin of its spread), widened by the soft edge's width. Seen nearly edge-on, a
+// quad's four edge planes nearly coincide and the soft edges admit a band along the whole
+// great circle through it: on the room, samples 42 degrees from a quad 7 degrees wide. The
+// cell cull cut that band where a cell ended, so the AO hung on the cell grid (up to 2e-4
+// between 16 and 64 cells); the cone cuts it where the quad ends, inside what the cull
+// keeps, so the cull never drops coverage the raster would find.
+ENVLIGHT_FN float quadConeCoverage(float minEdgeDistance, float axisCos, float cosSpread,
+                                   float sinSpread) {
+  return axisCos >= cosSpread - sinSpread * kQuadEdgeWidth ? quadSubCoverage(minEdgeDistance)
+                                                           : 0.0f;
+}
+
 // Whether a cone (cos / sin of its angular radius, its axis at cosine d with a cell's
 // centre) can reach a cell whose sub-caps lie within `bound` (cos / sin) of that centre:
 // their angle is below the sum of the radii. When the sum reaches pi every cell is

@@ -159,16 +159,17 @@ inline QuadView viewQuad(const vec3& a, const vec3& b, const vec3& c, const vec3
   return quadView(out, 0);
 }
 
-// acc[j] += weight where sample j lies inside the quad (quadSubCoverage's soft edge).
+// acc[j] += weight where sample j lies inside the quad (quadConeCoverage's soft edge).
 inline void rasterQuad(const SampleSpan& s, float* __restrict acc, const QuadView& q,
                        float weight) {
-  const vec3 e0 = q.edge[0], e1 = q.edge[1], e2 = q.edge[2], e3 = q.edge[3];
+  const vec3 e0 = q.edge[0], e1 = q.edge[1], e2 = q.edge[2], e3 = q.edge[3], axis = q.axis;
+  const float cs = q.cosSpread, ss = q.sinSpread;
   for (int j = 0; j < s.count; ++j) {
     const float x = s.x[j], y = s.y[j], z = s.z[j];
     const float d =
         std::min(std::min(e0.x * x + e0.y * y + e0.z * z, e1.x * x + e1.y * y + e1.z * z),
                  std::min(e2.x * x + e2.y * y + e2.z * z, e3.x * x + e3.y * y + e3.z * z));
-    acc[j] += weight * quadSubCoverage(d);
+    acc[j] += weight * quadConeCoverage(d, axis.x * x + axis.y * y + axis.z * z, cs, ss);
   }
 }
 

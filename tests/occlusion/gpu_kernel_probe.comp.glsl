@@ -52,6 +52,7 @@ void main() {
     case 14u: r.x = capSubCoverage(a.x, a.y, a.z, a.w, b.x); break;
     case 15u: r.x = quadSubCoverage(a.x); break;
     case 16u: r.x = capSine(a.x); break;
+    case 17u: r.x = quadConeCoverage(a.x, a.y, a.z, a.w); break;
   }
   results[i] = r;
 }

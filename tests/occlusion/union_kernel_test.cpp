@@ -225,10 +225,11 @@ TEST(UnionKernel, FlatPlaneAndConvexMeshOccludeNothing) {
 // too few for cellOccluded's blend: a closed room leaked sky, its mean AO 0.019 above the
 // default's. Blended in 2 x 2 blocks (union_coverage.glsl's blockCellOccluded), a block is
 // one of the 16 cells, so the AO is the default's and each block's mean visibility its
-// cell's: more directions resolve where the sky is, not how much. To rounding without the
-// near field; with it, the near-field quads' cell cull (a cone per quad, per cell) drops
-// slivers of coverage differently for the two grids (up to 2e-4 of AO on 3 of the room's
-// 1459 receivers), so there the mean is held.
+// cell's, to rounding: more directions resolve where the sky is, not how much. With the
+// near field too, since its quads cover nothing outside their bounding cones
+// (union_coverage.glsl's quadConeCoverage): before, an edge-on quad's soft edges covered a
+// band along a great circle as far as each grid's cell cull let it, and the two grids
+// read up to 2e-4 of AO apart on 3 of the room's 1459 receivers.
 TEST(UnionKernel, SixtyFourCellsSeeTheAoOfSixteen) {
   const Scene s = sceneOf(makeRoom());
   ASSERT_EQ(makeSubDirections(makeHemisphereDirections(64)).blendSide, 2);
@@ -255,11 +256,9 @@ TEST(UnionKernel, SixtyFourCellsSeeTheAoOfSixteen) {
       // The cells inside a block still differ: the sky's direction is resolved.
       spread = std::max(spread, std::abs(fine.visibility[r * 64] - fine.visibility[r * 64 + 1]));
     }
-    EXPECT_LT(std::abs(meanDifference), 1e-5) << nearField;
-    if (!nearField) {
-      EXPECT_LT(worstAo, 1e-5f);
-      EXPECT_LT(worstCell, 1e-5f);
-    }
+    EXPECT_LT(std::abs(meanDifference), 1e-6) << nearField;
+    EXPECT_LT(worstAo, 1e-5f) << nearField;
+    EXPECT_LT(worstCell, 1e-5f) << nearField;
     EXPECT_GT(spread, 0.1f) << nearField;
   }
 }
