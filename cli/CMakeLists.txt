@@ -6,6 +6,7 @@ target_link_libraries(envlight_cli_environment PUBLIC envlight::core PRIVATE env
 
 add_executable(envlight
   bake_batch.cpp
+  bake_choice.cpp
   bake_command.cpp
   bake_outputs.cpp
   bench_command.cpp

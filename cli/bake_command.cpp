@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include "bake_batch.h"
+#include "bake_choice.h"
 #include "bake_outputs.h"
 #include "commands.h"
 #include "environment_input.h"
@@ -53,39 +54,27 @@ struct BakeOptions {
   bool fixNonFinite = false;
 };
 
-// The options, checked once for every map of a bake.
+// The options, checked once for every map of a bake: the lighting decision (bake_choice.h)
+// and the outputs' format.
 struct BakeSettings {
-  bool autoOrder = false, extractAuto = false;
-  int order = 0, maxLights = 0;
-  double tolerance = 0.01;
-  sh::WindowKind window = sh::WindowKind::Auto;
+  BakeChoice choice;
   BakeFormat format = BakeFormat::Cube;
-  sh::ReferenceKind reference = sh::ReferenceKind::Fast;
-  std::vector<sh::Light> lights;  // from --lights
-  glm::dvec3 probe{0.0};
 };
 
 BakeSettings parseSettings(const BakeOptions& o) {
   BakeSettings s;
-  const int order = parseOrderChoice(o.order, sh::kMaxOrder);
-  s.autoOrder = order < 0;
-  s.order = std::max(order, 0);
-  s.tolerance = parseQualityTolerance(o.tolerance, "--tolerance");
-  s.window = sh::parseWindowKind(o.window);
+  s.choice = parseBakeChoice(o.order, o.extract, o.tolerance, o.window, o.normals);
   s.format = parseBakeFormat(o.format);
-  s.reference = sh::parseReferenceKind(o.reference);
+  s.choice.reference = sh::parseReferenceKind(o.reference);
   if (o.size < 1 || o.size > 4096)
     throwUsageError("--size", std::to_string(o.size) + " is out of range 1..4096");
-  if (o.normals < 16 || o.normals > 100000) throwUsageError("--normals", "must be 16..100000");
-  const int lights = parseLightsChoice(o.extract, 16);
-  s.extractAuto = lights < 0;
-  s.maxLights = s.extractAuto ? sh::QualityRequest{}.maxLights : lights;
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {
     throwUsageError("--out", "'" + o.out + "' exists and is not a folder");
   }
-  if (!o.lights.empty()) s.lights = sh::parseLightsJson(readTextFile(o.lights), o.lights, s.probe);
+  if (!o.lights.empty())
+    s.choice.given = sh::parseLightsJson(readTextFile(o.lights), o.lights, s.choice.probe);
   return s;
 }
 
@@ -102,24 +91,6 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
   EnvironmentInput env = loadEnvironment(envPath, o.fixNonFinite);
   for (const std::string& n : env.notes) note("note: " + n);
 
-  const int supported = sh::maxSupportedOrder(env.image.width, env.image.height);
-  if (!s.autoOrder && s.order > supported) {
-    throwInputError(envPath, std::to_string(env.image.width) + "x" +
-                                 std::to_string(env.image.height) + " map cannot support order " +
-                                 std::to_string(s.order) + "; the highest it supports is " +
-                                 std::to_string(supported));
-  }
-
-  sh::QualityRequest request;
-  request.tolerance = s.tolerance;
-  request.order = s.autoOrder ? -1 : s.order;
-  request.lights = s.extractAuto ? -1 : s.maxLights;
-  request.window = s.window;
-  request.normals = o.normals;
-  request.reference = s.reference;
-  request.given = s.lights;
-  request.probe = s.probe;
-  request.cube = env.cube ? &*env.cube : nullptr;
   sh::QualityProgress steps;
   steps.note = note;
   const Stopwatch referenceTime;
@@ -130,39 +101,9 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
                   << (done == all ? "\n" : "") << std::flush;
     };
   }
-  const sh::QualityChoice chosen = sh::chooseQuality(env.image, request, steps);
-  const int maxOrder = s.autoOrder ? std::min(sh::QualityRequest{}.maxOrder, supported) : s.order;
-  const std::string orderChoice =
-      !s.autoOrder && !s.extractAuto ? "given"
-      : chosen.met ? "auto: the smallest order, then the fewest extracted lights, whose mean "
-                     "irradiance error "
-                     "is within " +
-                         o.tolerance + " and max within 5x that"
-                   : "auto: nothing up to order " + std::to_string(maxOrder) + " and " +
-                         std::to_string(s.maxLights) + " extracted lights meets " + o.tolerance +
-                         "; the most accurate was kept";
-
-  sh::ShFile file;
-  file.model = chosen.model;
-  file.sourceFile = env.sourcePath;
-  file.sourceWidth = env.image.width;
-  file.sourceHeight = env.image.height;
-  file.clampedNegatives = env.clampedNegatives;
-  file.clampedEnergyShare = env.clampedEnergyShare;
-  file.report.error = chosen.error;
-  file.report.errorNormals = o.normals;
-  file.report.windowName = std::string(sh::windowKindName(s.window));
-  file.report.windowStrength = chosen.windowStrength;
-  file.report.deringedAbove = chosen.deringedAbove;
-  file.report.deringedByLeastChange = chosen.deringedByLeastChange;
-  file.report.minimumRadiance = chosen.minimumRadiance;
-  file.report.orderChoice = orderChoice;
-  const sh::ShRgb windowed = file.model.windowedResidual();
-  for (int l = 0; l <= windowed.order; ++l) {
-    double e = 0.0;
-    for (int m = -l; m <= l; ++m) e += std::pow(luminance(windowed.coeffs[sh::index(l, m)]), 2);
-    file.report.bandEnergy.push_back(e);
-  }
+  BakedMap baked = bakeLoadedMap(env, envPath, s.choice, steps);
+  sh::ShFile& file = baked.file;
+  const sh::QualityChoice& chosen = baked.chosen;
 
   note("writing " + out);
   namespace fs = std::filesystem;
@@ -209,12 +150,12 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
     std::snprintf(window, sizeof window, "strength %.4g", chosen.windowStrength);
   std::printf(
       "order %d (%d coefficients; %s), window %s (%s), %zu analytic lights (%zu extracted)\n", l,
-      sh::coefficientCount(l), orderChoice.c_str(), file.report.windowName.c_str(), window,
-      file.model.lights.size(), file.model.lights.size() - s.lights.size());
+      sh::coefficientCount(l), file.report.orderChoice.c_str(), file.report.windowName.c_str(),
+      window, file.model.lights.size(), file.model.lights.size() - s.choice.given.size());
   std::printf(
       "irradiance error vs the exact integral (%s) at %d normals: mean %.3f%%, max %.3f%% of the "
       "mean irradiance\n",
-      std::string(sh::referenceKindName(s.reference)).c_str(), o.normals,
+      std::string(sh::referenceKindName(s.choice.reference)).c_str(), o.normals,
       100.0 * chosen.error.meanRelative, 100.0 * chosen.error.maxOfMean);
   std::printf("minimum reconstructed radiance %.4g (negative = ringing); band energy:",
               chosen.minimumRadiance);
@@ -239,8 +180,8 @@ BakeSummary bakeMap(const std::string& envPath, const std::string& out, const Ba
         light.direction.x, light.direction.y, light.direction.z, light.angularRadius * 180.0 / M_PI,
         e.r, e.g, e.b);
   }
-  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", summary.ms, maxOrder,
-              chosen.projectMs);
+  std::printf("time: %.1f ms total (projections at order %d: %.2f ms)\n", summary.ms,
+              baked.maxOrder, chosen.projectMs);
   return summary;
 }
 

@@ -13,12 +13,13 @@ pybind11_add_module(envlight_python MODULE NO_EXTRAS
   src/errors.cpp
   src/sh_bindings.cpp
   src/model_bindings.cpp
-  src/bake_adapter.cpp
   src/bake_bindings.cpp
   src/occlusion_bindings.cpp
-  # The CLI's input policy for environment maps (cubemaps, negatives, NaN), the same for
-  # envlight.bake(path) and envlight.load_environment as for `envlight bake`.
-  "${PROJECT_SOURCE_DIR}/cli/environment_input.cpp")
+  # The CLI's input policy for environment maps (cubemaps, negatives, NaN) and its bake
+  # decision, the same for envlight.bake(path) and envlight.load_environment as for
+  # `envlight bake`.
+  "${PROJECT_SOURCE_DIR}/cli/environment_input.cpp"
+  "${PROJECT_SOURCE_DIR}/cli/bake_choice.cpp")
 set_target_properties(envlight_python PROPERTIES
   OUTPUT_NAME _envlight
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/envlight")

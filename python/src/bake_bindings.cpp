@@ -2,7 +2,7 @@
 #include <pybind11/stl.h>
 
 #include "arrays.h"
-#include "bake_adapter.h"
+#include "bake_choice.h"
 #include "bindings.h"
 #include "envlight/core/error.h"
 #include "envlight/sh/hygiene.h"
@@ -44,19 +44,15 @@ void warnAll(const std::vector<std::string>& notes) {
 
 Model bake(const py::object& source, const py::object& order, const py::object& extractLights,
            const py::object& tolerance, const std::string& window, int normals, bool fixNonFinite) {
-  BakeRequest request;
-  request.order = py::str(order);
-  request.extractLights = py::str(extractLights);
-  request.tolerance = py::str(tolerance);
-  request.window = window;
-  request.normals = normals;
-  const CheckedBake checked = checkBakeRequest(request);
+  // Checked before the map is read, as the CLI does, with the CLI's errors word for word.
+  const cli::BakeChoice choice = cli::parseBakeChoice(py::str(order), py::str(extractLights),
+                                                      py::str(tolerance), window, normals);
   std::string name;
   cli::EnvironmentInput env = environmentOf(source, fixNonFinite, name);
   sh::ShFile file;
   {
     py::gil_scoped_release release;
-    file = bakeEnvironment(env, name, checked);
+    file = cli::bakeLoadedMap(env, name, choice).file;
   }
   Model model = modelOfBake(std::move(file));
   py::list notes;
