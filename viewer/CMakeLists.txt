@@ -57,6 +57,7 @@ target_link_libraries(envlight_imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig:
 add_library(envlight_view_core STATIC
   app/auto_quality_setting.cpp
   app/environment_model.cpp
+  app/environment_worker.cpp
   app/orbit_camera.cpp
   app/polygon_lights.cpp
   app/relighter.cpp

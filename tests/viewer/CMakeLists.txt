@@ -1,5 +1,6 @@
 envlight_test(viewer_tests SOURCES render_test.cpp LIBS envlight::viewer)
-envlight_test(viewer_app_tests SOURCES app_test.cpp relight_test.cpp polygon_light_test.cpp LIBS envlight_view_core)
+envlight_test(viewer_app_tests SOURCES app_test.cpp relight_test.cpp polygon_light_test.cpp
+              environment_worker_test.cpp LIBS envlight_view_core)
 
 # The window path: a real GLFW window under Xvfb (llvmpipe). Both tests start Xvfb, so
 # they hold the "xvfb" lock: xvfb-run -a picks a free display, but racing servers can

@@ -157,6 +157,10 @@ void App::stepScript() {
     try {
       const ScriptAction action = applyCommand(line, state_);
       sync();
+      if (envWorker_.busy()) {  // a script's next line sees the lighting it asked for
+        envWorker_.wait();
+        sync();
+      }
       switch (action.kind) {
         case ScriptAction::Frames:
           pendingFrames_ = action.count;
@@ -265,6 +269,7 @@ void App::frame() {
     info.env = envModel_ ? &*envModel_ : nullptr;
     info.referenceBusy = engine_.referenceBusy();
     info.visibilityBusy = worker_.busy();
+    info.environmentBusy = envWorker_.busy();
     info.referenceSeconds = engine_.referenceSeconds();
     info.referenceAllowed = referenceAllowed();
     info.ocio = display_.usesOcio();

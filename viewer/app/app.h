@@ -12,6 +12,7 @@
 #include "auto_quality_setting.h"
 #include "display_output.h"
 #include "environment_model.h"
+#include "environment_worker.h"
 #include "envlight/viewer/compositor.h"
 #include "envlight/viewer/scene_renderer.h"
 #include "glfw_context.h"
@@ -67,6 +68,7 @@ class App {
   void sync();  // rebuilds what the state invalidates; throws (the caller reports)
   void syncMesh();
   void syncEnvironment();
+  void takeEnvironment();  // a build envWorker_ finished: the model, map and lighting
   void syncPose();
   void syncQuality();
   void syncLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode mode, bool mainView);
@@ -118,8 +120,8 @@ class App {
   std::shared_ptr<const Mesh> mesh_;
   Bounds bounds_;                  // of the mesh without its ground (what the camera frames)
   std::size_t meshTriangles_ = 0;  // the mesh's own triangles (auto exposure leaves a ground out)
-  ImageRGB envMap_;
-  AccuracyReference accuracyRef_;
+  std::shared_ptr<const ImageRGB> envMap_;  // the map the model is built from
+  std::shared_ptr<const AccuracyReference> accuracyRef_;
   std::optional<EnvironmentModel> envModel_;
   sh::LightingModel lighting_;
   // The CPU pose, made on demand (currentPose): with the GPU pipeline only the pipeline
@@ -135,6 +137,7 @@ class App {
   // options with the mesh but not the pose (what the GPU pipeline is built from).
   std::uint64_t lightingGen_ = 0, visibilityGen_ = 0, staticGen_ = 0;
   VisibilityWorker worker_;
+  EnvironmentWorker envWorker_;
   Relighter relighter_;
   Layer main_, other_;
   AutoQualityKey qualityKey_;        // what the "auto" choice was made for

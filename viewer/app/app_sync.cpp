@@ -69,33 +69,50 @@ void App::syncMesh() {
   ++visibilityGen_;
 }
 
-void App::syncEnvironment() {
-  const bool newMap = firstSync_ || state_.env.path != built_.env.path;
-  if (newMap) {
-    std::vector<std::string> notes;
-    ImageRGB map;
-    try {
-      map = loadEnvironment(state_.env.path, notes);
-    } catch (const Error&) {
-      if (!envModel_) throw;
-      state_.env.path = built_.env.path;
-      throw;
-    }
-    for (const std::string& n : notes) note("note: " + n);
-    envMap_ = std::move(map);
-    accuracyRef_ = computeAccuracyReference(envMap_, state_.env.path);
-    autoExposurePending_ = true;
+void App::takeEnvironment() {
+  std::optional<BuiltEnvironment> built;
+  try {
+    built = envWorker_.take();
+  } catch (const Error&) {
+    // The map that failed is not kept: the settings go back to what is built, also in the
+    // state frame() falls back to.
+    state_.env = good_.env = built_.env;
+    throw;
   }
-  if (newMap || state_.env != built_.env || !envModel_) {
-    envModel_ = buildEnvironment(envMap_, state_.env, accuracyRef_);
-    built_.env = state_.env;
-    uploadedBackground_ = Background(-1);
-    ++envModelGen_;
+  if (!built) return;
+  for (const std::string& n : built->notes) note("note: " + n);
+  if (built->newMap) autoExposurePending_ = true;
+  envMap_ = std::move(built->map);
+  accuracyRef_ = std::move(built->reference);
+  envModel_ = std::move(built->model);
+  built_.env = built->settings;
+  uploadedBackground_ = Background(-1);
+  ++envModelGen_;
+}
+
+void App::syncEnvironment() {
+  takeEnvironment();
+  // A rebuild runs on envWorker_ while the window draws the lighting it has. A request
+  // that waits or runs for other settings than these is replaced.
+  const bool stale = !envModel_ || state_.env != built_.env;
+  if (envWorker_.busy() ? envWorker_.requested() != state_.env : stale) {
+    EnvironmentRequest request;
+    request.settings = state_.env;
+    if (envModel_ && state_.env.path == built_.env.path) {  // the map read already
+      request.map = envMap_;
+      request.reference = accuracyRef_;
+    }
+    envWorker_.request(std::move(request));
+  }
+  if (!envModel_) {  // nothing to draw yet: the first map is waited for
+    envWorker_.wait();
+    takeEnvironment();
+    if (!envModel_) throwRuntimeError(state_.env.path, "the environment was not built");
   }
   // The background texture: the map itself, or the model's SH reconstruction.
   const Background wanted = state_.background == Background::Sh ? Background::Sh : Background::Map;
   if (wanted != uploadedBackground_) {
-    const ImageRGB& bg = wanted == Background::Sh ? envModel_->shBackground : envMap_;
+    const ImageRGB& bg = wanted == Background::Sh ? envModel_->shBackground : *envMap_;
     for (viewer::SceneRenderer* r : {&primary_, &secondary_}) r->setEnvironment(bg);
     uploadedBackground_ = wanted;
   }
@@ -296,6 +313,8 @@ void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode m
 }
 
 void App::settle() {
+  envWorker_.wait();
+  sync();  // the new lighting, and what it asks of the workers below
   worker_.wait();
   engine_.waitReference();
   sync();

@@ -183,6 +183,7 @@ UiRequests drawPanels(ViewState& s, const UiInfo& info) {
     ImGui::SliderInt("extract lights", &s.env.extractLights, 0, 4);
     ImGui::EndDisabled();
     ImGui::EndDisabled();
+    if (info.environmentBusy) ImGui::TextDisabled("building the lighting...");
     if (!baked && s.env.automatic && info.env && !info.env->choice.empty())
       ImGui::TextWrapped("%s", info.env->choice.c_str());
     if (info.env) {

@@ -29,7 +29,8 @@ struct UiInfo {
   std::vector<std::string> envmaps;  // bundled maps
   const EnvironmentModel* env = nullptr;
   bool referenceBusy = false;
-  bool visibilityBusy = false;  // the visibility worker has a job
+  bool visibilityBusy = false;   // the visibility worker has a job
+  bool environmentBusy = false;  // the lighting is being rebuilt (environment_worker.h)
   double referenceSeconds = 0.0;
   bool referenceAllowed = true;  // static meshes only
   bool ocio = false;
