@@ -76,16 +76,21 @@ ENVLIGHT_FN float quadSubCoverage(float minEdgeDistance) {
 }
 
 // quadSubCoverage within the quad's bounding cone (cosine axisCos of the sample with its
-// axis; cos / sin of its spread), widened by the soft edge's width. Seen nearly edge-on, a
-// quad's four edge planes nearly coincide and the soft edges admit a band along the whole
-// great circle through it: on the room, samples 42 degrees from a quad 7 degrees wide. The
-// cell cull cut that band where a cell ended, so the AO hung on the cell grid (up to 2e-4
-// between 16 and 64 cells); the cone cuts it where the quad ends, inside what the cull
-// keeps, so the cull never drops coverage the raster would find.
+// axis; cos / sin of its spread). Seen nearly edge-on, a quad's four edge planes nearly
+// coincide and the soft edges admit a band along the whole great circle through it: on the
+// room, samples 42 degrees from a quad 7 degrees wide. The cell cull cut that band where a
+// cell ended, so the AO hung on the cell grid (up to 2e-4 between 16 and 64 cells). The
+// cone ends it where the quad ends: whole out to half a soft edge's width past the cone
+// (as far as the soft edges reach a true quad's samples), then ramped to 0 over the next
+// half, in cosine (cos(a + e) ~ cos a - e sin a) so that the CPU and the GPU never differ
+// by a whole sub-direction there; all within the cull's slack (1e-3), so the cull never
+// drops coverage the raster would find.
 ENVLIGHT_FN float quadConeCoverage(float minEdgeDistance, float axisCos, float cosSpread,
                                    float sinSpread) {
-  return axisCos >= cosSpread - sinSpread * kQuadEdgeWidth ? quadSubCoverage(minEdgeDistance)
-                                                           : 0.0f;
+  float halfWidth = 0.5f * kQuadEdgeWidth * sinSpread;
+  float cone = clamp((axisCos - (cosSpread - 2.0f * halfWidth)) / max(halfWidth, 1e-12f), 0.0f,
+                     1.0f);
+  return cone * quadSubCoverage(minEdgeDistance);
 }
 
 // Whether a cone (cos / sin of its angular radius, its axis at cosine d with a cell's

@@ -145,14 +145,15 @@ std::vector<Sample> unitIntervalGrid() {  // [-1.2, 1.2], and both sides of -1, 
   return s;
 }
 
-// quadConeCoverage: edge distances across the soft edge, sample cosines on both sides of
-// the widened cone's edge, for narrow, wide and hemisphere-wide (cos -1) cones.
+// quadConeCoverage: edge distances across the soft edge, sample cosines across the ramp
+// past the cone's edge, for narrow, wide and hemisphere-wide (cos -1) cones.
 std::vector<Sample> quadConeGrid() {
   std::vector<Sample> s;
   for (float cs : {0.999f, 0.99f, 0.5f, 0.0f, -1.0f}) {
     const float ss = std::sqrt(std::max(0.0f, 1.0f - cs * cs));
-    const float edge = cs - ss * 1e-3f;  // union_coverage.glsl's kQuadEdgeWidth
-    for (float c : {edge - 1e-3f, edge - 1e-5f, edge + 1e-5f, edge + 1e-3f, 1.0f})
+    const float edge = cs - ss * 1e-3f, inner = cs - ss * 5e-4f;  // 1 and 0.5 kQuadEdgeWidth
+    for (float c : {edge - 1e-3f, edge - 1e-6f, edge, 0.5f * (edge + inner), inner, inner + 1e-6f,
+                    cs, edge + 1e-3f, 1.0f})
       for (float e : {-2e-3f, -2e-4f, 0.0f, 2e-4f, 2e-3f})
         s.push_back({glm::vec4(e, std::min(c, 1.0f), cs, ss)});
   }
