@@ -21,9 +21,10 @@ TEST(EnvironmentWorker, BuildsWhatTheWindowBuiltItself) {
   EnvironmentWorker worker;
   worker.request({studio(), nullptr, nullptr});
   worker.wait();
-  EXPECT_FALSE(worker.busy());
+  EXPECT_TRUE(worker.busy());  // until taken
   std::optional<BuiltEnvironment> built = worker.take();
   ASSERT_TRUE(built);
+  EXPECT_FALSE(worker.busy());
   EXPECT_TRUE(built->newMap);
   EXPECT_EQ(built->settings, studio());
 
@@ -65,6 +66,14 @@ TEST(EnvironmentWorker, ANewerRequestReplacesAnOlderOne) {
   EXPECT_FALSE(again->newMap);
   EXPECT_EQ(again->map, built->map);
   EXPECT_FALSE(again->model.extracted.empty());  // auto: studio's softbox and ring light
+
+  // Cancelled (the settings shown again): nothing comes back.
+  worker.request({byHand, built->map, built->reference});
+  worker.cancel();
+  worker.wait();
+  EXPECT_FALSE(worker.busy());
+  EXPECT_FALSE(worker.take());
+  EXPECT_FALSE(worker.requested());
 }
 
 TEST(EnvironmentWorker, AMapThatCannotBeReadIsAnErrorNamingIt) {

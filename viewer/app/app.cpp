@@ -157,10 +157,6 @@ void App::stepScript() {
     try {
       const ScriptAction action = applyCommand(line, state_);
       sync();
-      if (envWorker_.busy()) {  // a script's next line sees the lighting it asked for
-        envWorker_.wait();
-        sync();
-      }
       switch (action.kind) {
         case ScriptAction::Frames:
           pendingFrames_ = action.count;

@@ -73,11 +73,14 @@ void App::takeEnvironment() {
   std::optional<BuiltEnvironment> built;
   try {
     built = envWorker_.take();
-  } catch (const Error&) {
+  } catch (const Error& e) {
     // The map that failed is not kept: the settings go back to what is built, also in the
-    // state frame() falls back to.
+    // state frame() falls back to. A script and the first map stop on it; the window says
+    // so and keeps its lighting and every other change made meanwhile.
     state_.env = good_.env = built_.env;
-    throw;
+    if (!options_.script.empty() || !envModel_) throw;
+    note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+    return;
   }
   if (!built) return;
   for (const std::string& n : built->notes) note("note: " + n);
@@ -93,9 +96,12 @@ void App::takeEnvironment() {
 void App::syncEnvironment() {
   takeEnvironment();
   // A rebuild runs on envWorker_ while the window draws the lighting it has. A request
-  // that waits or runs for other settings than these is replaced.
+  // that waits or runs for other settings than these is replaced, or dropped when these
+  // are the ones shown (a slider moved and back).
   const bool stale = !envModel_ || state_.env != built_.env;
-  if (envWorker_.busy() ? envWorker_.requested() != state_.env : stale) {
+  if (!stale) {
+    if (envWorker_.busy()) envWorker_.cancel();
+  } else if (!envWorker_.busy() || envWorker_.requested() != state_.env) {
     EnvironmentRequest request;
     request.settings = state_.env;
     if (envModel_ && state_.env.path == built_.env.path) {  // the map read already
@@ -104,7 +110,9 @@ void App::syncEnvironment() {
     }
     envWorker_.request(std::move(request));
   }
-  if (!envModel_) {  // nothing to draw yet: the first map is waited for
+  // Nothing to draw yet (the first map), or a script, whose next line (and the reference
+  // it may compute now) sees the lighting it asked for: waited for.
+  if (!envModel_ || (!options_.script.empty() && envWorker_.busy())) {
     envWorker_.wait();
     takeEnvironment();
     if (!envModel_) throwRuntimeError(state_.env.path, "the environment was not built");

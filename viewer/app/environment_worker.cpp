@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "scene_source.h"
-#include "visibility_worker.h"  // lowerThisThreadsPriority, backgroundConcurrency
+#include "visibility_worker.h"  // enterBackground
 
 namespace envlight::view {
 
@@ -41,7 +41,17 @@ std::optional<BuiltEnvironment> EnvironmentWorker::take() {
 
 bool EnvironmentWorker::busy() const {
   const std::lock_guard lock(mutex_);
-  return running_ || queued_.has_value();
+  return running_ || queued_.has_value() || finished_.has_value() || error_ != nullptr;
+}
+
+void EnvironmentWorker::cancel() {
+  const std::lock_guard lock(mutex_);
+  queued_.reset();
+  requested_.reset();
+  ++newest_;  // the running job's result is dropped
+  finished_.reset();
+  error_ = nullptr;
+  if (!running_) idle_.notify_all();
 }
 
 void EnvironmentWorker::wait() {
@@ -55,9 +65,7 @@ std::optional<EnvironmentSettings> EnvironmentWorker::requested() const {
 }
 
 void EnvironmentWorker::loop() {
-  lowerThisThreadsPriority();
-  // As the visibility worker: low priority and one core short of the window's.
-  tbb::task_arena arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
+  tbb::task_arena arena = enterBackground();
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [&] { return stop_ || queued_; });

@@ -48,8 +48,9 @@ class EnvironmentWorker {
   // The newest finished build not taken yet, if it is the newest request's; rethrows that
   // request's error (a map that cannot be read) once.
   std::optional<BuiltEnvironment> take();
-  bool busy() const;  // a request waits or runs
-  void wait();        // until none does
+  bool busy() const;  // a request waits or runs, or its build or error is not taken yet
+  void wait();        // until no request waits or runs
+  void cancel();      // drops the waiting request and the running one's result
   // The settings of the newest request, if any.
   std::optional<EnvironmentSettings> requested() const;
 

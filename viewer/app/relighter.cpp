@@ -77,8 +77,7 @@ void Relighter::startExact() {
   if (job.lights.empty()) return;
   lightQueries_ += job.lights.size();
   job.rows = std::async(std::launch::async, [kept = job.kept, lights = job.lights] {
-    lowerThisThreadsPriority();
-    tbb::task_arena arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
+    tbb::task_arena arena = enterBackground();
     std::vector<std::vector<float>> out;
     arena.execute([&] {
       for (const sh::Light& l : lights)

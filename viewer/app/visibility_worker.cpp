@@ -69,11 +69,13 @@ int backgroundConcurrency() {
   return std::max(1, int(std::thread::hardware_concurrency()) - 1);
 }
 
-void VisibilityWorker::loop() {
+tbb::task_arena enterBackground() {
   lowerThisThreadsPriority();
-  // Its own arena, low priority and one core short: the UI thread's parallel shading is
-  // never stuck behind the traversal's tasks.
-  tbb::task_arena arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
+  return tbb::task_arena(backgroundConcurrency(), 1, tbb::task_arena::priority::low);
+}
+
+void VisibilityWorker::loop() {
+  tbb::task_arena arena = enterBackground();
   std::unique_lock lock(mutex_);
   for (;;) {
     wake_.wait(lock, [&] { return stop_ || queued_; });

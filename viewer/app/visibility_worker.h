@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "envlight/occlusion/mesh_shading.h"
 
 namespace envlight::view {
@@ -52,6 +54,10 @@ float coarseLodFor(float lod);
 // is per thread), and the cores a background arena may use (all but one).
 void lowerThisThreadsPriority();
 int backgroundConcurrency();
+// Both, for a background thread (the visibility and environment workers, the relighter's
+// cone queries): its priority lowered, and a low-priority arena one core short, so the
+// UI thread's parallel shading is never stuck behind the background's tasks.
+tbb::task_arena enterBackground();
 
 class VisibilityWorker {
  public:
