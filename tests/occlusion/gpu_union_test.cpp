@@ -57,8 +57,10 @@ TEST(GpuUnion, EqualsTheCpuOnThePapersScenes) {
   for (int frame : {0, 120})
     expectUnionGpuEqualsCpu(sydney, sydney.keyframes[std::size_t(frame)], 16, true);
   expectUnionGpuEqualsCpu(sydney, sydney.keyframes[40], 36, true);
-  // 64 cells blend in 2 x 2 blocks (union_coverage.glsl's blockCellOccluded).
+  // 64 cells blend in 2 x 2 blocks (union_coverage.glsl's blockCellOccluded); 49 in 2 x 2
+  // blocks with narrower ones along the grid's last row and column.
   expectUnionGpuEqualsCpu(torus, torus.positions, 64, true);
+  expectUnionGpuEqualsCpu(torus, torus.positions, 49, true);
 }
 
 TEST(GpuUnion, FramePipelineCellsAndLightsEqualTheCpu) {
