@@ -69,6 +69,10 @@ void App::note(const std::string& message) {
   if (messages_.size() > 32) messages_.erase(messages_.begin());
 }
 
+void App::noteError(const Error& e) {
+  note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+}
+
 // ---------------------------------------------------------------------------- frame
 
 void App::drawScene(int width, int height) {
@@ -219,7 +223,7 @@ void App::frame() {
     if (scripted) throw;
     // Interactive: say what went wrong and undo the change that failed (a bad file, an
     // option the GPU pipeline refuses), keeping the view; the next sync rebuilds from it.
-    note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+    noteError(e);
     const OrbitPose camera = state_.camera;
     const bool ui = state_.showUi, stats = state_.showStats, help = state_.showHelp;
     state_ = good_;
@@ -313,7 +317,7 @@ void App::frame() {
       takeScreenshot(defaultScreenshotPath());
       note("saved " + lastScreenshot_);
     } catch (const Error& e) {
-      note("error: " + e.subject() + ": " + e.what());
+      noteError(e);
     }
   }
 

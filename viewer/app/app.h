@@ -13,6 +13,7 @@
 #include "display_output.h"
 #include "environment_model.h"
 #include "environment_worker.h"
+#include "envlight/core/error.h"
 #include "envlight/viewer/compositor.h"
 #include "envlight/viewer/scene_renderer.h"
 #include "glfw_context.h"
@@ -94,6 +95,7 @@ class App {
   void stepScript();
   void printStats() const;
   void note(const std::string& message);  // shown in the UI and on stderr
+  void noteError(const Error& e);         // "error: FILE: what", as note()
 
   // Input.
   void onKey(int key, int mods);

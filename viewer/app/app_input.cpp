@@ -173,7 +173,7 @@ void App::onDrop(const std::vector<std::string>& paths) {
           break;
       }
     } catch (const Error& e) {  // a bake or lights file that is not one: said, nothing changes
-      note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+      noteError(e);
     }
   }
 }

@@ -79,7 +79,7 @@ void App::takeEnvironment() {
     // so and keeps its lighting and every other change made meanwhile.
     state_.env = good_.env = built_.env;
     if (!options_.script.empty() || !envModel_) throw;
-    note("error: " + (e.subject().empty() ? "" : e.subject() + ": ") + e.what());
+    noteError(e);
     return;
   }
   if (!built) return;
