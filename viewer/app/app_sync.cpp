@@ -321,8 +321,7 @@ void App::syncCpuLayer(Layer& layer, viewer::SceneRenderer& renderer, ViewMode m
 }
 
 void App::settle() {
-  envWorker_.wait();
-  sync();  // the new lighting, and what it asks of the workers below
+  // Scripts only, and syncEnvironment already waits for a script's lighting.
   worker_.wait();
   engine_.waitReference();
   sync();
