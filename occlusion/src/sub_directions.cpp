@@ -13,7 +13,7 @@ int subDirectionsPerSide(int side) {
 }
 
 int blendCellsPerSide(int q) {
-  return std::max(1, int(std::lround(4.0 / std::max(q, 1))));
+  return std::clamp(int(std::lround(4.0 / std::max(q, 1))), 1, kMaxBlendSide);
 }
 
 SubDirections makeSubDirections(const HemisphereDirections& dirs) {

@@ -244,7 +244,7 @@ void cellVisibilities(const SubDirections& sub, const float* front, const float*
   for (int bj = 0; bj < sub.side; bj += b) {
     for (int bi = 0; bi < sub.side; bi += b) {
       const int iEnd = std::min(sub.side, bi + b), jEnd = std::min(sub.side, bj + b);
-      union_kernel::SampleSums cell[kMaxGroups], block;
+      union_kernel::SampleSums cell[kMaxBlendSide * kMaxBlendSide], block;
       int cells = 0;
       for (int cj = bj; cj < jEnd; ++cj) {
         for (int ci = bi; ci < iEnd; ++ci, ++cells) {

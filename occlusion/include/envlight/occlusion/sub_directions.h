@@ -38,7 +38,8 @@ struct SubDirections {
 // The sub-cells per side of a cell for `side` x `side` cells: about 16 / side, at least 2.
 int subDirectionsPerSide(int side);
 
-// blendSide for q sub-directions per cell side.
+// blendSide for q sub-directions per cell side (q >= 2, so at most kMaxBlendSide).
+constexpr int kMaxBlendSide = 2;
 int blendCellsPerSide(int q);
 
 SubDirections makeSubDirections(const HemisphereDirections& dirs);
